@@ -1,0 +1,22 @@
+"""snaprs: snapping of elastic strips with kinematically controlled ends.
+
+The model is Cazzolli & Dal Corso, "Snapping of elastic strips with controlled ends",
+Int. J. Solids Struct. (2019). Lengths are in units of the strip length ``l``, energies and
+moments in units of ``B/l``; angles are rotations in radians (unbounded).
+
+Submodules:
+
+- :mod:`snaprs.special` -- elliptic integrals and Jacobi functions in the paper's modulus
+  ``k`` (the numerical foundation of every closed-form elastica).
+- :mod:`snaprs.errors` -- the exceptions snaprs raises.
+
+``import snaprs`` loads neither matplotlib nor scipy: plotting is imported on demand.
+"""
+
+from __future__ import annotations
+
+from snaprs import special
+from snaprs._core import __version__
+from snaprs.errors import ConvergenceError, DomainError, SnaprsError
+
+__all__ = ["ConvergenceError", "DomainError", "SnaprsError", "__version__", "special"]

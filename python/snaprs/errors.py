@@ -1,0 +1,25 @@
+"""Exceptions raised by snaprs.
+
+Every error that crosses the Python boundary is one of these (the Rust core never panics
+into Python). ``DomainError`` is also a ``ValueError`` so that generic callers can catch
+bad input the usual way.
+"""
+
+from __future__ import annotations
+
+__all__ = ["ConvergenceError", "DomainError", "SnaprsError"]
+
+
+class SnaprsError(Exception):
+    """Base class of every snaprs-specific exception."""
+
+
+class DomainError(SnaprsError, ValueError):
+    """An argument is NaN, infinite, or outside the range the function is defined on.
+
+    The message names the function, the argument and the allowed range.
+    """
+
+
+class ConvergenceError(SnaprsError, ArithmeticError):
+    """An iterative solve did not converge to the requested tolerance."""

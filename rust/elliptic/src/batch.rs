@@ -1,0 +1,188 @@
+//! Element-wise evaluation over slices, in parallel on a per-call pool
+//! ([`snaprs_parallel::fill`]). `k` is either one modulus for all points (its complete
+//! integrals are then computed once) or one modulus per point. On a domain error the
+//! smallest failing index is returned with the error.
+
+use crate::error::EllipticError;
+use crate::jacobi::{ellipj_reciprocal, ellipj_with, epsilon_reciprocal, epsilon_with, Jacobi};
+use crate::legendre::{e_with, f_with};
+use crate::modulus::{ordinary, Modulus};
+use snaprs_parallel::{fill, fill_multi};
+use std::sync::OnceLock;
+
+/// A failed batch: the first failing index and why.
+pub type BatchError = (usize, EllipticError);
+
+/// One modulus with its complete integrals computed at most once, on first use. For
+/// `k <= 1` the cells hold `K(k)`, `(K, E)(k)`; for `k > 1` they hold `K(1/k)` and
+/// `(K, B)(1/k)` of the reciprocal modulus `rm` (the two uses never mix: each batch
+/// function picks one by `md.is_ordinary()`).
+struct Shared {
+    md: Modulus,
+    rm: Modulus,
+    kk: OnceLock<f64>,
+    ke: OnceLock<(f64, f64)>,
+    kb: OnceLock<(f64, f64)>,
+}
+
+impl Shared {
+    fn new(k: f64) -> Result<Self, EllipticError> {
+        let md = Modulus::new(k)?;
+        let rm = if md.is_ordinary() { md } else { md.reciprocal() };
+        Ok(Shared {
+            md,
+            rm,
+            kk: OnceLock::new(),
+            ke: OnceLock::new(),
+            kb: OnceLock::new(),
+        })
+    }
+    fn big_k(&self) -> f64 {
+        *self.kk.get_or_init(|| self.md.complete_k())
+    }
+    fn big_ke(&self) -> (f64, f64) {
+        *self.ke.get_or_init(|| self.md.complete_ke())
+    }
+    fn big_k1(&self) -> f64 {
+        *self.kk.get_or_init(|| self.rm.complete_k())
+    }
+    fn big_kb1(&self) -> (f64, f64) {
+        *self
+            .kb
+            .get_or_init(|| (self.rm.complete_k(), self.rm.complete_b()))
+    }
+}
+
+fn check_len(x: &[f64], k: &[f64], out: usize) -> Result<(), BatchError> {
+    if !(k.len() == 1 || k.len() == x.len()) {
+        let (expected, got) = (x.len(), k.len());
+        return Err((0, EllipticError::Length { expected, got }));
+    }
+    if out != x.len() {
+        let (expected, got) = (x.len(), out);
+        return Err((0, EllipticError::Length { expected, got }));
+    }
+    Ok(())
+}
+
+fn finite_at(arg: &'static str, v: f64) -> Result<f64, EllipticError> {
+    crate::error::finite(arg, v)
+}
+
+/// Applies `per_point(x, k)` or, for a single modulus, `shared(x, &Shared)`.
+fn run<T: Send>(
+    x: &[f64],
+    k: &[f64],
+    out: &mut [T],
+    threads: usize,
+    arg: &'static str,
+    per_point: impl Fn(f64, f64) -> Result<T, EllipticError> + Sync,
+    shared: impl Fn(f64, &Shared) -> Result<T, EllipticError> + Sync,
+) -> Result<(), BatchError> {
+    check_len(x, k, out.len())?;
+    if k.len() == 1 && x.len() > 1 {
+        let sh = Shared::new(k[0]).map_err(|e| (0, e))?;
+        fill(out, threads, |i| shared(finite_at(arg, x[i])?, &sh))
+    } else {
+        fill(out, threads, |i| per_point(x[i], k[i]))
+    }
+}
+
+/// `out[i] = F(phi[i], k[i])` (or `k[0]` for all).
+pub fn ellipf_batch(phi: &[f64], k: &[f64], out: &mut [f64], threads: usize) -> Result<(), BatchError> {
+    run(phi, k, out, threads, "phi", crate::ellipf, |p, sh| {
+        f_with(p, &sh.md, || sh.big_k())
+    })
+}
+
+/// `out[i] = E(phi[i], k[i])`.
+pub fn ellipeinc_batch(
+    phi: &[f64],
+    k: &[f64],
+    out: &mut [f64],
+    threads: usize,
+) -> Result<(), BatchError> {
+    run(phi, k, out, threads, "phi", crate::ellipeinc, |p, sh| {
+        e_with(p, &sh.md, || sh.big_ke().1)
+    })
+}
+
+/// `out[i] = K(k[i])`.
+pub fn ellipk_batch(k: &[f64], out: &mut [f64], threads: usize) -> Result<(), BatchError> {
+    run(k, k, out, threads, "k", |_, k| crate::ellipk(k), |_, sh| {
+        ordinary(sh.md.k).map(|_| sh.big_k())
+    })
+}
+
+/// `out[i] = E(k[i])`.
+pub fn ellipe_batch(k: &[f64], out: &mut [f64], threads: usize) -> Result<(), BatchError> {
+    run(k, k, out, threads, "k", |_, k| crate::ellipe(k), |_, sh| {
+        ordinary(sh.md.k).map(|_| sh.big_ke().1)
+    })
+}
+
+/// `(sn, cn, dn, am)(u[i], k[i])` into four output slices `[sn, cn, dn, am]`.
+pub fn ellipj_batch(u: &[f64], k: &[f64], outs: [&mut [f64]; 4], threads: usize) -> Result<(), BatchError> {
+    check_len(u, k, outs[0].len())?;
+    let four = |j: Jacobi| [j.sn, j.cn, j.dn, j.am];
+    if k.len() == 1 && u.len() > 1 {
+        let sh = Shared::new(k[0]).map_err(|e| (0, e))?;
+        fill_multi(outs, threads, |i| {
+            let u = finite_at("u", u[i])?;
+            if sh.md.is_ordinary() {
+                Ok(four(ellipj_with(u, &sh.md, || sh.big_k())))
+            } else {
+                ellipj_reciprocal(u, &sh.md, &sh.rm, || sh.big_k1()).map(four)
+            }
+        })
+    } else {
+        fill_multi(outs, threads, |i| crate::ellipj(u[i], k[i]).map(four))
+    }
+}
+
+/// `out[i] = eps(u[i], k[i])`.
+pub fn jacobi_epsilon_batch(
+    u: &[f64],
+    k: &[f64],
+    out: &mut [f64],
+    threads: usize,
+) -> Result<(), BatchError> {
+    run(u, k, out, threads, "u", crate::jacobi_epsilon, |u, sh| {
+        if sh.md.is_ordinary() {
+            Ok(epsilon_with(u, &sh.md, || sh.big_ke()))
+        } else {
+            epsilon_reciprocal(u, &sh.md, &sh.rm, || sh.big_kb1())
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shared_and_per_point_paths_agree_bitwise() {
+        let n = 50_000;
+        let u: Vec<f64> = (0..n).map(|i| (i as f64 - 25_000.0) * 0.013).collect();
+        for kv in [0.3, 0.999_999, 1.0, 2.5] {
+            let ks = vec![kv; n];
+            let mut a = vec![0.0; n];
+            let mut b = vec![0.0; n];
+            jacobi_epsilon_batch(&u, &[kv], &mut a, 2).unwrap();
+            jacobi_epsilon_batch(&u, &ks, &mut b, 1).unwrap();
+            assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()), "k={kv}");
+        }
+    }
+
+    #[test]
+    fn reports_first_bad_index() {
+        let phi = [0.1, 0.2, 1.4, 1.5];
+        let mut out = [0.0; 4];
+        let err = ellipf_batch(&phi, &[1.5], &mut out, 1).unwrap_err();
+        assert_eq!(err.0, 2);
+        assert!(matches!(err.1, EllipticError::Amplitude { .. }));
+        let err = ellipf_batch(&[0.1, f64::NAN], &[0.5, 0.5], &mut [0.0; 2], 1).unwrap_err();
+        assert_eq!(err.0, 1);
+        assert_eq!(err.1.arg(), "phi");
+    }
+}

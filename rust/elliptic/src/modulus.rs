@@ -1,0 +1,115 @@
+//! The modulus `k` and the quantities derived from it once.
+//!
+//! Convention (paper and DLMF): every function takes the **modulus** `k`, not the
+//! parameter `m = k^2` of scipy and mpmath. Near `k = 1` the complementary parameter
+//! `k'^2 = 1 - k^2` carries the information; rounding `k*k` first and subtracting from 1
+//! would lose up to ~1e5 ulp there, so `k'^2` is formed as `(1 - k)(1 + k)` (for
+//! `k >= 1/2` the factor `1 - k` is exact by Sterbenz' lemma, so one rounding remains).
+
+use crate::carlson::{rf, rf_rd};
+use crate::error::{finite, EllipticError};
+
+/// A modulus `k` (its sign is irrelevant: every function depends on `k^2` only).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Modulus {
+    /// `|k|`
+    pub k: f64,
+    /// `k^2` (rounded; only ever multiplies non-negative terms)
+    pub m: f64,
+    /// `k'^2 = (1 - k)(1 + k)`: negative for `k > 1`
+    pub kc2: f64,
+}
+
+impl Modulus {
+    /// Checks that `k` is finite and stores `|k|`, `k^2`, `(1 - k)(1 + k)`.
+    pub fn new(k: f64) -> Result<Self, EllipticError> {
+        let k = finite("k", k)?.abs();
+        Ok(Modulus {
+            k,
+            m: k * k,
+            kc2: (1.0 - k) * (1.0 + k),
+        })
+    }
+
+    /// `k <= 1`: the circular/ordinary range.
+    #[inline]
+    pub fn is_ordinary(&self) -> bool {
+        self.k <= 1.0
+    }
+
+    /// The reciprocal modulus `1/k` for `k > 1`, with `k1'^2 = (k - 1)(k + 1)/k^2`
+    /// formed from the exact `k` (not from the rounded `1/k`).
+    #[inline]
+    pub fn reciprocal(&self) -> Modulus {
+        let k = self.k;
+        let kk = k * k;
+        Modulus {
+            k: 1.0 / k,
+            m: 1.0 / kk,
+            kc2: ((k - 1.0) * (k + 1.0)) / kk,
+        }
+    }
+
+    /// Complementary modulus `k' = sqrt(k'^2)` (`k <= 1`).
+    #[inline]
+    pub fn kc(&self) -> f64 {
+        self.kc2.sqrt()
+    }
+
+    /// Complete integral of the first kind `K(k) = R_F(0, k'^2, 1)` (DLMF 19.25.1);
+    /// `+inf` at `k = 1`. Requires `k <= 1`.
+    #[inline]
+    pub fn complete_k(&self) -> f64 {
+        if self.kc2 == 0.0 {
+            f64::INFINITY
+        } else {
+            rf(0.0, self.kc2, 1.0)
+        }
+    }
+
+    /// `K(k)` and `E(k)` together: `E = k'^2 K + (k^2 k'^2 / 3) R_D(0, 1, k'^2)`
+    /// (DLMF 19.25.1, a sum of non-negative terms: no cancellation as `k -> 1`).
+    #[inline]
+    pub fn complete_ke(&self) -> (f64, f64) {
+        if self.kc2 == 0.0 {
+            return (f64::INFINITY, 1.0);
+        }
+        let (kk, rd) = rf_rd(0.0, 1.0, self.kc2);
+        (kk, self.kc2 * kk + self.m * self.kc2 / 3.0 * rd)
+    }
+
+    /// `B(k) = (E - k'^2 K) / k^2 = int_0^K cn^2 = (k'^2 / 3) R_D(0, 1, k'^2)`
+    /// (DLMF 19.25.1 rearranged), finite also at `k = 0` (`pi/4`) and `k = 1` (1).
+    #[inline]
+    pub fn complete_b(&self) -> f64 {
+        if self.kc2 == 0.0 {
+            return 1.0;
+        }
+        let (_, rd) = rf_rd(0.0, 1.0, self.kc2);
+        self.kc2 / 3.0 * rd
+    }
+}
+
+/// Complete integral of the first kind `K(k)`, `0 <= |k| <= 1`; `K(1) = +inf`.
+pub fn ellipk(k: f64) -> Result<f64, EllipticError> {
+    let md = ordinary(k)?;
+    Ok(md.complete_k())
+}
+
+/// Complete integral of the second kind `E(k)`, `0 <= |k| <= 1`; `E(1) = 1`.
+pub fn ellipe(k: f64) -> Result<f64, EllipticError> {
+    let md = ordinary(k)?;
+    Ok(md.complete_ke().1)
+}
+
+pub(crate) fn ordinary(k: f64) -> Result<Modulus, EllipticError> {
+    let md = Modulus::new(k)?;
+    if md.is_ordinary() {
+        Ok(md)
+    } else {
+        Err(EllipticError::Modulus {
+            value: k,
+            allowed: "[-1, 1] (the complete integrals are not real for |k| > 1)",
+        })
+    }
+}
