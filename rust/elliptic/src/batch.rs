@@ -13,16 +13,16 @@ use std::sync::OnceLock;
 /// A failed batch: the first failing index and why.
 pub type BatchError = (usize, EllipticError);
 
-/// One modulus with its complete integrals computed at most once, on first use. For
-/// `k <= 1` the cells hold `K(k)`, `(K, E)(k)`; for `k > 1` they hold `K(1/k)` and
-/// `(K, B)(1/k)` of the reciprocal modulus `rm` (the two uses never mix: each batch
-/// function picks one by `md.is_ordinary()`).
+/// One modulus with its complete integrals computed at most once, on first use, exactly
+/// as the per-point functions compute them (so both paths agree bitwise). `rm` is the
+/// modulus itself for `k <= 1` and its reciprocal for `k > 1`.
 struct Shared {
     md: Modulus,
     rm: Modulus,
     kk: OnceLock<f64>,
+    kdd: OnceLock<(f64, f64)>,
     ke: OnceLock<(f64, f64)>,
-    kb: OnceLock<(f64, f64)>,
+    kb: OnceLock<f64>,
 }
 
 impl Shared {
@@ -33,23 +33,26 @@ impl Shared {
             md,
             rm,
             kk: OnceLock::new(),
+            kdd: OnceLock::new(),
             ke: OnceLock::new(),
             kb: OnceLock::new(),
         })
     }
+    /// `K(k)` (used by `F`)
     fn big_k(&self) -> f64 {
         *self.kk.get_or_init(|| self.md.complete_k())
     }
+    /// `(K, E)(k)` (used by `E`)
     fn big_ke(&self) -> (f64, f64) {
         *self.ke.get_or_init(|| self.md.complete_ke())
     }
-    fn big_k1(&self) -> f64 {
-        *self.kk.get_or_init(|| self.rm.complete_k())
+    /// `K` as a double-double, of `k` or, for `k > 1`, of `1/k` (Jacobi reduction)
+    fn big_kdd(&self) -> (f64, f64) {
+        *self.kdd.get_or_init(|| self.rm.complete_k_dd())
     }
-    fn big_kb1(&self) -> (f64, f64) {
-        *self
-            .kb
-            .get_or_init(|| (self.rm.complete_k(), self.rm.complete_b()))
+    /// `B(1/k)` for `k > 1`
+    fn big_b1(&self) -> f64 {
+        *self.kb.get_or_init(|| self.rm.complete_b())
     }
 }
 
@@ -130,9 +133,9 @@ pub fn ellipj_batch(u: &[f64], k: &[f64], outs: [&mut [f64]; 4], threads: usize)
         fill_multi(outs, threads, |i| {
             let u = finite_at("u", u[i])?;
             if sh.md.is_ordinary() {
-                Ok(four(ellipj_with(u, &sh.md, || sh.big_k())))
+                Ok(four(ellipj_with(u, &sh.md, || sh.big_kdd())))
             } else {
-                ellipj_reciprocal(u, &sh.md, &sh.rm, || sh.big_k1()).map(four)
+                ellipj_reciprocal(u, &sh.md, &sh.rm, || sh.big_kdd()).map(four)
             }
         })
     } else {
@@ -149,9 +152,9 @@ pub fn jacobi_epsilon_batch(
 ) -> Result<(), BatchError> {
     run(u, k, out, threads, "u", crate::jacobi_epsilon, |u, sh| {
         if sh.md.is_ordinary() {
-            Ok(epsilon_with(u, &sh.md, || sh.big_ke()))
+            Ok(epsilon_with(u, &sh.md, || (sh.big_kdd(), sh.big_ke().1)))
         } else {
-            epsilon_reciprocal(u, &sh.md, &sh.rm, || sh.big_kb1())
+            epsilon_reciprocal(u, &sh.md, &sh.rm, || (sh.big_kdd(), sh.big_b1()))
         }
     })
 }

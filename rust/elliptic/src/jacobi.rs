@@ -2,10 +2,11 @@
 //! `eps(u, k) = int_0^u dn^2(t, k) dt`, for every real `u` and every real modulus.
 //!
 //! Method, `|k| <= 1`:
-//! 1. `u = 2 n K + r`, `|r| <= K` (one fused multiply-add; `sn, cn` change sign with `n`,
+//! 1. `u = 2 n K + r`, `|r| <= K`, with `K` in double-double so that `r` is exact to
+//!    ~1 ulp whatever `n` (`sn, cn` change sign with `n`,
 //!    `am` gains `n pi`, `eps` gains `2 n E`); `K` is needed only when `|u| > pi/4`.
 //! 2. For `|r| <= K/2` the functions are evaluated by *conditional duplication*
-//!    (after Fukushima, Numer. Math. 2013): Maclaurin series at `r / 2^N <= 2^-7`, then
+//!    (after Fukushima, Numer. Math. 2013): Maclaurin series at `r / 2^N <= 2^-5`, then
 //!    `N` doublings, first on `1 - cn`, `1 - dn` (relative accuracy near 0), switching to
 //!    `cn`, `dn` themselves once `1 - cn > 1/4`. Every doubling formula is written as
 //!    sums of non-negative terms, e.g. `1 - m sn^4 = cn^2 + sn^2 dn^2` and
@@ -14,7 +15,8 @@
 //!    `dn = k' / dn(t)` (DLMF 22.4.3), which keeps `cn` and `dn` relatively accurate at
 //!    their small values near `u = K`.
 //! 4. `eps(r) = k'^2 r + (k^2 k'^2 / 3) sn^3 R_D(cn^2, 1, dn^2) + k^2 sn cn / dn`
-//!    (DLMF 19.25.10 at `phi = am r`, using `F(am r) = r`): non-negative terms.
+//!    (DLMF 19.25.10 at `phi = am r`, using `F(am r) = r`): non-negative terms; for
+//!    `k^2 sn^2 <= 1/4`, `eps(r) = r - (k^2/3) sn^3 R_D(cn^2, dn^2, 1)` (19.25.9).
 //!
 //! `|k| > 1` (reciprocal-modulus transformation, DLMF 22.17.2-4, Byrd & Friedman 162.01):
 //! `sn(u, k) = sn(k u, 1/k) / k`, `cn(u, k) = dn(k u, 1/k)`, `dn(u, k) = cn(k u, 1/k)`,
@@ -25,6 +27,7 @@
 
 use crate::carlson::rf_rd;
 use crate::error::{finite, EllipticError};
+use crate::legendre::SMALL_AMPLITUDE;
 use crate::modulus::Modulus;
 use crate::reduce::{PI_HI, PI_LO};
 
@@ -42,10 +45,10 @@ pub fn ellipj(u: f64, k: f64) -> Result<Jacobi, EllipticError> {
     let u = finite("u", u)?;
     let md = Modulus::new(k)?;
     if md.is_ordinary() {
-        Ok(ellipj_with(u, &md, || md.complete_k()))
+        Ok(ellipj_with(u, &md, || md.complete_k_dd()))
     } else {
         let rm = md.reciprocal();
-        ellipj_reciprocal(u, &md, &rm, || rm.complete_k())
+        ellipj_reciprocal(u, &md, &rm, || rm.complete_k_dd())
     }
 }
 
@@ -54,17 +57,88 @@ pub fn jacobi_epsilon(u: f64, k: f64) -> Result<f64, EllipticError> {
     let u = finite("u", u)?;
     let md = Modulus::new(k)?;
     if md.is_ordinary() {
-        Ok(epsilon_with(u, &md, || md.complete_ke()))
+        Ok(epsilon_with(u, &md, || (md.complete_k_dd(), md.complete_ke().1)))
     } else {
         let rm = md.reciprocal();
-        epsilon_reciprocal(u, &md, &rm, || (rm.complete_k(), rm.complete_b()))
+        epsilon_reciprocal(u, &md, &rm, || (rm.complete_k_dd(), rm.complete_b()))
     }
 }
 
-/// Largest argument of the series (step 2 of the method).
-const SERIES_MAX: f64 = 1.0 / 128.0;
+/// Largest argument of the series (step 2 of the method): with the terms below, the
+/// truncation error is under 1e-20 relative for every `m` in `[0, 1]`.
+const SERIES_MAX: f64 = 1.0 / 32.0;
 /// Switch from `1 - cn, 1 - dn` to `cn, dn` once `1 - cn` exceeds this.
 const SWITCH: f64 = 0.25;
+
+/// `p(m) = sum c_i m^i` (Horner).
+#[inline]
+fn poly(m: f64, c: &[f64]) -> f64 {
+    c.iter().rev().fold(0.0, |acc, &ci| acc.mul_add(m, ci))
+}
+
+/// Maclaurin coefficients times `j!` as polynomials in `m` (lowest degree first), derived
+/// from `sn' = cn dn`, `cn' = -sn dn`, `dn' = -m sn cn` (DLMF 22.13.1-3, 22.10.1-3).
+const SN: [&[f64]; 6] = [
+    &[-1.0, -1.0],
+    &[1.0, 14.0, 1.0],
+    &[-1.0, -135.0, -135.0, -1.0],
+    &[1.0, 1228.0, 5478.0, 1228.0, 1.0],
+    &[-1.0, -11069.0, -165_826.0, -165_826.0, -11069.0, -1.0],
+    &[1.0, 99642.0, 4_494_351.0, 13_180_268.0, 4_494_351.0, 99642.0, 1.0],
+];
+/// `1 - cn`: coefficients of `u^4 .. u^12` (times `j!`).
+const CN: [&[f64]; 5] = [
+    &[-1.0, -4.0],
+    &[1.0, 44.0, 16.0],
+    &[-1.0, -408.0, -912.0, -64.0],
+    &[1.0, 3688.0, 30768.0, 15808.0, 256.0],
+    &[-1.0, -33212.0, -870_640.0, -1_538_560.0, -259_328.0, -1024.0],
+];
+/// `1 - dn`: coefficients of `u^4 .. u^12` divided by `m` (times `j!`).
+const DN: [&[f64]; 5] = [
+    &[-4.0, -1.0],
+    &[16.0, 44.0, 1.0],
+    &[-64.0, -912.0, -408.0, -1.0],
+    &[256.0, 15808.0, 30768.0, 3688.0, 1.0],
+    &[-1024.0, -259_328.0, -1_538_560.0, -870_640.0, -33212.0, -1.0],
+];
+/// `1 / j!` for `j = 0..=13`.
+const INV_FACT: [f64; 14] = [
+    1.0,
+    1.0,
+    0.5,
+    1.0 / 6.0,
+    1.0 / 24.0,
+    1.0 / 120.0,
+    1.0 / 720.0,
+    1.0 / 5040.0,
+    1.0 / 40320.0,
+    1.0 / 362_880.0,
+    1.0 / 3_628_800.0,
+    1.0 / 39_916_800.0,
+    1.0 / 479_001_600.0,
+    1.0 / 6_227_020_800.0,
+];
+
+/// `(sn, 1 - cn, 1 - dn)(u)` by their Maclaurin series, `|u| <= SERIES_MAX`.
+#[inline]
+fn series(u: f64, m: f64) -> (f64, f64, f64) {
+    let u2 = u * u;
+    // Horner in u^2 over the coefficients of u^3, u^5, ... (sn) and u^4, u^6, ... (1-cn, 1-dn)
+    let mut ps = 0.0_f64;
+    for j in (0..6).rev() {
+        ps = ps.mul_add(u2, poly(m, SN[j]) * INV_FACT[2 * j + 3]);
+    }
+    let (mut pc, mut pd) = (0.0_f64, 0.0_f64);
+    for j in (0..5).rev() {
+        pc = pc.mul_add(u2, poly(m, CN[j]) * INV_FACT[2 * j + 4]);
+        pd = pd.mul_add(u2, poly(m, DN[j]) * INV_FACT[2 * j + 4]);
+    }
+    let s = (u * u2).mul_add(ps, u);
+    let a = 0.5 * u2 + u2 * u2 * pc;
+    let b = m * (0.5 * u2 + u2 * u2 * pd);
+    (s, a, b)
+}
 
 /// `(sn, cn, dn)(t)` for `0 <= t <= K/2`, `m = k^2 <= 1`, `kc2 = k'^2`.
 #[inline]
@@ -75,54 +149,34 @@ fn duplicate(t: f64, m: f64, kc2: f64) -> (f64, f64, f64) {
         u *= 0.5;
         n += 1;
     }
-    let u2 = u * u;
-    let m2 = m * m;
-    let m3 = m2 * m;
-    // Maclaurin series (DLMF 22.10.1-3 extended; coefficients checked against mpmath)
-    let s = u
-        * (1.0
-            + u2 * (-(1.0 + m) / 6.0
-                + u2 * ((1.0 + 14.0 * m + m2) / 120.0
-                    + u2 * (-(1.0 + 135.0 * m + 135.0 * m2 + m3) / 5040.0
-                        + u2 * (1.0 + 1228.0 * m + 5478.0 * m2 + 1228.0 * m3 + m2 * m2)
-                            / 362_880.0))));
-    let a = 0.5
-        * u2
-        * (1.0
-            + u2 * (-(1.0 + 4.0 * m) / 12.0
-                + u2 * ((1.0 + 44.0 * m + 16.0 * m2) / 360.0
-                    - u2 * (1.0 + 408.0 * m + 912.0 * m2 + 64.0 * m3) / 20_160.0)));
-    let b = 0.5
-        * m
-        * u2
-        * (1.0
-            + u2 * (-(4.0 + m) / 12.0
-                + u2 * ((16.0 + 44.0 * m + m2) / 360.0
-                    - u2 * (64.0 + 912.0 * m + 408.0 * m2 + m3) / 20_160.0)));
-    let (mut s, mut a, mut b) = (s, a, b);
+    let (mut s, mut a, mut b) = series(u, m);
     let mut i = 0;
-    // doublings on (sn, 1 - cn, 1 - dn)
+    // doublings on (sn, 1 - cn, 1 - dn), with 1 - cn dn = a + b - ab and
+    // 1 - m sn^4 = cn^2 + sn^2 dn^2: sn(2u) = 2 sn (1 + (w - t) / (1 - w)) rounds once
     while i < n && a <= SWITCH {
+        let s2 = s * s;
+        let t1 = a + b - a * b;
+        let w = m * s2 * s2;
+        let den = 1.0 / (1.0 - w);
         let c = 1.0 - a;
         let d = 1.0 - b;
-        let s2 = s * s;
-        let den = 1.0 / (c * c + s2 * d * d);
-        let sn = 2.0 * s * c * d * den;
-        a = 2.0 * s2 * d * d * den;
-        b = 2.0 * m * s2 * c * c * den;
-        s = sn;
+        let two_s = 2.0 * s;
+        let s2den = 2.0 * s2 * den;
+        a = s2den * d * d;
+        b = s2den * m * c * c;
+        s = two_s.mul_add((w - t1) * den, two_s);
         i += 1;
     }
     let (mut c, mut d) = (1.0 - a, 1.0 - b);
-    // doublings on (sn, cn, dn)
+    // doublings on (sn, cn, dn): every numerator is a sum of non-negative terms
     while i < n {
         let s2 = s * s;
         let c2 = c * c;
         let d2 = d * d;
-        let den = 1.0 / (c2 + s2 * d2);
+        let den = 1.0 / s2.mul_add(d2, c2);
         let sn = 2.0 * s * c * d * den;
-        c = (m * c2 * c2 + kc2 * (2.0 * c2 - 1.0)) * den;
-        d = (kc2 * s2 + c2 * d2) * den;
+        c = (m * c2).mul_add(c2, kc2 * (2.0 * c2 - 1.0)) * den;
+        d = kc2.mul_add(s2, c2 * d2) * den;
         s = sn;
         i += 1;
     }
@@ -148,17 +202,17 @@ struct Quarter {
 /// Reduces `u + u_lo` (with `u_lo` a tiny correction, 0 unless `u` is a rounded product)
 /// by multiples of `2K` and evaluates the functions at the reduced point.
 #[inline]
-fn quarter(u: f64, u_lo: f64, md: &Modulus, big_k: impl FnOnce() -> f64) -> Quarter {
+fn quarter(u: f64, u_lo: f64, md: &Modulus, big_k: impl FnOnce() -> (f64, f64)) -> Quarter {
     let su = if u < 0.0 { -1.0 } else { 1.0 };
     let (au, alo) = (u.abs(), su * u_lo);
     // K >= pi/2: for |u| <= pi/4 no reduction (and no K) is needed
     let reduced = au > std::f64::consts::FRAC_PI_4;
-    let (n, r, kk) = if reduced {
-        let kk = big_k();
+    let (n, r, kk, kk_lo) = if reduced {
+        let (kk, kk_lo) = big_k();
         let n = (au / (2.0 * kk)).round();
-        (n, (-2.0 * n).mul_add(kk, au) + alo, kk)
+        (n, ((-2.0 * n).mul_add(kk, au) - 2.0 * n * kk_lo) + alo, kk, kk_lo)
     } else {
-        (0.0, au + alo, f64::INFINITY)
+        (0.0, au + alo, f64::INFINITY, 0.0)
     };
     let sign = if r < 0.0 { -su } else { su };
     // |r| <= K up to the rounding of the reduction
@@ -168,7 +222,7 @@ fn quarter(u: f64, u_lo: f64, md: &Modulus, big_k: impl FnOnce() -> f64) -> Quar
         (s, c, d, s.atan2(c))
     } else {
         let kc = md.kc();
-        let (st, ct, dt) = duplicate(kk - ar, md.m, md.kc2);
+        let (st, ct, dt) = duplicate((kk - ar) + kk_lo, md.m, md.kc2);
         let inv = 1.0 / dt;
         // sn = cd(t) = 1 - k'^2 sn^2(t) / (dn(t) (dn(t) + cn(t))): the correction is at
         // most 1 - 1/sqrt(1 + k') < 0.3, so sn keeps full accuracy as it nears 1
@@ -186,14 +240,15 @@ fn quarter(u: f64, u_lo: f64, md: &Modulus, big_k: impl FnOnce() -> f64) -> Quar
     }
 }
 
-/// `(sn, cn, dn, am)(u, k)` for `|k| <= 1`, with `K(k)` supplied lazily.
+/// `(sn, cn, dn, am)(u, k)` for `|k| <= 1`, with `K(k)` supplied lazily as a
+/// double-double `(hi, lo)` ([`Modulus::complete_k_dd`]).
 #[inline]
-pub fn ellipj_with(u: f64, md: &Modulus, big_k: impl FnOnce() -> f64) -> Jacobi {
+pub fn ellipj_with(u: f64, md: &Modulus, big_k: impl FnOnce() -> (f64, f64)) -> Jacobi {
     ellipj_lo(u, 0.0, md, big_k)
 }
 
 #[inline]
-fn ellipj_lo(u: f64, u_lo: f64, md: &Modulus, big_k: impl FnOnce() -> f64) -> Jacobi {
+fn ellipj_lo(u: f64, u_lo: f64, md: &Modulus, big_k: impl FnOnce() -> (f64, f64)) -> Jacobi {
     if md.m == 0.0 {
         let (sn, cn) = u.sin_cos();
         return Jacobi { sn, cn, dn: 1.0, am: u };
@@ -241,13 +296,13 @@ fn scaled(u: f64, k: f64) -> Result<(f64, f64), EllipticError> {
 }
 
 /// `(sn, cn, dn, am)(u, k)` for `|k| > 1`; `rm` is `md.reciprocal()` and `big_k1`
-/// supplies `K(1/k)`.
+/// supplies `K(1/k)` as a double-double.
 #[inline]
 pub fn ellipj_reciprocal(
     u: f64,
     md: &Modulus,
     rm: &Modulus,
-    big_k1: impl FnOnce() -> f64,
+    big_k1: impl FnOnce() -> (f64, f64),
 ) -> Result<Jacobi, EllipticError> {
     let (v, v_lo) = scaled(u, md.k)?;
     let j = ellipj_lo(v, v_lo, rm, big_k1);
@@ -260,9 +315,9 @@ pub fn ellipj_reciprocal(
     })
 }
 
-/// `eps(u, k)` for `|k| <= 1`, with `(K(k), E(k))` supplied lazily.
+/// `eps(u, k)` for `|k| <= 1`, with `((K_hi, K_lo), E(k))` supplied lazily.
 #[inline]
-pub fn epsilon_with(u: f64, md: &Modulus, big_ke: impl FnOnce() -> (f64, f64)) -> f64 {
+pub fn epsilon_with(u: f64, md: &Modulus, big_ke: impl FnOnce() -> ((f64, f64), f64)) -> f64 {
     if md.m == 0.0 {
         return u;
     }
@@ -277,6 +332,10 @@ pub fn epsilon_with(u: f64, md: &Modulus, big_ke: impl FnOnce() -> (f64, f64)) -
     });
     let er = if q.s == 0.0 {
         0.0
+    } else if md.m * q.s * q.s <= SMALL_AMPLITUDE {
+        // eps(r) = r - (k^2 / 3) sn^3 R_D(cn^2, dn^2, 1) (DLMF 19.25.9 at phi = am r)
+        let (_, rd) = rf_rd(q.c * q.c, q.d * q.d, 1.0);
+        q.r - md.m / 3.0 * q.s * q.s * q.s * rd
     } else {
         let (_, rd) = rf_rd(q.c * q.c, 1.0, q.d * q.d);
         let s3 = q.s * q.s * q.s;
@@ -290,14 +349,14 @@ pub fn epsilon_with(u: f64, md: &Modulus, big_ke: impl FnOnce() -> (f64, f64)) -
     }
 }
 
-/// `eps(u, k)` for `|k| > 1`; `big_kb1` supplies `(K(1/k), B(1/k))`, see
+/// `eps(u, k)` for `|k| > 1`; `big_kb1` supplies `((K_hi, K_lo)(1/k), B(1/k))`, see
 /// [`Modulus::complete_b`].
 #[inline]
 pub fn epsilon_reciprocal(
     u: f64,
     md: &Modulus,
     rm: &Modulus,
-    big_kb1: impl FnOnce() -> (f64, f64),
+    big_kb1: impl FnOnce() -> ((f64, f64), f64),
 ) -> Result<f64, EllipticError> {
     let (v, v_lo) = scaled(u, md.k)?;
     let mut bb = f64::NAN;
@@ -309,6 +368,10 @@ pub fn epsilon_reciprocal(
     // H(r) = int_0^r cn^2(t, 1/k) dt = (k1'^2 / 3) sn^3 R_D(cn^2, 1, dn^2) + sn cn / dn
     let h = if q.s == 0.0 {
         0.0
+    } else if q.s * q.s <= SMALL_AMPLITUDE {
+        // H(r) = r - int_0^r sn^2 = r - (1/3) sn^3 R_D(cn^2, dn^2, 1)
+        let (_, rd) = rf_rd(q.c * q.c, q.d * q.d, 1.0);
+        q.r - q.s * q.s * q.s / 3.0 * rd
     } else {
         let (_, rd) = rf_rd(q.c * q.c, 1.0, q.d * q.d);
         rm.kc2 / 3.0 * q.s * q.s * q.s * rd + q.s * q.c / q.d

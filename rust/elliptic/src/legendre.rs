@@ -4,7 +4,9 @@
 //! `s = sin r`, `c = cos r`, `D^2 = c^2 + k'^2 s^2` (a sum of non-negative terms):
 //! - `F(r) = s R_F(c^2, D^2, 1)` (DLMF 19.25.5);
 //! - `E(r) = k'^2 F(r) + (k^2 k'^2 / 3) s^3 R_D(c^2, 1, D^2) + k^2 s c / D` (DLMF 19.25.10),
-//!   every term non-negative, so `E` does not cancel as `k -> 1`, `r -> pi/2`;
+//!   every term non-negative, so `E` does not cancel as `k -> 1`, `r -> pi/2`; for
+//!   `k^2 s^2 <= 1/4`, `E(r) = F(r) - (k^2 / 3) s^3 R_D(c^2, D^2, 1)` (19.25.9), which keeps
+//!   `E(phi) = phi` exact for tiny amplitudes;
 //! - `F(phi) = 2 n K + F(r)`, `E(phi) = 2 n E + E(r)`.
 //!
 //! `|k| > 1` (real branch `|phi| <= arcsin(1/k)`): `D^2 = c^2 + k'^2 s^2` with `k'^2 < 0`
@@ -65,6 +67,9 @@ pub fn e_with(phi: f64, md: &Modulus, big_e: impl FnOnce() -> f64) -> Result<f64
             return Ok(0.0);
         }
         let (s, c) = (red.s, red.c);
+        if md.m * s * s <= SMALL_AMPLITUDE {
+            return Ok(red.sign * e_small(s, c, d2, md.m));
+        }
         let (_, rd) = rf_rd(d2, 1.0, c * c);
         let e = (-md.kc2 / 3.0) * s * s * s * rd + s * d2.sqrt() / c;
         return Ok(red.sign * e);
@@ -101,8 +106,23 @@ fn e_reduced(red: &Reduced, md: &Modulus) -> f64 {
     if md.kc2 == 0.0 {
         return s; // E(r, 1) = sin r
     }
+    if md.m * s * s <= SMALL_AMPLITUDE {
+        return e_small(s, c, d2, md.m);
+    }
     let (rff, rd) = rf_rd(c2, 1.0, d2);
     md.kc2 * s * rff + md.m * md.kc2 / 3.0 * s * s * s * rd + md.m * s * c / d2.sqrt()
+}
+
+/// Below this `k^2 sin^2 phi`, `E = F - (k^2/3) s^3 R_D(c^2, D^2, 1)` (DLMF 19.25.9) is
+/// used: the subtracted term is then under 1/10 of `F`, so nothing cancels, and for tiny
+/// amplitudes `E(phi) = phi` exactly (the all-positive form rounds each of its terms).
+pub(crate) const SMALL_AMPLITUDE: f64 = 0.25;
+
+/// `E(r, k)` for `k^2 sin^2 r <= 1/4`, any `k`.
+#[inline]
+fn e_small(s: f64, c: f64, d2: f64, m: f64) -> f64 {
+    let (rff, rd) = rf_rd(c * c, d2, 1.0);
+    s * rff - m / 3.0 * s * s * s * rd
 }
 
 /// For `k > 1`: checks `|phi| <= arcsin(1/k)` and returns `D^2 = 1 - k^2 sin^2 phi >= 0`.

@@ -40,6 +40,7 @@
 pub mod accuracy;
 pub mod batch;
 mod carlson;
+mod dd;
 mod error;
 mod jacobi;
 mod legendre;

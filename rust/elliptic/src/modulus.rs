@@ -7,6 +7,7 @@
 //! `k >= 1/2` the factor `1 - k` is exact by Sterbenz' lemma, so one rounding remains).
 
 use crate::carlson::{rf, rf_rd};
+use crate::dd::Dd;
 use crate::error::{finite, EllipticError};
 
 /// A modulus `k` (its sign is irrelevant: every function depends on `k^2` only).
@@ -16,18 +17,22 @@ pub struct Modulus {
     pub k: f64,
     /// `k^2` (rounded; only ever multiplies non-negative terms)
     pub m: f64,
-    /// `k'^2 = (1 - k)(1 + k)`: negative for `k > 1`
+    /// `k'^2 = (1 - k)(1 + k)`, correctly rounded: negative for `k > 1`
     pub kc2: f64,
+    /// low part of `k'^2` as a double-double (`kc2 + kc2_lo` carries ~106 bits)
+    pub kc2_lo: f64,
 }
 
 impl Modulus {
     /// Checks that `k` is finite and stores `|k|`, `k^2`, `(1 - k)(1 + k)`.
     pub fn new(k: f64) -> Result<Self, EllipticError> {
         let k = finite("k", k)?.abs();
+        let kc2 = Dd::from_sum(1.0, -k).mul(Dd::from_sum(1.0, k));
         Ok(Modulus {
             k,
             m: k * k,
-            kc2: (1.0 - k) * (1.0 + k),
+            kc2: kc2.hi,
+            kc2_lo: kc2.lo,
         })
     }
 
@@ -42,11 +47,13 @@ impl Modulus {
     #[inline]
     pub fn reciprocal(&self) -> Modulus {
         let k = self.k;
-        let kk = k * k;
+        let kk = Dd::from_sum(0.0, k).mul(Dd::from_sum(0.0, k));
+        let kc2 = Dd::from_sum(k, -1.0).mul(Dd::from_sum(k, 1.0)).div(kk);
         Modulus {
             k: 1.0 / k,
-            m: 1.0 / kk,
-            kc2: ((k - 1.0) * (k + 1.0)) / kk,
+            m: 1.0 / (k * k),
+            kc2: kc2.hi,
+            kc2_lo: kc2.lo,
         }
     }
 
@@ -65,6 +72,17 @@ impl Modulus {
         } else {
             rf(0.0, self.kc2, 1.0)
         }
+    }
+
+    /// `K(k)` as a double-double `(hi, lo)` (`k < 1`): the argument reduction of the
+    /// Jacobi functions subtracts `2 n K`, which must not carry `n` roundings of `K`.
+    #[inline]
+    pub fn complete_k_dd(&self) -> (f64, f64) {
+        let kk = crate::dd::complete_k_dd(Dd {
+            hi: self.kc2,
+            lo: self.kc2_lo,
+        });
+        (kk.hi, kk.lo)
     }
 
     /// `K(k)` and `E(k)` together: `E = k'^2 K + (k^2 k'^2 / 3) R_D(0, 1, k'^2)`

@@ -1,0 +1,138 @@
+"""The ``snaprs`` command line (also ``python -m snaprs``).
+
+One handler per subcommand; every subcommand accepts ``--json`` and then prints exactly one
+JSON document on stdout (progress and warnings go to stderr). Exit codes: 0 success,
+1 the computation failed (a :class:`snaprs.SnaprsError`), 2 usage error.
+
+Start-up is kept fast: numpy, the native module and matplotlib are imported inside the
+handlers that need them, so ``snaprs --help`` loads none of them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Callable, Sequence
+from typing import Any
+
+__all__ = ["main"]
+
+DEFAULT_MODULI = (0.0, 0.5, 0.9, 0.99, 1.0 - 1e-6, 1.0 - 1e-12, 1.0, 1.5, 3.0)
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="snaprs",
+        description="Snapping of elastic strips with controlled ends (Cazzolli & Dal Corso 2019).",
+    )
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    sp = sub.add_parser(
+        "special",
+        help="evaluate the elliptic functions (modulus k) at a few moduli",
+        description=(
+            "Evaluate K(k), E(k), F(phi,k), E(phi,k), sn, cn, dn, am and the Jacobi epsilon at "
+            "a set of moduli k (paper convention: modulus, not scipy's m = k^2), including "
+            "k -> 1 and k > 1, with identity residuals; optionally plot them."
+        ),
+    )
+    sp.add_argument("--table", action="store_true", help="print the table of values (default)")
+    sp.add_argument(
+        "--k",
+        type=float,
+        nargs="+",
+        default=list(DEFAULT_MODULI),
+        metavar="K",
+        help="moduli to tabulate (default: %(default)s)",
+    )
+    sp.add_argument("--u", type=float, default=1.0, help="argument of the Jacobi functions")
+    sp.add_argument("--plot", metavar="PNG", help="write a figure of sn, cn, dn, am and F, E")
+    sp.add_argument("--json", action="store_true", help="print one JSON document")
+    sp.set_defaults(handler=_cmd_special)
+    return p
+
+
+def _special_rows(moduli: Sequence[float], u: float) -> list[dict[str, Any]]:
+    from snaprs import special as sp
+
+    from snaprs.errors import DomainError
+
+    rows: list[dict[str, Any]] = []
+    for k in moduli:
+        if not math.isfinite(k):
+            raise DomainError(f"--k: modulus k={k} must be finite")
+        row: dict[str, Any] = {"k": k}
+        if abs(k) <= 1.0:
+            row["K"] = sp.ellipk(k=k)
+            row["E"] = sp.ellipe(k=k)
+            phi = math.pi / 3
+        else:
+            row["K"] = row["E"] = None
+            phi = 0.5 * math.asin(1.0 / abs(k))
+        row["phi"] = phi
+        row["F(phi)"] = sp.ellipf(phi, k=k)
+        row["E(phi)"] = sp.ellipeinc(phi, k=k)
+        sn, cn, dn, am = sp.ellipj(u, k=k)
+        row.update({"u": u, "sn": sn, "cn": cn, "dn": dn, "am": am})
+        row["eps"] = sp.jacobi_epsilon(u, k=k)
+        # identities: sn^2 + cn^2 = 1, dn^2 + k^2 sn^2 = 1
+        row["res_sn_cn"] = sn * sn + cn * cn - 1.0
+        row["res_dn_sn"] = dn * dn + k * k * sn * sn - 1.0
+        rows.append(row)
+    return rows
+
+
+def _fmt(v: Any) -> str:
+    if v is None:
+        return "-"
+    if isinstance(v, float):
+        return f"{v:.16g}"
+    return str(v)
+
+
+def _cmd_special(args: argparse.Namespace) -> int:
+    rows = _special_rows(args.k, args.u)
+    figure = None
+    if args.plot:
+        from snaprs.plotting import plot_special
+
+        figure = plot_special(args.plot)
+    if args.json:
+        doc = {"command": "special", "rows": rows, "figure": figure}
+        print(json.dumps(_jsonable(doc), allow_nan=False))
+        return 0
+    cols = ["k", "K", "E", "F(phi)", "E(phi)", "sn", "cn", "dn", "am", "eps", "res_sn_cn"]
+    print(
+        f"Elliptic functions, modulus k (u = {args.u:g}; phi = pi/3, or arcsin(1/k)/2 for k > 1)"
+    )
+    print("  ".join(f"{c:>22}" for c in cols))
+    for r in rows:
+        print("  ".join(f"{_fmt(r[c]):>22}" for c in cols))
+    if figure:
+        print(f"figure written to {figure}", file=sys.stderr)
+    return 0
+
+
+def _jsonable(v: Any) -> Any:
+    """Strict JSON: non-finite floats become the strings "inf", "-inf", "nan"."""
+    if isinstance(v, float) and not math.isfinite(v):
+        return str(v)
+    if isinstance(v, dict):
+        return {k: _jsonable(x) for k, x in v.items()}
+    if isinstance(v, list | tuple):
+        return [_jsonable(x) for x in v]
+    return v
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Runs the command line; returns the exit code (0 ok, 1 computation failed, 2 usage)."""
+    args = _parser().parse_args(argv)
+    handler: Callable[[argparse.Namespace], int] = args.handler
+    from snaprs.errors import SnaprsError
+
+    try:
+        return handler(args)
+    except SnaprsError as e:
+        print(f"snaprs: error: {e}", file=sys.stderr)
+        return 1

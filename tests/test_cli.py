@@ -1,0 +1,55 @@
+"""The command line: exit codes, JSON, figures, and a start-up that loads no plotting."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from snaprs.cli import main
+
+
+def run(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "snaprs", *args], capture_output=True,
+                          text=True, timeout=120)
+
+
+def test_special_json(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["special", "--json", "--k", "0.5", "1.0", "2.0"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["command"] == "special"
+    ks = [r["k"] for r in doc["rows"]]
+    assert ks == [0.5, 1.0, 2.0]
+    assert doc["rows"][1]["K"] == "inf"
+    assert abs(doc["rows"][0]["res_sn_cn"]) < 1e-15
+
+
+def test_special_table_and_plot(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    png = tmp_path / "special.png"
+    assert main(["special", "--table", "--plot", str(png)]) == 0
+    out = capsys.readouterr().out
+    assert "sn" in out and "0.999999999999" in out
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_exit_codes() -> None:
+    assert run("special", "--k", "nan").returncode == 1
+    assert run("nonsense").returncode == 2
+    r = run("--help")
+    assert r.returncode == 0 and "special" in r.stdout
+
+
+def test_start_up_loads_no_plotting_or_scipy() -> None:
+    code = (
+        "import sys, snaprs, snaprs.cli\n"
+        "from snaprs.cli import _parser\n"
+        "try:\n    _parser().parse_args(['--help'])\nexcept SystemExit:\n    pass\n"
+        "bad = [m for m in sys.modules if m.split('.')[0] in ('matplotlib', 'scipy', 'mpmath')]\n"
+        "print(bad)\n"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip().splitlines()[-1] == "[]"
