@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import BUDGET, Reference, ulp_error
-
 from snaprs import special as sp
 
 FUNCS = ["F", "E", "K", "Ec", "sn", "cn", "dn", "am", "eps"]

@@ -6,7 +6,6 @@ import math
 
 import numpy as np
 import pytest
-
 from snaprs import DomainError, SnaprsError
 from snaprs import special as sp
 

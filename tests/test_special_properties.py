@@ -8,7 +8,6 @@ import mpmath as mp
 import numpy as np
 from hypothesis import given
 from hypothesis import strategies as st
-
 from snaprs import special as sp
 
 EPS = 2.0**-52

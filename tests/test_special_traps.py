@@ -11,7 +11,6 @@ import math
 import mpmath as mp
 import numpy as np
 import pytest
-
 from snaprs import DomainError
 from snaprs import special as sp
 

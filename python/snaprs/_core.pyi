@@ -3,6 +3,23 @@
 import numpy as np
 from numpy.typing import NDArray
 
+__all__ = [
+    "__version__",
+    "default_threads",
+    "ellipe",
+    "ellipe_into",
+    "ellipeinc",
+    "ellipeinc_into",
+    "ellipf",
+    "ellipf_into",
+    "ellipj",
+    "ellipj_into",
+    "ellipk",
+    "ellipk_into",
+    "jacobi_epsilon",
+    "jacobi_epsilon_into",
+]
+
 __version__: str
 
 _F = NDArray[np.float64]

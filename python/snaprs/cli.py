@@ -55,7 +55,6 @@ def _parser() -> argparse.ArgumentParser:
 
 def _special_rows(moduli: Sequence[float], u: float) -> list[dict[str, Any]]:
     from snaprs import special as sp
-
     from snaprs.errors import DomainError
 
     rows: list[dict[str, Any]] = []

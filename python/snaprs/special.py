@@ -90,7 +90,9 @@ def _binary(
     return out
 
 
-def _unary(scalar: Callable[[float], float], into: _IntoFn, k: ArrayLike, threads: int | None) -> Float:
+def _unary(
+    scalar: Callable[[float], float], into: _IntoFn, k: ArrayLike, threads: int | None
+) -> Float:
     ka = np.asarray(k, dtype=np.float64)
     if _is_scalar(ka):
         return scalar(float(ka))
@@ -221,7 +223,8 @@ def ellipj(
     us, ks, shape = _prepare(ua, ka)
     outs = [np.empty(shape, dtype=np.float64) for _ in range(4)]
     if us.size:
-        _core.ellipj_into(us, ks, *(o.reshape(-1) for o in outs), threads)
+        sn, cn, dn, am = (o.reshape(-1) for o in outs)
+        _core.ellipj_into(us, ks, sn, cn, dn, am, threads)
     return outs[0], outs[1], outs[2], outs[3]
 
 

@@ -128,6 +128,8 @@ For each k in KS_HIGH:
                        mpmath) would be dropped.
   ``phi-small``        as above.
   ``random-k``         60 points, phi uniform in [-10, 10].
+  ``random-k-halfpi``  100 points, phi = j pi/2 + U(-0.5, 0.5), j in {-3,-1,1,3}
+                       (where 2 n K - F(r) nearly cancels: K must be exact).
 K and Ec:
   ``k-fixed``          every k in KS_LOW (K(1) = inf, Ec(1) = 1).
   ``k-near-1``         1 - k log-uniform in [1e-16, 1e-1] (60 points).
@@ -149,6 +151,7 @@ For each k in KS_HIGH (quarter period Kh = K(1/k)/k):
   ``u-large``          |u| log-uniform in [Kh, 1e4 Kh], alternating signs.
   ``u-near-K``         as above with Kh.
   ``random-k``         60 points, u uniform in [-50, 50].
+  ``random-k-near-K``  100 points, u = (j + U(-0.5, 0.5)) K(k), |j| in 1..6.
 Duplicate (func, x, k) points are removed (first occurrence kept).
 """
 
@@ -497,10 +500,10 @@ def gen_points():
         for kf in KS_LOW:
             for i in range(N):
                 P.add(func, "phi-small", alt(i) * logu(rng, 1e-300, 1e-4), kf)
-            for i in range(N):
+            for _ in range(N):
                 P.add(func, "phi-moderate", rng.uniform(-half_pi, half_pi), kf)
             if not (func == "F" and kf == 1.0):
-                for i in range(N):
+                for _ in range(N):
                     P.add(func, "phi-large", rng.uniform(-100 * math.pi, 100 * math.pi), kf)
             for i in range(N):
                 d = rsign(rng) * logu(rng, 1e-14, 1e-6)
@@ -518,7 +521,7 @@ def gen_points():
                 P.add(func, "phi-near-halfpi", phi, kf)
         for kf in KS_HIGH:
             a = math.asin(1.0 / kf)
-            for i in range(N):
+            for _ in range(N):
                 P.add(func, "k-gt-1", rng.uniform(-a, a), kf)
             with mp.workdps(60):
                 amp = mpmath.asin(1 / mpf(kf))
@@ -531,14 +534,17 @@ def gen_points():
                 P.add(func, "phi-small", alt(i) * logu(rng, 1e-300, 1e-4), kf)
         for kf in random_moduli(rng, 3 * N):
             P.add(func, "random-k", rng.uniform(-10.0, 10.0), kf)
+        for kf in random_moduli(rng, 5 * N):
+            j = rng.choice((-3, -1, 1, 3))
+            P.add(func, "random-k-halfpi", j * half_pi + rng.uniform(-0.5, 0.5), kf)
 
     # ---------------- K, Ec ----------------
     for func in ("K", "Ec"):
         for kf in KS_LOW:
             P.add(func, "k-fixed", 0.0, kf)
-        for i in range(60):
+        for _ in range(60):
             P.add(func, "k-near-1", 0.0, below_one(1.0 - logu(rng, 1e-16, 1e-1)))
-        for i in range(30):
+        for _ in range(30):
             P.add(func, "k-small", 0.0, logu(rng, 1e-300, 1e-2))
         for kf in random_moduli(rng, 60):
             P.add(func, "random-k", 0.0, kf)
@@ -551,7 +557,7 @@ def gen_points():
             Kf = to_double(Kmp)
             for i in range(N):
                 P.add(func, "u-small", alt(i) * logu(rng, 1e-300, 1e-4), kf)
-            for i in range(N):
+            for _ in range(N):
                 lim = 20.0 if kf == 1.0 else 4.0 * Kf
                 P.add(func, "u-moderate", rng.uniform(-lim, lim), kf)
             if kf < 1.0:
@@ -571,13 +577,18 @@ def gen_points():
             Khf = to_double(Kh)
             for i in range(N // 2):
                 P.add(func, "u-small", alt(i) * logu(rng, 1e-300, 1e-4), kf)
-            for i in range(N):
+            for _ in range(N):
                 P.add(func, "k-gt-1", rng.uniform(-4.0 * Khf, 4.0 * Khf), kf)
             for i in range(N):
                 P.add(func, "u-large", alt(i) * logu(rng, Khf, 1e4 * Khf), kf)
             add_near_K(P, rng, func, kf, Kh)
         for kf in random_moduli(rng, 3 * N):
             P.add(func, "random-k", rng.uniform(-50.0, 50.0), kf)
+        for kf in random_moduli(rng, 5 * N):
+            with mp.workdps(60):
+                Kr = to_double(complete_K_mp(kf))
+            j = rng.choice((-6, -5, -4, -3, -2, -1, 1, 2, 3, 4, 5, 6))
+            P.add(func, "random-k-near-K", (j + rng.uniform(-0.5, 0.5)) * Kr, kf)
     return P
 
 
@@ -654,7 +665,7 @@ def quad_eps_checks():
                     pts.append(mpmath.sign(u) * 2 * j)
                     j += 1
             pts.append(u)
-            integral = mpmath.quad(lambda t: jacobi(t, kf)[2] ** 2, pts)
+            integral = mpmath.quad(lambda t, kf=kf: jacobi(t, kf)[2] ** 2, pts)
             with mp.workdps(60):
                 ref = jeps(u, kf)
             e = rel_err(integral, ref)
@@ -682,7 +693,7 @@ def main():
     max_closed = 0.0
     n_closed = 0
     max_guard = 0
-    for idx, (func, region, xf, kf) in enumerate(rows):
+    for _idx, (func, region, xf, kf) in enumerate(rows):
         val, cond, guard = evaluate(func, xf, kf, DPS)
         max_guard = max(max_guard, guard)
         val80, _c80, _g80 = evaluate(func, xf, kf, DPS_CHECK)
@@ -696,8 +707,7 @@ def main():
         if cc is not None:
             other, mine = cc
             if not agree(mine, other, "1e-40"):
-                raise AssertionError("closed-form mismatch: %s %s x=%r k=%r rel=%g"
-                                     % (func, region, xf, kf, rel_err(mine, other)))
+                raise AssertionError(f"closed-form mismatch: {func} {region} x={xf!r} k={kf!r} rel={rel_err(mine, other):g}")
             n_closed += 1
             if abs(other) > TINY_ABS:
                 max_closed = max(max_closed, rel_err(mine, other))
@@ -728,18 +738,18 @@ def main():
         fh.write(text)
 
     # ---------------- validate the written file ----------------
-    with open(OUT_PATH, "r", encoding="ascii") as fh:
+    with open(OUT_PATH, encoding="ascii") as fh:
         lines = fh.read().split("\n")
     assert lines[-1] == ""
     lines = lines[:-1]
-    comments = [l for l in lines if l.startswith("#")]
-    body = [l for l in lines if not l.startswith("#")]
+    comments = [ln for ln in lines if ln.startswith("#")]
+    body = [ln for ln in lines if not ln.startswith("#")]
     assert len(comments) == 3
     assert body[0].split("\t") == ["func", "region", "x", "k", "ref_hi", "ref_lo", "cond"]
     data = body[1:]
     assert len(data) == len(rows) == len(refs)
     worst_dd = 0.0
-    for line, (func, region, xf, kf), ref in zip(data, rows, refs):
+    for line, (func, region, xf, kf), ref in zip(data, rows, refs, strict=False):
         f = line.split("\t")
         assert len(f) == 7, line
         assert f[0] == func and f[1] == region and f[0] in FUNCS
@@ -776,12 +786,12 @@ def main():
               + "  ".join("%s=%d" % (r, n) for r, n in regs.items()))
     print("dropped points: %d, duplicate points removed: %d" % (len(P.dropped), P.duplicates))
     for d in P.dropped:
-        print("  dropped %s %s x=%r k=%r: %s" % d)
+        print("  dropped {} {} x={!r} k={!r}: {}".format(*d))
     print("max rel diff dps%d vs dps%d: %.3g; closed-form checks: %d (max rel %.3g); "
           "eps quad checks: %d (max rel %.3g); max double-double rel err %.3g; max guard %d digits"
           % (DPS, DPS_CHECK, max_check, n_closed, max_closed, n_quad, worst_quad,
              worst_dd, max_guard))
-    print("time: %.1f s (evaluation %.1f s)" % (elapsed, t_eval))
+    print(f"time: {elapsed:.1f} s (evaluation {t_eval:.1f} s)")
 
 
 if __name__ == "__main__":

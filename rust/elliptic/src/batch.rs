@@ -19,7 +19,6 @@ pub type BatchError = (usize, EllipticError);
 struct Shared {
     md: Modulus,
     rm: Modulus,
-    kk: OnceLock<f64>,
     kdd: OnceLock<(f64, f64)>,
     ke: OnceLock<(f64, f64)>,
     kb: OnceLock<f64>,
@@ -28,25 +27,24 @@ struct Shared {
 impl Shared {
     fn new(k: f64) -> Result<Self, EllipticError> {
         let md = Modulus::new(k)?;
-        let rm = if md.is_ordinary() { md } else { md.reciprocal() };
+        let rm = if md.is_ordinary() {
+            md
+        } else {
+            md.reciprocal()
+        };
         Ok(Shared {
             md,
             rm,
-            kk: OnceLock::new(),
             kdd: OnceLock::new(),
             ke: OnceLock::new(),
             kb: OnceLock::new(),
         })
     }
-    /// `K(k)` (used by `F`)
-    fn big_k(&self) -> f64 {
-        *self.kk.get_or_init(|| self.md.complete_k())
-    }
     /// `(K, E)(k)` (used by `E`)
     fn big_ke(&self) -> (f64, f64) {
         *self.ke.get_or_init(|| self.md.complete_ke())
     }
-    /// `K` as a double-double, of `k` or, for `k > 1`, of `1/k` (Jacobi reduction)
+    /// `K` as a double-double, of `k` or, for `k > 1`, of `1/k` (`F`, Jacobi reduction)
     fn big_kdd(&self) -> (f64, f64) {
         *self.kdd.get_or_init(|| self.rm.complete_k_dd())
     }
@@ -92,9 +90,14 @@ fn run<T: Send>(
 }
 
 /// `out[i] = F(phi[i], k[i])` (or `k[0]` for all).
-pub fn ellipf_batch(phi: &[f64], k: &[f64], out: &mut [f64], threads: usize) -> Result<(), BatchError> {
+pub fn ellipf_batch(
+    phi: &[f64],
+    k: &[f64],
+    out: &mut [f64],
+    threads: usize,
+) -> Result<(), BatchError> {
     run(phi, k, out, threads, "phi", crate::ellipf, |p, sh| {
-        f_with(p, &sh.md, || sh.big_k())
+        f_with(p, &sh.md, || sh.big_kdd())
     })
 }
 
@@ -112,20 +115,45 @@ pub fn ellipeinc_batch(
 
 /// `out[i] = K(k[i])`.
 pub fn ellipk_batch(k: &[f64], out: &mut [f64], threads: usize) -> Result<(), BatchError> {
-    run(k, k, out, threads, "k", |_, k| crate::ellipk(k), |_, sh| {
-        ordinary(sh.md.k).map(|_| sh.big_k())
-    })
+    run(
+        k,
+        k,
+        out,
+        threads,
+        "k",
+        |_, k| crate::ellipk(k),
+        |_, sh| {
+            ordinary(sh.md.k).map(|_| {
+                if sh.md.kc2 == 0.0 {
+                    f64::INFINITY
+                } else {
+                    sh.big_kdd().0
+                }
+            })
+        },
+    )
 }
 
 /// `out[i] = E(k[i])`.
 pub fn ellipe_batch(k: &[f64], out: &mut [f64], threads: usize) -> Result<(), BatchError> {
-    run(k, k, out, threads, "k", |_, k| crate::ellipe(k), |_, sh| {
-        ordinary(sh.md.k).map(|_| sh.big_ke().1)
-    })
+    run(
+        k,
+        k,
+        out,
+        threads,
+        "k",
+        |_, k| crate::ellipe(k),
+        |_, sh| ordinary(sh.md.k).map(|_| sh.big_ke().1),
+    )
 }
 
 /// `(sn, cn, dn, am)(u[i], k[i])` into four output slices `[sn, cn, dn, am]`.
-pub fn ellipj_batch(u: &[f64], k: &[f64], outs: [&mut [f64]; 4], threads: usize) -> Result<(), BatchError> {
+pub fn ellipj_batch(
+    u: &[f64],
+    k: &[f64],
+    outs: [&mut [f64]; 4],
+    threads: usize,
+) -> Result<(), BatchError> {
     check_len(u, k, outs[0].len())?;
     let four = |j: Jacobi| [j.sn, j.cn, j.dn, j.am];
     if k.len() == 1 && u.len() > 1 {
@@ -173,7 +201,10 @@ mod tests {
             let mut b = vec![0.0; n];
             jacobi_epsilon_batch(&u, &[kv], &mut a, 2).unwrap();
             jacobi_epsilon_batch(&u, &ks, &mut b, 1).unwrap();
-            assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()), "k={kv}");
+            assert!(
+                a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()),
+                "k={kv}"
+            );
         }
     }
 

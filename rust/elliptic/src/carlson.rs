@@ -143,7 +143,10 @@ mod tests {
         for &(x, y, z) in &[(0.0, 0.3, 1.0), (1e-12, 1.0, 1e-9), (2.0, 3.0, 4.0)] {
             let (f, _) = rf_rd(x, y, z);
             let g = rf(x, y, z);
-            assert!((f - g).abs() <= 4.0 * f64::EPSILON * g, "{x} {y} {z}: {f} {g}");
+            assert!(
+                (f - g).abs() <= 4.0 * f64::EPSILON * g,
+                "{x} {y} {z}: {f} {g}"
+            );
         }
     }
 }

@@ -23,7 +23,10 @@ impl fmt::Display for EllipticError {
                 write!(f, "{arg} must be finite, got {value}")
             }
             EllipticError::Modulus { value, allowed } => {
-                write!(f, "modulus k={value} is outside the allowed range {allowed}")
+                write!(
+                    f,
+                    "modulus k={value} is outside the allowed range {allowed}"
+                )
             }
             EllipticError::Amplitude { phi, k, limit } => write!(
                 f,

@@ -57,7 +57,9 @@ pub fn jacobi_epsilon(u: f64, k: f64) -> Result<f64, EllipticError> {
     let u = finite("u", u)?;
     let md = Modulus::new(k)?;
     if md.is_ordinary() {
-        Ok(epsilon_with(u, &md, || (md.complete_k_dd(), md.complete_ke().1)))
+        Ok(epsilon_with(u, &md, || {
+            (md.complete_k_dd(), md.complete_ke().1)
+        }))
     } else {
         let rm = md.reciprocal();
         epsilon_reciprocal(u, &md, &rm, || (rm.complete_k_dd(), rm.complete_b()))
@@ -84,7 +86,15 @@ const SN: [&[f64]; 6] = [
     &[-1.0, -135.0, -135.0, -1.0],
     &[1.0, 1228.0, 5478.0, 1228.0, 1.0],
     &[-1.0, -11069.0, -165_826.0, -165_826.0, -11069.0, -1.0],
-    &[1.0, 99642.0, 4_494_351.0, 13_180_268.0, 4_494_351.0, 99642.0, 1.0],
+    &[
+        1.0,
+        99642.0,
+        4_494_351.0,
+        13_180_268.0,
+        4_494_351.0,
+        99642.0,
+        1.0,
+    ],
 ];
 /// `1 - cn`: coefficients of `u^4 .. u^12` (times `j!`).
 const CN: [&[f64]; 5] = [
@@ -92,7 +102,14 @@ const CN: [&[f64]; 5] = [
     &[1.0, 44.0, 16.0],
     &[-1.0, -408.0, -912.0, -64.0],
     &[1.0, 3688.0, 30768.0, 15808.0, 256.0],
-    &[-1.0, -33212.0, -870_640.0, -1_538_560.0, -259_328.0, -1024.0],
+    &[
+        -1.0,
+        -33212.0,
+        -870_640.0,
+        -1_538_560.0,
+        -259_328.0,
+        -1024.0,
+    ],
 ];
 /// `1 - dn`: coefficients of `u^4 .. u^12` divided by `m` (times `j!`).
 const DN: [&[f64]; 5] = [
@@ -100,7 +117,14 @@ const DN: [&[f64]; 5] = [
     &[16.0, 44.0, 1.0],
     &[-64.0, -912.0, -408.0, -1.0],
     &[256.0, 15808.0, 30768.0, 3688.0, 1.0],
-    &[-1024.0, -259_328.0, -1_538_560.0, -870_640.0, -33212.0, -1.0],
+    &[
+        -1024.0,
+        -259_328.0,
+        -1_538_560.0,
+        -870_640.0,
+        -33212.0,
+        -1.0,
+    ],
 ];
 /// `1 / j!` for `j = 0..=13`.
 const INV_FACT: [f64; 14] = [
@@ -210,7 +234,12 @@ fn quarter(u: f64, u_lo: f64, md: &Modulus, big_k: impl FnOnce() -> (f64, f64)) 
     let (n, r, kk, kk_lo) = if reduced {
         let (kk, kk_lo) = big_k();
         let n = (au / (2.0 * kk)).round();
-        (n, ((-2.0 * n).mul_add(kk, au) - 2.0 * n * kk_lo) + alo, kk, kk_lo)
+        (
+            n,
+            ((-2.0 * n).mul_add(kk, au) - 2.0 * n * kk_lo) + alo,
+            kk,
+            kk_lo,
+        )
     } else {
         (0.0, au + alo, f64::INFINITY, 0.0)
     };
@@ -251,7 +280,12 @@ pub fn ellipj_with(u: f64, md: &Modulus, big_k: impl FnOnce() -> (f64, f64)) -> 
 fn ellipj_lo(u: f64, u_lo: f64, md: &Modulus, big_k: impl FnOnce() -> (f64, f64)) -> Jacobi {
     if md.m == 0.0 {
         let (sn, cn) = u.sin_cos();
-        return Jacobi { sn, cn, dn: 1.0, am: u };
+        return Jacobi {
+            sn,
+            cn,
+            dn: 1.0,
+            am: u,
+        };
     }
     if md.kc2 == 0.0 {
         return hyperbolic(u);

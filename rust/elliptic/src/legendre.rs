@@ -7,7 +7,7 @@
 //!   every term non-negative, so `E` does not cancel as `k -> 1`, `r -> pi/2`; for
 //!   `k^2 s^2 <= 1/4`, `E(r) = F(r) - (k^2 / 3) s^3 R_D(c^2, D^2, 1)` (19.25.9), which keeps
 //!   `E(phi) = phi` exact for tiny amplitudes;
-//! - `F(phi) = 2 n K + F(r)`, `E(phi) = 2 n E + E(r)`.
+//! - `F(phi) = 2 n K + F(r)` with `K` in double-double, `E(phi) = 2 n E + E(r)`.
 //!
 //! `|k| > 1` (real branch `|phi| <= arcsin(1/k)`): `D^2 = c^2 + k'^2 s^2` with `k'^2 < 0`
 //! is small only next to the turning point, where its absolute error is `O(eps c^2)`;
@@ -28,7 +28,7 @@ use crate::reduce::{reduce_pi, Reduced};
 pub fn ellipf(phi: f64, k: f64) -> Result<f64, EllipticError> {
     let phi = finite("phi", phi)?;
     let md = Modulus::new(k)?;
-    f_with(phi, &md, || md.complete_k())
+    f_with(phi, &md, || md.complete_k_dd())
 }
 
 /// `E(phi, k)` (incomplete integral of the second kind, modulus `k`).
@@ -38,10 +38,15 @@ pub fn ellipeinc(phi: f64, k: f64) -> Result<f64, EllipticError> {
     e_with(phi, &md, || md.complete_ke().1)
 }
 
-/// `F(phi, k)` with the complete integral supplied lazily (`big_k` is called only when
-/// `|phi| > pi/2`), so a batch over one modulus computes `K(k)` once.
+/// `F(phi, k)` with the complete integral supplied lazily as a double-double `(hi, lo)`
+/// ([`Modulus::complete_k_dd`]; called only when `|phi| > pi/2`, `k < 1`), so a batch over
+/// one modulus computes `K(k)` once.
 #[inline]
-pub fn f_with(phi: f64, md: &Modulus, big_k: impl FnOnce() -> f64) -> Result<f64, EllipticError> {
+pub fn f_with(
+    phi: f64,
+    md: &Modulus,
+    big_k: impl FnOnce() -> (f64, f64),
+) -> Result<f64, EllipticError> {
     let red = reduce_pi(phi);
     if !md.is_ordinary() {
         let d2 = real_branch(phi, md, &red)?;
@@ -50,10 +55,15 @@ pub fn f_with(phi: f64, md: &Modulus, big_k: impl FnOnce() -> f64) -> Result<f64
     let fr = f_reduced(&red, md);
     if red.n == 0.0 {
         Ok(red.sign * fr)
+    } else if md.kc2 == 0.0 {
+        // k = 1: the integral diverges past pi/2
+        Ok(red.n.signum() * f64::INFINITY)
     } else {
-        let kk = big_k();
-        // at k = 1: 2 n inf +- finite = +-inf (divergent integral), never NaN
-        Ok(2.0 * red.n * kk + red.sign * fr)
+        // K in double-double: 2 n K - F(r) cancels to ~K next to odd multiples of pi/2,
+        // where a rounded K would cost twice its error
+        let (kk, kk_lo) = big_k();
+        let two_n = 2.0 * red.n;
+        Ok(two_n.mul_add(kk, two_n.mul_add(kk_lo, red.sign * fr)))
     }
 }
 

@@ -6,7 +6,7 @@
 //! would lose up to ~1e5 ulp there, so `k'^2` is formed as `(1 - k)(1 + k)` (for
 //! `k >= 1/2` the factor `1 - k` is exact by Sterbenz' lemma, so one rounding remains).
 
-use crate::carlson::{rf, rf_rd};
+use crate::carlson::rf_rd;
 use crate::dd::Dd;
 use crate::error::{finite, EllipticError};
 
@@ -63,19 +63,8 @@ impl Modulus {
         self.kc2.sqrt()
     }
 
-    /// Complete integral of the first kind `K(k) = R_F(0, k'^2, 1)` (DLMF 19.25.1);
-    /// `+inf` at `k = 1`. Requires `k <= 1`.
-    #[inline]
-    pub fn complete_k(&self) -> f64 {
-        if self.kc2 == 0.0 {
-            f64::INFINITY
-        } else {
-            rf(0.0, self.kc2, 1.0)
-        }
-    }
-
-    /// `K(k)` as a double-double `(hi, lo)` (`k < 1`): the argument reduction of the
-    /// Jacobi functions subtracts `2 n K`, which must not carry `n` roundings of `K`.
+    /// `K(k)` as a double-double `(hi, lo)` (`k < 1`): the argument reductions subtract
+    /// `2 n K`, which must not carry `n` roundings of `K`.
     #[inline]
     pub fn complete_k_dd(&self) -> (f64, f64) {
         let kk = crate::dd::complete_k_dd(Dd {
@@ -109,9 +98,14 @@ impl Modulus {
 }
 
 /// Complete integral of the first kind `K(k)`, `0 <= |k| <= 1`; `K(1) = +inf`.
+/// Computed in double-double and rounded once (the Carlson value alone errs by up to
+/// ~3.6 ulp).
 pub fn ellipk(k: f64) -> Result<f64, EllipticError> {
     let md = ordinary(k)?;
-    Ok(md.complete_k())
+    if md.kc2 == 0.0 {
+        return Ok(f64::INFINITY);
+    }
+    Ok(md.complete_k_dd().0)
 }
 
 /// Complete integral of the second kind `E(k)`, `0 <= |k| <= 1`; `E(1) = 1`.

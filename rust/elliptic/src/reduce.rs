@@ -65,7 +65,10 @@ mod tests {
             let r = reduce_pi(phi);
             assert!(r.c >= 0.0 && r.s <= 1.0);
             let back = r.n * PI_HI + r.sign * r.s.atan2(r.c);
-            assert!((back - phi).abs() <= 4.0 * f64::EPSILON * phi.abs(), "{j}: {back} {phi}");
+            assert!(
+                (back - phi).abs() <= 4.0 * f64::EPSILON * phi.abs(),
+                "{j}: {back} {phi}"
+            );
         }
         let r = reduce_pi(100.0 * PI_HI);
         assert_eq!(r.n, 100.0);

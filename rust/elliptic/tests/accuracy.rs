@@ -22,7 +22,10 @@ struct Row {
 }
 
 fn table() -> Vec<Row> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/data/elliptic_reference.tsv");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../tests/data/elliptic_reference.tsv"
+    );
     let text = std::fs::read_to_string(path).expect("reference table missing: run the generator");
     let mut rows = Vec::new();
     let mut header_seen = false;
@@ -36,7 +39,10 @@ fn table() -> Vec<Row> {
             header_seen = true;
             continue;
         }
-        let num = |s: &str| s.parse::<f64>().unwrap_or_else(|_| panic!("bad number {s:?}"));
+        let num = |s: &str| {
+            s.parse::<f64>()
+                .unwrap_or_else(|_| panic!("bad number {s:?}"))
+        };
         rows.push(Row {
             func: f[0].to_string(),
             region: f[1].to_string(),
@@ -104,7 +110,11 @@ fn eval_batch(func: &str, x: f64, k: f64) -> f64 {
 #[test]
 fn every_region_within_its_ulp_budget() {
     let rows = table();
-    assert!(rows.len() > 2000, "reference table too small: {}", rows.len());
+    assert!(
+        rows.len() > 2000,
+        "reference table too small: {}",
+        rows.len()
+    );
     let mut worst: BTreeMap<(String, String), (f64, f64, f64, usize)> = BTreeMap::new();
     let mut failures = Vec::new();
     for row in &rows {
@@ -134,7 +144,10 @@ fn every_region_within_its_ulp_budget() {
             ));
         }
     }
-    println!("{:<5} {:<18} {:>6} {:>10}  worst at (x, k)", "func", "region", "rows", "peak ulp");
+    println!(
+        "{:<5} {:<18} {:>6} {:>10}  worst at (x, k)",
+        "func", "region", "rows", "peak ulp"
+    );
     for ((f, r), (err, x, k, n)) in &worst {
         println!("{f:<5} {r:<18} {n:>6} {err:>10.3}  ({x:e}, {k:e})");
     }
@@ -145,6 +158,9 @@ fn every_region_within_its_ulp_budget() {
         failures[..failures.len().min(40)].join("\n")
     );
     for f in ["F", "E", "K", "Ec", "sn", "cn", "dn", "am", "eps"] {
-        assert!(worst.keys().any(|(g, _)| g == f), "no reference rows for {f}");
+        assert!(
+            worst.keys().any(|(g, _)| g == f),
+            "no reference rows for {f}"
+        );
     }
 }

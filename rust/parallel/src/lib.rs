@@ -86,7 +86,10 @@ where
     F: Fn(usize) -> Result<[f64; N], E> + Sync,
 {
     let len = outs.first().map_or(0, |o| o.len());
-    assert!(outs.iter().all(|o| o.len() == len), "outputs of unequal length");
+    assert!(
+        outs.iter().all(|o| o.len() == len),
+        "outputs of unequal length"
+    );
     // transpose: one entry per chunk, holding that chunk of every output
     let mut per_array: Vec<std::vec::IntoIter<&mut [f64]>> = outs
         .into_iter()
@@ -94,7 +97,12 @@ where
         .collect();
     let n_chunks = len.div_ceil(CHUNK);
     let chunks: Vec<(usize, Vec<&mut [f64]>)> = (0..n_chunks)
-        .map(|ci| (ci, per_array.iter_mut().filter_map(|it| it.next()).collect()))
+        .map(|ci| {
+            (
+                ci,
+                per_array.iter_mut().filter_map(|it| it.next()).collect(),
+            )
+        })
         .collect();
     let chunk = |(ci, mut slots): (usize, Vec<&mut [f64]>)| -> Option<(usize, E)> {
         let mut first = None;

@@ -7,6 +7,8 @@ pyo3::import_exception!(snaprs.errors, DomainError);
 
 /// `DomainError` (a `ValueError`) naming the function, the argument and the allowed range.
 pub fn domain_error(func: &str, e: EllipticError, index: Option<usize>) -> PyErr {
-    let at = index.map(|i| format!(" (at flat index {i})")).unwrap_or_default();
+    let at = index
+        .map(|i| format!(" (at flat index {i})"))
+        .unwrap_or_default();
     DomainError::new_err(format!("{func}: argument {}: {e}{at}", e.arg()))
 }

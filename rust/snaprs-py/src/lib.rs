@@ -46,9 +46,9 @@ macro_rules! binary {
             threads: Option<usize>,
         ) -> PyResult<()> {
             let (xs, ks) = (slice("x", &x)?, slice("k", &k)?);
-            let os = out.as_slice_mut().map_err(|_| {
-                pyo3::exceptions::PyValueError::new_err("out must be contiguous")
-            })?;
+            let os = out
+                .as_slice_mut()
+                .map_err(|_| pyo3::exceptions::PyValueError::new_err("out must be contiguous"))?;
             let n = xs.len();
             let t = n_threads(threads);
             batch_result($name, n, py.detach(|| $batch(xs, ks, os, t)))
@@ -56,8 +56,20 @@ macro_rules! binary {
     };
 }
 
-binary!(ellipf, ellipf_into, el::ellipf, batch::ellipf_batch, "ellipf");
-binary!(ellipeinc, ellipeinc_into, el::ellipeinc, batch::ellipeinc_batch, "ellipeinc");
+binary!(
+    ellipf,
+    ellipf_into,
+    el::ellipf,
+    batch::ellipf_batch,
+    "ellipf"
+);
+binary!(
+    ellipeinc,
+    ellipeinc_into,
+    el::ellipeinc,
+    batch::ellipeinc_batch,
+    "ellipeinc"
+);
 binary!(
     jacobi_epsilon,
     jacobi_epsilon_into,
@@ -82,9 +94,9 @@ macro_rules! unary {
             threads: Option<usize>,
         ) -> PyResult<()> {
             let ks = slice("k", &k)?;
-            let os = out.as_slice_mut().map_err(|_| {
-                pyo3::exceptions::PyValueError::new_err("out must be contiguous")
-            })?;
+            let os = out
+                .as_slice_mut()
+                .map_err(|_| pyo3::exceptions::PyValueError::new_err("out must be contiguous"))?;
             let n = ks.len();
             let t = n_threads(threads);
             batch_result($name, n, py.detach(|| $batch(ks, os, t)))
@@ -92,8 +104,20 @@ macro_rules! unary {
     };
 }
 
-unary!(ellipk, ellipk_into, el::ellipk, batch::ellipk_batch, "ellipk");
-unary!(ellipe, ellipe_into, el::ellipe, batch::ellipe_batch, "ellipe");
+unary!(
+    ellipk,
+    ellipk_into,
+    el::ellipk,
+    batch::ellipk_batch,
+    "ellipk"
+);
+unary!(
+    ellipe,
+    ellipe_into,
+    el::ellipe,
+    batch::ellipe_batch,
+    "ellipe"
+);
 
 /// `(sn, cn, dn, am)` at one point.
 #[pyfunction]
@@ -133,7 +157,11 @@ fn ellipj_into(
             "outputs must have the length of u",
         ));
     }
-    batch_result("ellipj", n, py.detach(|| batch::ellipj_batch(us, ks, outs, t)))
+    batch_result(
+        "ellipj",
+        n,
+        py.detach(|| batch::ellipj_batch(us, ks, outs, t)),
+    )
 }
 
 /// Number of threads a call with `threads=None` uses.
