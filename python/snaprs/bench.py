@@ -34,12 +34,13 @@ __all__ = ["bench_import", "bench_special", "main"]
 Arr = NDArray[np.float64]
 
 
-def _time(f: Callable[[], object], repeat: int = 3) -> float:
-    f()  # warm-up (pool creation, page faults)
+def _time(f: Callable[..., object], *args: Any, repeat: int = 3) -> float:
+    """Best of ``repeat`` wall times of ``f(*args)``, in seconds, after one warm-up call."""
+    f(*args)  # warm-up (pool creation, page faults)
     best = math.inf
     for _ in range(repeat):
         t0 = time.perf_counter()
-        f()
+        f(*args)
         best = min(best, time.perf_counter() - t0)
     return best
 
@@ -96,9 +97,6 @@ def bench_special(n: int = 1_000_000, n_ref: int = 1000, threads: int = 1,
     except ImportError:  # pragma: no cover - bench extra not installed
         ss = None
 
-    def jac(i: int) -> Callable[[Arr, Any], Arr]:
-        return lambda x, k: np.asarray(sp.ellipj(x, k=k, threads=threads)[i])
-
     ours: dict[str, Callable[[Arr, Any], Arr]] = {
         "F": lambda x, k: np.asarray(sp.ellipf(x, k=k, threads=threads)),
         "E": lambda x, k: np.asarray(sp.ellipeinc(x, k=k, threads=threads)),
@@ -120,8 +118,8 @@ def bench_special(n: int = 1_000_000, n_ref: int = 1000, threads: int = 1,
         x = phi if name in ("F", "E") else u
         row: dict[str, Any] = {"function": name, "points": n}
         if name != "K":
-            row["ns_shared_k"] = _time(lambda f=f, x=x: f(x, k_sh)) / n * 1e9
-        row["ns_per_point_k"] = _time(lambda f=f, x=x: f(x, k_pt)) / n * 1e9
+            row["ns_shared_k"] = _time(f, x, k_sh) / n * 1e9
+        row["ns_per_point_k"] = _time(f, x, k_pt) / n * 1e9
         if name == "ellipj":
             outs = sp.ellipj(x[sel], k=k_pt[sel])
             row["worst_ulp"] = max(
@@ -134,7 +132,7 @@ def bench_special(n: int = 1_000_000, n_ref: int = 1000, threads: int = 1,
             row["worst_ulp"] = _ulp_errors(name, f(x[sel], k_pt[sel]), x[sel], k_pt[sel])
         if name in theirs:
             g = theirs[name]
-            row["scipy_ns"] = _time(lambda g=g, x=x: g(x, k_pt)) / n * 1e9
+            row["scipy_ns"] = _time(g, x, k_pt) / n * 1e9
             if name == "ellipj":
                 outs = g(x[sel], k_pt[sel])
                 row["scipy_worst_ulp"] = max(
