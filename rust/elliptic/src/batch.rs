@@ -3,11 +3,12 @@
 //! integrals are then computed once) or one modulus per point. On a domain error the
 //! smallest failing index is returned with the error.
 
+use crate::carlson::{rf_lanes, rf_rd_lanes};
 use crate::error::EllipticError;
 use crate::jacobi::{ellipj_reciprocal, ellipj_with, epsilon_reciprocal, epsilon_with, Jacobi};
-use crate::legendre::{e_with, f_with};
+use crate::legendre::{EPlan, FPlan};
 use crate::modulus::{ordinary, Modulus};
-use snaprs_parallel::{fill, fill_multi};
+use snaprs_parallel::{fill, fill_chunks, fill_multi};
 use std::sync::OnceLock;
 
 /// A failed batch: the first failing index and why.
@@ -89,6 +90,67 @@ fn run<T: Send>(
     }
 }
 
+/// Points evaluated together on parallel Carlson lanes ([`crate::rf_lanes`]).
+const LANES: usize = 4;
+
+/// One chunk of a Legendre-integral batch, `LANES` points at a time: `plan(i)` reduces
+/// point `i` (or fails), `args` gives its Carlson arguments (`None`: not needed), `carlson`
+/// evaluates `LANES` argument triples at once and `finish` assembles each value. Lanes are
+/// bitwise independent, so every value equals the one-point evaluation.
+fn lanes_chunk<P: Copy>(
+    start: usize,
+    slots: &mut [f64],
+    plan: impl Fn(usize) -> Result<(P, Modulus), EllipticError>,
+    args: impl Fn(&P) -> Option<(f64, f64, f64)>,
+    carlson: impl Fn([f64; LANES], [f64; LANES], [f64; LANES]) -> ([f64; LANES], [f64; LANES]),
+    finish: impl Fn(&P, &Modulus, f64, f64) -> f64,
+) -> Option<BatchError> {
+    let mut first = None;
+    for (g, group) in slots.chunks_mut(LANES).enumerate() {
+        let base = start + g * LANES;
+        let mut plans = [None; LANES];
+        let (mut x, mut y, mut z) = ([1.0; LANES], [1.0; LANES], [1.0; LANES]);
+        for (l, p) in plans.iter_mut().enumerate().take(group.len()) {
+            match plan(base + l) {
+                Ok((pl, md)) => {
+                    if let Some((a, b, c)) = args(&pl) {
+                        (x[l], y[l], z[l]) = (a, b, c);
+                    }
+                    *p = Some((pl, md));
+                }
+                Err(e) => {
+                    if first.is_none() {
+                        first = Some((base + l, e));
+                    }
+                }
+            }
+        }
+        let (f, d) = carlson(x, y, z);
+        for (l, slot) in group.iter_mut().enumerate() {
+            if let Some((pl, md)) = &plans[l] {
+                *slot = finish(pl, md, f[l], d[l]);
+            }
+        }
+    }
+    first
+}
+
+/// The modulus of point `i`: the shared one, or `k[i]` checked.
+fn modulus_at(k: &[f64], shared: &Option<Shared>, i: usize) -> Result<Modulus, EllipticError> {
+    match shared {
+        Some(sh) => Ok(sh.md),
+        None => Modulus::new(k[i]),
+    }
+}
+
+fn shared_for(x: &[f64], k: &[f64]) -> Result<Option<Shared>, BatchError> {
+    if k.len() == 1 && x.len() > 1 {
+        Shared::new(k[0]).map(Some).map_err(|e| (0, e))
+    } else {
+        Ok(None)
+    }
+}
+
 /// `out[i] = F(phi[i], k[i])` (or `k[0]` for all).
 pub fn ellipf_batch(
     phi: &[f64],
@@ -96,8 +158,24 @@ pub fn ellipf_batch(
     out: &mut [f64],
     threads: usize,
 ) -> Result<(), BatchError> {
-    run(phi, k, out, threads, "phi", crate::ellipf, |p, sh| {
-        f_with(p, &sh.md, || sh.big_kdd())
+    check_len(phi, k, out.len())?;
+    let shared = shared_for(phi, k)?;
+    fill_chunks(out, threads, |start, slots| {
+        lanes_chunk(
+            start,
+            slots,
+            |i| {
+                let p = finite_at("phi", phi[i])?;
+                let md = modulus_at(k, &shared, i)?;
+                Ok((FPlan::new(p, &md)?, md))
+            },
+            |pl: &FPlan| pl.needs_carlson().then_some((pl.x, pl.y, 1.0)),
+            |x, y, z| (rf_lanes(x, y, z), [0.0; LANES]),
+            |pl, md, f, _| match &shared {
+                Some(sh) => pl.finish(f, || sh.big_kdd()),
+                None => pl.finish(f, || md.complete_k_dd()),
+            },
+        )
     })
 }
 
@@ -108,8 +186,24 @@ pub fn ellipeinc_batch(
     out: &mut [f64],
     threads: usize,
 ) -> Result<(), BatchError> {
-    run(phi, k, out, threads, "phi", crate::ellipeinc, |p, sh| {
-        e_with(p, &sh.md, || sh.big_ke().1)
+    check_len(phi, k, out.len())?;
+    let shared = shared_for(phi, k)?;
+    fill_chunks(out, threads, |start, slots| {
+        lanes_chunk(
+            start,
+            slots,
+            |i| {
+                let p = finite_at("phi", phi[i])?;
+                let md = modulus_at(k, &shared, i)?;
+                Ok((EPlan::new(p, &md)?, md))
+            },
+            |pl: &EPlan| pl.needs_carlson().then_some((pl.x, pl.y, pl.z)),
+            rf_rd_lanes,
+            |pl, md, f, d| match &shared {
+                Some(sh) => pl.finish(f, d, || sh.big_ke().1),
+                None => pl.finish(f, d, || md.complete_ke().1),
+            },
+        )
     })
 }
 

@@ -10,6 +10,8 @@
 //! this crate guarantee it, so these functions do not check (they are on the hot path).
 //! Measured accuracy: see `tests/accuracy.rs` (through `F`, `E`, `K`, `E(k)`).
 
+use std::cmp::Ordering;
+
 /// `(3 eps)^(-1/8)`: the 7th-order `R_F` series then has truncation error below `eps`.
 const RF_Q: f64 = 78.895_969_078_640_8;
 /// `(eps / 4)^(-1/6)` for the 5th-order `R_D` series.
@@ -25,35 +27,7 @@ fn max3(a: f64, b: f64, c: f64) -> f64 {
 /// Carlson's `R_F(x, y, z) = 1/2 int_0^inf dt / sqrt((t+x)(t+y)(t+z))`.
 #[inline]
 pub fn rf(x: f64, y: f64, z: f64) -> f64 {
-    let (x0, y0) = (x, y);
-    let (mut x, mut y, mut z) = (x, y, z);
-    let a0 = (x + y + z) / 3.0;
-    let mut a = a0;
-    let mut q = RF_Q * max3((a0 - x).abs(), (a0 - y).abs(), (a0 - z).abs());
-    let mut f = 1.0;
-    for _ in 0..MAX_STEPS {
-        if q < a {
-            break;
-        }
-        let (sx, sy, sz) = (x.sqrt(), y.sqrt(), z.sqrt());
-        let lam = sx * (sy + sz) + sy * sz;
-        a = (a + lam) * 0.25;
-        x = (x + lam) * 0.25;
-        y = (y + lam) * 0.25;
-        z = (z + lam) * 0.25;
-        q *= 0.25;
-        f *= 4.0;
-    }
-    let fa = a * f;
-    let xx = (a0 - x0) / fa;
-    let yy = (a0 - y0) / fa;
-    let zz = -xx - yy;
-    let e2 = xx * yy - zz * zz;
-    let e3 = xx * yy * zz;
-    let poly = 1.0
-        + e3 * (1.0 / 14.0 + 3.0 / 104.0 * e3)
-        + e2 * (-1.0 / 10.0 + e2 / 24.0 - 3.0 / 44.0 * e3 - 5.0 / 208.0 * e2 * e2 + e2 * e3 / 16.0);
-    poly / a.sqrt()
+    rf_lanes([x], [y], [z])[0]
 }
 
 /// `R_F(x, y, z)` and `R_D(x, y, z)` together: both share the duplication of `(x, y, z)`,
@@ -61,56 +35,144 @@ pub fn rf(x: f64, y: f64, z: f64) -> f64 {
 /// (sqrt((t+x)(t+y)) (t+z)^(3/2))` is symmetric in `x, y` only: `z` is its third argument.
 #[inline]
 pub fn rf_rd(x: f64, y: f64, z: f64) -> (f64, f64) {
+    let (f, d) = rf_rd_lanes([x], [y], [z]);
+    (f[0], d[0])
+}
+
+/// `R_F` on `L` independent lanes. Each lane performs exactly the operations of the
+/// one-lane call (a lane that has converged stops updating), so the result of a lane is
+/// bitwise the same whatever the other lanes hold; running lanes together only lets the
+/// processor overlap their (latency-bound) square-root chains.
+#[inline]
+pub fn rf_lanes<const L: usize>(x: [f64; L], y: [f64; L], z: [f64; L]) -> [f64; L] {
     let (x0, y0) = (x, y);
     let (mut x, mut y, mut z) = (x, y, z);
-    let af0 = (x + y + z) / 3.0;
-    let ad0 = (x + y + 3.0 * z) / 5.0;
-    let mut af = af0;
-    let mut ad = ad0;
-    let mut qf = RF_Q * max3((af0 - x).abs(), (af0 - y).abs(), (af0 - z).abs());
-    let mut qd = RD_Q * max3((ad0 - x).abs(), (ad0 - y).abs(), (ad0 - z).abs());
-    let mut f = 1.0;
-    let mut sum = 0.0;
+    let mut a0 = [0.0; L];
+    let mut q = [0.0; L];
+    for l in 0..L {
+        a0[l] = (x[l] + y[l] + z[l]) / 3.0;
+        q[l] = RF_Q
+            * max3(
+                (a0[l] - x[l]).abs(),
+                (a0[l] - y[l]).abs(),
+                (a0[l] - z[l]).abs(),
+            );
+    }
+    let mut a = a0;
+    let mut f = [1.0; L];
     for _ in 0..MAX_STEPS {
-        if qf < af && qd < ad {
+        let mut active = [false; L];
+        for l in 0..L {
+            active[l] = !matches!(q[l].partial_cmp(&a[l]), Some(Ordering::Less));
+        }
+        if !active.contains(&true) {
             break;
         }
-        let (sx, sy, sz) = (x.sqrt(), y.sqrt(), z.sqrt());
-        let lam = sx * (sy + sz) + sy * sz;
-        sum += 1.0 / (f * sz * (z + lam));
-        af = (af + lam) * 0.25;
-        ad = (ad + lam) * 0.25;
-        x = (x + lam) * 0.25;
-        y = (y + lam) * 0.25;
-        z = (z + lam) * 0.25;
-        qf *= 0.25;
-        qd *= 0.25;
-        f *= 4.0;
+        for l in 0..L {
+            let (sx, sy, sz) = (x[l].sqrt(), y[l].sqrt(), z[l].sqrt());
+            let lam = sx * (sy + sz) + sy * sz;
+            if active[l] {
+                a[l] = (a[l] + lam) * 0.25;
+                x[l] = (x[l] + lam) * 0.25;
+                y[l] = (y[l] + lam) * 0.25;
+                z[l] = (z[l] + lam) * 0.25;
+                q[l] *= 0.25;
+                f[l] *= 4.0;
+            }
+        }
     }
-    // R_F, 7th order
-    let fa = af * f;
-    let xx = (af0 - x0) / fa;
-    let yy = (af0 - y0) / fa;
+    let mut out = [0.0; L];
+    for l in 0..L {
+        out[l] = rf_series(a0[l], x0[l], y0[l], a[l] * f[l]) / a[l].sqrt();
+    }
+    out
+}
+
+/// 7th-order series of `R_F` (DLMF 19.36.1) times `sqrt(A_n)`, from `X = (A0 - x0)/(4^n A_n)`.
+#[inline]
+fn rf_series(a0: f64, x0: f64, y0: f64, fa: f64) -> f64 {
+    let xx = (a0 - x0) / fa;
+    let yy = (a0 - y0) / fa;
     let zz = -xx - yy;
     let e2 = xx * yy - zz * zz;
     let e3 = xx * yy * zz;
-    let poly = 1.0
-        + e3 * (1.0 / 14.0 + 3.0 / 104.0 * e3)
-        + e2 * (-1.0 / 10.0 + e2 / 24.0 - 3.0 / 44.0 * e3 - 5.0 / 208.0 * e2 * e2 + e2 * e3 / 16.0);
-    let rf = poly / af.sqrt();
-    // R_D, 5th order: X + Y + 3Z = 0
-    let fa = ad * f;
-    let xx = (ad0 - x0) / fa;
-    let yy = (ad0 - y0) / fa;
-    let zz = -(xx + yy) / 3.0;
-    let ea = xx * yy;
-    let eb = zz * zz;
-    let ec = ea - eb;
-    let ed = ea - 6.0 * eb;
-    let ee = ed + ec + ec;
-    let s1 = ed * (ed * (9.0 / 88.0) - zz * ee * (9.0 / 52.0) - 3.0 / 14.0);
-    let s2 = zz * (ee / 6.0 + zz * (-ec * (9.0 / 22.0) + zz * ea * (3.0 / 26.0)));
-    let rd = 3.0 * sum + (1.0 + s1 + s2) / (f * ad * ad.sqrt());
+    1.0 + e3 * (1.0 / 14.0 + 3.0 / 104.0 * e3)
+        + e2 * (-1.0 / 10.0 + e2 / 24.0 - 3.0 / 44.0 * e3 - 5.0 / 208.0 * e2 * e2 + e2 * e3 / 16.0)
+}
+
+/// `(R_F, R_D)` on `L` independent lanes, bitwise equal to one-lane calls (see
+/// [`rf_lanes`]).
+#[inline]
+pub fn rf_rd_lanes<const L: usize>(x: [f64; L], y: [f64; L], z: [f64; L]) -> ([f64; L], [f64; L]) {
+    let (x0, y0) = (x, y);
+    let (mut x, mut y, mut z) = (x, y, z);
+    let mut af0 = [0.0; L];
+    let mut ad0 = [0.0; L];
+    let mut qf = [0.0; L];
+    let mut qd = [0.0; L];
+    for l in 0..L {
+        af0[l] = (x[l] + y[l] + z[l]) / 3.0;
+        ad0[l] = (x[l] + y[l] + 3.0 * z[l]) / 5.0;
+        qf[l] = RF_Q
+            * max3(
+                (af0[l] - x[l]).abs(),
+                (af0[l] - y[l]).abs(),
+                (af0[l] - z[l]).abs(),
+            );
+        qd[l] = RD_Q
+            * max3(
+                (ad0[l] - x[l]).abs(),
+                (ad0[l] - y[l]).abs(),
+                (ad0[l] - z[l]).abs(),
+            );
+    }
+    let (mut af, mut ad) = (af0, ad0);
+    let mut f = [1.0; L];
+    let mut sum = [0.0; L];
+    for _ in 0..MAX_STEPS {
+        let mut active = [false; L];
+        for l in 0..L {
+            let f_done = matches!(qf[l].partial_cmp(&af[l]), Some(Ordering::Less));
+            let d_done = matches!(qd[l].partial_cmp(&ad[l]), Some(Ordering::Less));
+            active[l] = !(f_done && d_done);
+        }
+        if !active.contains(&true) {
+            break;
+        }
+        for l in 0..L {
+            let (sx, sy, sz) = (x[l].sqrt(), y[l].sqrt(), z[l].sqrt());
+            let lam = sx * (sy + sz) + sy * sz;
+            if active[l] {
+                sum[l] += 1.0 / (f[l] * sz * (z[l] + lam));
+                af[l] = (af[l] + lam) * 0.25;
+                ad[l] = (ad[l] + lam) * 0.25;
+                x[l] = (x[l] + lam) * 0.25;
+                y[l] = (y[l] + lam) * 0.25;
+                z[l] = (z[l] + lam) * 0.25;
+                qf[l] *= 0.25;
+                qd[l] *= 0.25;
+                f[l] *= 4.0;
+            }
+        }
+    }
+    let mut rf = [0.0; L];
+    let mut rd = [0.0; L];
+    for l in 0..L {
+        rf[l] = rf_series(af0[l], x0[l], y0[l], af[l] * f[l]) / af[l].sqrt();
+        // R_D, 5th order (DLMF 19.36.2): X + Y + 3Z = 0
+        let fa = ad[l] * f[l];
+        let xx = (ad0[l] - x0[l]) / fa;
+        let yy = (ad0[l] - y0[l]) / fa;
+        let zz = -(xx + yy) / 3.0;
+        let ea = xx * yy;
+        let eb = zz * zz;
+        let ec = ea - eb;
+        let ed = ea - 6.0 * eb;
+        let ee = ed + ec + ec;
+        let s1 = ed * (ed * (9.0 / 88.0) - zz * ee * (9.0 / 52.0) - 3.0 / 14.0);
+        let s2 = zz * (ee / 6.0 + zz * (-ec * (9.0 / 22.0) + zz * ea * (3.0 / 26.0)));
+        rd[l] = 3.0 * sum[l] + (1.0 + s1 + s2) / (fa * ad[l].sqrt());
+    }
     (rf, rd)
 }
 
@@ -136,6 +198,23 @@ mod tests {
         // R_D(0, 2, 1) = 3 Gamma(3/4)^2 / sqrt(2 pi) (DLMF 19.20.22): 1.7972103521033884...
         let (_, d) = rf_rd(0.0, 2.0, 1.0);
         assert!((d - 1.797_210_352_103_388_4).abs() < 8e-16);
+    }
+
+    #[test]
+    fn lanes_are_bitwise_independent_of_their_neighbours() {
+        let xs = [0.0, 1e-12, 0.3, 2.0];
+        let ys = [0.7, 1.0, 1e-9, 3.0];
+        let zs = [1.0, 1e-9, 1.0, 4.0];
+        let f4 = rf_lanes(xs, ys, zs);
+        let (g4, d4) = rf_rd_lanes(xs, ys, zs);
+        for l in 0..4 {
+            assert_eq!(f4[l].to_bits(), rf(xs[l], ys[l], zs[l]).to_bits());
+            let (g, d) = rf_rd(xs[l], ys[l], zs[l]);
+            assert_eq!(
+                (g4[l].to_bits(), d4[l].to_bits()),
+                (g.to_bits(), d.to_bits())
+            );
+        }
     }
 
     #[test]

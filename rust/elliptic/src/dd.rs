@@ -60,18 +60,6 @@ impl Dd {
     }
 
     #[inline]
-    pub fn sqrt(self) -> Dd {
-        if self.hi <= 0.0 {
-            return Dd { hi: 0.0, lo: 0.0 };
-        }
-        let s = self.hi.sqrt();
-        let p = s * s;
-        let pe = s.mul_add(s, -p);
-        let e = ((self.hi - p) - pe + self.lo) / (2.0 * s);
-        quick_two_sum(s, e)
-    }
-
-    #[inline]
     pub fn div(self, y: Dd) -> Dd {
         let q1 = self.hi / y.hi;
         let p = y.mul(Dd { hi: q1, lo: 0.0 });
@@ -96,23 +84,40 @@ pub const PI: Dd = Dd {
     lo: 1.224_646_799_147_353_2e-16,
 };
 
-/// `K = pi / (2 M(1, k'))` (arithmetic-geometric mean, DLMF 19.8.5) in double-double,
-/// from the complementary parameter `k'^2 > 0` given as a double-double.
+/// `K = pi / (2 M(1, k'))` (arithmetic-geometric mean, DLMF 19.8.5) to double-double
+/// accuracy, from the complementary parameter `k'^2 > 0` given as a double-double.
+///
+/// The mean runs in plain doubles while the rounding error of every step is captured
+/// exactly (two-sum, FMA residuals) and propagated to first order alongside; the
+/// corrections are off the critical path, so this costs about one double AGM. The
+/// neglected second-order terms are ~1e-32 relative.
 pub fn complete_k_dd(kc2: Dd) -> Dd {
-    let mut a = Dd { hi: 1.0, lo: 0.0 };
-    let mut b = kc2.sqrt();
+    let mut a = 1.0;
+    let mut da = 0.0;
+    let mut b = kc2.hi.sqrt();
+    let mut db = (b.mul_add(-b, kc2.hi) + kc2.lo) / (2.0 * b);
     for _ in 0..64 {
-        let diff = (a.hi - b.hi) + (a.lo - b.lo);
-        let next_a = a.add(b).scale(0.5);
-        if diff.abs() <= 1e-17 * a.hi {
-            // the next mean differs from (a + b)/2 by (a - b)^2 / (16 a) < 1e-35 a
+        let diff = (a - b) + (da - db);
+        let sum = two_sum(a, b);
+        // the next mean differs from (a + b)/2 by (a - b)^2 / (16 a): below 1e-35 a here
+        let done = diff.abs() <= 1e-17 * a;
+        let next_a = 0.5 * sum.hi;
+        let next_da = 0.5 * (sum.lo + da + db);
+        if done {
             a = next_a;
+            da = next_da;
             break;
         }
-        b = a.mul(b).sqrt();
+        let p = a * b;
+        let pe = a.mul_add(b, -p);
+        let g = p.sqrt();
+        let residual = (g.mul_add(-g, p) + pe) / (2.0 * g);
+        db = residual + 0.5 * g * (da / a + db / b);
+        b = g;
         a = next_a;
+        da = next_da;
     }
-    PI.div(a.scale(2.0))
+    PI.div(quick_two_sum(a, da).scale(2.0))
 }
 
 #[cfg(test)]
@@ -120,21 +125,37 @@ mod tests {
     use super::*;
 
     #[test]
-    fn k_of_zero_and_a_known_value() {
-        let one = Dd { hi: 1.0, lo: 0.0 };
-        let k0 = complete_k_dd(one);
-        assert_eq!(k0.hi, std::f64::consts::FRAC_PI_2);
-        assert!((k0.lo - PI.lo / 2.0).abs() < 1e-32);
-        // K(1/sqrt 2) = Gamma(1/4)^2 / (4 sqrt(pi)) = 1.8540746773013719184...
-        let k = complete_k_dd(Dd { hi: 0.5, lo: 0.0 });
-        assert!((k.hi - 1.854_074_677_301_372).abs() < 4e-16);
+    fn k_to_double_double_accuracy() {
+        // references: mpmath at 50 digits, split as hi + lo
+        let cases = [
+            (
+                Dd { hi: 1.0, lo: 0.0 },
+                std::f64::consts::FRAC_PI_2,
+                PI.lo / 2.0,
+            ),
+            (
+                Dd { hi: 0.5, lo: 0.0 },
+                1.854_074_677_301_371_9,
+                4.220_810_632_962_078_7e-17,
+            ),
+            (
+                Dd {
+                    hi: 1.999_955_756_558_757e-12,
+                    lo: 9.267_883_041_182_481e-29,
+                },
+                14.855_242_389_793_775,
+                6.340_216_028_440_489e-17,
+            ),
+        ];
+        for (kc2, hi, lo) in cases {
+            let k = complete_k_dd(kc2);
+            assert_eq!(k.hi, hi);
+            assert!((k.lo - lo).abs() < 1e-31 * hi, "{kc2:?}: {} vs {lo}", k.lo);
+        }
     }
 
     #[test]
-    fn division_and_sqrt_are_double_double_accurate() {
-        let x = Dd { hi: 2.0, lo: 0.0 }.sqrt();
-        let back = x.mul(x);
-        assert!((back.hi - 2.0).abs() + back.lo.abs() < 1e-30);
+    fn division_is_double_double_accurate() {
         let q = Dd { hi: 1.0, lo: 0.0 }.div(Dd { hi: 3.0, lo: 0.0 });
         let back = q.mul(Dd { hi: 3.0, lo: 0.0 });
         assert!(((back.hi - 1.0) + back.lo).abs() < 1e-31);

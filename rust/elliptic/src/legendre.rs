@@ -47,93 +47,220 @@ pub fn f_with(
     md: &Modulus,
     big_k: impl FnOnce() -> (f64, f64),
 ) -> Result<f64, EllipticError> {
-    let red = reduce_pi(phi);
-    if !md.is_ordinary() {
-        let d2 = real_branch(phi, md, &red)?;
-        return Ok(red.sign * red.s * rf(red.c * red.c, d2, 1.0));
-    }
-    let fr = f_reduced(&red, md);
-    if red.n == 0.0 {
-        Ok(red.sign * fr)
-    } else if md.kc2 == 0.0 {
-        // k = 1: the integral diverges past pi/2
-        Ok(red.n.signum() * f64::INFINITY)
+    let plan = FPlan::new(phi, md)?;
+    let rf_value = if plan.needs_carlson() {
+        rf(plan.x, plan.y, 1.0)
     } else {
-        // K in double-double: 2 n K - F(r) cancels to ~K next to odd multiples of pi/2,
-        // where a rounded K would cost twice its error
-        let (kk, kk_lo) = big_k();
-        let two_n = 2.0 * red.n;
-        Ok(two_n.mul_add(kk, two_n.mul_add(kk_lo, red.sign * fr)))
-    }
+        0.0
+    };
+    Ok(plan.finish(rf_value, big_k))
 }
 
 /// `E(phi, k)` with the complete integral `E(k)` supplied lazily.
 #[inline]
 pub fn e_with(phi: f64, md: &Modulus, big_e: impl FnOnce() -> f64) -> Result<f64, EllipticError> {
-    let red = reduce_pi(phi);
-    if !md.is_ordinary() {
-        let d2 = real_branch(phi, md, &red)?;
-        if red.s == 0.0 {
-            return Ok(0.0);
-        }
-        let (s, c) = (red.s, red.c);
-        if md.m * s * s <= SMALL_AMPLITUDE {
-            return Ok(red.sign * e_small(s, c, d2, md.m));
-        }
-        let (_, rd) = rf_rd(d2, 1.0, c * c);
-        let e = (-md.kc2 / 3.0) * s * s * s * rd + s * d2.sqrt() / c;
-        return Ok(red.sign * e);
-    }
-    let er = e_reduced(&red, md);
-    if red.n == 0.0 {
-        Ok(red.sign * er)
+    let plan = EPlan::new(phi, md)?;
+    let (rff, rd) = if plan.needs_carlson() {
+        rf_rd(plan.x, plan.y, plan.z)
     } else {
-        Ok(2.0 * red.n * big_e() + red.sign * er)
+        (0.0, 0.0)
+    };
+    Ok(plan.finish(rff, rd, big_e))
+}
+
+/// `F(phi, k)` split around its Carlson integral: [`FPlan::new`] reduces the amplitude and
+/// checks the domain, `R_F(x, y, 1)` is evaluated (alone, or with other points on
+/// parallel lanes, [`crate::rf_lanes`]), and [`FPlan::finish`] assembles the result. The
+/// split changes no operation, so every route gives bitwise the same value.
+#[derive(Debug, Clone, Copy)]
+pub struct FPlan {
+    /// first Carlson argument, `cos^2 r`
+    pub x: f64,
+    /// second Carlson argument, `1 - k^2 sin^2 r`
+    pub y: f64,
+    s: f64,
+    sign: f64,
+    n: f64,
+    kind: FKind,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum FKind {
+    /// `F(r) = 0` (`r = 0`)
+    Zero,
+    /// `F(r) = s R_F(x, y, 1)`
+    Carlson,
+    /// `k = 1` past `pi/2`: divergent
+    Infinite,
+}
+
+impl FPlan {
+    /// Reduces `phi` (finite) and checks the real branch for `k > 1`.
+    #[inline]
+    pub fn new(phi: f64, md: &Modulus) -> Result<FPlan, EllipticError> {
+        let red = reduce_pi(phi);
+        let c2 = red.c * red.c;
+        if !md.is_ordinary() {
+            let d2 = real_branch(phi, md, &red)?;
+            return Ok(FPlan {
+                x: c2,
+                y: d2,
+                s: red.sign * red.s,
+                sign: 1.0,
+                n: 0.0,
+                kind: FKind::Carlson,
+            });
+        }
+        let kind = if red.n != 0.0 && md.kc2 == 0.0 {
+            FKind::Infinite
+        } else if red.s == 0.0 {
+            FKind::Zero
+        } else {
+            FKind::Carlson
+        };
+        Ok(FPlan {
+            x: c2,
+            y: (md.kc2 * red.s).mul_add(red.s, c2),
+            s: red.s,
+            sign: red.sign,
+            n: red.n,
+            kind,
+        })
+    }
+
+    /// Whether [`FPlan::finish`] needs `R_F(x, y, 1)`.
+    #[inline]
+    pub fn needs_carlson(&self) -> bool {
+        self.kind == FKind::Carlson
+    }
+
+    /// `F(phi)` from `rf_value = R_F(x, y, 1)` (ignored unless [`FPlan::needs_carlson`]).
+    #[inline]
+    pub fn finish(&self, rf_value: f64, big_k: impl FnOnce() -> (f64, f64)) -> f64 {
+        let fr = match self.kind {
+            FKind::Zero => 0.0,
+            FKind::Carlson => self.s * rf_value,
+            // k = 1: the integral diverges past pi/2
+            FKind::Infinite => return self.n.signum() * f64::INFINITY,
+        };
+        if self.n == 0.0 {
+            self.sign * fr
+        } else {
+            // K in double-double: 2 n K - F(r) cancels to ~K next to odd multiples of
+            // pi/2, where a rounded K would cost twice its error
+            let (kk, kk_lo) = big_k();
+            let two_n = 2.0 * self.n;
+            two_n.mul_add(kk, two_n.mul_add(kk_lo, self.sign * fr))
+        }
     }
 }
 
-/// `F(r, k)` for `0 <= r <= pi/2`, `k <= 1`.
-#[inline]
-fn f_reduced(red: &Reduced, md: &Modulus) -> f64 {
-    let (s, c) = (red.s, red.c);
-    if s == 0.0 {
-        return 0.0;
-    }
-    let c2 = c * c;
-    let d2 = (md.kc2 * s).mul_add(s, c2);
-    s * rf(c2, d2, 1.0)
+/// `E(phi, k)` split around its Carlson pair `R_F(x, y, z)`, `R_D(x, y, z)` (see [`FPlan`]).
+#[derive(Debug, Clone, Copy)]
+pub struct EPlan {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+    s: f64,
+    c: f64,
+    d2: f64,
+    m: f64,
+    kc2: f64,
+    sign: f64,
+    n: f64,
+    form: EForm,
 }
 
-/// `E(r, k)` for `0 <= r <= pi/2`, `k <= 1`.
-#[inline]
-fn e_reduced(red: &Reduced, md: &Modulus) -> f64 {
-    let (s, c) = (red.s, red.c);
-    if s == 0.0 {
-        return 0.0;
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum EForm {
+    /// `E(r) = 0`
+    Zero,
+    /// `k = 1`: `E(r) = sin r`
+    Sine,
+    /// `E = s R_F(c^2, D^2, 1) - (k^2/3) s^3 R_D(c^2, D^2, 1)` for `k^2 s^2 <= 1/4`
+    Small,
+    /// `E = k'^2 s R_F + (k^2 k'^2 / 3) s^3 R_D(c^2, 1, D^2) + k^2 s c / D`, `k < 1`
+    Positive,
+    /// `E = (-k'^2 / 3) s^3 R_D(D^2, 1, c^2) + s D / c`, `k > 1`
+    Reciprocal,
+}
+
+impl EPlan {
+    /// Reduces `phi` (finite), checks the real branch for `k > 1`, picks the form of `E`.
+    #[inline]
+    pub fn new(phi: f64, md: &Modulus) -> Result<EPlan, EllipticError> {
+        let red = reduce_pi(phi);
+        let (s, c) = (red.s, red.c);
+        let c2 = c * c;
+        let (d2, n) = if md.is_ordinary() {
+            ((md.kc2 * s).mul_add(s, c2), red.n)
+        } else {
+            (real_branch(phi, md, &red)?, 0.0)
+        };
+        let small = md.m * s * s <= SMALL_AMPLITUDE;
+        let (form, (x, y, z)) = if s == 0.0 {
+            (EForm::Zero, (1.0, 1.0, 1.0))
+        } else if md.is_ordinary() && md.kc2 == 0.0 {
+            (EForm::Sine, (1.0, 1.0, 1.0))
+        } else if small {
+            (EForm::Small, (c2, d2, 1.0))
+        } else if md.is_ordinary() {
+            (EForm::Positive, (c2, 1.0, d2))
+        } else {
+            (EForm::Reciprocal, (d2, 1.0, c2))
+        };
+        Ok(EPlan {
+            x,
+            y,
+            z,
+            s,
+            c,
+            d2,
+            m: md.m,
+            kc2: md.kc2,
+            sign: red.sign,
+            n,
+            form,
+        })
     }
-    let c2 = c * c;
-    let d2 = (md.kc2 * s).mul_add(s, c2);
-    if md.kc2 == 0.0 {
-        return s; // E(r, 1) = sin r
+
+    /// Whether [`EPlan::finish`] needs `R_F(x, y, z)` and `R_D(x, y, z)`.
+    #[inline]
+    pub fn needs_carlson(&self) -> bool {
+        !matches!(self.form, EForm::Zero | EForm::Sine)
     }
-    if md.m * s * s <= SMALL_AMPLITUDE {
-        return e_small(s, c, d2, md.m);
+
+    /// `E(phi)` from the Carlson pair (ignored unless [`EPlan::needs_carlson`]).
+    #[inline]
+    pub fn finish(&self, rff: f64, rd: f64, big_e: impl FnOnce() -> f64) -> f64 {
+        let (s, c, m, kc2) = (self.s, self.c, self.m, self.kc2);
+        let er = match self.form {
+            EForm::Zero => {
+                return if self.n == 0.0 {
+                    0.0
+                } else {
+                    2.0 * self.n * big_e()
+                }
+            }
+            EForm::Sine => s,
+            EForm::Small => s * rff - m / 3.0 * s * s * s * rd,
+            EForm::Positive => {
+                kc2 * s * rff + m * kc2 / 3.0 * s * s * s * rd + m * s * c / self.d2.sqrt()
+            }
+            EForm::Reciprocal => (-kc2 / 3.0) * s * s * s * rd + s * self.d2.sqrt() / c,
+        };
+        if self.n == 0.0 {
+            self.sign * er
+        } else {
+            2.0 * self.n * big_e() + self.sign * er
+        }
     }
-    let (rff, rd) = rf_rd(c2, 1.0, d2);
-    md.kc2 * s * rff + md.m * md.kc2 / 3.0 * s * s * s * rd + md.m * s * c / d2.sqrt()
 }
 
 /// Below this `k^2 sin^2 phi`, `E = F - (k^2/3) s^3 R_D(c^2, D^2, 1)` (DLMF 19.25.9) is
 /// used: the subtracted term is then under 1/10 of `F`, so nothing cancels, and for tiny
 /// amplitudes `E(phi) = phi` exactly (the all-positive form rounds each of its terms).
 pub(crate) const SMALL_AMPLITUDE: f64 = 0.25;
-
-/// `E(r, k)` for `k^2 sin^2 r <= 1/4`, any `k`.
-#[inline]
-fn e_small(s: f64, c: f64, d2: f64, m: f64) -> f64 {
-    let (rff, rd) = rf_rd(c * c, d2, 1.0);
-    s * rff - m / 3.0 * s * s * s * rd
-}
 
 /// For `k > 1`: checks `|phi| <= arcsin(1/k)` and returns `D^2 = 1 - k^2 sin^2 phi >= 0`.
 /// Within rounding of the turning point (`D^2 >= -4 eps c^2`) the amplitude is taken as

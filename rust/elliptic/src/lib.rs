@@ -47,12 +47,12 @@ mod legendre;
 mod modulus;
 mod reduce;
 
-pub use carlson::{rf, rf_rd};
+pub use carlson::{rf, rf_lanes, rf_rd, rf_rd_lanes};
 pub use error::EllipticError;
 pub use jacobi::{
     ellipj, ellipj_reciprocal, ellipj_with, epsilon_reciprocal, epsilon_with, jacobi_epsilon,
     Jacobi,
 };
-pub use legendre::{e_with, ellipeinc, ellipf, f_with};
+pub use legendre::{e_with, ellipeinc, ellipf, f_with, EPlan, FPlan};
 pub use modulus::{ellipe, ellipk, Modulus};
 pub use reduce::reduce_pi;

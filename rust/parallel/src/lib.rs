@@ -43,28 +43,39 @@ where
     E: Send,
     F: Fn(usize) -> Result<T, E> + Sync,
 {
-    let chunk = |(ci, slots): (usize, &mut [T])| -> Option<(usize, E)> {
+    fill_chunks(out, threads, |start, slots| {
         let mut first = None;
         for (j, slot) in slots.iter_mut().enumerate() {
-            let i = ci * CHUNK + j;
-            match f(i) {
+            match f(start + j) {
                 Ok(v) => *slot = v,
                 Err(e) => {
                     if first.is_none() {
-                        first = Some((i, e));
+                        first = Some((start + j, e));
                     }
                 }
             }
         }
         first
-    };
+    })
+}
+
+/// The chunk-level form of [`fill`]: `chunk(start, slots)` fills `slots`, the outputs of
+/// indices `start..start + slots.len()` (at most [`CHUNK`] of them), and returns its
+/// first failing index, if any. For kernels that process several elements at once.
+pub fn fill_chunks<T, E, F>(out: &mut [T], threads: usize, chunk: F) -> Result<(), (usize, E)>
+where
+    T: Send,
+    E: Send,
+    F: Fn(usize, &mut [T]) -> Option<(usize, E)> + Sync,
+{
+    let run = |(ci, slots): (usize, &mut [T])| chunk(ci * CHUNK, slots);
     let first = if threads <= 1 || out.len() < PARALLEL_MIN {
-        out.chunks_mut(CHUNK).enumerate().filter_map(chunk).next()
+        out.chunks_mut(CHUNK).enumerate().filter_map(run).next()
     } else {
         with_pool(threads, || {
             out.par_chunks_mut(CHUNK)
                 .enumerate()
-                .filter_map(chunk)
+                .filter_map(run)
                 .min_by_key(|(i, _)| *i)
         })
     };
