@@ -5,7 +5,9 @@
 
 use crate::carlson::{rf_lanes, rf_rd_lanes};
 use crate::error::EllipticError;
-use crate::jacobi::{ellipj_reciprocal, ellipj_with, epsilon_reciprocal, epsilon_with, Jacobi};
+use crate::jacobi::{
+    ellipj_reciprocal, ellipj_with, epsilon_reciprocal, epsilon_with, Jacobi, Series,
+};
 use crate::legendre::{EPlan, FPlan};
 use crate::modulus::{ordinary, Modulus};
 use snaprs_parallel::{fill, fill_chunks, fill_multi};
@@ -20,6 +22,7 @@ pub type BatchError = (usize, EllipticError);
 struct Shared {
     md: Modulus,
     rm: Modulus,
+    series: Series,
     kdd: OnceLock<(f64, f64)>,
     ke: OnceLock<(f64, f64)>,
     kb: OnceLock<f64>,
@@ -36,6 +39,7 @@ impl Shared {
         Ok(Shared {
             md,
             rm,
+            series: Series::new(&rm),
             kdd: OnceLock::new(),
             ke: OnceLock::new(),
             kb: OnceLock::new(),
@@ -255,9 +259,9 @@ pub fn ellipj_batch(
         fill_multi(outs, threads, |i| {
             let u = finite_at("u", u[i])?;
             if sh.md.is_ordinary() {
-                Ok(four(ellipj_with(u, &sh.md, || sh.big_kdd())))
+                Ok(four(ellipj_with(u, &sh.md, &sh.series, || sh.big_kdd())))
             } else {
-                ellipj_reciprocal(u, &sh.md, &sh.rm, || sh.big_kdd()).map(four)
+                ellipj_reciprocal(u, &sh.md, &sh.rm, &sh.series, || sh.big_kdd()).map(four)
             }
         })
     } else {
@@ -274,9 +278,13 @@ pub fn jacobi_epsilon_batch(
 ) -> Result<(), BatchError> {
     run(u, k, out, threads, "u", crate::jacobi_epsilon, |u, sh| {
         if sh.md.is_ordinary() {
-            Ok(epsilon_with(u, &sh.md, || (sh.big_kdd(), sh.big_ke().1)))
+            Ok(epsilon_with(u, &sh.md, &sh.series, || {
+                (sh.big_kdd(), sh.big_ke().1)
+            }))
         } else {
-            epsilon_reciprocal(u, &sh.md, &sh.rm, || (sh.big_kdd(), sh.big_b1()))
+            epsilon_reciprocal(u, &sh.md, &sh.rm, &sh.series, || {
+                (sh.big_kdd(), sh.big_b1())
+            })
         }
     })
 }

@@ -45,10 +45,12 @@ pub fn ellipj(u: f64, k: f64) -> Result<Jacobi, EllipticError> {
     let u = finite("u", u)?;
     let md = Modulus::new(k)?;
     if md.is_ordinary() {
-        Ok(ellipj_with(u, &md, || md.complete_k_dd()))
+        Ok(ellipj_with(u, &md, &Series::new(&md), || {
+            md.complete_k_dd()
+        }))
     } else {
         let rm = md.reciprocal();
-        ellipj_reciprocal(u, &md, &rm, || rm.complete_k_dd())
+        ellipj_reciprocal(u, &md, &rm, &Series::new(&rm), || rm.complete_k_dd())
     }
 }
 
@@ -57,12 +59,14 @@ pub fn jacobi_epsilon(u: f64, k: f64) -> Result<f64, EllipticError> {
     let u = finite("u", u)?;
     let md = Modulus::new(k)?;
     if md.is_ordinary() {
-        Ok(epsilon_with(u, &md, || {
+        Ok(epsilon_with(u, &md, &Series::new(&md), || {
             (md.complete_k_dd(), md.complete_ke().1)
         }))
     } else {
         let rm = md.reciprocal();
-        epsilon_reciprocal(u, &md, &rm, || (rm.complete_k_dd(), rm.complete_b()))
+        epsilon_reciprocal(u, &md, &rm, &Series::new(&rm), || {
+            (rm.complete_k_dd(), rm.complete_b())
+        })
     }
 }
 
@@ -144,36 +148,72 @@ const INV_FACT: [f64; 14] = [
     1.0 / 6_227_020_800.0,
 ];
 
-/// `(sn, 1 - cn, 1 - dn)(u)` by their Maclaurin series, `|u| <= SERIES_MAX`.
-#[inline]
-fn series(u: f64, m: f64) -> (f64, f64, f64) {
-    let u2 = u * u;
-    // Horner in u^2 over the coefficients of u^3, u^5, ... (sn) and u^4, u^6, ... (1-cn, 1-dn)
-    let mut ps = 0.0_f64;
-    for j in (0..6).rev() {
-        ps = ps.mul_add(u2, poly(m, SN[j]) * INV_FACT[2 * j + 3]);
-    }
-    let (mut pc, mut pd) = (0.0_f64, 0.0_f64);
-    for j in (0..5).rev() {
-        pc = pc.mul_add(u2, poly(m, CN[j]) * INV_FACT[2 * j + 4]);
-        pd = pd.mul_add(u2, poly(m, DN[j]) * INV_FACT[2 * j + 4]);
-    }
-    let s = (u * u2).mul_add(ps, u);
-    let a = 0.5 * u2 + u2 * u2 * pc;
-    let b = m * (0.5 * u2 + u2 * u2 * pd);
-    (s, a, b)
+/// The Maclaurin coefficients of `sn` (`u^3 .. u^13`), `1 - cn` and `(1 - dn)/m`
+/// (`u^4 .. u^12`) for one modulus `k <= 1`, with `m = k^2` and `k'^2`: computed once per
+/// modulus and shared by every point of a batch.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Series {
+    sn: [f64; 6],
+    cn: [f64; 5],
+    dn: [f64; 5],
+    m: f64,
+    kc2: f64,
 }
 
-/// `(sn, cn, dn)(t)` for `0 <= t <= K/2`, `m = k^2 <= 1`, `kc2 = k'^2`.
+impl Series {
+    /// Coefficients for the modulus `md` (`k <= 1`; for `k > 1` pass its reciprocal).
+    pub fn new(md: &Modulus) -> Series {
+        let m = md.m;
+        let mut sn = [0.0; 6];
+        let mut cn = [0.0; 5];
+        let mut dn = [0.0; 5];
+        for j in 0..6 {
+            sn[j] = poly(m, SN[j]) * INV_FACT[2 * j + 3];
+        }
+        for j in 0..5 {
+            cn[j] = poly(m, CN[j]) * INV_FACT[2 * j + 4];
+            dn[j] = poly(m, DN[j]) * INV_FACT[2 * j + 4];
+        }
+        Series {
+            sn,
+            cn,
+            dn,
+            m,
+            kc2: md.kc2,
+        }
+    }
+
+    /// `(sn, 1 - cn, 1 - dn)(u)`, `|u| <= SERIES_MAX`.
+    #[inline]
+    fn eval(&self, u: f64) -> (f64, f64, f64) {
+        let u2 = u * u;
+        let mut ps = 0.0_f64;
+        for j in (0..6).rev() {
+            ps = ps.mul_add(u2, self.sn[j]);
+        }
+        let (mut pc, mut pd) = (0.0_f64, 0.0_f64);
+        for j in (0..5).rev() {
+            pc = pc.mul_add(u2, self.cn[j]);
+            pd = pd.mul_add(u2, self.dn[j]);
+        }
+        let s = (u * u2).mul_add(ps, u);
+        let a = 0.5 * u2 + u2 * u2 * pc;
+        let b = self.m * (0.5 * u2 + u2 * u2 * pd);
+        (s, a, b)
+    }
+}
+
+/// `(sn, cn, dn)(t)` for `0 <= t <= K/2`, `m = k^2 <= 1`.
 #[inline]
-fn duplicate(t: f64, m: f64, kc2: f64) -> (f64, f64, f64) {
+fn duplicate(t: f64, ser: &Series) -> (f64, f64, f64) {
+    let (m, kc2) = (ser.m, ser.kc2);
     let mut u = t;
     let mut n = 0u32;
     while u > SERIES_MAX {
         u *= 0.5;
         n += 1;
     }
-    let (mut s, mut a, mut b) = series(u, m);
+    let (mut s, mut a, mut b) = ser.eval(u);
     let mut i = 0;
     // doublings on (sn, 1 - cn, 1 - dn), with 1 - cn dn = a + b - ab and
     // 1 - m sn^4 = cn^2 + sn^2 dn^2: sn(2u) = 2 sn (1 + (w - t) / (1 - w)) rounds once
@@ -226,7 +266,13 @@ struct Quarter {
 /// Reduces `u + u_lo` (with `u_lo` a tiny correction, 0 unless `u` is a rounded product)
 /// by multiples of `2K` and evaluates the functions at the reduced point.
 #[inline]
-fn quarter(u: f64, u_lo: f64, md: &Modulus, big_k: impl FnOnce() -> (f64, f64)) -> Quarter {
+fn quarter(
+    u: f64,
+    u_lo: f64,
+    md: &Modulus,
+    ser: &Series,
+    big_k: impl FnOnce() -> (f64, f64),
+) -> Quarter {
     let su = if u < 0.0 { -1.0 } else { 1.0 };
     let (au, alo) = (u.abs(), su * u_lo);
     // K >= pi/2: for |u| <= pi/4 no reduction (and no K) is needed
@@ -247,11 +293,11 @@ fn quarter(u: f64, u_lo: f64, md: &Modulus, big_k: impl FnOnce() -> (f64, f64)) 
     // |r| <= K up to the rounding of the reduction
     let ar = r.abs().min(kk);
     let (s, c, d, am) = if ar <= 0.5 * kk {
-        let (s, c, d) = duplicate(ar, md.m, md.kc2);
+        let (s, c, d) = duplicate(ar, ser);
         (s, c, d, s.atan2(c))
     } else {
         let kc = md.kc();
-        let (st, ct, dt) = duplicate((kk - ar) + kk_lo, md.m, md.kc2);
+        let (st, ct, dt) = duplicate((kk - ar) + kk_lo, ser);
         let inv = 1.0 / dt;
         // sn = cd(t) = 1 - k'^2 sn^2(t) / (dn(t) (dn(t) + cn(t))): the correction is at
         // most 1 - 1/sqrt(1 + k') < 0.3, so sn keeps full accuracy as it nears 1
@@ -272,12 +318,23 @@ fn quarter(u: f64, u_lo: f64, md: &Modulus, big_k: impl FnOnce() -> (f64, f64)) 
 /// `(sn, cn, dn, am)(u, k)` for `|k| <= 1`, with `K(k)` supplied lazily as a
 /// double-double `(hi, lo)` ([`Modulus::complete_k_dd`]).
 #[inline]
-pub fn ellipj_with(u: f64, md: &Modulus, big_k: impl FnOnce() -> (f64, f64)) -> Jacobi {
-    ellipj_lo(u, 0.0, md, big_k)
+pub fn ellipj_with(
+    u: f64,
+    md: &Modulus,
+    ser: &Series,
+    big_k: impl FnOnce() -> (f64, f64),
+) -> Jacobi {
+    ellipj_lo(u, 0.0, md, ser, big_k)
 }
 
 #[inline]
-fn ellipj_lo(u: f64, u_lo: f64, md: &Modulus, big_k: impl FnOnce() -> (f64, f64)) -> Jacobi {
+fn ellipj_lo(
+    u: f64,
+    u_lo: f64,
+    md: &Modulus,
+    ser: &Series,
+    big_k: impl FnOnce() -> (f64, f64),
+) -> Jacobi {
     if md.m == 0.0 {
         let (sn, cn) = u.sin_cos();
         return Jacobi {
@@ -290,7 +347,7 @@ fn ellipj_lo(u: f64, u_lo: f64, md: &Modulus, big_k: impl FnOnce() -> (f64, f64)
     if md.kc2 == 0.0 {
         return hyperbolic(u);
     }
-    let q = quarter(u, u_lo, md, big_k);
+    let q = quarter(u, u_lo, md, ser, big_k);
     let parity = if q.n % 2.0 != 0.0 { -1.0 } else { 1.0 };
     let su = if u < 0.0 { -1.0 } else { 1.0 };
     Jacobi {
@@ -329,17 +386,18 @@ fn scaled(u: f64, k: f64) -> Result<(f64, f64), EllipticError> {
     Ok((v, k.mul_add(u, -v)))
 }
 
-/// `(sn, cn, dn, am)(u, k)` for `|k| > 1`; `rm` is `md.reciprocal()` and `big_k1`
-/// supplies `K(1/k)` as a double-double.
+/// `(sn, cn, dn, am)(u, k)` for `|k| > 1`; `rm` is `md.reciprocal()`, `ser1` its
+/// [`Series`] and `big_k1` supplies `K(1/k)` as a double-double.
 #[inline]
 pub fn ellipj_reciprocal(
     u: f64,
     md: &Modulus,
     rm: &Modulus,
+    ser1: &Series,
     big_k1: impl FnOnce() -> (f64, f64),
 ) -> Result<Jacobi, EllipticError> {
     let (v, v_lo) = scaled(u, md.k)?;
-    let j = ellipj_lo(v, v_lo, rm, big_k1);
+    let j = ellipj_lo(v, v_lo, rm, ser1, big_k1);
     let sn = j.sn / md.k;
     Ok(Jacobi {
         sn,
@@ -351,7 +409,12 @@ pub fn ellipj_reciprocal(
 
 /// `eps(u, k)` for `|k| <= 1`, with `((K_hi, K_lo), E(k))` supplied lazily.
 #[inline]
-pub fn epsilon_with(u: f64, md: &Modulus, big_ke: impl FnOnce() -> ((f64, f64), f64)) -> f64 {
+pub fn epsilon_with(
+    u: f64,
+    md: &Modulus,
+    ser: &Series,
+    big_ke: impl FnOnce() -> ((f64, f64), f64),
+) -> f64 {
     if md.m == 0.0 {
         return u;
     }
@@ -359,7 +422,7 @@ pub fn epsilon_with(u: f64, md: &Modulus, big_ke: impl FnOnce() -> ((f64, f64), 
         return u.tanh();
     }
     let mut ee = f64::NAN;
-    let q = quarter(u, 0.0, md, || {
+    let q = quarter(u, 0.0, md, ser, || {
         let (kk, e) = big_ke();
         ee = e;
         kk
@@ -390,11 +453,12 @@ pub fn epsilon_reciprocal(
     u: f64,
     md: &Modulus,
     rm: &Modulus,
+    ser1: &Series,
     big_kb1: impl FnOnce() -> ((f64, f64), f64),
 ) -> Result<f64, EllipticError> {
     let (v, v_lo) = scaled(u, md.k)?;
     let mut bb = f64::NAN;
-    let q = quarter(v, v_lo, rm, || {
+    let q = quarter(v, v_lo, rm, ser1, || {
         let (kk, b) = big_kb1();
         bb = b;
         kk

@@ -51,7 +51,7 @@ pub use carlson::{rf, rf_lanes, rf_rd, rf_rd_lanes};
 pub use error::EllipticError;
 pub use jacobi::{
     ellipj, ellipj_reciprocal, ellipj_with, epsilon_reciprocal, epsilon_with, jacobi_epsilon,
-    Jacobi,
+    Jacobi, Series,
 };
 pub use legendre::{e_with, ellipeinc, ellipf, f_with, EPlan, FPlan};
 pub use modulus::{ellipe, ellipk, Modulus};
