@@ -44,6 +44,53 @@ fn main() {
             t0.elapsed().as_nanos() as f64 / n as f64
         );
     }
+    {
+        let md = snaprs_elliptic::Modulus::new(0.8).unwrap();
+        t("FPlan::new", &|x| {
+            snaprs_elliptic::FPlan::new((x - 0.5) * 6.0, &md).unwrap().y
+        });
+        // count R_F duplication steps for typical F arguments
+    }
+    {
+        let t0 = Instant::now();
+        let mut acc = 0.0;
+        for c in xs.chunks_exact(4) {
+            let mds =
+                [0, 1, 2, 3].map(|i| Some(snaprs_elliptic::Modulus::new(black_box(c[i])).unwrap()));
+            let r = snaprs_elliptic::complete_k_dd_lanes(mds);
+            acc += r[0].0 + r[1].0 + r[2].0 + r[3].0;
+        }
+        black_box(acc);
+        println!(
+            "{:<20} {:6.1} ns",
+            "K dd lanes4",
+            t0.elapsed().as_nanos() as f64 / n as f64
+        );
+    }
+    {
+        let u: Vec<f64> = xs.iter().map(|x| (x - 0.5) * 20.0).collect();
+        let (mut a, mut b, mut c, mut d) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        for (name, k) in [
+            ("J batch shared", vec![0.8]),
+            ("J batch per-pt", xs.clone()),
+        ] {
+            let t0 = Instant::now();
+            snaprs_elliptic::batch::ellipj_batch(&u, &k, [&mut a, &mut b, &mut c, &mut d], 1)
+                .unwrap();
+            println!(
+                "{name:<20} {:6.1} ns",
+                t0.elapsed().as_nanos() as f64 / n as f64
+            );
+        }
+        let t0 = Instant::now();
+        snaprs_elliptic::batch::jacobi_epsilon_batch(&u, &[0.8], &mut a, 1).unwrap();
+        println!(
+            "{:<20} {:6.1} ns",
+            "eps batch shared",
+            t0.elapsed().as_nanos() as f64 / n as f64
+        );
+        t("atan2", &|x| x.atan2(0.7 - x));
+    }
     t("sin_cos", &|x| {
         let (s, c) = (x * 1.5).sin_cos();
         s + c

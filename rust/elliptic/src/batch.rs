@@ -6,11 +6,12 @@
 use crate::carlson::{rf_lanes, rf_rd_lanes};
 use crate::error::EllipticError;
 use crate::jacobi::{
-    ellipj_reciprocal, ellipj_with, epsilon_reciprocal, epsilon_with, Jacobi, Series,
+    assemble, circular, duplicate_lanes, eps_assemble, eps_reciprocal_assemble, from_reciprocal,
+    hyperbolic, scaled, Quarter, Reduction, Series,
 };
 use crate::legendre::{EPlan, FPlan};
-use crate::modulus::{ordinary, Modulus};
-use snaprs_parallel::{fill, fill_chunks, fill_multi};
+use crate::modulus::{complete_k_dd_lanes, ordinary, Modulus};
+use snaprs_parallel::{fill, fill_chunks, fill_chunks_multi};
 use std::sync::OnceLock;
 
 /// A failed batch: the first failing index and why.
@@ -97,22 +98,25 @@ fn run<T: Send>(
 /// Points evaluated together on parallel Carlson lanes ([`crate::rf_lanes`]).
 const LANES: usize = 4;
 
+/// Plans of one group of `LANES` points (`None`: failed or past the end of the chunk).
+type Group<P> = [Option<(P, Modulus)>; LANES];
+
 /// One chunk of a Legendre-integral batch, `LANES` points at a time: `plan(i)` reduces
 /// point `i` (or fails), `args` gives its Carlson arguments (`None`: not needed), `carlson`
-/// evaluates `LANES` argument triples at once and `finish` assembles each value. Lanes are
-/// bitwise independent, so every value equals the one-point evaluation.
+/// evaluates `LANES` argument triples at once and `finish` assembles the group's values.
+/// Lanes are bitwise independent, so every value equals the one-point evaluation.
 fn lanes_chunk<P: Copy>(
     start: usize,
     slots: &mut [f64],
     plan: impl Fn(usize) -> Result<(P, Modulus), EllipticError>,
     args: impl Fn(&P) -> Option<(f64, f64, f64)>,
     carlson: impl Fn([f64; LANES], [f64; LANES], [f64; LANES]) -> ([f64; LANES], [f64; LANES]),
-    finish: impl Fn(&P, &Modulus, f64, f64) -> f64,
+    finish: impl Fn(&Group<P>, [f64; LANES], [f64; LANES], &mut [f64]),
 ) -> Option<BatchError> {
     let mut first = None;
     for (g, group) in slots.chunks_mut(LANES).enumerate() {
         let base = start + g * LANES;
-        let mut plans = [None; LANES];
+        let mut plans: Group<P> = [None; LANES];
         let (mut x, mut y, mut z) = ([1.0; LANES], [1.0; LANES], [1.0; LANES]);
         for (l, p) in plans.iter_mut().enumerate().take(group.len()) {
             match plan(base + l) {
@@ -130,11 +134,7 @@ fn lanes_chunk<P: Copy>(
             }
         }
         let (f, d) = carlson(x, y, z);
-        for (l, slot) in group.iter_mut().enumerate() {
-            if let Some((pl, md)) = &plans[l] {
-                *slot = finish(pl, md, f[l], d[l]);
-            }
-        }
+        finish(&plans, f, d, group);
     }
     first
 }
@@ -175,9 +175,19 @@ pub fn ellipf_batch(
             },
             |pl: &FPlan| pl.needs_carlson().then_some((pl.x, pl.y, 1.0)),
             |x, y, z| (rf_lanes(x, y, z), [0.0; LANES]),
-            |pl, md, f, _| match &shared {
-                Some(sh) => pl.finish(f, || sh.big_kdd()),
-                None => pl.finish(f, || md.complete_k_dd()),
+            |plans, f, _, out| {
+                // K(k) for the lanes past pi/2: shared, or on lanes for per-point moduli
+                let kk = match &shared {
+                    Some(sh) => [sh.big_kdd(); LANES],
+                    None => complete_k_dd_lanes(
+                        plans.map(|p| p.filter(|(pl, _)| pl.needs_k()).map(|(_, md)| md)),
+                    ),
+                };
+                for (l, slot) in out.iter_mut().enumerate() {
+                    if let Some((pl, _)) = &plans[l] {
+                        *slot = pl.finish(f[l], || kk[l]);
+                    }
+                }
             },
         )
     })
@@ -203,9 +213,15 @@ pub fn ellipeinc_batch(
             },
             |pl: &EPlan| pl.needs_carlson().then_some((pl.x, pl.y, pl.z)),
             rf_rd_lanes,
-            |pl, md, f, d| match &shared {
-                Some(sh) => pl.finish(f, d, || sh.big_ke().1),
-                None => pl.finish(f, d, || md.complete_ke().1),
+            |plans, f, d, out| {
+                for (l, slot) in out.iter_mut().enumerate() {
+                    if let Some((pl, md)) = &plans[l] {
+                        *slot = match &shared {
+                            Some(sh) => pl.finish(f[l], d[l], || sh.big_ke().1),
+                            None => pl.finish(f[l], d[l], || md.complete_ke().1),
+                        };
+                    }
+                }
             },
         )
     })
@@ -245,6 +261,113 @@ pub fn ellipe_batch(k: &[f64], out: &mut [f64], threads: usize) -> Result<(), Ba
     )
 }
 
+/// One point of a Jacobi batch after its checks: the argument `v` (`= k u` for `k > 1`,
+/// with the rounding of the product in `v_lo`) and the modulus `wm` the duplication uses
+/// (`k`, or `1/k` for `k > 1`).
+#[derive(Debug, Clone, Copy)]
+struct JLane {
+    u: f64,
+    v: f64,
+    v_lo: f64,
+    md: Modulus,
+    wm: Modulus,
+}
+
+impl JLane {
+    fn new(
+        u: &[f64],
+        k: &[f64],
+        shared: &Option<Shared>,
+        i: usize,
+    ) -> Result<JLane, EllipticError> {
+        let ui = finite_at("u", u[i])?;
+        let md = modulus_at(k, shared, i)?;
+        if md.is_ordinary() {
+            return Ok(JLane {
+                u: ui,
+                v: ui,
+                v_lo: 0.0,
+                md,
+                wm: md,
+            });
+        }
+        let (v, v_lo) = scaled(ui, md.k)?;
+        let wm = shared.as_ref().map_or_else(|| md.reciprocal(), |sh| sh.rm);
+        Ok(JLane {
+            u: ui,
+            v,
+            v_lo,
+            md,
+            wm,
+        })
+    }
+
+    /// Whether the functions come from the duplication rather than the closed forms at
+    /// `k = 0` and `k = 1`, exactly as the one-point functions decide: the Jacobi epsilon
+    /// for `k > 1` always duplicates (`for_epsilon`).
+    fn elliptic(&self, for_epsilon: bool) -> bool {
+        (for_epsilon && !self.md.is_ordinary()) || (self.wm.m != 0.0 && self.wm.kc2 != 0.0)
+    }
+}
+
+/// Evaluates one chunk of a Jacobi batch `LANES` points at a time: the reductions, then the
+/// duplications of a group side by side ([`duplicate_lanes`]), then `emit(j, lane, q)` for
+/// each point (`q`: the functions at the reduced point, `None` for the closed forms).
+fn jacobi_chunk(
+    u: &[f64],
+    k: &[f64],
+    shared: &Option<Shared>,
+    for_epsilon: bool,
+    start: usize,
+    len: usize,
+    mut emit: impl FnMut(usize, &JLane, Option<&Quarter>),
+) -> Option<BatchError> {
+    let mut first = None;
+    let dummy = Series::new(&Modulus::new(0.0).unwrap_or_else(|_| unreachable!()));
+    for g0 in (0..len).step_by(LANES) {
+        let m = (len - g0).min(LANES);
+        let mut lanes: [Option<JLane>; LANES] = [None; LANES];
+        for (l, lane) in lanes.iter_mut().enumerate().take(m) {
+            let i = start + g0 + l;
+            match JLane::new(u, k, shared, i) {
+                Ok(x) => *lane = Some(x),
+                Err(e) => {
+                    if first.is_none() {
+                        first = Some((i, e));
+                    }
+                }
+            }
+        }
+        let ell = lanes.map(|l| l.filter(|x| x.elliptic(for_epsilon)));
+        let needs_k = ell.map(|l| l.filter(|x| Reduction::needs_k(x.v)));
+        let kk = match shared {
+            Some(sh) => needs_k.map(|l| l.map_or((f64::INFINITY, 0.0), |_| sh.big_kdd())),
+            None => complete_k_dd_lanes(needs_k.map(|l| l.map(|x| x.wm))),
+        };
+        let per_point: [Option<Series>; LANES] = match shared {
+            Some(_) => [None; LANES],
+            None => ell.map(|l| l.map(|x| Series::new(&x.wm))),
+        };
+        let reds: [Reduction; LANES] = std::array::from_fn(|l| match ell[l] {
+            Some(x) => Reduction::new(x.v, x.v_lo, kk[l]),
+            None => Reduction::new(0.0, 0.0, (f64::INFINITY, 0.0)),
+        });
+        let sers: [&Series; LANES] = std::array::from_fn(|l| match (shared, &per_point[l]) {
+            (Some(sh), _) if ell[l].is_some() => &sh.series,
+            (_, Some(ser)) => ser,
+            _ => &dummy,
+        });
+        let dups = duplicate_lanes(reds.map(|r| r.t), sers);
+        for l in 0..m {
+            if let Some(lane) = &lanes[l] {
+                let q = ell[l].map(|x| reds[l].quarter(&x.wm, dups[l]));
+                emit(g0 + l, lane, q.as_ref());
+            }
+        }
+    }
+    first
+}
+
 /// `(sn, cn, dn, am)(u[i], k[i])` into four output slices `[sn, cn, dn, am]`.
 pub fn ellipj_batch(
     u: &[f64],
@@ -253,20 +376,22 @@ pub fn ellipj_batch(
     threads: usize,
 ) -> Result<(), BatchError> {
     check_len(u, k, outs[0].len())?;
-    let four = |j: Jacobi| [j.sn, j.cn, j.dn, j.am];
-    if k.len() == 1 && u.len() > 1 {
-        let sh = Shared::new(k[0]).map_err(|e| (0, e))?;
-        fill_multi(outs, threads, |i| {
-            let u = finite_at("u", u[i])?;
-            if sh.md.is_ordinary() {
-                Ok(four(ellipj_with(u, &sh.md, &sh.series, || sh.big_kdd())))
+    let shared = shared_for(u, k)?;
+    fill_chunks_multi(outs, threads, |start, [sn, cn, dn, am]| {
+        jacobi_chunk(u, k, &shared, false, start, sn.len(), |j, lane, q| {
+            let r = match q {
+                Some(q) => assemble(lane.v, q),
+                None if lane.wm.m == 0.0 => circular(lane.v),
+                None => hyperbolic(lane.v),
+            };
+            let r = if lane.md.is_ordinary() {
+                r
             } else {
-                ellipj_reciprocal(u, &sh.md, &sh.rm, &sh.series, || sh.big_kdd()).map(four)
-            }
+                from_reciprocal(lane.md.k, r)
+            };
+            (sn[j], cn[j], dn[j], am[j]) = (r.sn, r.cn, r.dn, r.am);
         })
-    } else {
-        fill_multi(outs, threads, |i| crate::ellipj(u[i], k[i]).map(four))
-    }
+    })
 }
 
 /// `out[i] = eps(u[i], k[i])`.
@@ -276,16 +401,32 @@ pub fn jacobi_epsilon_batch(
     out: &mut [f64],
     threads: usize,
 ) -> Result<(), BatchError> {
-    run(u, k, out, threads, "u", crate::jacobi_epsilon, |u, sh| {
-        if sh.md.is_ordinary() {
-            Ok(epsilon_with(u, &sh.md, &sh.series, || {
-                (sh.big_kdd(), sh.big_ke().1)
-            }))
-        } else {
-            epsilon_reciprocal(u, &sh.md, &sh.rm, &sh.series, || {
-                (sh.big_kdd(), sh.big_b1())
-            })
-        }
+    check_len(u, k, out.len())?;
+    let shared = shared_for(u, k)?;
+    fill_chunks(out, threads, |start, slots| {
+        let len = slots.len();
+        jacobi_chunk(u, k, &shared, true, start, len, |j, lane, q| {
+            slots[j] = match (q, lane.md.is_ordinary()) {
+                (None, _) if lane.md.m == 0.0 => lane.u,
+                (None, _) => lane.u.tanh(),
+                (Some(q), true) => {
+                    let ee = match (&shared, q.n != 0.0) {
+                        (_, false) => f64::NAN,
+                        (Some(sh), true) => sh.big_ke().1,
+                        (None, true) => lane.md.complete_ke().1,
+                    };
+                    eps_assemble(lane.u, q, &lane.md, ee)
+                }
+                (Some(q), false) => {
+                    let bb = match (&shared, q.n != 0.0) {
+                        (_, false) => f64::NAN,
+                        (Some(sh), true) => sh.big_b1(),
+                        (None, true) => lane.wm.complete_b(),
+                    };
+                    eps_reciprocal_assemble(lane.v, q, &lane.wm, bb, lane.md.k)
+                }
+            };
+        })
     })
 }
 
@@ -306,6 +447,84 @@ mod tests {
             assert!(
                 a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()),
                 "k={kv}"
+            );
+        }
+    }
+
+    #[test]
+    fn every_batch_path_equals_the_one_point_functions_bitwise() {
+        // moduli hitting every branch: circular, hyperbolic, k > 1 (also huge), near 1
+        let special = [
+            0.0,
+            1e-300,
+            0.3,
+            0.999_999,
+            1.0 - 1e-15,
+            1.0,
+            1.0 + 1e-12,
+            2.5,
+            1e200,
+        ];
+        let n = 5000;
+        let mut u = Vec::with_capacity(n);
+        let mut k = Vec::with_capacity(n);
+        for i in 0..n {
+            let x = ((i as f64) * 0.618_033_988_749_894_8).fract();
+            u.push((x - 0.5) * [1e-8, 1.0, 30.0, 3e4][i % 4]);
+            k.push(special[i % special.len()]);
+        }
+        let mut outs = [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+        let [a, b, c, d] = &mut outs;
+        ellipj_batch(&u, &k, [a, b, c, d], 1).unwrap();
+        let mut eps = vec![0.0; n];
+        jacobi_epsilon_batch(&u, &k, &mut eps, 1).unwrap();
+        for i in 0..n {
+            let j = crate::ellipj(u[i], k[i]).unwrap();
+            let got = [outs[0][i], outs[1][i], outs[2][i], outs[3][i]];
+            assert_eq!(
+                got.map(f64::to_bits),
+                [j.sn, j.cn, j.dn, j.am].map(f64::to_bits),
+                "{i}"
+            );
+            let e = crate::jacobi_epsilon(u[i], k[i]).unwrap();
+            assert_eq!(
+                eps[i].to_bits(),
+                e.to_bits(),
+                "eps {i}: u={} k={}",
+                u[i],
+                k[i]
+            );
+        }
+        // the Legendre integrals, on their domains
+        let phi: Vec<f64> = u
+            .iter()
+            .zip(&k)
+            .map(|(p, kk)| {
+                if *kk > 1.0 {
+                    p.clamp(-0.3, 0.3) * 1e-3
+                } else {
+                    *p
+                }
+            })
+            .collect();
+        let mut f = vec![0.0; n];
+        let mut e = vec![0.0; n];
+        let kf: Vec<f64> = k
+            .iter()
+            .map(|kk| if *kk == 1.0 { 0.5 } else { *kk })
+            .collect();
+        ellipf_batch(&phi, &kf, &mut f, 1).unwrap();
+        ellipeinc_batch(&phi, &k, &mut e, 1).unwrap();
+        for i in 0..n {
+            assert_eq!(
+                f[i].to_bits(),
+                crate::ellipf(phi[i], kf[i]).unwrap().to_bits(),
+                "F {i}"
+            );
+            assert_eq!(
+                e[i].to_bits(),
+                crate::ellipeinc(phi[i], k[i]).unwrap().to_bits(),
+                "E {i}"
             );
         }
     }

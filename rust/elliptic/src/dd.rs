@@ -91,33 +91,51 @@ pub const PI: Dd = Dd {
 /// exactly (two-sum, FMA residuals) and propagated to first order alongside; the
 /// corrections are off the critical path, so this costs about one double AGM. The
 /// neglected second-order terms are ~1e-32 relative.
-pub fn complete_k_dd(kc2: Dd) -> Dd {
-    let mut a = 1.0;
-    let mut da = 0.0;
-    let mut b = kc2.hi.sqrt();
-    let mut db = (b.mul_add(-b, kc2.hi) + kc2.lo) / (2.0 * b);
+///
+/// `L` independent lanes run together; each lane is bitwise equal to a one-lane call (a
+/// converged lane stops updating): the lanes only share the processor's pipelines.
+pub fn complete_k_dd_lanes<const L: usize>(kc2: [Dd; L]) -> [Dd; L] {
+    let mut a = [1.0; L];
+    let mut da = [0.0; L];
+    let mut b = [0.0; L];
+    let mut db = [0.0; L];
+    for l in 0..L {
+        b[l] = kc2[l].hi.sqrt();
+        db[l] = (b[l].mul_add(-b[l], kc2[l].hi) + kc2[l].lo) / (2.0 * b[l]);
+    }
+    let mut running = [true; L];
     for _ in 0..64 {
-        let diff = (a - b) + (da - db);
-        let sum = two_sum(a, b);
-        // the next mean differs from (a + b)/2 by (a - b)^2 / (16 a): below 1e-35 a here
-        let done = diff.abs() <= 1e-17 * a;
-        let next_a = 0.5 * sum.hi;
-        let next_da = 0.5 * (sum.lo + da + db);
-        if done {
-            a = next_a;
-            da = next_da;
+        if !running.contains(&true) {
             break;
         }
-        let p = a * b;
-        let pe = a.mul_add(b, -p);
-        let g = p.sqrt();
-        let residual = (g.mul_add(-g, p) + pe) / (2.0 * g);
-        db = residual + 0.5 * g * (da / a + db / b);
-        b = g;
-        a = next_a;
-        da = next_da;
+        for l in 0..L {
+            let diff = (a[l] - b[l]) + (da[l] - db[l]);
+            let sum = two_sum(a[l], b[l]);
+            // the next mean differs from (a + b)/2 by (a - b)^2 / (16 a): below 1e-35 a
+            let done = diff.abs() <= 1e-17 * a[l];
+            let next_a = 0.5 * sum.hi;
+            let next_da = 0.5 * (sum.lo + da[l] + db[l]);
+            let p = a[l] * b[l];
+            let pe = a[l].mul_add(b[l], -p);
+            let g = p.sqrt();
+            // sqrt((a + da)(b + db)) = g + (residual of g^2 = ab + (b da + a db)) / (2 g)
+            let next_db = ((g.mul_add(-g, p) + pe) + (da[l] * b[l] + db[l] * a[l])) / (2.0 * g);
+            if running[l] {
+                if !done {
+                    b[l] = g;
+                    db[l] = next_db;
+                }
+                a[l] = next_a;
+                da[l] = next_da;
+                running[l] = !done;
+            }
+        }
     }
-    PI.div(quick_two_sum(a, da).scale(2.0))
+    let mut out = [PI; L];
+    for l in 0..L {
+        out[l] = PI.div(quick_two_sum(a[l], da[l]).scale(2.0));
+    }
+    out
 }
 
 #[cfg(test)]
@@ -148,7 +166,7 @@ mod tests {
             ),
         ];
         for (kc2, hi, lo) in cases {
-            let k = complete_k_dd(kc2);
+            let k = complete_k_dd_lanes([kc2])[0];
             assert_eq!(k.hi, hi);
             assert!((k.lo - lo).abs() < 1e-31 * hi, "{kc2:?}: {} vs {lo}", k.lo);
         }

@@ -203,57 +203,83 @@ impl Series {
     }
 }
 
-/// `(sn, cn, dn)(t)` for `0 <= t <= K/2`, `m = k^2 <= 1`.
+/// `(sn, cn, dn)(t)` for `0 <= t <= K/2` (`m = k^2 <= 1`), on `L` independent lanes,
+/// each with its own modulus. A lane performs exactly the operations of a one-lane call
+/// (lanes that have finished their doublings, or not yet switched mode, keep their
+/// values), so results are bitwise independent of the other lanes.
 #[inline]
-fn duplicate(t: f64, ser: &Series) -> (f64, f64, f64) {
-    let (m, kc2) = (ser.m, ser.kc2);
-    let mut u = t;
-    let mut n = 0u32;
-    while u > SERIES_MAX {
-        u *= 0.5;
-        n += 1;
+pub(crate) fn duplicate_lanes<const L: usize>(
+    t: [f64; L],
+    ser: [&Series; L],
+) -> [(f64, f64, f64); L] {
+    let mut n = [0u32; L];
+    let (mut s, mut a, mut b) = ([0.0; L], [0.0; L], [0.0; L]);
+    for l in 0..L {
+        let mut u = t[l];
+        while u > SERIES_MAX {
+            u *= 0.5;
+            n[l] += 1;
+        }
+        (s[l], a[l], b[l]) = ser[l].eval(u);
     }
-    let (mut s, mut a, mut b) = ser.eval(u);
-    let mut i = 0;
-    // doublings on (sn, 1 - cn, 1 - dn), with 1 - cn dn = a + b - ab and
-    // 1 - m sn^4 = cn^2 + sn^2 dn^2: sn(2u) = 2 sn (1 + (w - t) / (1 - w)) rounds once
-    while i < n && a <= SWITCH {
-        let s2 = s * s;
-        let t1 = a + b - a * b;
-        let w = m * s2 * s2;
-        let den = 1.0 / (1.0 - w);
-        let c = 1.0 - a;
-        let d = 1.0 - b;
-        let two_s = 2.0 * s;
-        let s2den = 2.0 * s2 * den;
-        a = s2den * d * d;
-        b = s2den * m * c * c;
-        s = two_s.mul_add((w - t1) * den, two_s);
-        i += 1;
+    let steps = n.iter().copied().max().unwrap_or(0);
+    let (mut c, mut d) = ([0.0; L], [0.0; L]);
+    let mut complementary = [true; L];
+    for i in 0..steps {
+        for l in 0..L {
+            if i >= n[l] {
+                continue;
+            }
+            let (m, kc2) = (ser[l].m, ser[l].kc2);
+            if complementary[l] && a[l] <= SWITCH {
+                // doublings on (sn, 1 - cn, 1 - dn), with 1 - cn dn = a + b - ab and
+                // 1 - m sn^4 = cn^2 + sn^2 dn^2: sn(2u) = 2 sn (1 + (w - t)/(1 - w))
+                // rounds once
+                let s2 = s[l] * s[l];
+                let t1 = a[l] + b[l] - a[l] * b[l];
+                let w = m * s2 * s2;
+                let den = 1.0 / (1.0 - w);
+                let cc = 1.0 - a[l];
+                let dd = 1.0 - b[l];
+                let two_s = 2.0 * s[l];
+                let s2den = 2.0 * s2 * den;
+                a[l] = s2den * dd * dd;
+                b[l] = s2den * m * cc * cc;
+                s[l] = two_s.mul_add((w - t1) * den, two_s);
+            } else {
+                if complementary[l] {
+                    (c[l], d[l]) = (1.0 - a[l], 1.0 - b[l]);
+                    complementary[l] = false;
+                }
+                // doublings on (sn, cn, dn): every numerator is a sum of non-negative terms
+                let s2 = s[l] * s[l];
+                let c2 = c[l] * c[l];
+                let d2 = d[l] * d[l];
+                let den = 1.0 / s2.mul_add(d2, c2);
+                let sn = 2.0 * s[l] * c[l] * d[l] * den;
+                c[l] = (m * c2).mul_add(c2, kc2 * (2.0 * c2 - 1.0)) * den;
+                d[l] = kc2.mul_add(s2, c2 * d2) * den;
+                s[l] = sn;
+            }
+        }
     }
-    let (mut c, mut d) = (1.0 - a, 1.0 - b);
-    // doublings on (sn, cn, dn): every numerator is a sum of non-negative terms
-    while i < n {
-        let s2 = s * s;
-        let c2 = c * c;
-        let d2 = d * d;
-        let den = 1.0 / s2.mul_add(d2, c2);
-        let sn = 2.0 * s * c * d * den;
-        c = (m * c2).mul_add(c2, kc2 * (2.0 * c2 - 1.0)) * den;
-        d = kc2.mul_add(s2, c2 * d2) * den;
-        s = sn;
-        i += 1;
+    let mut out = [(0.0, 0.0, 0.0); L];
+    for l in 0..L {
+        if complementary[l] {
+            (c[l], d[l]) = (1.0 - a[l], 1.0 - b[l]);
+        }
+        out[l] = (s[l], c[l], d[l]);
     }
-    (s, c, d)
+    out
 }
 
 /// The argument reduced to `[0, K]` and the functions there.
 #[derive(Debug, Clone, Copy)]
-struct Quarter {
+pub(crate) struct Quarter {
     /// `sign(u) * sign(r)`: sign of `sn` and `am` before the half-period parity
     sign: f64,
     /// number of half periods `2K` removed
-    n: f64,
+    pub(crate) n: f64,
     /// `|r|`
     r: f64,
     s: f64,
@@ -263,8 +289,84 @@ struct Quarter {
     am: f64,
 }
 
-/// Reduces `u + u_lo` (with `u_lo` a tiny correction, 0 unless `u` is a rounded product)
-/// by multiples of `2K` and evaluates the functions at the reduced point.
+/// Step 1 of the method: `u + u_lo` (with `u_lo` a tiny correction, 0 unless `u` is a
+/// rounded product) reduced by multiples of `2K`, and the argument `t` of the duplication.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Reduction {
+    sign: f64,
+    n: f64,
+    r: f64,
+    /// `|r| > K/2`: the functions come from `t = K - |r|` (step 3)
+    reflect: bool,
+    /// the argument of the duplication
+    pub(crate) t: f64,
+}
+
+impl Reduction {
+    /// Whether the reduction needs `K` (`K >= pi/2`, so `|u| <= pi/4` needs none).
+    #[inline]
+    pub(crate) fn needs_k(u: f64) -> bool {
+        u.abs() > std::f64::consts::FRAC_PI_4
+    }
+
+    /// `kk = (K_hi, K_lo)`, ignored unless [`Reduction::needs_k`].
+    #[inline]
+    pub(crate) fn new(u: f64, u_lo: f64, kk: (f64, f64)) -> Reduction {
+        let su = if u < 0.0 { -1.0 } else { 1.0 };
+        let (au, alo) = (u.abs(), su * u_lo);
+        let (n, r, kk, kk_lo) = if Reduction::needs_k(u) {
+            let (kk, kk_lo) = kk;
+            let n = (au / (2.0 * kk)).round();
+            (
+                n,
+                ((-2.0 * n).mul_add(kk, au) - 2.0 * n * kk_lo) + alo,
+                kk,
+                kk_lo,
+            )
+        } else {
+            (0.0, au + alo, f64::INFINITY, 0.0)
+        };
+        let sign = if r < 0.0 { -su } else { su };
+        // |r| <= K up to the rounding of the reduction
+        let ar = r.abs().min(kk);
+        let reflect = ar > 0.5 * kk;
+        Reduction {
+            sign,
+            n,
+            r: ar,
+            reflect,
+            t: if reflect { (kk - ar) + kk_lo } else { ar },
+        }
+    }
+
+    /// `(sn, cn, dn, am)` at `|r|` from `(sn, cn, dn)(t)`.
+    #[inline]
+    pub(crate) fn quarter(&self, md: &Modulus, dup: (f64, f64, f64)) -> Quarter {
+        let (s, c, d, am) = if !self.reflect {
+            let (s, c, d) = dup;
+            (s, c, d, s.atan2(c))
+        } else {
+            let (st, ct, dt) = dup;
+            let kc = md.kc();
+            let inv = 1.0 / dt;
+            // sn = cd(t) = 1 - k'^2 sn^2(t) / (dn(t) (dn(t) + cn(t))): the correction is
+            // at most 1 - 1/sqrt(1 + k') < 0.3, so sn keeps full accuracy as it nears 1
+            let sn = 1.0 - md.kc2 * st * st * inv / (dt + ct);
+            (sn, kc * st * inv, kc * inv, ct.atan2(kc * st))
+        };
+        Quarter {
+            sign: self.sign,
+            n: self.n,
+            r: self.r,
+            s,
+            c,
+            d,
+            am,
+        }
+    }
+}
+
+/// Reduces `u + u_lo` by multiples of `2K` and evaluates the functions there.
 #[inline]
 fn quarter(
     u: f64,
@@ -273,46 +375,14 @@ fn quarter(
     ser: &Series,
     big_k: impl FnOnce() -> (f64, f64),
 ) -> Quarter {
-    let su = if u < 0.0 { -1.0 } else { 1.0 };
-    let (au, alo) = (u.abs(), su * u_lo);
-    // K >= pi/2: for |u| <= pi/4 no reduction (and no K) is needed
-    let reduced = au > std::f64::consts::FRAC_PI_4;
-    let (n, r, kk, kk_lo) = if reduced {
-        let (kk, kk_lo) = big_k();
-        let n = (au / (2.0 * kk)).round();
-        (
-            n,
-            ((-2.0 * n).mul_add(kk, au) - 2.0 * n * kk_lo) + alo,
-            kk,
-            kk_lo,
-        )
+    let kk = if Reduction::needs_k(u) {
+        big_k()
     } else {
-        (0.0, au + alo, f64::INFINITY, 0.0)
+        (f64::INFINITY, 0.0)
     };
-    let sign = if r < 0.0 { -su } else { su };
-    // |r| <= K up to the rounding of the reduction
-    let ar = r.abs().min(kk);
-    let (s, c, d, am) = if ar <= 0.5 * kk {
-        let (s, c, d) = duplicate(ar, ser);
-        (s, c, d, s.atan2(c))
-    } else {
-        let kc = md.kc();
-        let (st, ct, dt) = duplicate((kk - ar) + kk_lo, ser);
-        let inv = 1.0 / dt;
-        // sn = cd(t) = 1 - k'^2 sn^2(t) / (dn(t) (dn(t) + cn(t))): the correction is at
-        // most 1 - 1/sqrt(1 + k') < 0.3, so sn keeps full accuracy as it nears 1
-        let sn = 1.0 - md.kc2 * st * st * inv / (dt + ct);
-        (sn, kc * st * inv, kc * inv, ct.atan2(kc * st))
-    };
-    Quarter {
-        sign,
-        n,
-        r: ar,
-        s,
-        c,
-        d,
-        am,
-    }
+    let red = Reduction::new(u, u_lo, kk);
+    let [dup] = duplicate_lanes([red.t], [ser]);
+    red.quarter(md, dup)
 }
 
 /// `(sn, cn, dn, am)(u, k)` for `|k| <= 1`, with `K(k)` supplied lazily as a
@@ -336,18 +406,17 @@ fn ellipj_lo(
     big_k: impl FnOnce() -> (f64, f64),
 ) -> Jacobi {
     if md.m == 0.0 {
-        let (sn, cn) = u.sin_cos();
-        return Jacobi {
-            sn,
-            cn,
-            dn: 1.0,
-            am: u,
-        };
+        return circular(u);
     }
     if md.kc2 == 0.0 {
         return hyperbolic(u);
     }
-    let q = quarter(u, u_lo, md, ser, big_k);
+    assemble(u, &quarter(u, u_lo, md, ser, big_k))
+}
+
+/// `(sn, cn, dn, am)(u)` from the functions at the reduced point.
+#[inline]
+pub(crate) fn assemble(u: f64, q: &Quarter) -> Jacobi {
     let parity = if q.n % 2.0 != 0.0 { -1.0 } else { 1.0 };
     let su = if u < 0.0 { -1.0 } else { 1.0 };
     Jacobi {
@@ -358,9 +427,33 @@ fn ellipj_lo(
     }
 }
 
+/// The values at `u = k v` for `k > 1` from those at `(v, 1/k)` (DLMF 22.17.2-4).
+#[inline]
+pub(crate) fn from_reciprocal(k: f64, j: Jacobi) -> Jacobi {
+    let sn = j.sn / k;
+    Jacobi {
+        sn,
+        cn: j.dn,
+        dn: j.cn,
+        am: sn.atan2(j.dn),
+    }
+}
+
+/// `k = 0`: `sn = sin u`, `cn = cos u`, `dn = 1`, `am = u`.
+#[inline]
+pub(crate) fn circular(u: f64) -> Jacobi {
+    let (sn, cn) = u.sin_cos();
+    Jacobi {
+        sn,
+        cn,
+        dn: 1.0,
+        am: u,
+    }
+}
+
 /// `k = 1`: `sn = tanh u`, `cn = dn = sech u`, `am = gd u = atan(sinh u)`.
 #[inline]
-fn hyperbolic(u: f64) -> Jacobi {
+pub(crate) fn hyperbolic(u: f64) -> Jacobi {
     let a = u.abs();
     // sech u = 2 e^-|u| / (1 + e^-2|u|): no overflow of cosh for |u| > 710
     let e = (-a).exp();
@@ -375,7 +468,7 @@ fn hyperbolic(u: f64) -> Jacobi {
 
 /// Product `k u` as `hi + lo` exactly (or an error if it overflows).
 #[inline]
-fn scaled(u: f64, k: f64) -> Result<(f64, f64), EllipticError> {
+pub(crate) fn scaled(u: f64, k: f64) -> Result<(f64, f64), EllipticError> {
     let v = k * u;
     if !v.is_finite() {
         return Err(EllipticError::NotFinite {
@@ -397,14 +490,7 @@ pub fn ellipj_reciprocal(
     big_k1: impl FnOnce() -> (f64, f64),
 ) -> Result<Jacobi, EllipticError> {
     let (v, v_lo) = scaled(u, md.k)?;
-    let j = ellipj_lo(v, v_lo, rm, ser1, big_k1);
-    let sn = j.sn / md.k;
-    Ok(Jacobi {
-        sn,
-        cn: j.dn,
-        dn: j.cn,
-        am: sn.atan2(j.dn),
-    })
+    Ok(from_reciprocal(md.k, ellipj_lo(v, v_lo, rm, ser1, big_k1)))
 }
 
 /// `eps(u, k)` for `|k| <= 1`, with `((K_hi, K_lo), E(k))` supplied lazily.
@@ -427,6 +513,13 @@ pub fn epsilon_with(
         ee = e;
         kk
     });
+    eps_assemble(u, &q, md, ee)
+}
+
+/// `eps(u, k)`, `k < 1`, from the functions at the reduced point; `ee = E(k)` is used only
+/// if a reduction took place.
+#[inline]
+pub(crate) fn eps_assemble(u: f64, q: &Quarter, md: &Modulus, ee: f64) -> f64 {
     let er = if q.s == 0.0 {
         0.0
     } else if md.m * q.s * q.s <= SMALL_AMPLITUDE {
@@ -463,6 +556,13 @@ pub fn epsilon_reciprocal(
         bb = b;
         kk
     });
+    Ok(eps_reciprocal_assemble(v, &q, rm, bb, md.k))
+}
+
+/// `eps(u, k)`, `k > 1`, from the functions at the reduced point of `v = k u` with the
+/// reciprocal modulus `rm`; `bb = B(1/k)` is used only if a reduction took place.
+#[inline]
+pub(crate) fn eps_reciprocal_assemble(v: f64, q: &Quarter, rm: &Modulus, bb: f64, k: f64) -> f64 {
     // H(r) = int_0^r cn^2(t, 1/k) dt = (k1'^2 / 3) sn^3 R_D(cn^2, 1, dn^2) + sn cn / dn
     let h = if q.s == 0.0 {
         0.0
@@ -480,5 +580,5 @@ pub fn epsilon_reciprocal(
     } else {
         sv * (2.0 * q.n).mul_add(bb, sv * q.sign * h)
     };
-    Ok(total / md.k)
+    total / k
 }

@@ -128,6 +128,12 @@ impl FPlan {
         })
     }
 
+    /// Whether [`FPlan::finish`] calls for `K(k)` (`|phi| > pi/2`, `k < 1`).
+    #[inline]
+    pub fn needs_k(&self) -> bool {
+        self.n != 0.0 && self.kind != FKind::Infinite
+    }
+
     /// Whether [`FPlan::finish`] needs `R_F(x, y, 1)`.
     #[inline]
     pub fn needs_carlson(&self) -> bool {

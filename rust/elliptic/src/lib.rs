@@ -54,5 +54,5 @@ pub use jacobi::{
     Jacobi, Series,
 };
 pub use legendre::{e_with, ellipeinc, ellipf, f_with, EPlan, FPlan};
-pub use modulus::{ellipe, ellipk, Modulus};
+pub use modulus::{complete_k_dd_lanes, ellipe, ellipk, Modulus};
 pub use reduce::reduce_pi;

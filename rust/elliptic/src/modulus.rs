@@ -67,11 +67,7 @@ impl Modulus {
     /// `2 n K`, which must not carry `n` roundings of `K`.
     #[inline]
     pub fn complete_k_dd(&self) -> (f64, f64) {
-        let kk = crate::dd::complete_k_dd(Dd {
-            hi: self.kc2,
-            lo: self.kc2_lo,
-        });
-        (kk.hi, kk.lo)
+        complete_k_dd_lanes([Some(*self)])[0]
     }
 
     /// `K(k)` and `E(k)` together: `E = k'^2 K + (k^2 k'^2 / 3) R_D(0, 1, k'^2)`
@@ -95,6 +91,19 @@ impl Modulus {
         let (_, rd) = rf_rd(0.0, 1.0, self.kc2);
         self.kc2 / 3.0 * rd
     }
+}
+
+/// [`Modulus::complete_k_dd`] for up to `L` moduli at once (`None`: an unused lane),
+/// each lane bitwise equal to a single call.
+pub fn complete_k_dd_lanes<const L: usize>(mds: [Option<Modulus>; L]) -> [(f64, f64); L] {
+    let kc2 = mds.map(|md| match md {
+        Some(md) => Dd {
+            hi: md.kc2,
+            lo: md.kc2_lo,
+        },
+        None => Dd { hi: 1.0, lo: 0.0 },
+    });
+    crate::dd::complete_k_dd_lanes(kc2).map(|k| (k.hi, k.lo))
 }
 
 /// Complete integral of the first kind `K(k)`, `0 <= |k| <= 1`; `K(1) = +inf`.

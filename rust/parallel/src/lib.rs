@@ -96,31 +96,11 @@ where
     E: Send,
     F: Fn(usize) -> Result<[f64; N], E> + Sync,
 {
-    let len = outs.first().map_or(0, |o| o.len());
-    assert!(
-        outs.iter().all(|o| o.len() == len),
-        "outputs of unequal length"
-    );
-    // transpose: one entry per chunk, holding that chunk of every output
-    let mut per_array: Vec<std::vec::IntoIter<&mut [f64]>> = outs
-        .into_iter()
-        .map(|o| o.chunks_mut(CHUNK).collect::<Vec<_>>().into_iter())
-        .collect();
-    let n_chunks = len.div_ceil(CHUNK);
-    let chunks: Vec<(usize, Vec<&mut [f64]>)> = (0..n_chunks)
-        .map(|ci| {
-            (
-                ci,
-                per_array.iter_mut().filter_map(|it| it.next()).collect(),
-            )
-        })
-        .collect();
-    let chunk = |(ci, mut slots): (usize, Vec<&mut [f64]>)| -> Option<(usize, E)> {
+    fill_chunks_multi(outs, threads, |start, mut slots| {
         let mut first = None;
         let m = slots.first().map_or(0, |s| s.len());
         for j in 0..m {
-            let i = ci * CHUNK + j;
-            match f(i) {
+            match f(start + j) {
                 Ok(v) => {
                     for (slot, x) in slots.iter_mut().zip(v) {
                         slot[j] = x;
@@ -128,20 +108,47 @@ where
                 }
                 Err(e) => {
                     if first.is_none() {
-                        first = Some((i, e));
+                        first = Some((start + j, e));
                     }
                 }
             }
         }
         first
-    };
+    })
+}
+
+/// The chunk-level form of [`fill_multi`] (see [`fill_chunks`]): `chunk(start, slots)`
+/// fills the same range of every output.
+pub fn fill_chunks_multi<const N: usize, E, F>(
+    outs: [&mut [f64]; N],
+    threads: usize,
+    chunk: F,
+) -> Result<(), (usize, E)>
+where
+    E: Send,
+    F: Fn(usize, [&mut [f64]; N]) -> Option<(usize, E)> + Sync,
+{
+    let len = outs.first().map_or(0, |o| o.len());
+    assert!(
+        outs.iter().all(|o| o.len() == len),
+        "outputs of unequal length"
+    );
+    // transpose: one entry per chunk, holding that chunk of every output
+    let mut per_array = outs.map(|o| o.chunks_mut(CHUNK));
+    let chunks: Vec<(usize, [&mut [f64]; N])> = (0..len.div_ceil(CHUNK))
+        .map(|ci| {
+            let slots = std::array::from_fn(|a| per_array[a].next().unwrap_or_default());
+            (ci, slots)
+        })
+        .collect();
+    let run = |(ci, slots): (usize, [&mut [f64]; N])| chunk(ci * CHUNK, slots);
     let first = if threads <= 1 || len < PARALLEL_MIN {
-        chunks.into_iter().filter_map(chunk).next()
+        chunks.into_iter().filter_map(run).next()
     } else {
         with_pool(threads, || {
             chunks
                 .into_par_iter()
-                .filter_map(chunk)
+                .filter_map(run)
                 .min_by_key(|(i, _)| *i)
         })
     };
