@@ -25,6 +25,7 @@
 //! wrong once `|u| > K(1/k)/k`. The rounding of `k u` is carried as a second term.
 //! `k = 1`: `sn = tanh`, `cn = dn = sech` (no overflow for large `|u|`), `am = gd`.
 
+use crate::angle::atan2_first_quadrant;
 use crate::carlson::rf_rd;
 use crate::error::{finite, EllipticError};
 use crate::legendre::SMALL_AMPLITUDE;
@@ -344,7 +345,7 @@ impl Reduction {
     pub(crate) fn quarter(&self, md: &Modulus, dup: (f64, f64, f64)) -> Quarter {
         let (s, c, d, am) = if !self.reflect {
             let (s, c, d) = dup;
-            (s, c, d, s.atan2(c))
+            (s, c, d, atan2_first_quadrant(s, c))
         } else {
             let (st, ct, dt) = dup;
             let kc = md.kc();
@@ -352,7 +353,12 @@ impl Reduction {
             // sn = cd(t) = 1 - k'^2 sn^2(t) / (dn(t) (dn(t) + cn(t))): the correction is
             // at most 1 - 1/sqrt(1 + k') < 0.3, so sn keeps full accuracy as it nears 1
             let sn = 1.0 - md.kc2 * st * st * inv / (dt + ct);
-            (sn, kc * st * inv, kc * inv, ct.atan2(kc * st))
+            (
+                sn,
+                kc * st * inv,
+                kc * inv,
+                atan2_first_quadrant(ct, kc * st),
+            )
         };
         Quarter {
             sign: self.sign,
@@ -435,7 +441,7 @@ pub(crate) fn from_reciprocal(k: f64, j: Jacobi) -> Jacobi {
         sn,
         cn: j.dn,
         dn: j.cn,
-        am: sn.atan2(j.dn),
+        am: sn.signum() * atan2_first_quadrant(sn.abs(), j.dn),
     }
 }
 

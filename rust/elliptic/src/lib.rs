@@ -38,6 +38,7 @@
 //! `tests/accuracy.rs`. Errors are typed ([`EllipticError`]); nothing panics.
 
 pub mod accuracy;
+mod angle;
 pub mod batch;
 mod carlson;
 mod dd;
