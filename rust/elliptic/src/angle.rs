@@ -27,7 +27,7 @@ const PIO2_LO: f64 = 6.123_233_995_736_766e-17;
 pub fn atan2_first_quadrant(y: f64, x: f64) -> f64 {
     let flip = y > x;
     let (num, den) = if flip { (x, y) } else { (y, x) };
-    let j = (8.0 * num / den).round();
+    let j = (8.0 * num / den).round_ties_even();
     let cj = 0.125 * j;
     let v = (-cj).mul_add(den, num) / cj.mul_add(num, den);
     let z = v * v;

@@ -317,7 +317,7 @@ impl Reduction {
         let (au, alo) = (u.abs(), su * u_lo);
         let (n, r, kk, kk_lo) = if Reduction::needs_k(u) {
             let (kk, kk_lo) = kk;
-            let n = (au / (2.0 * kk)).round();
+            let n = (au / (2.0 * kk)).round_ties_even();
             (
                 n,
                 ((-2.0 * n).mul_add(kk, au) - 2.0 * n * kk_lo) + alo,

@@ -47,6 +47,7 @@ mod jacobi;
 mod legendre;
 mod modulus;
 mod reduce;
+mod trig;
 
 pub use carlson::{rf, rf_lanes, rf_rd, rf_rd_lanes};
 pub use error::EllipticError;

@@ -4,7 +4,11 @@
 //! reduced amplitude `r = phi - n pi` is never formed by subtraction: its sine and cosine
 //! are `(-1)^n sin(phi)` and `(-1)^n cos(phi)`, and libm evaluates those correctly for
 //! every double (with its own exact reduction), so amplitudes of thousands of turns and
-//! amplitudes within 1e-16 of `(j + 1/2) pi` keep full relative accuracy.
+//! amplitudes within 1e-16 of `(j + 1/2) pi` keep full relative accuracy. Below
+//! `|phi| < 1.6e6` a faster reduction by `pi/2` in double-double with fdlibm's kernels
+//! ([`crate::trig`]) gives the same accuracy.
+
+use crate::trig::{cos_kernel, reduce_half_pi, sin_kernel, FAST_LIMIT};
 
 /// `pi` as a double-double: `PI_HI + PI_LO` carries ~107 bits.
 pub const PI_HI: f64 = std::f64::consts::PI;
@@ -27,8 +31,11 @@ pub struct Reduced {
 /// `cos r`.
 #[inline]
 pub fn reduce_pi(phi: f64) -> Reduced {
+    if phi.abs() < FAST_LIMIT {
+        return reduce_pi_fast(phi);
+    }
     let (mut sp, mut cp) = phi.sin_cos();
-    let mut n = (phi / PI_HI).round();
+    let mut n = (phi / PI_HI).round_ties_even();
     if n % 2.0 != 0.0 {
         sp = -sp;
         cp = -cp;
@@ -48,9 +55,52 @@ pub fn reduce_pi(phi: f64) -> Reduced {
     }
 }
 
+/// [`reduce_pi`] through the reduction by `pi/2` of [`crate::trig`] (`|phi| < FAST_LIMIT`).
+#[inline]
+fn reduce_pi_fast(phi: f64) -> Reduced {
+    let (j, y, y_lo) = reduce_half_pi(phi);
+    let (sy, cy) = (sin_kernel(y, y_lo), cos_kernel(y, y_lo));
+    // phi = j pi/2 + y: for even j, r = y; for odd j, r = y -+ pi/2 keeps |r| <= pi/2
+    let (n, sr, cr) = if (j as i64) & 1 == 0 {
+        (0.5 * j, sy, cy)
+    } else if y > 0.0 {
+        (0.5 * (j + 1.0), -cy, sy)
+    } else {
+        (0.5 * (j - 1.0), cy, (-sy).max(0.0))
+    };
+    Reduced {
+        n,
+        sign: if sr < 0.0 { -1.0 } else { 1.0 },
+        s: sr.abs(),
+        c: cr,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fast_and_libm_paths_agree() {
+        let mut worst: f64 = 0.0;
+        for i in 0..200_000 {
+            let f = ((i as f64) * 0.618_033_988_749_894_8).fract();
+            for scale in [1e-9, 3.0, 40.0, 3e3, 3e5] {
+                let phi = (f - 0.5) * scale;
+                let a = reduce_pi_fast(phi);
+                let (mut sp, mut cp) = phi.sin_cos();
+                if a.n % 2.0 != 0.0 {
+                    sp = -sp;
+                    cp = -cp;
+                }
+                let ulp = crate::accuracy::ulp;
+                worst = worst.max((a.sign * a.s - sp).abs() / ulp(sp));
+                worst = worst.max((a.c - cp).abs() / ulp(cp));
+                assert!(a.c >= 0.0 && (phi - a.n * PI_HI).abs() <= 1.6, "{phi}");
+            }
+        }
+        assert!(worst <= 1.0, "worst {worst} ulp");
+    }
 
     #[test]
     fn reduction_of_points_next_to_half_turns() {
