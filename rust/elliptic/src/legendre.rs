@@ -98,7 +98,12 @@ impl FPlan {
     /// Reduces `phi` (finite) and checks the real branch for `k > 1`.
     #[inline]
     pub fn new(phi: f64, md: &Modulus) -> Result<FPlan, EllipticError> {
-        let red = reduce_pi(phi);
+        FPlan::from_reduced(phi, reduce_pi(phi), md)
+    }
+
+    /// [`FPlan::new`] from the reduction of `phi` ([`crate::reduce_pi`], or its lanes form).
+    #[inline]
+    pub fn from_reduced(phi: f64, red: Reduced, md: &Modulus) -> Result<FPlan, EllipticError> {
         let c2 = red.c * red.c;
         if !md.is_ordinary() {
             let d2 = real_branch(phi, md, &red)?;
@@ -195,7 +200,12 @@ impl EPlan {
     /// Reduces `phi` (finite), checks the real branch for `k > 1`, picks the form of `E`.
     #[inline]
     pub fn new(phi: f64, md: &Modulus) -> Result<EPlan, EllipticError> {
-        let red = reduce_pi(phi);
+        EPlan::from_reduced(phi, reduce_pi(phi), md)
+    }
+
+    /// [`EPlan::new`] from the reduction of `phi`.
+    #[inline]
+    pub fn from_reduced(phi: f64, red: Reduced, md: &Modulus) -> Result<EPlan, EllipticError> {
         let (s, c) = (red.s, red.c);
         let c2 = c * c;
         let (d2, n) = if md.is_ordinary() {
