@@ -11,7 +11,6 @@ use crate::jacobi::{
 };
 use crate::legendre::{EPlan, FPlan};
 use crate::modulus::{complete_k_dd_lanes, ordinary, Modulus};
-use crate::reduce::{reduce_pi_lanes, Reduced};
 use snaprs_parallel::{fill, fill_chunks, fill_chunks_multi};
 use std::sync::OnceLock;
 
@@ -102,15 +101,14 @@ const LANES: usize = 4;
 /// Plans of one group of `LANES` points (`None`: failed or past the end of the chunk).
 type Group<P> = [Option<(P, Modulus)>; LANES];
 
-/// One chunk of a Legendre-integral batch, `LANES` points at a time: the amplitudes of a
-/// group are reduced together, `plan(i, reduced)` prepares point `i` (or fails), `args` gives its Carlson arguments (`None`: not needed), `carlson`
+/// One chunk of a Legendre-integral batch, `LANES` points at a time: `plan(i)` reduces
+/// point `i` (or fails), `args` gives its Carlson arguments (`None`: not needed), `carlson`
 /// evaluates `LANES` argument triples at once and `finish` assembles the group's values.
 /// Lanes are bitwise independent, so every value equals the one-point evaluation.
 fn lanes_chunk<P: Copy>(
-    phi: &[f64],
     start: usize,
     slots: &mut [f64],
-    plan: impl Fn(usize, Reduced) -> Result<(P, Modulus), EllipticError>,
+    plan: impl Fn(usize) -> Result<(P, Modulus), EllipticError>,
     args: impl Fn(&P) -> Option<(f64, f64, f64)>,
     carlson: impl Fn([f64; LANES], [f64; LANES], [f64; LANES]) -> ([f64; LANES], [f64; LANES]),
     finish: impl Fn(&Group<P>, [f64; LANES], [f64; LANES], &mut [f64]),
@@ -120,10 +118,8 @@ fn lanes_chunk<P: Copy>(
         let base = start + g * LANES;
         let mut plans: Group<P> = [None; LANES];
         let (mut x, mut y, mut z) = ([1.0; LANES], [1.0; LANES], [1.0; LANES]);
-        let amp: [f64; LANES] = std::array::from_fn(|l| phi.get(base + l).copied().unwrap_or(0.0));
-        let reds = reduce_pi_lanes(amp);
         for (l, p) in plans.iter_mut().enumerate().take(group.len()) {
-            match plan(base + l, reds[l]) {
+            match plan(base + l) {
                 Ok((pl, md)) => {
                     if let Some((a, b, c)) = args(&pl) {
                         (x[l], y[l], z[l]) = (a, b, c);
@@ -170,13 +166,12 @@ pub fn ellipf_batch(
     let shared = shared_for(phi, k)?;
     fill_chunks(out, threads, |start, slots| {
         lanes_chunk(
-            phi,
             start,
             slots,
-            |i, red| {
+            |i| {
                 let p = finite_at("phi", phi[i])?;
                 let md = modulus_at(k, &shared, i)?;
-                Ok((FPlan::from_reduced(p, red, &md)?, md))
+                Ok((FPlan::new(p, &md)?, md))
             },
             |pl: &FPlan| pl.needs_carlson().then_some((pl.x, pl.y, 1.0)),
             |x, y, z| (rf_lanes(x, y, z), [0.0; LANES]),
@@ -209,13 +204,12 @@ pub fn ellipeinc_batch(
     let shared = shared_for(phi, k)?;
     fill_chunks(out, threads, |start, slots| {
         lanes_chunk(
-            phi,
             start,
             slots,
-            |i, red| {
+            |i| {
                 let p = finite_at("phi", phi[i])?;
                 let md = modulus_at(k, &shared, i)?;
-                Ok((EPlan::from_reduced(p, red, &md)?, md))
+                Ok((EPlan::new(p, &md)?, md))
             },
             |pl: &EPlan| pl.needs_carlson().then_some((pl.x, pl.y, pl.z)),
             rf_rd_lanes,

@@ -98,12 +98,7 @@ impl FPlan {
     /// Reduces `phi` (finite) and checks the real branch for `k > 1`.
     #[inline]
     pub fn new(phi: f64, md: &Modulus) -> Result<FPlan, EllipticError> {
-        FPlan::from_reduced(phi, reduce_pi(phi), md)
-    }
-
-    /// [`FPlan::new`] from the reduction of `phi` ([`crate::reduce_pi`], or its lanes form).
-    #[inline]
-    pub fn from_reduced(phi: f64, red: Reduced, md: &Modulus) -> Result<FPlan, EllipticError> {
+        let red = reduce_pi(phi);
         let c2 = red.c * red.c;
         if !md.is_ordinary() {
             let d2 = real_branch(phi, md, &red)?;
@@ -200,12 +195,7 @@ impl EPlan {
     /// Reduces `phi` (finite), checks the real branch for `k > 1`, picks the form of `E`.
     #[inline]
     pub fn new(phi: f64, md: &Modulus) -> Result<EPlan, EllipticError> {
-        EPlan::from_reduced(phi, reduce_pi(phi), md)
-    }
-
-    /// [`EPlan::new`] from the reduction of `phi`.
-    #[inline]
-    pub fn from_reduced(phi: f64, red: Reduced, md: &Modulus) -> Result<EPlan, EllipticError> {
+        let red = reduce_pi(phi);
         let (s, c) = (red.s, red.c);
         let c2 = c * c;
         let (d2, n) = if md.is_ordinary() {

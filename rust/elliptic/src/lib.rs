@@ -57,4 +57,4 @@ pub use jacobi::{
 };
 pub use legendre::{e_with, ellipeinc, ellipf, f_with, EPlan, FPlan};
 pub use modulus::{complete_k_dd_lanes, ellipe, ellipk, Modulus};
-pub use reduce::{reduce_pi, reduce_pi_lanes, Reduced};
+pub use reduce::reduce_pi;

@@ -31,59 +31,9 @@ pub struct Reduced {
 /// `cos r`.
 #[inline]
 pub fn reduce_pi(phi: f64) -> Reduced {
-    reduce_pi_lanes([phi])[0]
-}
-
-/// [`reduce_pi`] on `L` amplitudes at once: the fast path is straight-line code, so the
-/// lanes share vector instructions; each lane is bitwise equal to a one-lane call.
-#[inline]
-pub fn reduce_pi_lanes<const L: usize>(phi: [f64; L]) -> [Reduced; L] {
-    if phi.iter().all(|p| p.abs() < FAST_LIMIT) {
-        let mut j = [0.0; L];
-        let mut y = [0.0; L];
-        let mut y_lo = [0.0; L];
-        let mut sy = [0.0; L];
-        let mut cy = [0.0; L];
-        for l in 0..L {
-            (j[l], y[l], y_lo[l]) = reduce_half_pi(phi[l]);
-            sy[l] = sin_kernel(y[l], y_lo[l]);
-            cy[l] = cos_kernel(y[l], y_lo[l]);
-        }
-        std::array::from_fn(|l| from_half_pi(j[l], y[l], sy[l], cy[l]))
-    } else {
-        phi.map(|p| {
-            if p.abs() < FAST_LIMIT {
-                let (j, y, y_lo) = reduce_half_pi(p);
-                from_half_pi(j, y, sin_kernel(y, y_lo), cos_kernel(y, y_lo))
-            } else {
-                reduce_pi_libm(p)
-            }
-        })
+    if phi.abs() < FAST_LIMIT {
+        return reduce_pi_fast(phi);
     }
-}
-
-/// `phi = j pi/2 + y` with `sy = sin y`, `cy = cos y` as `n pi + r`: for even `j`,
-/// `r = y`; for odd `j`, `r = y -+ pi/2` keeps `|r| <= pi/2`.
-#[inline]
-fn from_half_pi(j: f64, y: f64, sy: f64, cy: f64) -> Reduced {
-    let (n, sr, cr) = if (j as i64) & 1 == 0 {
-        (0.5 * j, sy, cy)
-    } else if y > 0.0 {
-        (0.5 * (j + 1.0), -cy, sy)
-    } else {
-        (0.5 * (j - 1.0), cy, (-sy).max(0.0))
-    };
-    Reduced {
-        n,
-        sign: if sr < 0.0 { -1.0 } else { 1.0 },
-        s: sr.abs(),
-        c: cr,
-    }
-}
-
-/// [`reduce_pi`] through libm's `sin`/`cos` (any finite `phi`).
-#[inline]
-fn reduce_pi_libm(phi: f64) -> Reduced {
     let (mut sp, mut cp) = phi.sin_cos();
     let mut n = (phi / PI_HI).round_ties_even();
     if n % 2.0 != 0.0 {
@@ -105,6 +55,27 @@ fn reduce_pi_libm(phi: f64) -> Reduced {
     }
 }
 
+/// [`reduce_pi`] through the reduction by `pi/2` of [`crate::trig`] (`|phi| < FAST_LIMIT`).
+#[inline]
+fn reduce_pi_fast(phi: f64) -> Reduced {
+    let (j, y, y_lo) = reduce_half_pi(phi);
+    let (sy, cy) = (sin_kernel(y, y_lo), cos_kernel(y, y_lo));
+    // phi = j pi/2 + y: for even j, r = y; for odd j, r = y -+ pi/2 keeps |r| <= pi/2
+    let (n, sr, cr) = if (j as i64) & 1 == 0 {
+        (0.5 * j, sy, cy)
+    } else if y > 0.0 {
+        (0.5 * (j + 1.0), -cy, sy)
+    } else {
+        (0.5 * (j - 1.0), cy, (-sy).max(0.0))
+    };
+    Reduced {
+        n,
+        sign: if sr < 0.0 { -1.0 } else { 1.0 },
+        s: sr.abs(),
+        c: cr,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -116,8 +87,7 @@ mod tests {
             let f = ((i as f64) * 0.618_033_988_749_894_8).fract();
             for scale in [1e-9, 3.0, 40.0, 3e3, 3e5] {
                 let phi = (f - 0.5) * scale;
-                let a = reduce_pi(phi);
-                assert_eq!(a.s.to_bits(), reduce_pi_lanes([1e7, phi])[1].s.to_bits());
+                let a = reduce_pi_fast(phi);
                 let (mut sp, mut cp) = phi.sin_cos();
                 if a.n % 2.0 != 0.0 {
                     sp = -sp;
