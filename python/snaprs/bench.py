@@ -46,10 +46,10 @@ def _time(f: Callable[..., object], *args: Any, repeat: int = 3) -> float:
 
 
 def _mp_reference(func: str, x: float, k: float) -> tuple[float, float, float]:
-    """(hi, lo, cond) of ``func`` at exact doubles ``(x, k)``, ``0 <= k < 1``, mpmath 40 dps."""
+    """(hi, lo, cond) of ``func`` at exact doubles ``(x, k)``, ``0 <= k < 1``, mpmath 60 dps."""
     import mpmath as mp
 
-    with mp.workdps(40):
+    with mp.workdps(60):
         X, m = mp.mpf(x), mp.mpf(k) ** 2
         if func in ("F", "E"):
             delta = mp.sqrt(1 - m * mp.sin(X) ** 2)
@@ -133,6 +133,7 @@ def bench_special(n: int = 1_000_000, n_ref: int = 1000, threads: int = 1,
         if name in theirs:
             g = theirs[name]
             row["scipy_ns"] = _time(g, x, k_pt) / n * 1e9
+            row["scipy_ns_shared_k"] = _time(g, x, np.float64(k_sh)) / n * 1e9
             if name == "ellipj":
                 outs = g(x[sel], k_pt[sel])
                 row["scipy_worst_ulp"] = max(
@@ -145,6 +146,8 @@ def bench_special(n: int = 1_000_000, n_ref: int = 1000, threads: int = 1,
                 row["scipy_worst_ulp"] = _ulp_errors(
                     name, np.asarray(g(x[sel], k_pt[sel])), x[sel], k_pt[sel])
             row["speedup_per_point_k"] = row["scipy_ns"] / row["ns_per_point_k"]
+            if "ns_shared_k" in row:
+                row["speedup_shared_k"] = row["scipy_ns_shared_k"] / row["ns_shared_k"]
         rows.append(row)
     return rows
 
@@ -153,7 +156,7 @@ def _k_errors(y: Arr, k: Arr) -> float:
     import mpmath as mp
 
     worst = 0.0
-    with mp.workdps(40):
+    with mp.workdps(60):
         for yi, ki in zip(y, k, strict=True):
             ref = mp.ellipk(mp.mpf(float(ki)) ** 2)
             hi = float(ref)
@@ -205,7 +208,8 @@ def _print_special(rows: list[dict[str, Any]], threads: int) -> None:
           "per point, or k = 0.8 shared")
     print("errors: worst |y - ref| / ulp / max(1, cond) on a random subsample vs mpmath")
     head = (f"{'function':<8} {'ns shared k':>12} {'ns per-point k':>15} {'worst ulp':>10} "
-            f"{'scipy ns':>9} {'scipy ulp':>10} {'speed-up':>9}")
+            f"{'scipy shared':>13} {'scipy per-pt':>13} {'scipy ulp':>10} "
+            f"{'x shared':>9} {'x per-pt':>9}")
     print(head)
     for r in rows:
         def g(key: str, fmt: str, r: dict[str, Any] = r) -> str:
@@ -213,8 +217,9 @@ def _print_special(rows: list[dict[str, Any]], threads: int) -> None:
             return "-" if v is None else format(v, fmt)
 
         print(f"{r['function']:<8} {g('ns_shared_k', '12.1f')} {g('ns_per_point_k', '15.1f')} "
-              f"{g('worst_ulp', '10.2f')} {g('scipy_ns', '9.1f')} {g('scipy_worst_ulp', '10.3g')} "
-              f"{g('speedup_per_point_k', '8.2f')}x")
+              f"{g('worst_ulp', '10.2f')} {g('scipy_ns_shared_k', '13.1f')} "
+              f"{g('scipy_ns', '13.1f')} {g('scipy_worst_ulp', '10.3g')} "
+              f"{g('speedup_shared_k', '8.2f')}x {g('speedup_per_point_k', '8.2f')}x")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -60,13 +60,30 @@ pub fn reduce_pi(phi: f64) -> Reduced {
 fn reduce_pi_fast(phi: f64) -> Reduced {
     let (j, y, y_lo) = reduce_half_pi(phi);
     let (sy, cy) = (sin_kernel(y, y_lo), cos_kernel(y, y_lo));
-    // phi = j pi/2 + y: for even j, r = y; for odd j, r = y -+ pi/2 keeps |r| <= pi/2
-    let (n, sr, cr) = if (j as i64) & 1 == 0 {
-        (0.5 * j, sy, cy)
-    } else if y > 0.0 {
-        (0.5 * (j + 1.0), -cy, sy)
+    // phi = j pi/2 + y: for even j, r = y; for odd j, r = y -+ pi/2 keeps |r| <= pi/2.
+    // Written as selects: with random amplitudes these branches would mispredict half
+    // the time.
+    let odd = (j as i64) & 1 != 0;
+    let up = y > 0.0;
+    let shift = if up { 0.5 } else { -0.5 };
+    let n = 0.5 * j + if odd { shift } else { 0.0 };
+    let sr = if odd {
+        if up {
+            -cy
+        } else {
+            cy
+        }
     } else {
-        (0.5 * (j - 1.0), cy, (-sy).max(0.0))
+        sy
+    };
+    let cr = if odd {
+        if up {
+            sy
+        } else {
+            (-sy).max(0.0)
+        }
+    } else {
+        cy
     };
     Reduced {
         n,

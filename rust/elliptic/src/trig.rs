@@ -91,7 +91,9 @@ mod tests {
                     _ => (-c, s),
                 };
                 let (ls, lc) = phi.sin_cos();
-                worst = worst.max((sp - ls).abs() / ulp(ls)).max((cp - lc).abs() / ulp(lc));
+                worst = worst
+                    .max((sp - ls).abs() / ulp(ls))
+                    .max((cp - lc).abs() / ulp(lc));
             }
         }
         assert!(worst <= 1.0, "worst {worst} ulp from libm");
@@ -105,7 +107,10 @@ mod tests {
             let (jj, y, _) = reduce_half_pi(phi);
             assert_eq!(jj, j);
             let libm = phi.cos().abs(); // = |remainder| to < 1 ulp
-            assert!((y.abs() - libm).abs() <= 2.0 * ulp(libm), "{j}: {y} vs {libm}");
+            assert!(
+                (y.abs() - libm).abs() <= 2.0 * ulp(libm),
+                "{j}: {y} vs {libm}"
+            );
         }
     }
 }
