@@ -133,7 +133,8 @@ def bench_special(n: int = 1_000_000, n_ref: int = 1000, threads: int = 1,
         if name in theirs:
             g = theirs[name]
             row["scipy_ns"] = _time(g, x, k_pt) / n * 1e9
-            row["scipy_ns_shared_k"] = _time(g, x, np.float64(k_sh)) / n * 1e9
+            if name != "K":
+                row["scipy_ns_shared_k"] = _time(g, x, np.float64(k_sh)) / n * 1e9
             if name == "ellipj":
                 outs = g(x[sel], k_pt[sel])
                 row["scipy_worst_ulp"] = max(
