@@ -3,7 +3,7 @@
 //! integrals are then computed once) or one modulus per point. On a domain error the
 //! smallest failing index is returned with the error.
 
-use crate::carlson::{rf_lanes, rf_rd_lanes};
+use crate::carlson::{rf_rd_lanes, rf_x4};
 use crate::error::EllipticError;
 use crate::jacobi::{
     assemble, circular, duplicate_lanes, eps_assemble, eps_reciprocal_assemble, from_reciprocal,
@@ -174,7 +174,7 @@ pub fn ellipf_batch(
                 Ok((FPlan::new(p, &md)?, md))
             },
             |pl: &FPlan| pl.needs_carlson().then_some((pl.x, pl.y, 1.0)),
-            |x, y, z| (rf_lanes(x, y, z), [0.0; LANES]),
+            |x, y, z| (rf_x4(x, y, z), [0.0; LANES]),
             |plans, f, _, out| {
                 // K(k) for the lanes past pi/2: shared, or on lanes for per-point moduli
                 let kk = match &shared {

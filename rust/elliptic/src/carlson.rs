@@ -88,6 +88,48 @@ pub fn rf_lanes<const L: usize>(x: [f64; L], y: [f64; L], z: [f64; L]) -> [f64; 
     out
 }
 
+/// [`rf_lanes`] for four lanes in one SIMD register ([`wide::f64x4`]): the same IEEE
+/// operations lane by lane (no fused operations), so bitwise equal to four one-lane calls.
+#[inline]
+pub fn rf_x4(x: [f64; 4], y: [f64; 4], z: [f64; 4]) -> [f64; 4] {
+    use wide::f64x4;
+    let (x0, y0) = (x, y);
+    let mut a0 = [0.0; 4];
+    let mut q0 = [0.0; 4];
+    for l in 0..4 {
+        a0[l] = (x[l] + y[l] + z[l]) / 3.0;
+        q0[l] = RF_Q
+            * max3(
+                (a0[l] - x[l]).abs(),
+                (a0[l] - y[l]).abs(),
+                (a0[l] - z[l]).abs(),
+            );
+    }
+    let (mut xv, mut yv, mut zv) = (f64x4::new(x), f64x4::new(y), f64x4::new(z));
+    let mut a = f64x4::new(a0);
+    let mut q = f64x4::new(q0);
+    let mut f = f64x4::splat(1.0);
+    let quarter = f64x4::splat(0.25);
+    let four = f64x4::splat(4.0);
+    for _ in 0..MAX_STEPS {
+        // a lane is done once q < a (NaN lanes never finish, as in the one-lane loop)
+        let done = q.simd_lt(a);
+        if done.all() {
+            break;
+        }
+        let (sx, sy, sz) = (xv.sqrt(), yv.sqrt(), zv.sqrt());
+        let lam = sx * (sy + sz) + sy * sz;
+        a = done.bitselect(a, (a + lam) * quarter);
+        xv = done.bitselect(xv, (xv + lam) * quarter);
+        yv = done.bitselect(yv, (yv + lam) * quarter);
+        zv = done.bitselect(zv, (zv + lam) * quarter);
+        q = done.bitselect(q, q * quarter);
+        f = done.bitselect(f, f * four);
+    }
+    let (a, f) = (a.to_array(), f.to_array());
+    std::array::from_fn(|l| rf_series(a0[l], x0[l], y0[l], a[l] * f[l]) / a[l].sqrt())
+}
+
 /// 7th-order series of `R_F` (DLMF 19.36.1) times `sqrt(A_n)`, from `X = (A0 - x0)/(4^n A_n)`.
 #[inline]
 fn rf_series(a0: f64, x0: f64, y0: f64, fa: f64) -> f64 {
@@ -214,6 +256,37 @@ mod tests {
                 (g4[l].to_bits(), d4[l].to_bits()),
                 (g.to_bits(), d.to_bits())
             );
+        }
+    }
+
+    #[test]
+    fn simd_lanes_equal_one_lane_calls() {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..20_000 {
+            let x = [0, 1, 2, 3].map(|i| {
+                if i == 0 {
+                    0.0
+                } else {
+                    next() * 10f64.powi(-(i * 3))
+                }
+            });
+            let y = [0; 4].map(|_| next());
+            let z = [0; 4].map(|_| 1.0 + next());
+            let v = rf_x4(x, y, z);
+            for l in 0..4 {
+                assert_eq!(
+                    v[l].to_bits(),
+                    rf(x[l], y[l], z[l]).to_bits(),
+                    "{:?}",
+                    (x[l], y[l], z[l])
+                );
+            }
         }
     }
 
