@@ -1,0 +1,13 @@
+//! # snaprs-elastica
+//!
+//! Equilibria of an inextensible elastic strip whose ends are kinematically controlled
+//! (Cazzolli & Dal Corso 2019, Sect. 2-3): the end conditions ([`Ends`]), one elastica
+//! through them given its family and parameters ([`Shape`]), with the end-condition
+//! residual of eqn `sistPOSnoflex`, the load, energy, reactions, end moments and fields.
+//! Units: `l = 1`, `B = 1`.
+
+pub mod ends;
+pub mod shape;
+
+pub use ends::{Ends, EndsError};
+pub use shape::{Family, Shape, ShapeError};

@@ -1,0 +1,257 @@
+//! One elastica through the controlled ends, given its family and parameters: the
+//! quantities of the end-condition system (paper eqns `gammasol`-`sistPOSnoflex`), the
+//! load, energy, reactions, end moments, and the fields along the strip.
+//!
+//! Units: `l = 1`, `B = 1` (lengths in `l`, forces in `B/l^2`, moments and energy in `B/l`).
+//!
+//! Families (see DESIGN.md, pitfall 1):
+//! - [`Family::NonInflectional`]: `theta(s) = beta + 2 am(u(s), xi)`, `0 < xi <= 1`,
+//!   monotone rotation, no inflection (the paper's `m = 0` with `xi <= 1`);
+//! - [`Family::Inflectional`] `{ m, p }`: `theta(s) = beta + 2 arcsin(eta sn(u(s), eta))`,
+//!   `0 < eta < 1`, with `m` interior inflection points and `p` the sign of the curvature at
+//!   `s = 0` (`p = 0`: positive). It also holds the paper's `m = 0, xi > 1` case
+//!   (`eta = 1/xi`, footnote to eqn `rotasol`); for `m = 0` the sign of the curvature
+//!   follows from the solution and `p` is ignored.
+//!
+//! In both, `u(s) = u0 + s (ul - u0)` with `u0`, `ul` the incomplete integrals of the first
+//! kind at the end amplitudes.
+
+use crate::ends::Ends;
+use snaprs_elliptic::{ellipeinc, ellipf, ellipj, jacobi_epsilon, EllipticError, Jacobi};
+use std::f64::consts::PI;
+use std::fmt;
+
+/// Which mother curve, and for the inflectional one the number of inflections `m` and
+/// the curvature sign `p` at `s = 0`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Family {
+    NonInflectional,
+    Inflectional { m: u32, p: u8 },
+}
+
+/// Why a parameter pair does not define an elastica through the given ends.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ShapeError {
+    /// The modulus (`xi` or `eta`) is outside `(0, 1]` / `(0, 1)`.
+    Modulus { value: f64 },
+    /// For the inflectional family, `eta < |sin((theta_end - beta)/2)|` or `beta` outside
+    /// `[max(theta_0, theta_l) - pi, min(theta_0, theta_l) + pi]`: the ends cannot lie on it.
+    Window { beta: f64, eta: f64 },
+    /// `u_l = u_0`: no arc between the ends (the straight strip, `d = 1`, `theta_0 = theta_l`).
+    Degenerate,
+    /// An elliptic function failed (should not happen inside the window).
+    Elliptic(EllipticError),
+}
+
+impl fmt::Display for ShapeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ShapeError::Modulus { value } => write!(f, "modulus {value} outside (0, 1]"),
+            ShapeError::Window { beta, eta } => write!(
+                f,
+                "(beta={beta}, eta={eta}) outside the window where the ends lie on the curve"
+            ),
+            ShapeError::Degenerate => write!(f, "degenerate arc (u_l = u_0)"),
+            ShapeError::Elliptic(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for ShapeError {}
+
+impl From<EllipticError> for ShapeError {
+    fn from(e: EllipticError) -> Self {
+        ShapeError::Elliptic(e)
+    }
+}
+
+/// One candidate elastica: family, resultant inclination `beta`, modulus `k` (`xi` or
+/// `eta`), and the end conditions it is evaluated against.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shape {
+    pub family: Family,
+    pub ends: Ends,
+    pub beta: f64,
+    /// `xi` (non-inflectional) or `eta` (inflectional)
+    pub k: f64,
+    /// end amplitudes: `chi_0, chi_l` (non-inflectional) or `omega_0, omega_l`
+    pub amp0: f64,
+    pub ampl: f64,
+    /// `u_0 = F(amp0, k)`, `u_l = F(ampl, k)`
+    pub u0: f64,
+    pub ul: f64,
+    /// `E(amp0, k)`, `E(ampl, k)`
+    pub e0: f64,
+    pub el: f64,
+    /// `A_m(l)`, `B_m(l)` of eqn `sistPOSnoflex`
+    pub a_l: f64,
+    pub b_l: f64,
+}
+
+impl Shape {
+    /// Evaluates the elastica of `family` with parameters `(beta, k)` through `ends`.
+    pub fn new(family: Family, ends: Ends, beta: f64, k: f64) -> Result<Shape, ShapeError> {
+        let chi0 = 0.5 * (ends.theta_0 - beta);
+        let chil = 0.5 * (ends.theta_l - beta);
+        match family {
+            Family::NonInflectional => {
+                if !(k > 0.0 && k <= 1.0) {
+                    return Err(ShapeError::Modulus { value: k });
+                }
+                let (u0, ul) = (ellipf(chi0, k)?, ellipf(chil, k)?);
+                let (e0, el) = (ellipeinc(chi0, k)?, ellipeinc(chil, k)?);
+                let len = ul - u0;
+                if len == 0.0 || !len.is_finite() {
+                    return Err(ShapeError::Degenerate);
+                }
+                let k2 = k * k;
+                let dn = |chi: f64| {
+                    let s = chi.sin();
+                    ((1.0 - k * s) * (1.0 + k * s)).max(0.0).sqrt()
+                };
+                Ok(Shape {
+                    family,
+                    ends,
+                    beta,
+                    k,
+                    amp0: chi0,
+                    ampl: chil,
+                    u0,
+                    ul,
+                    e0,
+                    el,
+                    a_l: 1.0 - 2.0 / k2 * (1.0 - (el - e0) / len),
+                    b_l: 2.0 / k2 * (dn(chil) - dn(chi0)) / len,
+                })
+            }
+            Family::Inflectional { m, p } => {
+                if !(k > 0.0 && k < 1.0) {
+                    return Err(ShapeError::Modulus { value: k });
+                }
+                let (s0, sl) = (chi0.sin() / k, chil.sin() / k);
+                let lo = ends.theta_0.max(ends.theta_l) - PI;
+                let hi = ends.theta_0.min(ends.theta_l) + PI;
+                if s0.abs() > 1.0 || sl.abs() > 1.0 || beta < lo || beta > hi {
+                    return Err(ShapeError::Window { beta, eta: k });
+                }
+                let sign_m = if m % 2 == 0 { 1.0 } else { -1.0 };
+                let sign_p = if m == 0 || p == 0 { 1.0 } else { -1.0 };
+                let om0 = s0.asin();
+                let oml = sign_m * sl.asin() + sign_p * (m as f64) * PI;
+                let (u0, ul) = (ellipf(om0, k)?, ellipf(oml, k)?);
+                let (e0, el) = (ellipeinc(om0, k)?, ellipeinc(oml, k)?);
+                let len = ul - u0;
+                if len == 0.0 || !len.is_finite() {
+                    return Err(ShapeError::Degenerate);
+                }
+                Ok(Shape {
+                    family,
+                    ends,
+                    beta,
+                    k,
+                    amp0: om0,
+                    ampl: oml,
+                    u0,
+                    ul,
+                    e0,
+                    el,
+                    a_l: 2.0 * (el - e0) / len - 1.0,
+                    b_l: 2.0 * k * (oml.cos() - om0.cos()) / len,
+                })
+            }
+        }
+    }
+
+    /// Residual of the end-condition system (eqn `sistPOSnoflex`):
+    /// `[A_m(l) - d cos beta, B_m(l) - d sin beta]`, zero at an equilibrium.
+    pub fn residual(&self) -> [f64; 2] {
+        let (sb, cb) = self.beta.sin_cos();
+        [self.a_l - self.ends.d * cb, self.b_l - self.ends.d * sb]
+    }
+
+    /// `u_l - u_0` (the paper's `gamma l` up to sign and, for `xi`, a factor `xi`).
+    pub fn span(&self) -> f64 {
+        self.ul - self.u0
+    }
+
+    /// Normalised load `gamma l = sqrt(R / B) l` (eqn `gammasol`).
+    pub fn gamma_l(&self) -> f64 {
+        match self.family {
+            Family::NonInflectional => self.k * self.span().abs(),
+            Family::Inflectional { .. } => self.span().abs(),
+        }
+    }
+
+    /// Elastic energy `(1/2) int theta'^2 ds` in units of `B/l` (eqn `energyexplicit`).
+    pub fn energy(&self) -> f64 {
+        let len = self.span();
+        match self.family {
+            Family::NonInflectional => 2.0 * len * (self.el - self.e0),
+            Family::Inflectional { .. } => {
+                let kc2 = (1.0 - self.k) * (1.0 + self.k);
+                2.0 * len * (self.el - self.e0 - kc2 * len)
+            }
+        }
+    }
+
+    /// Reactions `(R_x, R_y) = gamma^2 (cos beta, sin beta)` in units of `B/l^2`: the
+    /// Lagrange multipliers of eqn `eptSP` (with `R = B gamma^2`, `beta` its inclination to
+    /// the chord, Fig. 1). For the buckled strip (`beta = 0`) `R_x > 0` is the thrust with
+    /// which the clamps compress it.
+    pub fn reactions(&self) -> (f64, f64) {
+        let g2 = self.gamma_l() * self.gamma_l();
+        let (sb, cb) = self.beta.sin_cos();
+        (g2 * cb, g2 * sb)
+    }
+
+    /// End moments `(M_0, M_l) = (B theta'(0), B theta'(l))` in units of `B/l` (the
+    /// multipliers of eqn `eptSP`; positive counter-clockwise curvature).
+    pub fn end_moments(&self) -> Result<(f64, f64), ShapeError> {
+        Ok((self.curvature(0.0)?, self.curvature(1.0)?))
+    }
+
+    fn jacobi(&self, s: f64) -> Result<(f64, Jacobi), ShapeError> {
+        let u = self.u0 + s * self.span();
+        Ok((u, ellipj(u, self.k)?))
+    }
+
+    /// Rotation `theta(s)` (eqn `rotasol`), `s` in units of `l`.
+    pub fn theta(&self, s: f64) -> Result<f64, ShapeError> {
+        let (_, j) = self.jacobi(s)?;
+        Ok(match self.family {
+            Family::NonInflectional => self.beta + 2.0 * j.am,
+            Family::Inflectional { .. } => self.beta + 2.0 * (self.k * j.sn).asin(),
+        })
+    }
+
+    /// Curvature `theta'(s)` (units of `1/l`).
+    pub fn curvature(&self, s: f64) -> Result<f64, ShapeError> {
+        let (_, j) = self.jacobi(s)?;
+        let len = self.span();
+        Ok(match self.family {
+            Family::NonInflectional => 2.0 * len * j.dn,
+            Family::Inflectional { .. } => 2.0 * self.k * len * j.cn,
+        })
+    }
+
+    /// Position `(x(s), y(s))` in the chord frame (eqns `X1X2`, `ABAB`), units of `l`.
+    pub fn xy(&self, s: f64) -> Result<(f64, f64), ShapeError> {
+        let (u, j) = self.jacobi(s)?;
+        let (_, j0) = self.jacobi(0.0)?;
+        let len = self.span();
+        let k = self.k;
+        let eps = jacobi_epsilon(u, k)? - jacobi_epsilon(self.u0, k)?;
+        let (a, b) = match self.family {
+            Family::NonInflectional => {
+                let k2 = k * k;
+                (
+                    2.0 / k2 * eps / len - (2.0 - k2) / k2 * s,
+                    2.0 / k2 * (j.dn - j0.dn) / len,
+                )
+            }
+            Family::Inflectional { .. } => (2.0 * eps / len - s, 2.0 * k * (j.cn - j0.cn) / len),
+        };
+        let (sb, cb) = self.beta.sin_cos();
+        Ok((cb * a + sb * b, sb * a - cb * b))
+    }
+}

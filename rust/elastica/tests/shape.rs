@@ -1,0 +1,211 @@
+//! The closed forms of `Shape` checked independently: positions against Gauss-Legendre
+//! quadrature of `cos theta`, `sin theta` of the returned rotation field, the energy
+//! against the quadrature of `theta'^2 / 2`, the curvature against differences of `theta`,
+//! the end rotations, the count of inflections, and the buckled closed form.
+
+use snaprs_elastica::{Ends, Family, Shape};
+use std::f64::consts::PI;
+
+/// Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n).
+fn gauss(n: usize) -> Vec<(f64, f64)> {
+    (0..n)
+        .map(|i| {
+            let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+            let mut dp = 0.0;
+            for _ in 0..100 {
+                let (mut p0, mut p1) = (1.0, x);
+                for k in 2..=n {
+                    let kf = k as f64;
+                    let p2 = ((2.0 * kf - 1.0) * x * p1 - (kf - 1.0) * p0) / kf;
+                    p0 = p1;
+                    p1 = p2;
+                }
+                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
+                let dx = p1 / dp;
+                x -= dx;
+                if dx.abs() < 1e-16 {
+                    break;
+                }
+            }
+            (x, 2.0 / ((1.0 - x * x) * dp * dp))
+        })
+        .collect()
+}
+
+/// `int_0^s f` by composite 20-point Gauss-Legendre on `panels` panels.
+fn integrate(f: &dyn Fn(f64) -> f64, s: f64, panels: usize) -> f64 {
+    let g = gauss(20);
+    let h = s / panels as f64;
+    let mut sum = 0.0;
+    for p in 0..panels {
+        let a = p as f64 * h;
+        for &(x, w) in &g {
+            sum += w * 0.5 * h * f(a + 0.5 * h * (x + 1.0));
+        }
+    }
+    sum
+}
+
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * self.next()
+    }
+}
+
+/// Random shapes of every family, built so that the ends lie on the curve.
+fn random_shapes(n: usize) -> Vec<Shape> {
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut out = Vec::new();
+    while out.len() < n {
+        let beta = rng.range(-3.0, 3.0);
+        let pick = (rng.next() * 7.0) as u32;
+        let (family, k, theta_0, theta_l) = if pick == 0 {
+            let xi = rng.range(0.05, 0.999);
+            (
+                Family::NonInflectional,
+                xi,
+                beta + rng.range(-6.0, 6.0),
+                beta + rng.range(-6.0, 6.0),
+            )
+        } else {
+            let m = (pick - 1) / 2;
+            let p = ((pick - 1) % 2) as u8;
+            let eta = rng.range(0.05, 0.995);
+            let om0 = rng.range(-1.5, 1.5);
+            let oml = rng.range(-1.5, 1.5);
+            let t0 = beta + 2.0 * (eta * om0.sin()).asin();
+            let tl = beta + 2.0 * (eta * oml.sin()).asin();
+            (Family::Inflectional { m, p }, eta, t0, tl)
+        };
+        let ends = Ends::new(0.5, theta_0, theta_l).unwrap();
+        if let Ok(s) = Shape::new(family, ends, beta, k) {
+            out.push(s);
+        }
+    }
+    out
+}
+
+#[test]
+fn positions_match_quadrature_of_the_rotation_field() {
+    for sh in random_shapes(300) {
+        let th = |s: f64| sh.theta(s).unwrap();
+        let panels = 40 + (sh.span().abs() * 4.0) as usize;
+        for s in [0.3, 1.0] {
+            let x = integrate(&|t| th(t).cos(), s, panels);
+            let y = integrate(&|t| th(t).sin(), s, panels);
+            let (cx, cy) = sh.xy(s).unwrap();
+            assert!(
+                (cx - x).abs() < 1e-10 && (cy - y).abs() < 1e-10,
+                "{:?} beta={} k={} s={s}: closed ({cx}, {cy}) vs quadrature ({x}, {y})",
+                sh.family,
+                sh.beta,
+                sh.k
+            );
+        }
+        // the end-condition quantities are the chord-frame components of (x(l), y(l))
+        let (xl, yl) = sh.xy(1.0).unwrap();
+        let (sb, cb) = sh.beta.sin_cos();
+        assert!((xl - (cb * sh.a_l + sb * sh.b_l)).abs() < 1e-12);
+        assert!((yl - (sb * sh.a_l - cb * sh.b_l)).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn end_rotations_energy_curvature_and_inflections() {
+    for sh in random_shapes(300) {
+        let t0 = sh.theta(0.0).unwrap();
+        let tl = sh.theta(1.0).unwrap();
+        assert!(
+            (t0 - sh.ends.theta_0).abs() < 1e-12,
+            "{:?}: {t0} vs {}",
+            sh.family,
+            sh.ends.theta_0
+        );
+        assert!(
+            (tl - sh.ends.theta_l).abs() < 1e-11,
+            "{:?}: {tl} vs {}",
+            sh.family,
+            sh.ends.theta_l
+        );
+        let panels = 40 + (sh.span().abs() * 4.0) as usize;
+        let kappa = |s: f64| sh.curvature(s).unwrap();
+        let e = integrate(&|s| 0.5 * kappa(s) * kappa(s), 1.0, panels);
+        assert!(
+            (e - sh.energy()).abs() < 1e-9 * (1.0 + e),
+            "{:?}: {e} vs {}",
+            sh.family,
+            sh.energy()
+        );
+        // curvature = d theta / ds (central differences)
+        for s in [0.1, 0.5, 0.9] {
+            let h = 1e-5;
+            let fd = (sh.theta(s + h).unwrap() - sh.theta(s - h).unwrap()) / (2.0 * h);
+            assert!((fd - kappa(s)).abs() < 1e-6 * (1.0 + kappa(s).abs()));
+        }
+        // interior sign changes of the curvature = m, sign at s = 0 = p (m >= 1)
+        if let Family::Inflectional { m, p } = sh.family {
+            let n = 4000;
+            let mut changes = 0;
+            let mut prev = kappa(0.5 / n as f64);
+            for i in 1..n {
+                let c = kappa((i as f64 + 0.5) / n as f64);
+                if c * prev < 0.0 {
+                    changes += 1;
+                }
+                prev = c;
+            }
+            assert_eq!(changes, m, "{:?} beta={} eta={}", sh.family, sh.beta, sh.k);
+            if m > 0 {
+                let first = kappa(1e-9);
+                assert_eq!(first < 0.0, p == 1, "{:?}", sh.family);
+            }
+        }
+    }
+}
+
+#[test]
+fn buckled_clamped_strip_closed_form() {
+    // theta_0 = theta_l = 0: the m = 2 shapes have beta = 0, gamma l = 4 K(eta),
+    // d = 2 E(eta) / K(eta) - 1 (DESIGN.md, fact 4)
+    // d >= 0 needs 2 E(eta) >= K(eta), i.e. eta <~ 0.9089
+    for eta in [1e-6, 0.1, 0.5, 0.7, 0.9] {
+        let kk = snaprs_elliptic::ellipk(eta).unwrap();
+        let ee = snaprs_elliptic::ellipe(eta).unwrap();
+        let d = 2.0 * ee / kk - 1.0;
+        for p in [0, 1] {
+            let ends = Ends::new(d, 0.0, 0.0).unwrap();
+            let sh = Shape::new(Family::Inflectional { m: 2, p }, ends, 0.0, eta).unwrap();
+            let r = sh.residual();
+            assert!(r[0].abs() < 1e-14 && r[1].abs() < 1e-14, "eta={eta}: {r:?}");
+            assert!((sh.gamma_l() - 4.0 * kk).abs() < 1e-13 * kk);
+            let (rx, ry) = sh.reactions();
+            assert!((rx - 16.0 * kk * kk).abs() < 1e-12 * rx && ry.abs() < 1e-12 * rx);
+        }
+    }
+    // d -> 1: Euler load gamma l -> 2 pi
+    let sh = Shape::new(
+        Family::Inflectional { m: 2, p: 0 },
+        Ends::new(1.0, 0.0, 0.0).unwrap(),
+        0.0,
+        1e-8,
+    )
+    .unwrap();
+    assert!((sh.gamma_l() - 2.0 * PI).abs() < 1e-12);
+}
+
+#[test]
+fn outside_the_window_is_an_error() {
+    let ends = Ends::new(0.5, 0.0, 2.5).unwrap();
+    // eta below |sin((theta_l - beta)/2)|
+    assert!(Shape::new(Family::Inflectional { m: 1, p: 0 }, ends, 0.0, 0.5).is_err());
+    // beta outside [max - pi, min + pi]
+    assert!(Shape::new(Family::Inflectional { m: 1, p: 0 }, ends, -1.0, 0.99).is_err());
+    assert!(Shape::new(Family::NonInflectional, ends, 0.0, 1.5).is_err());
+}
