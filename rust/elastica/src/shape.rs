@@ -169,6 +169,84 @@ impl Shape {
         [self.a_l - self.ends.d * cb, self.b_l - self.ends.d * sb]
     }
 
+    /// Jacobian of [`Shape::residual`] with respect to `(beta, k)`, analytic:
+    /// `J[i][0] = d r_i / d beta`, `J[i][1] = d r_i / d k`. From `dF/dphi = 1/D`,
+    /// `dE/dphi = D`, `dF/dk = (E - k'^2 F)/(k k'^2) - k sin cos / (k'^2 D)`,
+    /// `dE/dk = (E - F)/k` (DLMF 19.4.1-2) and the chain rule through the end amplitudes.
+    /// Singular where an end of an inflectional shape has zero curvature (`cos omega = 0`)
+    /// and at `k = 1`.
+    pub fn jacobian(&self) -> [[f64; 2]; 2] {
+        let k = self.k;
+        let kc2 = (1.0 - k) * (1.0 + k);
+        let len = self.span();
+        let de = self.el - self.e0;
+        // d/dk of F and E at amplitude phi (values f, e known)
+        let f_k = |phi: f64, f: f64, e: f64| {
+            let (s, c) = phi.sin_cos();
+            let dd = ((1.0 - k * s) * (1.0 + k * s)).max(0.0).sqrt();
+            (e - kc2 * f) / (k * kc2) - k * s * c / (kc2 * dd)
+        };
+        let e_k = |f: f64, e: f64| (e - f) / k;
+        let (sb, cb) = self.beta.sin_cos();
+        let d = self.ends.d;
+        let (a_b, a_k, b_b, b_k) = match self.family {
+            Family::NonInflectional => {
+                let (c0, cl) = (self.amp0, self.ampl);
+                let dn = |chi: f64| {
+                    let s = chi.sin();
+                    ((1.0 - k * s) * (1.0 + k * s)).max(0.0).sqrt()
+                };
+                let (d0, dl) = (dn(c0), dn(cl));
+                // chi = (theta - beta)/2: d chi / d beta = -1/2
+                let u_b = |dd: f64| -0.5 / dd;
+                let e_b = |dd: f64| -0.5 * dd;
+                let l_b = u_b(dl) - u_b(d0);
+                let l_k = f_k(cl, self.ul, self.el) - f_k(c0, self.u0, self.e0);
+                let de_b = e_b(dl) - e_b(d0);
+                let de_k = e_k(self.ul, self.el) - e_k(self.u0, self.e0);
+                let k2 = k * k;
+                let a_b = 2.0 / k2 * (de_b / len - de * l_b / (len * len));
+                let a_k = 4.0 / (k2 * k) * (1.0 - de / len)
+                    + 2.0 / k2 * (de_k / len - de * l_k / (len * len));
+                let dn_b = |chi: f64, dd: f64| k2 * chi.sin() * chi.cos() / (2.0 * dd);
+                let dn_k = |chi: f64, dd: f64| -k * chi.sin() * chi.sin() / dd;
+                let dd_b = dn_b(cl, dl) - dn_b(c0, d0);
+                let dd_k = dn_k(cl, dl) - dn_k(c0, d0);
+                let ddn = dl - d0;
+                let b_b = 2.0 / k2 * (dd_b / len - ddn * l_b / (len * len));
+                let b_k = -4.0 / (k2 * k) * ddn / len
+                    + 2.0 / k2 * (dd_k / len - ddn * l_k / (len * len));
+                (a_b, a_k, b_b, b_k)
+            }
+            Family::Inflectional { .. } => {
+                let (w0, wl) = (self.amp0, self.ampl);
+                let chi0 = 0.5 * (self.ends.theta_0 - self.beta);
+                let chil = 0.5 * (self.ends.theta_l - self.beta);
+                // d omega / d beta = -cos chi / (2 eta cos omega), d omega / d eta = -tan omega / eta
+                let w_b = |chi: f64, w: f64| -chi.cos() / (2.0 * k * w.cos());
+                let w_k = |w: f64| -w.tan() / k;
+                // D(omega) = cos chi
+                let u_b = |chi: f64, w: f64| w_b(chi, w) / chi.cos();
+                let u_k = |chi: f64, w: f64, f: f64, e: f64| f_k(w, f, e) + w_k(w) / chi.cos();
+                let ee_b = |chi: f64, w: f64| chi.cos() * w_b(chi, w);
+                let ee_k = |chi: f64, w: f64, f: f64, e: f64| e_k(f, e) + chi.cos() * w_k(w);
+                let l_b = u_b(chil, wl) - u_b(chi0, w0);
+                let l_k = u_k(chil, wl, self.ul, self.el) - u_k(chi0, w0, self.u0, self.e0);
+                let de_b = ee_b(chil, wl) - ee_b(chi0, w0);
+                let de_k = ee_k(chil, wl, self.ul, self.el) - ee_k(chi0, w0, self.u0, self.e0);
+                let a_b = 2.0 / len * (de_b - 0.5 * (self.a_l + 1.0) * l_b);
+                let a_k = 2.0 / len * (de_k - 0.5 * (self.a_l + 1.0) * l_k);
+                let dcos = wl.cos() - w0.cos();
+                let dcos_b = -wl.sin() * w_b(chil, wl) + w0.sin() * w_b(chi0, w0);
+                let dcos_k = -wl.sin() * w_k(wl) + w0.sin() * w_k(w0);
+                let b_b = 2.0 * k * dcos_b / len - self.b_l * l_b / len;
+                let b_k = 2.0 * dcos / len + 2.0 * k * dcos_k / len - self.b_l * l_k / len;
+                (a_b, a_k, b_b, b_k)
+            }
+        };
+        [[a_b + d * sb, a_k], [b_b - d * cb, b_k]]
+    }
+
     /// `u_l - u_0` (the paper's `gamma l` up to sign and, for `xi`, a factor `xi`).
     pub fn span(&self) -> f64 {
         self.ul - self.u0

@@ -209,3 +209,33 @@ fn outside_the_window_is_an_error() {
     assert!(Shape::new(Family::Inflectional { m: 1, p: 0 }, ends, -1.0, 0.99).is_err());
     assert!(Shape::new(Family::NonInflectional, ends, 0.0, 1.5).is_err());
 }
+
+#[test]
+fn analytic_jacobian_matches_central_differences() {
+    let mut compared = 0;
+    for sh in random_shapes(400) {
+        let j = sh.jacobian();
+        let (b, k) = (sh.beta, sh.k);
+        let at = |bb: f64, kk: f64| Shape::new(sh.family, sh.ends, bb, kk).map(|s| s.residual());
+        let h = 1e-6;
+        // skip shapes next to the edges of their window (derivatives blow up there)
+        let (Ok(rbp), Ok(rbm), Ok(rkp), Ok(rkm)) =
+            (at(b + h, k), at(b - h, k), at(b, k + h), at(b, k - h))
+        else {
+            continue;
+        };
+        for i in 0..2 {
+            let fd_b = (rbp[i] - rbm[i]) / (2.0 * h);
+            let fd_k = (rkp[i] - rkm[i]) / (2.0 * h);
+            let scale = 1.0 + j[i][0].abs() + j[i][1].abs();
+            assert!(
+                (fd_b - j[i][0]).abs() < 1e-5 * scale && (fd_k - j[i][1]).abs() < 1e-5 * scale,
+                "{:?} beta={b} k={k} row {i}: analytic {:?} vs fd ({fd_b}, {fd_k})",
+                sh.family,
+                j[i]
+            );
+        }
+        compared += 1;
+    }
+    assert!(compared >= 350, "only {compared} shapes compared");
+}
