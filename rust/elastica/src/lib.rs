@@ -7,7 +7,11 @@
 //! Units: `l = 1`, `B = 1`.
 
 pub mod ends;
+pub mod enumerate;
+pub mod newton;
 pub mod shape;
 
 pub use ends::{Ends, EndsError};
+pub use enumerate::{equilibria, families};
+pub use newton::{newton, NewtonError};
 pub use shape::{Family, Shape, ShapeError};

@@ -214,8 +214,8 @@ impl Shape {
                 let dd_k = dn_k(cl, dl) - dn_k(c0, d0);
                 let ddn = dl - d0;
                 let b_b = 2.0 / k2 * (dd_b / len - ddn * l_b / (len * len));
-                let b_k = -4.0 / (k2 * k) * ddn / len
-                    + 2.0 / k2 * (dd_k / len - ddn * l_k / (len * len));
+                let b_k =
+                    -4.0 / (k2 * k) * ddn / len + 2.0 / k2 * (dd_k / len - ddn * l_k / (len * len));
                 (a_b, a_k, b_b, b_k)
             }
             Family::Inflectional { .. } => {

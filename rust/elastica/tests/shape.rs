@@ -239,3 +239,75 @@ fn analytic_jacobian_matches_central_differences() {
     }
     assert!(compared >= 350, "only {compared} shapes compared");
 }
+
+#[test]
+fn enumeration_finds_both_buckled_shapes_and_checks_out() {
+    for d in [0.3, 0.6] {
+        let ends = Ends::new(d, 0.0, 0.0).unwrap();
+        let eqs = snaprs_elastica::equilibria(ends, 2);
+        for p in [0u8, 1] {
+            let hit = eqs
+                .iter()
+                .find(|s| s.family == Family::Inflectional { m: 2, p } && s.beta.abs() < 1e-9);
+            let sh = hit.unwrap_or_else(|| panic!("d={d}: no m=2 p={p} buckled shape in {eqs:#?}"));
+            let kk = snaprs_elliptic::ellipk(sh.k).unwrap();
+            let ee = snaprs_elliptic::ellipe(sh.k).unwrap();
+            assert!((2.0 * ee / kk - 1.0 - d).abs() < 1e-12);
+        }
+        for sh in &eqs {
+            // every equilibrium meets its ends, checked by quadrature of its rotation
+            let th = |s: f64| sh.theta(s).unwrap();
+            let panels = 60 + (sh.span().abs() * 4.0) as usize;
+            let x = integrate(&|t| th(t).cos(), 1.0, panels);
+            let y = integrate(&|t| th(t).sin(), 1.0, panels);
+            assert!(
+                (x - d).abs() < 1e-10 && y.abs() < 1e-10,
+                "{:?}: ({x}, {y})",
+                sh.family
+            );
+            assert!((th(0.0)).abs() < 1e-12 && (th(1.0)).abs() < 1e-11);
+        }
+        println!(
+            "d={d}: {} equilibria: {:?}",
+            eqs.len(),
+            eqs.iter()
+                .map(|s| (s.family, s.energy()))
+                .collect::<Vec<_>>()
+        );
+    }
+}
+
+#[test]
+fn every_enumerated_equilibrium_meets_its_end_conditions() {
+    // d <= 0.75: closer to d = 1 with large rotations the equilibria are tight curls with
+    // 1 - eta below 1e-16, which the (beta, eta) parametrisation cannot represent (the
+    // complementary-modulus parametrisation that reaches them is the next step)
+    let mut rng = Rng(0x1234_5678_9abc_def1);
+    let mut total = 0;
+    for _ in 0..4 {
+        let ends = Ends::from_as(
+            rng.range(0.05, 0.75),
+            rng.range(-3.0, 3.0),
+            rng.range(-3.0, 3.0),
+        )
+        .unwrap();
+        let eqs = snaprs_elastica::equilibria(ends, 2);
+        assert!(!eqs.is_empty(), "{ends:?}: no equilibrium");
+        for sh in &eqs {
+            let th = |s: f64| sh.theta(s).unwrap();
+            let panels = 60 + (sh.span().abs() * 4.0) as usize;
+            let x = integrate(&|t| th(t).cos(), 1.0, panels);
+            let y = integrate(&|t| th(t).sin(), 1.0, panels);
+            assert!(
+                (x - ends.d).abs() < 1e-10 && y.abs() < 1e-10,
+                "{ends:?} {:?}: ({x}, {y})",
+                sh.family
+            );
+            assert!(
+                (th(0.0) - ends.theta_0).abs() < 1e-11 && (th(1.0) - ends.theta_l).abs() < 1e-10
+            );
+        }
+        total += eqs.len();
+    }
+    assert!(total >= 4);
+}

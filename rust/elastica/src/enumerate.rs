@@ -1,0 +1,100 @@
+//! All equilibria of given end conditions: every family with `m <= m_max`, Newton from a
+//! grid of seeds over the family's window, deduplicated.
+//!
+//! This is the first, brute-force version: it is meant to be *complete* on its grid
+//! (correctness first); the fast enumerator replaces the grid later and must agree with
+//! it.
+
+use crate::ends::Ends;
+use crate::newton::newton;
+use crate::shape::{Family, Shape};
+use std::f64::consts::PI;
+
+/// Seeds per direction of a family's window.
+pub const SEEDS: usize = 24;
+
+/// The families with at most `m_max` inflection points (for `m = 0` the inflectional
+/// curve has no `p`).
+pub fn families(m_max: u32) -> Vec<Family> {
+    let mut out = vec![Family::NonInflectional, Family::Inflectional { m: 0, p: 0 }];
+    for m in 1..=m_max {
+        out.push(Family::Inflectional { m, p: 0 });
+        out.push(Family::Inflectional { m, p: 1 });
+    }
+    out
+}
+
+/// Every equilibrium of `ends` with `m <= m_max` found from the seed grid, sorted by
+/// family and energy.
+pub fn equilibria(ends: Ends, m_max: u32) -> Vec<Shape> {
+    let mut found: Vec<Shape> = Vec::new();
+    for family in families(m_max) {
+        for (beta, k) in seeds(family, ends) {
+            if let Ok(sh) = newton(family, ends, beta, k) {
+                if !found.iter().any(|o| same(o, &sh)) {
+                    found.push(sh);
+                }
+            }
+        }
+    }
+    found.sort_by(|a, b| {
+        a.family
+            .cmp(&b.family)
+            .then(a.energy().total_cmp(&b.energy()))
+    });
+    found
+}
+
+/// The same equilibrium reached twice (same family, same parameters to 1e-8).
+fn same(a: &Shape, b: &Shape) -> bool {
+    a.family == b.family && (a.beta - b.beta).abs() < 1e-8 && (a.k - b.k).abs() < 1e-8
+}
+
+/// Fractions of the modulus window: half linear, half crowding `k = 1` geometrically
+/// (`1 - t` down to 1e-14), where tight curls under high tension live.
+fn modulus_fractions() -> Vec<f64> {
+    let half = SEEDS / 2;
+    let mut t: Vec<f64> = (0..half).map(|j| (j as f64 + 0.5) / half as f64).collect();
+    t.extend(
+        (0..SEEDS - half)
+            .map(|j| 1.0 - 10f64.powf(-1.0 - 13.0 * j as f64 / (SEEDS - half - 1) as f64)),
+    );
+    t
+}
+
+/// Seeds `(beta, k)` covering the window of `family`.
+fn seeds(family: Family, ends: Ends) -> Vec<(f64, f64)> {
+    let mut out = Vec::with_capacity(SEEDS * SEEDS);
+    let grid = |i: usize| (i as f64 + 0.5) / SEEDS as f64;
+    let fractions = modulus_fractions();
+    match family {
+        Family::NonInflectional => {
+            // beta is 2 pi-periodic for this family: one period
+            let mid = 0.5 * (ends.theta_0 + ends.theta_l);
+            for i in 0..SEEDS {
+                let beta = mid - PI + 2.0 * PI * grid(i);
+                for &t in &fractions {
+                    out.push((beta, t));
+                }
+            }
+        }
+        Family::Inflectional { .. } => {
+            let lo = ends.theta_0.max(ends.theta_l) - PI;
+            let hi = ends.theta_0.min(ends.theta_l) + PI;
+            if hi <= lo {
+                return out;
+            }
+            for i in 0..SEEDS {
+                let beta = lo + (hi - lo) * grid(i);
+                let eta_min = (0.5 * (ends.theta_0 - beta))
+                    .sin()
+                    .abs()
+                    .max((0.5 * (ends.theta_l - beta)).sin().abs());
+                for &t in &fractions {
+                    out.push((beta, eta_min + (1.0 - eta_min) * t));
+                }
+            }
+        }
+    }
+    out
+}
