@@ -177,6 +177,17 @@ pub fn ellipf_batch(
             |x, y, z| (rf_x4(x, y, z), [0.0; LANES]),
             |plans, f, _, out| {
                 // K(k) for the lanes past pi/2: shared, or on lanes for per-point moduli
+                if let Some(sh) = &shared {
+                    if sh.md.kc2 != 0.0 {
+                        let kk = sh.big_kdd();
+                        for (l, slot) in out.iter_mut().enumerate() {
+                            if let Some((pl, _)) = &plans[l] {
+                                *slot = pl.finish_known_k(f[l], kk);
+                            }
+                        }
+                        return;
+                    }
+                }
                 let kk = match &shared {
                     Some(sh) => [sh.big_kdd(); LANES],
                     None => complete_k_dd_lanes(

@@ -93,21 +93,12 @@ pub fn rf_lanes<const L: usize>(x: [f64; L], y: [f64; L], z: [f64; L]) -> [f64; 
 #[inline]
 pub fn rf_x4(x: [f64; 4], y: [f64; 4], z: [f64; 4]) -> [f64; 4] {
     use wide::f64x4;
-    let (x0, y0) = (x, y);
-    let mut a0 = [0.0; 4];
-    let mut q0 = [0.0; 4];
-    for l in 0..4 {
-        a0[l] = (x[l] + y[l] + z[l]) / 3.0;
-        q0[l] = RF_Q
-            * max3(
-                (a0[l] - x[l]).abs(),
-                (a0[l] - y[l]).abs(),
-                (a0[l] - z[l]).abs(),
-            );
-    }
-    let (mut xv, mut yv, mut zv) = (f64x4::new(x), f64x4::new(y), f64x4::new(z));
-    let mut a = f64x4::new(a0);
-    let mut q = f64x4::new(q0);
+    let (x0, y0) = (f64x4::new(x), f64x4::new(y));
+    let (mut xv, mut yv, mut zv) = (x0, y0, f64x4::new(z));
+    let a0 = (xv + yv + zv) / f64x4::splat(3.0);
+    // max of non-negative numbers: the order of the two max operations does not matter
+    let mut q = f64x4::splat(RF_Q) * (a0 - xv).abs().max((a0 - yv).abs()).max((a0 - zv).abs());
+    let mut a = a0;
     let mut f = f64x4::splat(1.0);
     let quarter = f64x4::splat(0.25);
     let four = f64x4::splat(4.0);
@@ -126,8 +117,19 @@ pub fn rf_x4(x: [f64; 4], y: [f64; 4], z: [f64; 4]) -> [f64; 4] {
         q = done.bitselect(q, q * quarter);
         f = done.bitselect(f, f * four);
     }
-    let (a, f) = (a.to_array(), f.to_array());
-    std::array::from_fn(|l| rf_series(a0[l], x0[l], y0[l], a[l] * f[l]) / a[l].sqrt())
+    // the 7th-order series, as in `rf_series`, on all lanes at once
+    let fa = a * f;
+    let xx = (a0 - x0) / fa;
+    let yy = (a0 - y0) / fa;
+    let zz = -xx - yy;
+    let e2 = xx * yy - zz * zz;
+    let e3 = xx * yy * zz;
+    let c = f64x4::splat;
+    let poly = c(1.0)
+        + e3 * (c(1.0 / 14.0) + c(3.0 / 104.0) * e3)
+        + e2 * (c(-1.0 / 10.0) + e2 / c(24.0) - c(3.0 / 44.0) * e3 - c(5.0 / 208.0) * e2 * e2
+            + e2 * e3 / c(16.0));
+    (poly / a.sqrt()).to_array()
 }
 
 /// 7th-order series of `R_F` (DLMF 19.36.1) times `sqrt(A_n)`, from `X = (A0 - x0)/(4^n A_n)`.

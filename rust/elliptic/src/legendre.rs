@@ -140,6 +140,28 @@ impl FPlan {
         self.kind == FKind::Carlson
     }
 
+    /// [`FPlan::finish`] with `K(k)` already known and finite: the same value, without a
+    /// branch on `n` (with random amplitudes that branch mispredicts half the time);
+    /// `2 n K` vanishes exactly for `n = 0`.
+    #[inline]
+    pub fn finish_known_k(&self, rf_value: f64, big_k: (f64, f64)) -> f64 {
+        let fr = match self.kind {
+            FKind::Zero => 0.0,
+            FKind::Carlson => self.s * rf_value,
+            FKind::Infinite => return self.n.signum() * f64::INFINITY,
+        };
+        let v = self.sign * fr;
+        if v == 0.0 {
+            return if self.n == 0.0 {
+                v
+            } else {
+                self.finish(rf_value, || big_k)
+            };
+        }
+        let two_n = 2.0 * self.n;
+        two_n.mul_add(big_k.0, two_n.mul_add(big_k.1, v))
+    }
+
     /// `F(phi)` from `rf_value = R_F(x, y, 1)` (ignored unless [`FPlan::needs_carlson`]).
     #[inline]
     pub fn finish(&self, rf_value: f64, big_k: impl FnOnce() -> (f64, f64)) -> f64 {
