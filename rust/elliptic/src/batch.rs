@@ -10,7 +10,7 @@ use crate::jacobi::{
     hyperbolic, scaled, Quarter, Reduction, Series,
 };
 use crate::legendre::{EPlan, FPlan};
-use crate::modulus::{complete_k_dd_lanes, ordinary, Modulus};
+use crate::modulus::{complete_k_dd_x4, ordinary, Modulus};
 use snaprs_parallel::{fill, fill_chunks, fill_chunks_multi};
 use std::sync::OnceLock;
 
@@ -190,7 +190,7 @@ pub fn ellipf_batch(
                 }
                 let kk = match &shared {
                     Some(sh) => [sh.big_kdd(); LANES],
-                    None => complete_k_dd_lanes(
+                    None => complete_k_dd_x4(
                         plans.map(|p| p.filter(|(pl, _)| pl.needs_k()).map(|(_, md)| md)),
                     ),
                 };
@@ -353,7 +353,7 @@ fn jacobi_chunk(
         let needs_k = ell.map(|l| l.filter(|x| Reduction::needs_k(x.v)));
         let kk = match shared {
             Some(sh) => needs_k.map(|l| l.map_or((f64::INFINITY, 0.0), |_| sh.big_kdd())),
-            None => complete_k_dd_lanes(needs_k.map(|l| l.map(|x| x.wm))),
+            None => complete_k_dd_x4(needs_k.map(|l| l.map(|x| x.wm))),
         };
         let per_point: [Option<Series>; LANES] = match shared {
             Some(_) => [None; LANES],

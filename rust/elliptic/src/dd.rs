@@ -138,6 +138,51 @@ pub fn complete_k_dd_lanes<const L: usize>(kc2: [Dd; L]) -> [Dd; L] {
     out
 }
 
+/// [`complete_k_dd_lanes`] for four lanes in one SIMD register: the same operations lane
+/// by lane (fused multiply-adds only with the FMA target feature, else the scalar lanes),
+/// so bitwise equal to it.
+pub fn complete_k_dd_x4(kc2: [Dd; 4]) -> [Dd; 4] {
+    use wide::f64x4;
+    if !cfg!(target_feature = "fma") {
+        return complete_k_dd_lanes(kc2);
+    }
+    let hi = f64x4::new(kc2.map(|k| k.hi));
+    let lo = f64x4::new(kc2.map(|k| k.lo));
+    let two = f64x4::splat(2.0);
+    let half = f64x4::splat(0.5);
+    let mut a = f64x4::splat(1.0);
+    let mut da = f64x4::splat(0.0);
+    let mut b = hi.sqrt();
+    let mut db = (b.mul_add(-b, hi) + lo) / (two * b);
+    let mut running = f64x4::splat(f64::from_bits(u64::MAX)); // all lanes on
+    let tol = f64x4::splat(1e-17);
+    for _ in 0..64 {
+        if running.none() {
+            break;
+        }
+        let diff = (a - b) + (da - db);
+        // two-sum of a and b
+        let s = a + b;
+        let bb = s - a;
+        let s_lo = (a - (s - bb)) + (b - bb);
+        let done = diff.abs().simd_le(tol * a);
+        let next_a = half * s;
+        let next_da = half * ((s_lo + da) + db);
+        let p = a * b;
+        let pe = a.mul_add(b, -p);
+        let g = p.sqrt();
+        let next_db = ((g.mul_add(-g, p) + pe) + (da * b + db * a)) / (two * g);
+        let update_b = running & !done;
+        b = update_b.bitselect(g, b);
+        db = update_b.bitselect(next_db, db);
+        a = running.bitselect(next_a, a);
+        da = running.bitselect(next_da, da);
+        running = update_b;
+    }
+    let (a, da) = (a.to_array(), da.to_array());
+    std::array::from_fn(|l| PI.div(quick_two_sum(a[l], da[l]).scale(2.0)))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -169,6 +214,33 @@ mod tests {
             let k = complete_k_dd_lanes([kc2])[0];
             assert_eq!(k.hi, hi);
             assert!((k.lo - lo).abs() < 1e-31 * hi, "{kc2:?}: {} vs {lo}", k.lo);
+        }
+    }
+
+    #[test]
+    fn simd_lanes_equal_scalar_lanes() {
+        let mut x = 0.123_456_789_f64;
+        for _ in 0..5000 {
+            x = (x * 997.0 + 0.318).fract();
+            let ks = [x, x * x * 1e-10, 1.0 - x, 0.5 * x].map(|v: f64| {
+                let v = v.clamp(1e-300, 1.0);
+                Dd::from_sum(1.0, -v).mul(Dd::from_sum(1.0, v))
+            });
+            let ks = ks.map(|k| {
+                if k.hi > 0.0 {
+                    k
+                } else {
+                    Dd { hi: 1e-30, lo: 0.0 }
+                }
+            });
+            let a = complete_k_dd_x4(ks);
+            let b = complete_k_dd_lanes(ks);
+            for l in 0..4 {
+                assert_eq!(
+                    (a[l].hi.to_bits(), a[l].lo.to_bits()),
+                    (b[l].hi.to_bits(), b[l].lo.to_bits())
+                );
+            }
         }
     }
 

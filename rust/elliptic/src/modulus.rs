@@ -106,6 +106,18 @@ pub fn complete_k_dd_lanes<const L: usize>(mds: [Option<Modulus>; L]) -> [(f64, 
     crate::dd::complete_k_dd_lanes(kc2).map(|k| (k.hi, k.lo))
 }
 
+/// [`complete_k_dd_lanes`] for four moduli in one SIMD register (bitwise the same).
+pub fn complete_k_dd_x4(mds: [Option<Modulus>; 4]) -> [(f64, f64); 4] {
+    let kc2 = mds.map(|md| match md {
+        Some(md) => Dd {
+            hi: md.kc2,
+            lo: md.kc2_lo,
+        },
+        None => Dd { hi: 1.0, lo: 0.0 },
+    });
+    crate::dd::complete_k_dd_x4(kc2).map(|k| (k.hi, k.lo))
+}
+
 /// Complete integral of the first kind `K(k)`, `0 <= |k| <= 1`; `K(1) = +inf`.
 /// Computed in double-double and rounded once (the Carlson value alone errs by up to
 /// ~3.6 ulp).
