@@ -221,7 +221,7 @@ mod tests {
     fn simd_lanes_equal_scalar_lanes() {
         let mut x = 0.123_456_789_f64;
         for _ in 0..5000 {
-            x = (x * 997.0 + 0.318).fract();
+            x = (x * 997.0 + 0.3179).fract();
             let ks = [x, x * x * 1e-10, 1.0 - x, 0.5 * x].map(|v: f64| {
                 let v = v.clamp(1e-300, 1.0);
                 Dd::from_sum(1.0, -v).mul(Dd::from_sum(1.0, v))
