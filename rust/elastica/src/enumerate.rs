@@ -29,8 +29,8 @@ pub fn families(m_max: u32) -> Vec<Family> {
 pub fn equilibria(ends: Ends, m_max: u32) -> Vec<Shape> {
     let mut found: Vec<Shape> = Vec::new();
     for family in families(m_max) {
-        for (beta, k) in seeds(family, ends) {
-            if let Ok(sh) = newton(family, ends, beta, k) {
+        for (beta, v) in seeds(family, ends) {
+            if let Ok(sh) = newton(family, ends, beta, v) {
                 if !found.iter().any(|o| same(o, &sh)) {
                     found.push(sh);
                 }
@@ -50,31 +50,35 @@ fn same(a: &Shape, b: &Shape) -> bool {
     a.family == b.family && (a.beta - b.beta).abs() < 1e-8 && (a.k - b.k).abs() < 1e-8
 }
 
-/// Fractions of the modulus window: half linear, half crowding `k = 1` geometrically
-/// (`1 - t` down to 1e-14), where tight curls under high tension live.
-fn modulus_fractions() -> Vec<f64> {
+/// Largest `v = atanh k` seeded: `k' = 1/cosh v ~ 1e-26`, tension `gamma l ~ 60`.
+const V_MAX: f64 = 60.0;
+
+/// Seeds of `v = atanh k` from `k_min`: half spread over `k` in `(k_min, 0.99)`, half over
+/// `v` up to [`V_MAX`] (next to the separatrix, where tight curls under high tension live).
+fn modulus_seeds(k_min: f64) -> Vec<f64> {
     let half = SEEDS / 2;
-    let mut t: Vec<f64> = (0..half).map(|j| (j as f64 + 0.5) / half as f64).collect();
-    t.extend(
-        (0..SEEDS - half)
-            .map(|j| 1.0 - 10f64.powf(-1.0 - 13.0 * j as f64 / (SEEDS - half - 1) as f64)),
-    );
-    t
+    let k_top = 0.99_f64.max(k_min);
+    let mut v: Vec<f64> = (0..half)
+        .map(|j| (k_min + (k_top - k_min) * (j as f64 + 0.5) / half as f64).atanh())
+        .collect();
+    let v0 = k_top.atanh();
+    let rest = SEEDS - half;
+    v.extend((0..rest).map(|j| v0 + (V_MAX - v0) * ((j + 1) as f64 / rest as f64).powi(2)));
+    v
 }
 
-/// Seeds `(beta, k)` covering the window of `family`.
+/// Seeds `(beta, v)`, `k = tanh v`, covering the window of `family`.
 fn seeds(family: Family, ends: Ends) -> Vec<(f64, f64)> {
     let mut out = Vec::with_capacity(SEEDS * SEEDS);
     let grid = |i: usize| (i as f64 + 0.5) / SEEDS as f64;
-    let fractions = modulus_fractions();
     match family {
         Family::NonInflectional => {
             // beta is 2 pi-periodic for this family: one period
             let mid = 0.5 * (ends.theta_0 + ends.theta_l);
             for i in 0..SEEDS {
                 let beta = mid - PI + 2.0 * PI * grid(i);
-                for &t in &fractions {
-                    out.push((beta, t));
+                for v in modulus_seeds(0.0) {
+                    out.push((beta, v));
                 }
             }
         }
@@ -90,8 +94,8 @@ fn seeds(family: Family, ends: Ends) -> Vec<(f64, f64)> {
                     .sin()
                     .abs()
                     .max((0.5 * (ends.theta_l - beta)).sin().abs());
-                for &t in &fractions {
-                    out.push((beta, eta_min + (1.0 - eta_min) * t));
+                for v in modulus_seeds(eta_min) {
+                    out.push((beta, v));
                 }
             }
         }

@@ -13,5 +13,5 @@ pub mod shape;
 
 pub use ends::{Ends, EndsError};
 pub use enumerate::{equilibria, families};
-pub use newton::{newton, NewtonError};
+pub use newton::{newton, shape_at, NewtonError};
 pub use shape::{Family, Shape, ShapeError};

@@ -2,6 +2,7 @@
 
 use crate::ends::Ends;
 use crate::shape::{Family, Shape};
+use snaprs_elliptic::Modulus;
 
 /// Tolerance on the residual `|r|_inf` of eqn `sistPOSnoflex` (units of `l`).
 pub const RESIDUAL_TOL: f64 = 1e-13;
@@ -21,10 +22,25 @@ pub enum NewtonError {
     MaxIter,
 }
 
-/// Solves `residual(beta, k) = 0` for `family` from the seed `(beta, k)`; backtracks so
-/// that every iterate stays a valid shape and the residual norm decreases.
-pub fn newton(family: Family, ends: Ends, beta: f64, k: f64) -> Result<Shape, NewtonError> {
-    let mut sh = Shape::new(family, ends, beta, k).map_err(|_| NewtonError::BadSeed)?;
+/// The shape of `family` at `(beta, v)`, `k = tanh v`, `k' = 1/cosh v` (both exact to
+/// rounding whatever `v >= 0`, so `1 - k` keeps its relative accuracy at the separatrix).
+pub fn shape_at(family: Family, ends: Ends, beta: f64, v: f64) -> Option<Shape> {
+    if !(v > 0.0 && v.is_finite()) {
+        return None;
+    }
+    let md = Modulus::from_parts(v.tanh(), 1.0 / v.cosh()).ok()?;
+    Shape::with_modulus(family, ends, beta, md).ok()
+}
+
+/// Solves `residual = 0` for `family` from the seed `(beta, v)` with `k = tanh v`;
+/// backtracks so that every iterate stays a valid shape and the residual decreases.
+///
+/// The unknown `v = atanh k` is `~k` for small moduli and `~ln(2/k')` next to the
+/// separatrix (`k -> 1`: high tension, tight curls), where the derivatives in `k` grow
+/// like `1/k'^2` while those in `v` (`dk/dv = k'^2`) stay of order one.
+pub fn newton(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, NewtonError> {
+    let mut sh = shape_at(family, ends, beta, v).ok_or(NewtonError::BadSeed)?;
+    let mut v = v;
     let norm = |r: [f64; 2]| r[0].abs().max(r[1].abs());
     let mut rn = norm(sh.residual());
     for _ in 0..MAX_ITER {
@@ -33,31 +49,35 @@ pub fn newton(family: Family, ends: Ends, beta: f64, k: f64) -> Result<Shape, Ne
         }
         let r = sh.residual();
         let j = sh.jacobian();
-        let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+        let dkdv = sh.modulus.kc2;
+        let (j00, j01, j10, j11) = (j[0][0], j[0][1] * dkdv, j[1][0], j[1][1] * dkdv);
+        let det = j00 * j11 - j01 * j10;
         if det == 0.0 || !det.is_finite() {
             return Err(NewtonError::Singular);
         }
-        let db = -(j[1][1] * r[0] - j[0][1] * r[1]) / det;
-        let dk = -(-j[1][0] * r[0] + j[0][0] * r[1]) / det;
+        let db = -(j11 * r[0] - j01 * r[1]) / det;
+        let dv = -(-j10 * r[0] + j00 * r[1]) / det;
         let mut t = 1.0;
         let mut next = None;
         for _ in 0..40 {
-            if let Ok(cand) = Shape::new(family, ends, sh.beta + t * db, sh.k + t * dk) {
+            let vn = v + t * dv;
+            if let Some(cand) = shape_at(family, ends, sh.beta + t * db, vn) {
                 let cn = norm(cand.residual());
-                if cn < rn || (cn <= RESIDUAL_TOL) {
-                    next = Some((cand, cn));
+                if cn < rn || cn <= RESIDUAL_TOL {
+                    next = Some((cand, cn, vn));
                     break;
                 }
             }
             t *= 0.5;
         }
         match next {
-            Some((cand, cn)) => {
-                let converged_step =
-                    (t * db).abs() <= 1e-15 * (1.0 + sh.beta.abs()) && (t * dk).abs() <= 1e-15;
+            Some((cand, cn, vn)) => {
+                let tiny_step = (t * db).abs() <= 1e-15 * (1.0 + sh.beta.abs())
+                    && (t * dv).abs() <= 1e-15 * (1.0 + v.abs());
                 sh = cand;
                 rn = cn;
-                if converged_step && rn <= 1e3 * RESIDUAL_TOL {
+                v = vn;
+                if tiny_step && rn <= 1e3 * RESIDUAL_TOL {
                     return Ok(sh);
                 }
             }

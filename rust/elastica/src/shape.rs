@@ -17,7 +17,9 @@
 //! kind at the end amplitudes.
 
 use crate::ends::Ends;
-use snaprs_elliptic::{ellipeinc, ellipf, ellipj, jacobi_epsilon, EllipticError, Jacobi};
+use snaprs_elliptic::{
+    e_with, ellipj_with, epsilon_with, f_with, EllipticError, Jacobi, Modulus, Series,
+};
 use std::f64::consts::PI;
 use std::fmt;
 
@@ -74,6 +76,9 @@ pub struct Shape {
     pub beta: f64,
     /// `xi` (non-inflectional) or `eta` (inflectional)
     pub k: f64,
+    /// the modulus with its complement `k'` carried exactly (see [`Shape::with_modulus`])
+    pub modulus: Modulus,
+    series: Series,
     /// end amplitudes: `chi_0, chi_l` (non-inflectional) or `omega_0, omega_l`
     pub amp0: f64,
     pub ampl: f64,
@@ -91,29 +96,47 @@ pub struct Shape {
 impl Shape {
     /// Evaluates the elastica of `family` with parameters `(beta, k)` through `ends`.
     pub fn new(family: Family, ends: Ends, beta: f64, k: f64) -> Result<Shape, ShapeError> {
+        let md = Modulus::new(k).map_err(|_| ShapeError::Modulus { value: k })?;
+        Shape::with_modulus(family, ends, beta, md)
+    }
+
+    /// [`Shape::new`] with the modulus given as a [`Modulus`], whose complement `k'` may be
+    /// known exactly (`Modulus::from_parts`): shapes next to the separatrix (tight curls
+    /// under high tension) have `1 - k` far below the resolution of `k` itself.
+    pub fn with_modulus(
+        family: Family,
+        ends: Ends,
+        beta: f64,
+        md: Modulus,
+    ) -> Result<Shape, ShapeError> {
+        let k = md.k;
         let chi0 = 0.5 * (ends.theta_0 - beta);
         let chil = 0.5 * (ends.theta_l - beta);
+        let f = |phi: f64| f_with(phi, &md, || md.complete_k_dd());
+        let e = |phi: f64| e_with(phi, &md, || md.complete_ke().1);
         match family {
             Family::NonInflectional => {
                 if !(k > 0.0 && k <= 1.0) {
                     return Err(ShapeError::Modulus { value: k });
                 }
-                let (u0, ul) = (ellipf(chi0, k)?, ellipf(chil, k)?);
-                let (e0, el) = (ellipeinc(chi0, k)?, ellipeinc(chil, k)?);
+                let (u0, ul) = (f(chi0)?, f(chil)?);
+                let (e0, el) = (e(chi0)?, e(chil)?);
                 let len = ul - u0;
                 if len == 0.0 || !len.is_finite() {
                     return Err(ShapeError::Degenerate);
                 }
                 let k2 = k * k;
                 let dn = |chi: f64| {
-                    let s = chi.sin();
-                    ((1.0 - k * s) * (1.0 + k * s)).max(0.0).sqrt()
+                    let (s, c) = chi.sin_cos();
+                    (md.kc2 * s).mul_add(s, c * c).max(0.0).sqrt()
                 };
                 Ok(Shape {
                     family,
                     ends,
                     beta,
                     k,
+                    modulus: md,
+                    series: Series::new(&md),
                     amp0: chi0,
                     ampl: chil,
                     u0,
@@ -125,7 +148,7 @@ impl Shape {
                 })
             }
             Family::Inflectional { m, p } => {
-                if !(k > 0.0 && k < 1.0) {
+                if !(k > 0.0 && md.kc2 > 0.0) {
                     return Err(ShapeError::Modulus { value: k });
                 }
                 let (s0, sl) = (chi0.sin() / k, chil.sin() / k);
@@ -138,8 +161,8 @@ impl Shape {
                 let sign_p = if m == 0 || p == 0 { 1.0 } else { -1.0 };
                 let om0 = s0.asin();
                 let oml = sign_m * sl.asin() + sign_p * (m as f64) * PI;
-                let (u0, ul) = (ellipf(om0, k)?, ellipf(oml, k)?);
-                let (e0, el) = (ellipeinc(om0, k)?, ellipeinc(oml, k)?);
+                let (u0, ul) = (f(om0)?, f(oml)?);
+                let (e0, el) = (e(om0)?, e(oml)?);
                 let len = ul - u0;
                 if len == 0.0 || !len.is_finite() {
                     return Err(ShapeError::Degenerate);
@@ -149,6 +172,8 @@ impl Shape {
                     ends,
                     beta,
                     k,
+                    modulus: md,
+                    series: Series::new(&md),
                     amp0: om0,
                     ampl: oml,
                     u0,
@@ -177,13 +202,13 @@ impl Shape {
     /// and at `k = 1`.
     pub fn jacobian(&self) -> [[f64; 2]; 2] {
         let k = self.k;
-        let kc2 = (1.0 - k) * (1.0 + k);
+        let kc2 = self.modulus.kc2;
         let len = self.span();
         let de = self.el - self.e0;
         // d/dk of F and E at amplitude phi (values f, e known)
         let f_k = |phi: f64, f: f64, e: f64| {
             let (s, c) = phi.sin_cos();
-            let dd = ((1.0 - k * s) * (1.0 + k * s)).max(0.0).sqrt();
+            let dd = (kc2 * s).mul_add(s, c * c).max(0.0).sqrt();
             (e - kc2 * f) / (k * kc2) - k * s * c / (kc2 * dd)
         };
         let e_k = |f: f64, e: f64| (e - f) / k;
@@ -193,8 +218,8 @@ impl Shape {
             Family::NonInflectional => {
                 let (c0, cl) = (self.amp0, self.ampl);
                 let dn = |chi: f64| {
-                    let s = chi.sin();
-                    ((1.0 - k * s) * (1.0 + k * s)).max(0.0).sqrt()
+                    let (s, c) = chi.sin_cos();
+                    (kc2 * s).mul_add(s, c * c).max(0.0).sqrt()
                 };
                 let (d0, dl) = (dn(c0), dn(cl));
                 // chi = (theta - beta)/2: d chi / d beta = -1/2
@@ -265,10 +290,7 @@ impl Shape {
         let len = self.span();
         match self.family {
             Family::NonInflectional => 2.0 * len * (self.el - self.e0),
-            Family::Inflectional { .. } => {
-                let kc2 = (1.0 - self.k) * (1.0 + self.k);
-                2.0 * len * (self.el - self.e0 - kc2 * len)
-            }
+            Family::Inflectional { .. } => 2.0 * len * (self.el - self.e0 - self.modulus.kc2 * len),
         }
     }
 
@@ -290,7 +312,15 @@ impl Shape {
 
     fn jacobi(&self, s: f64) -> Result<(f64, Jacobi), ShapeError> {
         let u = self.u0 + s * self.span();
-        Ok((u, ellipj(u, self.k)?))
+        let md = &self.modulus;
+        Ok((u, ellipj_with(u, md, &self.series, || md.complete_k_dd())))
+    }
+
+    fn epsilon(&self, u: f64) -> f64 {
+        let md = &self.modulus;
+        epsilon_with(u, md, &self.series, || {
+            (md.complete_k_dd(), md.complete_ke().1)
+        })
     }
 
     /// Rotation `theta(s)` (eqn `rotasol`), `s` in units of `l`.
@@ -318,7 +348,7 @@ impl Shape {
         let (_, j0) = self.jacobi(0.0)?;
         let len = self.span();
         let k = self.k;
-        let eps = jacobi_epsilon(u, k)? - jacobi_epsilon(self.u0, k)?;
+        let eps = self.epsilon(u) - self.epsilon(self.u0);
         let (a, b) = match self.family {
             Family::NonInflectional => {
                 let k2 = k * k;

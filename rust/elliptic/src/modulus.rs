@@ -36,6 +36,28 @@ impl Modulus {
         })
     }
 
+    /// A modulus given together with its complementary modulus `k' = sqrt(1 - k^2)`
+    /// (both in `[0, 1]`, consistent to rounding): near `k = 1` the information is in
+    /// `k'`, which stays exact here even where `k` itself rounds to 1 (`k' < 1e-8`).
+    /// For example `k = tanh(v)`, `k' = 1/cosh(v)` for any `v >= 0`.
+    pub fn from_parts(k: f64, kc: f64) -> Result<Self, EllipticError> {
+        let k = finite("k", k)?.abs();
+        let kc = finite("kc", kc)?.abs();
+        if k > 1.0 || kc > 1.0 {
+            return Err(EllipticError::Modulus {
+                value: if k > 1.0 { k } else { kc },
+                allowed: "[0, 1] for both k and its complement",
+            });
+        }
+        let kc2 = Dd::from_sum(0.0, kc).mul(Dd::from_sum(0.0, kc));
+        Ok(Modulus {
+            k,
+            m: k * k,
+            kc2: kc2.hi,
+            kc2_lo: kc2.lo,
+        })
+    }
+
     /// `k <= 1`: the circular/ordinary range.
     #[inline]
     pub fn is_ordinary(&self) -> bool {
@@ -144,5 +166,28 @@ pub(crate) fn ordinary(k: f64) -> Result<Modulus, EllipticError> {
             value: k,
             allowed: "[-1, 1] (the complete integrals are not real for |k| > 1)",
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn complementary_modulus_beyond_the_resolution_of_k() {
+        // moderate: the same as from k alone
+        let v: f64 = 0.7;
+        let a = Modulus::from_parts(v.tanh(), 1.0 / v.cosh()).unwrap();
+        let b = Modulus::new(v.tanh()).unwrap();
+        assert!((a.complete_k_dd().0 - b.complete_k_dd().0).abs() < 4e-16 * b.complete_k_dd().0);
+        // k rounds to 1 but k' = 1/cosh(40) ~ 8.5e-18 is kept: K = ln(4/k') + O(k'^2)
+        let v: f64 = 40.0;
+        let kc = 1.0 / v.cosh();
+        let md = Modulus::from_parts(v.tanh(), kc).unwrap();
+        assert_eq!(md.k, 1.0);
+        assert!(md.kc2 > 0.0);
+        let kk = md.complete_k_dd().0;
+        assert!((kk - (4.0 / kc).ln()).abs() < 1e-14 * kk, "{kk}");
+        assert!(Modulus::from_parts(1.5, 0.1).is_err());
     }
 }
