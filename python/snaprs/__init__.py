@@ -8,6 +8,7 @@ Submodules:
 
 - :mod:`snaprs.special` -- elliptic integrals and Jacobi functions in the paper's modulus
   ``k`` (the numerical foundation of every closed-form elastica).
+- :func:`snaprs.equilibria` -- every equilibrium for end conditions ``(d, theta_0, theta_l)``.
 - :mod:`snaprs.errors` -- the exceptions snaprs raises.
 
 ``import snaprs`` loads neither matplotlib nor scipy: plotting is imported on demand.
@@ -17,6 +18,16 @@ from __future__ import annotations
 
 from snaprs import special
 from snaprs._core import __version__
+from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS
 from snaprs.errors import ConvergenceError, DomainError, SnaprsError
 
-__all__ = ["ConvergenceError", "DomainError", "SnaprsError", "__version__", "special"]
+__all__ = [
+    "ConvergenceError",
+    "DomainError",
+    "Equilibrium",
+    "SnaprsError",
+    "__version__",
+    "equilibria",
+    "equilibria_AS",
+    "special",
+]

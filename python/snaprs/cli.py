@@ -50,7 +50,73 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--plot", metavar="PNG", help="write a figure of sn, cn, dn, am and F, E")
     sp.add_argument("--json", action="store_true", help="print one JSON document")
     sp.set_defaults(handler=_cmd_special)
+
+    so = sub.add_parser(
+        "solve",
+        help="every equilibrium for end conditions (d, theta_0, theta_l)",
+        description=(
+            "List every equilibrium of the strip with at most M_MAX inflection points for "
+            "end distance d (units of l) and end rotations theta_0, theta_l (radians); "
+            "energies in B/l, reactions in B/l^2, end moments in B/l."
+        ),
+    )
+    so.add_argument("--d", type=float, required=True, help="end distance, 0 <= d <= 1")
+    so.add_argument("--theta0", type=float, default=0.0, help="rotation at s = 0 (rad)")
+    so.add_argument("--thetal", type=float, default=0.0, help="rotation at s = l (rad)")
+    so.add_argument("--m-max", type=int, default=2, help="largest number of inflections")
+    so.add_argument("--plot", metavar="PNG", help="draw the shapes")
+    so.add_argument("--json", action="store_true", help="print one JSON document")
+    so.set_defaults(handler=_cmd_solve)
     return p
+
+
+def _cmd_solve(args: argparse.Namespace) -> int:
+    from snaprs.equilibria import equilibria
+
+    eqs = equilibria(args.d, args.theta0, args.thetal, m_max=args.m_max)
+    rows = [
+        {
+            "family": e.family,
+            "m": e.m,
+            "p": e.p,
+            "beta": e.beta,
+            "eta": e.eta,
+            "xi": e.xi,
+            "k_complement": e.k_complement,
+            "gamma_l": e.gamma_l,
+            "energy": e.energy,
+            "R_x": e.R_x,
+            "R_y": e.R_y,
+            "M_0": e.M_0,
+            "M_l": e.M_l,
+        }
+        for e in eqs
+    ]
+    figure = None
+    if args.plot:
+        from snaprs.plotting import plot_shapes
+
+        figure = plot_shapes(eqs, args.plot)
+    if args.json:
+        doc = {
+            "command": "solve",
+            "d": args.d,
+            "theta_0": args.theta0,
+            "theta_l": args.thetal,
+            "equilibria": rows,
+            "figure": figure,
+        }
+        print(json.dumps(_jsonable(doc), allow_nan=False))
+        return 0
+    print(f"{len(rows)} equilibria for d = {args.d:g}, theta_0 = {args.theta0:g}, "
+          f"theta_l = {args.thetal:g} (m <= {args.m_max})")
+    cols = ["family", "m", "p", "beta", "eta", "xi", "gamma_l", "energy", "M_0", "M_l"]
+    print("  ".join(f"{c:>18}" for c in cols))
+    for r in rows:
+        print("  ".join(f"{_fmt(r[c]):>18}" for c in cols))
+    if figure:
+        print(f"figure written to {figure}", file=sys.stderr)
+    return 0
 
 
 def _special_rows(moduli: Sequence[float], u: float) -> list[dict[str, Any]]:

@@ -9,9 +9,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 if TYPE_CHECKING:
+    from collections.abc import Sequence
+
     from matplotlib.figure import Figure
 
-__all__ = ["plot_special"]
+    from snaprs._core import Equilibrium
+
+__all__ = ["plot_shapes", "plot_special"]
 
 
 def _figure(nrows: int, ncols: int, size: tuple[float, float]) -> Figure:
@@ -57,6 +61,30 @@ def plot_special(path: str | Path) -> str:
             ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=7)
     axes[1, 2].legend(fontsize=7)
+    out = Path(path)
+    if out.parent and not out.parent.exists():
+        out.parent.mkdir(parents=True)
+    fig.savefig(out, dpi=110)
+    return str(out)
+
+
+def plot_shapes(eqs: Sequence[Equilibrium], path: str | Path) -> str:
+    """Draws the deformed shapes ``(x(s), y(s))`` of equilibria (units of ``l``) in the
+    chord frame, labelled by family, ``m``, ``p`` and energy; writes a PNG."""
+    fig = _figure(1, 1, (7.0, 5.0))
+    ax = fig.subplots()
+    s = np.linspace(0.0, 1.0, 801)
+    for e in eqs:
+        ax.plot(e.x(s), e.y(s), label=f"m={e.m}, p={e.p}, E={e.energy:.4g} B/l")
+    if eqs:
+        d = eqs[0].d
+        ax.plot([0.0, d], [0.0, 0.0], "ko", ms=4)
+        ax.set_title(f"d = {d:g} l, theta_0 = {eqs[0].theta_0:.4g}, theta_l = {eqs[0].theta_l:.4g}")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x / l")
+    ax.set_ylabel("y / l")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
     out = Path(path)
     if out.parent and not out.parent.exists():
         out.parent.mkdir(parents=True)

@@ -25,8 +25,22 @@ pub fn families(m_max: u32) -> Vec<Family> {
 }
 
 /// Every equilibrium of `ends` with `m <= m_max` found from the seed grid, sorted by
-/// family and energy.
+/// family and energy. The rotations are first shifted by `2 j pi` so that `theta_A` lies
+/// in `[-pi, pi]` (eqn `shiftingrule`) and the solutions shifted back (eqn `transfperiod`),
+/// so `theta_A = 1000` costs the same as `theta_A = 0`.
 pub fn equilibria(ends: Ends, m_max: u32) -> Vec<Shape> {
+    let (base, shift) = ends.shifted();
+    let found = equilibria_unshifted(base, m_max);
+    if shift == 0.0 {
+        return found;
+    }
+    found
+        .into_iter()
+        .filter_map(|sh| Shape::with_modulus(sh.family, ends, sh.beta + shift, sh.modulus).ok())
+        .collect()
+}
+
+fn equilibria_unshifted(ends: Ends, m_max: u32) -> Vec<Shape> {
     let mut found: Vec<Shape> = Vec::new();
     for family in families(m_max) {
         for (beta, v) in seeds(family, ends) {

@@ -187,6 +187,22 @@ impl Shape {
         }
     }
 
+    /// Number of interior inflection points `m`.
+    pub fn inflections(&self) -> u32 {
+        match self.family {
+            Family::NonInflectional => 0,
+            Family::Inflectional { m, .. } => m,
+        }
+    }
+
+    /// `p`: 0 if the curvature at `s = 0` (or just after it, if it vanishes there) is
+    /// positive, 1 if negative (paper, Sect. 2).
+    pub fn p(&self) -> Result<u8, ShapeError> {
+        let c0 = self.curvature(0.0)?;
+        let c = if c0 == 0.0 { self.curvature(1e-9)? } else { c0 };
+        Ok(u8::from(c < 0.0))
+    }
+
     /// Residual of the end-condition system (eqn `sistPOSnoflex`):
     /// `[A_m(l) - d cos beta, B_m(l) - d sin beta]`, zero at an equilibrium.
     pub fn residual(&self) -> [f64; 2] {
@@ -328,7 +344,10 @@ impl Shape {
         let (_, j) = self.jacobi(s)?;
         Ok(match self.family {
             Family::NonInflectional => self.beta + 2.0 * j.am,
-            Family::Inflectional { .. } => self.beta + 2.0 * (self.k * j.sn).asin(),
+            // psi/2 = asin(eta sn), written as atan2(eta sn, dn) with dn = cos(psi/2): next
+            // to the separatrix (eta rounds to 1, k' exact) asin would amplify the rounding
+            // of eta where cn is small
+            Family::Inflectional { .. } => self.beta + 2.0 * (self.k * j.sn).atan2(j.dn),
         })
     }
 

@@ -311,3 +311,18 @@ fn every_enumerated_equilibrium_meets_its_end_conditions() {
     }
     assert!(total >= 4);
 }
+
+#[test]
+fn large_rotations_use_the_shift_rule() {
+    let base = Ends::from_as(0.6, 0.4, 0.9).unwrap();
+    let far = Ends::from_as(0.6, 0.4 + 2.0 * PI * 159.0, 0.9).unwrap();
+    let a = snaprs_elastica::equilibria(base, 2);
+    let b = snaprs_elastica::equilibria(far, 2);
+    assert_eq!(a.len(), b.len());
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!(x.family, y.family);
+        assert!((x.energy() - y.energy()).abs() < 1e-9 * (1.0 + x.energy()));
+        assert!((y.theta(0.0).unwrap() - far.theta_0).abs() < 1e-9);
+        assert!((y.theta(1.0).unwrap() - far.theta_l).abs() < 1e-9);
+    }
+}

@@ -8,6 +8,7 @@ use snaprs_elliptic as el;
 use snaprs_elliptic::batch::{self, BatchError};
 use snaprs_elliptic::EllipticError;
 
+mod equilibria;
 mod errors;
 use errors::domain_error;
 
@@ -186,5 +187,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(jacobi_epsilon, m)?)?;
     m.add_function(wrap_pyfunction!(jacobi_epsilon_into, m)?)?;
     m.add_function(wrap_pyfunction!(default_threads, m)?)?;
+    m.add_class::<equilibria::PyEquilibrium>()?;
+    m.add_function(wrap_pyfunction!(equilibria::equilibria, m)?)?;
     Ok(())
 }

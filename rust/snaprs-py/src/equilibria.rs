@@ -1,0 +1,174 @@
+//! `Equilibrium` and `equilibria`: thin wrappers of `snaprs_elastica`.
+
+use crate::errors::DomainError;
+use numpy::ndarray::ArrayD;
+use numpy::{PyArrayDyn, PyReadonlyArrayDyn};
+use pyo3::prelude::*;
+use snaprs_elastica::{equilibria as enumerate, Ends, Family, Shape, ShapeError};
+
+fn shape_err(e: ShapeError) -> PyErr {
+    pyo3::exceptions::PyArithmeticError::new_err(format!("elastica field: {e}"))
+}
+
+/// One equilibrium of the strip (see `snaprs.equilibria`).
+#[pyclass(frozen, name = "Equilibrium", module = "snaprs._core")]
+pub struct PyEquilibrium {
+    shape: Shape,
+}
+
+impl PyEquilibrium {
+    fn map_s<'py>(
+        &self,
+        py: Python<'py>,
+        s: &Bound<'py, PyAny>,
+        f: impl Fn(&Shape, f64) -> Result<f64, ShapeError> + Sync,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        if let Ok(x) = s.extract::<f64>() {
+            return Ok(f(&self.shape, x)
+                .map_err(shape_err)?
+                .into_pyobject(py)?
+                .into_any());
+        }
+        let arr: PyReadonlyArrayDyn<'py, f64> = s.extract()?;
+        let input = arr.as_array();
+        let shape = self.shape;
+        let out = py.detach(|| {
+            let mut out = ArrayD::<f64>::zeros(input.raw_dim());
+            for (o, &x) in out.iter_mut().zip(input.iter()) {
+                *o = f(&shape, x)?;
+            }
+            Ok::<_, ShapeError>(out)
+        });
+        Ok(PyArrayDyn::from_owned_array(py, out.map_err(shape_err)?).into_any())
+    }
+}
+
+#[pymethods]
+impl PyEquilibrium {
+    /// "inflectional" or "non-inflectional"
+    #[getter]
+    fn family(&self) -> &'static str {
+        match self.shape.family {
+            Family::NonInflectional => "non-inflectional",
+            Family::Inflectional { .. } => "inflectional",
+        }
+    }
+    #[getter]
+    fn m(&self) -> u32 {
+        self.shape.inflections()
+    }
+    #[getter]
+    fn p(&self) -> PyResult<u8> {
+        self.shape.p().map_err(shape_err)
+    }
+    #[getter]
+    fn beta(&self) -> f64 {
+        self.shape.beta
+    }
+    #[getter]
+    fn eta(&self) -> Option<f64> {
+        matches!(self.shape.family, Family::Inflectional { .. }).then_some(self.shape.k)
+    }
+    #[getter]
+    fn xi(&self) -> Option<f64> {
+        matches!(self.shape.family, Family::NonInflectional).then_some(self.shape.k)
+    }
+    /// complementary modulus `sqrt(1 - k^2)`, exact also where `k` rounds to 1
+    #[getter]
+    fn k_complement(&self) -> f64 {
+        self.shape.modulus.kc()
+    }
+    #[getter]
+    fn gamma_l(&self) -> f64 {
+        self.shape.gamma_l()
+    }
+    #[getter]
+    fn energy(&self) -> f64 {
+        self.shape.energy()
+    }
+    #[getter(R_x)]
+    fn r_x(&self) -> f64 {
+        self.shape.reactions().0
+    }
+    #[getter(R_y)]
+    fn r_y(&self) -> f64 {
+        self.shape.reactions().1
+    }
+    #[getter(M_0)]
+    fn m_0(&self) -> PyResult<f64> {
+        self.shape.curvature(0.0).map_err(shape_err)
+    }
+    #[getter(M_l)]
+    fn m_l(&self) -> PyResult<f64> {
+        self.shape.curvature(1.0).map_err(shape_err)
+    }
+    #[getter]
+    fn d(&self) -> f64 {
+        self.shape.ends.d
+    }
+    #[getter]
+    fn theta_0(&self) -> f64 {
+        self.shape.ends.theta_0
+    }
+    #[getter]
+    fn theta_l(&self) -> f64 {
+        self.shape.ends.theta_l
+    }
+    #[getter]
+    fn residual(&self) -> (f64, f64) {
+        let r = self.shape.residual();
+        (r[0], r[1])
+    }
+    /// rotation theta(s)
+    fn theta<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.map_s(py, s, |sh, x| sh.theta(x))
+    }
+    /// curvature theta'(s)
+    fn curvature<'py>(
+        &self,
+        py: Python<'py>,
+        s: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        self.map_s(py, s, |sh, x| sh.curvature(x))
+    }
+    /// x(s)
+    fn x<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.map_s(py, s, |sh, v| sh.xy(v).map(|p| p.0))
+    }
+    /// y(s)
+    fn y<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.map_s(py, s, |sh, v| sh.xy(v).map(|p| p.1))
+    }
+    fn __repr__(&self) -> String {
+        let k = match self.shape.family {
+            Family::NonInflectional => format!("xi={:.12}", self.shape.k),
+            Family::Inflectional { .. } => format!("eta={:.12}", self.shape.k),
+        };
+        format!(
+            "Equilibrium({}, m={}, beta={:.12}, {k}, energy={:.9})",
+            self.family(),
+            self.m(),
+            self.shape.beta,
+            self.shape.energy()
+        )
+    }
+}
+
+/// Every equilibrium with `m <= m_max` of the end conditions `(d, theta_0, theta_l)`.
+#[pyfunction]
+#[pyo3(signature = (d, theta_0, theta_l, m_max=2))]
+pub fn equilibria(
+    py: Python<'_>,
+    d: f64,
+    theta_0: f64,
+    theta_l: f64,
+    m_max: u32,
+) -> PyResult<Vec<PyEquilibrium>> {
+    let ends = Ends::new(d, theta_0, theta_l)
+        .map_err(|e| DomainError::new_err(format!("equilibria: argument {}: {e}", e.arg())))?;
+    let found = py.detach(|| enumerate(ends, m_max));
+    Ok(found
+        .into_iter()
+        .map(|shape| PyEquilibrium { shape })
+        .collect())
+}
