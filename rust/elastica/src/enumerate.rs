@@ -45,6 +45,7 @@ fn equilibria_unshifted(ends: Ends, m_max: u32) -> Vec<Shape> {
     for family in families(m_max) {
         for (beta, v) in seeds(family, ends) {
             if let Ok(sh) = newton(family, ends, beta, v) {
+                let Some(sh) = canonical(sh) else { continue };
                 if !found.iter().any(|o| same(o, &sh)) {
                     found.push(sh);
                 }
@@ -57,6 +58,29 @@ fn equilibria_unshifted(ends: Ends, m_max: u32) -> Vec<Shape> {
             .then(a.energy().total_cmp(&b.energy()))
     });
     found
+}
+
+/// The representative of an equilibrium: for the non-inflectional family `beta` is
+/// `2 pi`-periodic (the same rotation field), so it is brought into the period centred on
+/// `theta_A`; shapes whose energy or fields are not finite are dropped.
+fn canonical(sh: Shape) -> Option<Shape> {
+    let sh = match sh.family {
+        Family::NonInflectional => {
+            let mid = sh.ends.theta_a();
+            // into [mid - pi, mid + pi)
+            let j = ((sh.beta - mid) / (2.0 * PI) + 0.5).floor();
+            if j == 0.0 {
+                sh
+            } else {
+                Shape::with_modulus(sh.family, sh.ends, sh.beta - 2.0 * PI * j, sh.modulus).ok()?
+            }
+        }
+        Family::Inflectional { .. } => sh,
+    };
+    let finite = sh.energy().is_finite()
+        && sh.residual().iter().all(|r| r.is_finite())
+        && sh.gamma_l().is_finite();
+    finite.then_some(sh)
 }
 
 /// The same equilibrium reached twice (same family, same parameters to 1e-8).

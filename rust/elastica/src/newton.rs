@@ -41,8 +41,18 @@ pub fn shape_at(family: Family, ends: Ends, beta: f64, v: f64) -> Option<Shape> 
 pub fn newton(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, NewtonError> {
     let mut sh = shape_at(family, ends, beta, v).ok_or(NewtonError::BadSeed)?;
     let mut v = v;
-    let norm = |r: [f64; 2]| r[0].abs().max(r[1].abs());
+    // NaN-safe: a non-finite residual never counts as small (f64::max would drop a NaN)
+    let norm = |r: [f64; 2]| {
+        if r[0].is_finite() && r[1].is_finite() {
+            r[0].abs().max(r[1].abs())
+        } else {
+            f64::INFINITY
+        }
+    };
     let mut rn = norm(sh.residual());
+    if !rn.is_finite() {
+        return Err(NewtonError::BadSeed);
+    }
     for _ in 0..MAX_ITER {
         if rn <= RESIDUAL_TOL {
             return Ok(sh);

@@ -326,3 +326,30 @@ fn large_rotations_use_the_shift_rule() {
         assert!((y.theta(1.0).unwrap() - far.theta_l).abs() < 1e-9);
     }
 }
+
+#[test]
+fn hard_cases_give_finite_distinct_equilibria() {
+    // many-turn non-inflectional loops (theta_S = 10 pi), theta_A = +-pi, |theta_S| near
+    // pi, tiny d: every equilibrium returned is finite, meets its ends, and appears once
+    let cases = [
+        (0.3, -10.0 * PI, 10.0 * PI),
+        (0.6, PI, PI),
+        (0.6, -PI, -PI),
+        (0.5, -3.0, 3.1),
+        (1e-3, 0.2, -0.3),
+    ];
+    for (d, t0, tl) in cases {
+        let ends = Ends::new(d, t0, tl).unwrap();
+        let eqs = snaprs_elastica::equilibria(ends, 2);
+        assert!(!eqs.is_empty(), "{ends:?}");
+        for (i, a) in eqs.iter().enumerate() {
+            assert!(a.energy().is_finite() && a.residual().iter().all(|r| r.abs() < 1e-10));
+            for b in &eqs[..i] {
+                let same_shape = a.family == b.family
+                    && (a.energy() - b.energy()).abs() < 1e-9 * a.energy()
+                    && (a.theta(0.5).unwrap() - b.theta(0.5).unwrap()).abs() < 1e-7;
+                assert!(!same_shape, "{ends:?}: duplicate {:?}", a.family);
+            }
+        }
+    }
+}
