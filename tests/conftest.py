@@ -30,6 +30,9 @@ settings.load_profile(
     "ci" if os.environ.get("CI") == "true" else os.environ.get("SNAPRS_HYPOTHESIS", "dev")
 )
 
+#: hypothesis examples for tests that enumerate equilibria (~0.3 s an example today)
+SLOW_EXAMPLES = 12 if os.environ.get("CI") == "true" else 60
+
 #: ulp budgets (after division by the condition number), as in rust/elliptic/tests/accuracy.rs
 BUDGET = {"F": 4.0, "K": 4.0, "am": 4.0, "sn": 4.0, "cn": 4.0, "dn": 4.0,
           "E": 16.0, "Ec": 16.0, "eps": 16.0}

@@ -91,3 +91,19 @@ def test_cli_solve(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert all(r["energy"] > 0 for r in doc["equilibria"])
     assert png.read_bytes()[:4] == b"\x89PNG"
     assert main(["solve", "--d", "2"]) == 1
+
+
+def test_batch_equals_single_calls_for_any_thread_count() -> None:
+    d = np.array([0.3, 0.6, 0.9])
+    t0 = np.array([0.0, 0.3, -4.4496])
+    tl = np.array([0.0, -0.5, -0.1955])
+    one = snaprs.equilibria_batch(d, t0, tl, threads=1)
+    two = snaprs.equilibria_batch(d, t0, tl, threads=2)
+    for i in range(3):
+        single = snaprs.equilibria(float(d[i]), float(t0[i]), float(tl[i]))
+        assert [(e.m, e.beta, e.energy) for e in one[i]] == [
+            (e.m, e.beta, e.energy) for e in single
+        ]
+        assert [(e.beta, e.energy) for e in one[i]] == [(e.beta, e.energy) for e in two[i]]
+    with pytest.raises(DomainError, match="index 1"):
+        snaprs.equilibria_batch([0.5, 1.5], 0.0, 0.0)

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from snaprs import special
 from snaprs._core import __version__
-from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS
+from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS, equilibria_batch
 from snaprs.errors import ConvergenceError, DomainError, SnaprsError
 
 __all__ = [
@@ -29,5 +29,6 @@ __all__ = [
     "__version__",
     "equilibria",
     "equilibria_AS",
+    "equilibria_batch",
     "special",
 ]

@@ -20,6 +20,7 @@ __all__ = [
     "ellipk",
     "ellipk_into",
     "equilibria",
+    "equilibria_batch",
     "jacobi_epsilon",
     "jacobi_epsilon_into",
 ]
@@ -98,3 +99,10 @@ class Equilibrium:
     def y(self, s: NDArray[np.float64]) -> NDArray[np.float64]: ...
 
 def equilibria(d: float, theta_0: float, theta_l: float, m_max: int = 2) -> list[Equilibrium]: ...
+def equilibria_batch(
+    d: NDArray[np.float64],
+    theta_0: NDArray[np.float64],
+    theta_l: NDArray[np.float64],
+    m_max: int = 2,
+    threads: int | None = None,
+) -> list[list[Equilibrium]]: ...

@@ -14,10 +14,13 @@ enumerator of the equilibria issue replaces it.
 
 from __future__ import annotations
 
+import numpy as np
+from numpy.typing import ArrayLike
+
 from snaprs import _core
 from snaprs._core import Equilibrium
 
-__all__ = ["Equilibrium", "equilibria", "equilibria_AS"]
+__all__ = ["Equilibrium", "equilibria", "equilibria_AS", "equilibria_batch"]
 
 
 def equilibria(d: float, theta_0: float, theta_l: float, *, m_max: int = 2) -> list[Equilibrium]:
@@ -52,3 +55,36 @@ def equilibria_AS(
     """:func:`equilibria` in the antisymmetric/symmetric parametrisation (eqn thetasymeasym):
     ``theta_0 = theta_A - theta_S``, ``theta_l = theta_A + theta_S`` (radians)."""
     return equilibria(d, theta_A - theta_S, theta_A + theta_S, m_max=m_max)
+
+
+def equilibria_batch(
+    d: ArrayLike,
+    theta_0: ArrayLike,
+    theta_l: ArrayLike,
+    *,
+    m_max: int = 2,
+    threads: int | None = None,
+) -> list[list[Equilibrium]]:
+    """:func:`equilibria` at many end conditions, in parallel Rust threads.
+
+    Args:
+        d, theta_0, theta_l: arrays broadcast against each other (units as in
+            :func:`equilibria`); the result is flattened in C order.
+        m_max: largest number of interior inflection points searched.
+        threads: Rust threads (default: all cores); the result does not depend on it.
+
+    Returns:
+        One list of :class:`Equilibrium` per point.
+
+    Raises:
+        DomainError: a NaN/inf value or a ``d`` outside ``[0, 1]``, naming its index.
+    """
+    dd, t0, tl = (
+        np.ascontiguousarray(a, dtype=np.float64).reshape(-1)
+        for a in np.broadcast_arrays(
+            np.asarray(d, dtype=np.float64),
+            np.asarray(theta_0, dtype=np.float64),
+            np.asarray(theta_l, dtype=np.float64),
+        )
+    )
+    return _core.equilibria_batch(dd, t0, tl, int(m_max), threads)

@@ -8,6 +8,11 @@
 
 use rayon::prelude::*;
 
+/// rayon's parallel iterators, for callers that run their own loops inside [`with_pool`].
+pub mod rayon_prelude {
+    pub use rayon::prelude::*;
+}
+
 /// Elements per chunk: fixed, so that the work split never depends on the thread count.
 pub const CHUNK: usize = 4096;
 /// Below this many elements a call stays on the calling thread (a pool costs ~50 us).

@@ -2,7 +2,7 @@
 
 use crate::errors::DomainError;
 use numpy::ndarray::ArrayD;
-use numpy::{PyArrayDyn, PyReadonlyArrayDyn};
+use numpy::{PyArrayDyn, PyReadonlyArray1, PyReadonlyArrayDyn};
 use pyo3::prelude::*;
 use snaprs_elastica::{equilibria as enumerate, Ends, Family, Shape, ShapeError};
 
@@ -170,5 +170,51 @@ pub fn equilibria(
     Ok(found
         .into_iter()
         .map(|shape| PyEquilibrium { shape })
+        .collect())
+}
+
+/// [`equilibria`] at many end conditions (equal-length 1-D arrays), in parallel Rust
+/// threads with the GIL released; one list of equilibria per point, independent of the
+/// number of threads.
+#[pyfunction]
+#[pyo3(signature = (d, theta_0, theta_l, m_max=2, threads=None))]
+pub fn equilibria_batch(
+    py: Python<'_>,
+    d: PyReadonlyArray1<'_, f64>,
+    theta_0: PyReadonlyArray1<'_, f64>,
+    theta_l: PyReadonlyArray1<'_, f64>,
+    m_max: u32,
+    threads: Option<usize>,
+) -> PyResult<Vec<Vec<PyEquilibrium>>> {
+    let (d, t0, tl) = (d.as_array(), theta_0.as_array(), theta_l.as_array());
+    if t0.len() != d.len() || tl.len() != d.len() {
+        return Err(pyo3::exceptions::PyValueError::new_err(
+            "equilibria_batch: d, theta_0 and theta_l must have the same length",
+        ));
+    }
+    let ends = (0..d.len())
+        .map(|i| {
+            Ends::new(d[i], t0[i], tl[i]).map_err(|e| {
+                DomainError::new_err(format!(
+                    "equilibria_batch: argument {} at index {i}: {e}",
+                    e.arg()
+                ))
+            })
+        })
+        .collect::<PyResult<Vec<Ends>>>()?;
+    let t = snaprs_parallel::resolve_threads(threads);
+    let mut out: Vec<Vec<Shape>> = vec![Vec::new(); ends.len()];
+    // one point per task: an enumeration is long enough to be worth a thread on its own
+    py.detach(|| {
+        snaprs_parallel::with_pool(t, || {
+            use snaprs_parallel::rayon_prelude::*;
+            out.par_iter_mut()
+                .zip(ends.par_iter())
+                .for_each(|(slot, e)| *slot = enumerate(*e, m_max));
+        })
+    });
+    Ok(out
+        .into_iter()
+        .map(|v| v.into_iter().map(|shape| PyEquilibrium { shape }).collect())
         .collect())
 }

@@ -189,5 +189,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(default_threads, m)?)?;
     m.add_class::<equilibria::PyEquilibrium>()?;
     m.add_function(wrap_pyfunction!(equilibria::equilibria, m)?)?;
+    m.add_function(wrap_pyfunction!(equilibria::equilibria_batch, m)?)?;
     Ok(())
 }
