@@ -29,7 +29,7 @@ from numpy.typing import NDArray
 
 from snaprs import special as sp
 
-__all__ = ["bench_import", "bench_special", "main"]
+__all__ = ["bench_equilibria", "bench_import", "bench_special", "main"]
 
 Arr = NDArray[np.float64]
 
@@ -187,6 +187,42 @@ def bench_import(repeat: int = 7) -> dict[str, float]:
     }
 
 
+def bench_equilibria(n_single: int = 20, n_batch: int = 200, threads: int = 2,
+                     seed: int = 20261214) -> dict[str, Any]:
+    """Median time for all equilibria with ``m <= 2`` at one point, the throughput of the
+    batch API, and the largest end-condition residual reached."""
+    import snaprs
+
+    rng = np.random.default_rng(seed)
+
+    def points(n: int) -> tuple[Arr, Arr, Arr]:
+        d = rng.uniform(0.05, 0.95, n)
+        ta = rng.uniform(-np.pi, np.pi, n)
+        ts = rng.uniform(-3.0, 3.0, n)
+        return d, ta - ts, ta + ts
+
+    d, t0, tl = points(n_single)
+    times = []
+    worst = 0.0
+    for i in range(n_single):
+        t = time.perf_counter()
+        eqs = snaprs.equilibria(float(d[i]), float(t0[i]), float(tl[i]))
+        times.append(time.perf_counter() - t)
+        for e in eqs:
+            worst = max(worst, *(abs(r) for r in e.residual))
+    d, t0, tl = points(n_batch)
+    t = time.perf_counter()
+    snaprs.equilibria_batch(d, t0, tl, threads=threads)
+    batch = time.perf_counter() - t
+    return {
+        "median_ms_per_point": statistics.median(times) * 1e3,
+        "batch_points": n_batch,
+        "batch_threads": threads,
+        "batch_points_per_s": n_batch / batch,
+        "max_residual": worst,
+    }
+
+
 def _machine() -> str:
     cpu = platform.processor() or platform.machine()
     try:
@@ -225,7 +261,7 @@ def _print_special(rows: list[dict[str, Any]], threads: int) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m snaprs.bench", description=__doc__.split("\n")[0])
-    p.add_argument("what", choices=["special", "import"])
+    p.add_argument("what", choices=["special", "import", "equilibria"])
     p.add_argument("--n", type=int, default=1_000_000, help="points per function")
     p.add_argument("--ref", type=int, default=1000, help="points checked against mpmath")
     p.add_argument("--threads", type=int, default=1)
@@ -237,6 +273,14 @@ def main(argv: list[str] | None = None) -> int:
             print(json.dumps({"machine": _machine(), "rows": rows}))
         else:
             _print_special(rows, a.threads)
+    elif a.what == "equilibria":
+        eq = bench_equilibria(threads=max(a.threads, 2))
+        if a.json:
+            print(json.dumps({"machine": _machine(), **eq}))
+        else:
+            print(f"snaprs.equilibria (m <= 2), random (d, theta_A, theta_S); {_machine()}")
+            for key, v in eq.items():
+                print(f"{key:<22} {v:12.4g}")
     else:
         res = bench_import()
         if a.json:
