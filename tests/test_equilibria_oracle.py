@@ -1,0 +1,44 @@
+"""snaprs returns every stable equilibrium that an independent finite-difference oracle
+(tests/oracle.py: energy minimisation with the two constraints, no elliptic functions)
+finds, matched by energy and by shape."""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import oracle
+import pytest
+import snaprs
+
+# CI samples fewer points (oracle and enumerator take ~1 s a point); locally all 200
+N_POINTS = 12 if os.environ.get("CI") == "true" else 200
+RNG = np.random.default_rng(20261214)
+POINTS = [
+    (
+        float(RNG.uniform(0.1, 0.85)),
+        float(RNG.uniform(-np.pi, np.pi)),
+        float(RNG.uniform(-2.5, 2.5)),
+    )
+    for _ in range(200)
+][:N_POINTS]
+
+
+@pytest.mark.parametrize(("d", "theta_a", "theta_s"), POINTS)
+def test_snaprs_returns_every_stable_equilibrium_of_the_oracle(
+    d: float, theta_a: float, theta_s: float
+) -> None:
+    t0, tl = theta_a - theta_s, theta_a + theta_s
+    found = oracle.stable_equilibria(t0, tl, d)
+    eqs = snaprs.equilibria(d, t0, tl)
+    assert found, "the oracle found no stable equilibrium"
+    for energy, s, theta in found:
+        matches = [
+            e for e in eqs
+            if abs(e.energy - energy) <= 1e-4 * (1.0 + energy)
+            and np.max(np.abs(np.asarray(e.theta(s)) - theta)) < 1e-2
+        ]
+        assert matches, (
+            f"oracle equilibrium with energy {energy:.6f} missing; snaprs energies "
+            f"{[round(e.energy, 6) for e in eqs]}"
+        )
