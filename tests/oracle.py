@@ -5,8 +5,9 @@ imposed), the energy is ``sum (theta_{i+1} - theta_i)^2 / (2 h)`` and the end co
 ``h sum cos(theta_{i+1/2}) = d``, ``h sum sin(theta_{i+1/2}) = 0`` use midpoint values.
 Local minima are reached from many smooth starting shapes by SLSQP (scipy) and polished
 by Newton on the Lagrange (KKT) system; a stationary point is stable when the Hessian of
-the Lagrangian is positive definite on the tangent space of the constraints. The discretisation error of the
-energy is O(h^2); two resolutions extrapolated (Richardson) bring it to O(h^4).
+the Lagrangian is positive definite on the tangent space of the constraints. The
+discretisation error of the energy is O(h^2); two resolutions extrapolated (Richardson)
+bring it to O(h^4).
 """
 
 from __future__ import annotations
