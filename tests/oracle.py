@@ -126,10 +126,12 @@ def _descend(t0: float, tl: float, d: float, n: int, start: F) -> tuple[F, F] | 
 
 
 def stable_equilibria(t0: float, tl: float, d: float, n: int = 80, starts: int = 16,
-                      seed: int = 0) -> list[tuple[float, F, F]]:
+                      seed: int = 0) -> list[tuple[float, F, F, float]]:
     """The distinct stable equilibria found from ``starts`` smooth random starting
-    shapes: ``(energy, s, theta(s))`` with the energy Richardson-extrapolated from the
-    resolutions ``n`` and ``2 n`` (error O(h^4)) and the rotations at resolution ``2 n``."""
+    shapes: ``(energy, s, theta(s), theta_error)`` with the energy Richardson-extrapolated
+    from the resolutions ``n`` and ``2 n`` (error O(h^4)), the rotations at resolution
+    ``2 n`` and an estimate of their discretisation error (a third of the change from ``n``
+    to ``2 n``, as for an O(h^2) error)."""
     rng = np.random.default_rng(seed)
     found: list[tuple[float, F, F]] = []
     s = np.linspace(0.0, 1.0, n + 1)[1:-1]
@@ -155,5 +157,7 @@ def stable_equilibria(t0: float, tl: float, d: float, n: int = 80, starts: int =
         out2 = stationary(t0, tl, d, 2 * n, xs, lam)
         if out2 is None:
             continue
-        result.append(((4 * out2[2] - e) / 3, s2, out2[0]))
+        coarse = np.interp(s, s2, out2[0])
+        err = float(np.max(np.abs(coarse - x))) / 3.0
+        result.append(((4 * out2[2] - e) / 3, s2, out2[0], err))
     return sorted(result, key=lambda r: r[0])

@@ -32,13 +32,16 @@ def test_snaprs_returns_every_stable_equilibrium_of_the_oracle(
     found = oracle.stable_equilibria(t0, tl, d)
     eqs = snaprs.equilibria(d, t0, tl)
     assert found, "the oracle found no stable equilibrium"
-    for energy, s, theta in found:
+    for energy, s, theta, theta_err in found:
+        # the oracle's energy is good to ~1e-6 after extrapolation (its stated error), its
+        # rotations to theta_err (from its own refinement)
         matches = [
             e for e in eqs
-            if abs(e.energy - energy) <= 1e-4 * (1.0 + energy)
-            and np.max(np.abs(np.asarray(e.theta(s)) - theta)) < 1e-2
+            if abs(e.energy - energy) <= 1e-5 * (1.0 + energy)
+            and np.max(np.abs(np.asarray(e.theta(s)) - theta)) < max(1e-3, 3.0 * theta_err)
         ]
         assert matches, (
-            f"oracle equilibrium with energy {energy:.6f} missing; snaprs energies "
+            f"oracle equilibrium with energy {energy:.6f} (theta error {theta_err:.1e}) "
+            f"missing; snaprs energies "
             f"{[round(e.energy, 6) for e in eqs]}"
         )
