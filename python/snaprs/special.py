@@ -67,11 +67,10 @@ def _prepare(
     xa = np.asarray(x, dtype=np.float64)
     ka = np.asarray(k, dtype=np.float64)
     shape = np.broadcast_shapes(xa.shape, ka.shape)
+    xs = np.ascontiguousarray(np.broadcast_to(xa, shape)).reshape(-1)
     if ka.size == 1:
-        xs = np.ascontiguousarray(np.broadcast_to(xa, shape)).reshape(-1)
         ks = np.ascontiguousarray(ka).reshape(1)
     else:
-        xs = np.ascontiguousarray(np.broadcast_to(xa, shape)).reshape(-1)
         ks = np.ascontiguousarray(np.broadcast_to(ka, shape)).reshape(-1)
     return xs, ks, shape
 

@@ -10,7 +10,7 @@ use crate::jacobi::{
     hyperbolic, scaled, Quarter, Reduction, Series,
 };
 use crate::legendre::{EPlan, FPlan};
-use crate::modulus::{complete_k_dd_x4, ordinary, Modulus};
+use crate::modulus::{complete_k_dd_x4, Modulus};
 use snaprs_parallel::{fill, fill_chunks, fill_chunks_multi};
 use std::sync::OnceLock;
 
@@ -74,25 +74,6 @@ fn check_len(x: &[f64], k: &[f64], out: usize) -> Result<(), BatchError> {
 
 fn finite_at(arg: &'static str, v: f64) -> Result<f64, EllipticError> {
     crate::error::finite(arg, v)
-}
-
-/// Applies `per_point(x, k)` or, for a single modulus, `shared(x, &Shared)`.
-fn run<T: Send>(
-    x: &[f64],
-    k: &[f64],
-    out: &mut [T],
-    threads: usize,
-    arg: &'static str,
-    per_point: impl Fn(f64, f64) -> Result<T, EllipticError> + Sync,
-    shared: impl Fn(f64, &Shared) -> Result<T, EllipticError> + Sync,
-) -> Result<(), BatchError> {
-    check_len(x, k, out.len())?;
-    if k.len() == 1 && x.len() > 1 {
-        let sh = Shared::new(k[0]).map_err(|e| (0, e))?;
-        fill(out, threads, |i| shared(finite_at(arg, x[i])?, &sh))
-    } else {
-        fill(out, threads, |i| per_point(x[i], k[i]))
-    }
 }
 
 /// Points evaluated together on parallel Carlson lanes ([`crate::rf_lanes`]).
@@ -240,36 +221,14 @@ pub fn ellipeinc_batch(
 
 /// `out[i] = K(k[i])`.
 pub fn ellipk_batch(k: &[f64], out: &mut [f64], threads: usize) -> Result<(), BatchError> {
-    run(
-        k,
-        k,
-        out,
-        threads,
-        "k",
-        |_, k| crate::ellipk(k),
-        |_, sh| {
-            ordinary(sh.md.k).map(|_| {
-                if sh.md.kc2 == 0.0 {
-                    f64::INFINITY
-                } else {
-                    sh.big_kdd().0
-                }
-            })
-        },
-    )
+    check_len(k, k, out.len())?;
+    fill(out, threads, |i| crate::ellipk(k[i]))
 }
 
 /// `out[i] = E(k[i])`.
 pub fn ellipe_batch(k: &[f64], out: &mut [f64], threads: usize) -> Result<(), BatchError> {
-    run(
-        k,
-        k,
-        out,
-        threads,
-        "k",
-        |_, k| crate::ellipe(k),
-        |_, sh| ordinary(sh.md.k).map(|_| sh.big_ke().1),
-    )
+    check_len(k, k, out.len())?;
+    fill(out, threads, |i| crate::ellipe(k[i]))
 }
 
 /// One point of a Jacobi batch after its checks: the argument `v` (`= k u` for `k > 1`,
