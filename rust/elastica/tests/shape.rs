@@ -255,17 +255,7 @@ fn enumeration_finds_both_buckled_shapes_and_checks_out() {
             assert!((2.0 * ee / kk - 1.0 - d).abs() < 1e-12);
         }
         for sh in &eqs {
-            // every equilibrium meets its ends, checked by quadrature of its rotation
-            let th = |s: f64| sh.theta(s).unwrap();
-            let panels = 60 + (sh.span().abs() * 4.0) as usize;
-            let x = integrate(&|t| th(t).cos(), 1.0, panels);
-            let y = integrate(&|t| th(t).sin(), 1.0, panels);
-            assert!(
-                (x - d).abs() < 1e-10 && y.abs() < 1e-10,
-                "{:?}: ({x}, {y})",
-                sh.family
-            );
-            assert!((th(0.0)).abs() < 1e-12 && (th(1.0)).abs() < 1e-11);
+            assert_meets_ends(sh, ends);
         }
         println!(
             "d={d}: {} equilibria: {:?}",
@@ -277,39 +267,52 @@ fn enumeration_finds_both_buckled_shapes_and_checks_out() {
     }
 }
 
+/// The end conditions of an equilibrium, checked independently: quadrature of
+/// `cos theta`, `sin theta` of its rotation field, and its end rotations.
+fn assert_meets_ends(sh: &Shape, ends: Ends) {
+    let th = |s: f64| sh.theta(s).unwrap();
+    let panels = 60 + (sh.span().abs() * 4.0) as usize;
+    let x = integrate(&|t| th(t).cos(), 1.0, panels);
+    let y = integrate(&|t| th(t).sin(), 1.0, panels);
+    assert!(
+        (x - ends.d).abs() < 1e-10 && y.abs() < 1e-10,
+        "{ends:?} {:?}: ({x}, {y})",
+        sh.family
+    );
+    assert!((th(0.0) - ends.theta_0).abs() < 1e-11 && (th(1.0) - ends.theta_l).abs() < 1e-10);
+}
+
 #[test]
 fn every_enumerated_equilibrium_meets_its_end_conditions() {
-    // d <= 0.75: closer to d = 1 with large rotations the equilibria are tight curls with
-    // 1 - eta below 1e-16, which the (beta, eta) parametrisation cannot represent (the
-    // complementary-modulus parametrisation that reaches them is the next step)
+    // up to d = 0.95 with large rotations: there the equilibria are tight curls with
+    // 1 - eta far below 1e-16, reached through the complementary modulus
     let mut rng = Rng(0x1234_5678_9abc_def1);
-    let mut total = 0;
-    for _ in 0..4 {
-        let ends = Ends::from_as(
-            rng.range(0.05, 0.75),
-            rng.range(-3.0, 3.0),
-            rng.range(-3.0, 3.0),
+    let mut cases: Vec<Ends> = (0..4)
+        .map(|_| {
+            Ends::from_as(
+                rng.range(0.05, 0.95),
+                rng.range(-3.0, 3.0),
+                rng.range(-3.0, 3.0),
+            )
+            .unwrap()
+        })
+        .collect();
+    // a case the (beta, eta) parametrisation could not reach (1 - eta ~ 1e-20)
+    cases.push(
+        Ends::new(
+            0.944_727_281_072_594_1,
+            -4.449_616_363_035_633,
+            -0.195_490_737_681_797,
         )
-        .unwrap();
+        .unwrap(),
+    );
+    for ends in cases {
         let eqs = snaprs_elastica::equilibria(ends, 2);
         assert!(!eqs.is_empty(), "{ends:?}: no equilibrium");
         for sh in &eqs {
-            let th = |s: f64| sh.theta(s).unwrap();
-            let panels = 60 + (sh.span().abs() * 4.0) as usize;
-            let x = integrate(&|t| th(t).cos(), 1.0, panels);
-            let y = integrate(&|t| th(t).sin(), 1.0, panels);
-            assert!(
-                (x - ends.d).abs() < 1e-10 && y.abs() < 1e-10,
-                "{ends:?} {:?}: ({x}, {y})",
-                sh.family
-            );
-            assert!(
-                (th(0.0) - ends.theta_0).abs() < 1e-11 && (th(1.0) - ends.theta_l).abs() < 1e-10
-            );
+            assert_meets_ends(sh, ends);
         }
-        total += eqs.len();
     }
-    assert!(total >= 4);
 }
 
 #[test]
