@@ -125,13 +125,41 @@ def _descend(t0: float, tl: float, d: float, n: int, start: F) -> tuple[F, F] | 
     return x, lam
 
 
+def _refine(t0: float, tl: float, d: float, n: int, e: float, x: F, lam: F,
+            rel_tol: float = 1e-5, max_level: int = 4
+            ) -> tuple[float, F, F, float, float] | None:
+    """Doubles the resolution until two successive Richardson extrapolations of the energy
+    agree to ``rel_tol``; returns ``(energy, s, theta, theta_error, energy_error)``."""
+    s = np.linspace(0.0, 1.0, n + 1)[1:-1]
+    prev_x, prev_s, prev_e, prev_extra = x, s, e, None
+    for level in range(1, max_level + 1):
+        m = n * 2**level
+        s2 = np.linspace(0.0, 1.0, m + 1)[1:-1]
+        xs = np.interp(s2, np.concatenate(([0.0], prev_s, [1.0])),
+                       np.concatenate(([t0], prev_x, [tl])))
+        out = stationary(t0, tl, d, m, xs, lam)
+        if out is None:
+            return None
+        x2, lam, e2, _ = out
+        extra = (4 * e2 - prev_e) / 3
+        coarse = np.interp(prev_s, s2, x2)
+        theta_err = float(np.max(np.abs(coarse - prev_x))) / 3.0
+        if prev_extra is not None:
+            e_err = abs(extra - prev_extra)
+            if e_err <= rel_tol * (1.0 + abs(extra)) or level == max_level:
+                return extra, s2, x2, theta_err, max(e_err, 1e-9 * (1.0 + abs(extra)))
+        prev_x, prev_s, prev_e, prev_extra = x2, s2, e2, extra
+    return None
+
+
 def stable_equilibria(t0: float, tl: float, d: float, n: int = 80, starts: int = 16,
-                      seed: int = 0) -> list[tuple[float, F, F, float]]:
+                      seed: int = 0) -> list[tuple[float, F, F, float, float]]:
     """The distinct stable equilibria found from ``starts`` smooth random starting
-    shapes: ``(energy, s, theta(s), theta_error)`` with the energy Richardson-extrapolated
-    from the resolutions ``n`` and ``2 n`` (error O(h^4)), the rotations at resolution
-    ``2 n`` and an estimate of their discretisation error (a third of the change from ``n``
-    to ``2 n``, as for an O(h^2) error)."""
+    shapes: ``(energy, s, theta(s), theta_error, energy_error)``. The energy is
+    Richardson-extrapolated from successive doublings of the resolution until two
+    extrapolations agree to 1e-5 relative (``energy_error`` is their difference); the
+    rotations come from the finest resolution with an estimate of their error (a third
+    of the change from the previous one, as for an O(h^2) error)."""
     rng = np.random.default_rng(seed)
     found: list[tuple[float, F, F]] = []
     s = np.linspace(0.0, 1.0, n + 1)[1:-1]
@@ -151,13 +179,7 @@ def stable_equilibria(t0: float, tl: float, d: float, n: int = 80, starts: int =
         found.append((e, x, lam))
     result = []
     for e, x, lam in found:
-        # refine at 2n from the interpolated shape, then extrapolate
-        s2 = np.linspace(0.0, 1.0, 2 * n + 1)[1:-1]
-        xs = np.interp(s2, np.concatenate(([0.0], s, [1.0])), np.concatenate(([t0], x, [tl])))
-        out2 = stationary(t0, tl, d, 2 * n, xs, lam)
-        if out2 is None:
-            continue
-        coarse = np.interp(s, s2, out2[0])
-        err = float(np.max(np.abs(coarse - x))) / 3.0
-        result.append(((4 * out2[2] - e) / 3, s2, out2[0], err))
+        refined = _refine(t0, tl, d, n, e, x, lam)
+        if refined is not None:
+            result.append(refined)
     return sorted(result, key=lambda r: r[0])

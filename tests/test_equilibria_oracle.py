@@ -32,12 +32,12 @@ def test_snaprs_returns_every_stable_equilibrium_of_the_oracle(
     found = oracle.stable_equilibria(t0, tl, d)
     eqs = snaprs.equilibria(d, t0, tl)
     assert found, "the oracle found no stable equilibrium"
-    for energy, s, theta, theta_err in found:
-        # the oracle's energy is good to ~1e-6 after extrapolation (its stated error), its
-        # rotations to theta_err (from its own refinement)
+    for energy, s, theta, theta_err, energy_err in found:
+        # matched within the oracle's own stated errors (refined to 1e-5 relative)
+        assert energy_err <= 1e-4 * (1.0 + energy), "oracle not converged"
         matches = [
             e for e in eqs
-            if abs(e.energy - energy) <= 1e-5 * (1.0 + energy)
+            if abs(e.energy - energy) <= 3.0 * energy_err + 1e-7 * (1.0 + energy)
             and np.max(np.abs(np.asarray(e.theta(s)) - theta)) < max(1e-3, 3.0 * theta_err)
         ]
         assert matches, (
