@@ -114,38 +114,13 @@ impl Shape {
         let chil = 0.5 * (ends.theta_l - beta);
         let f = |phi: f64| f_with(phi, &md, || md.complete_k_dd());
         let e = |phi: f64| e_with(phi, &md, || md.complete_ke().1);
-        match family {
+        // end amplitudes: chi (non-inflectional) or omega (inflectional)
+        let (amp0, ampl) = match family {
             Family::NonInflectional => {
                 if !(k > 0.0 && k <= 1.0) {
                     return Err(ShapeError::Modulus { value: k });
                 }
-                let (u0, ul) = (f(chi0)?, f(chil)?);
-                let (e0, el) = (e(chi0)?, e(chil)?);
-                let len = ul - u0;
-                if len == 0.0 || !len.is_finite() {
-                    return Err(ShapeError::Degenerate);
-                }
-                let k2 = k * k;
-                let dn = |chi: f64| {
-                    let (s, c) = chi.sin_cos();
-                    (md.kc2 * s).mul_add(s, c * c).max(0.0).sqrt()
-                };
-                Ok(Shape {
-                    family,
-                    ends,
-                    beta,
-                    k,
-                    modulus: md,
-                    series: Series::new(&md),
-                    amp0: chi0,
-                    ampl: chil,
-                    u0,
-                    ul,
-                    e0,
-                    el,
-                    a_l: 1.0 - 2.0 / k2 * (1.0 - (el - e0) / len),
-                    b_l: 2.0 / k2 * (dn(chil) - dn(chi0)) / len,
-                })
+                (chi0, chil)
             }
             Family::Inflectional { m, p } => {
                 if !(k > 0.0 && md.kc2 > 0.0) {
@@ -159,32 +134,48 @@ impl Shape {
                 }
                 let sign_m = if m % 2 == 0 { 1.0 } else { -1.0 };
                 let sign_p = if m == 0 || p == 0 { 1.0 } else { -1.0 };
-                let om0 = s0.asin();
-                let oml = sign_m * sl.asin() + sign_p * (m as f64) * PI;
-                let (u0, ul) = (f(om0)?, f(oml)?);
-                let (e0, el) = (e(om0)?, e(oml)?);
-                let len = ul - u0;
-                if len == 0.0 || !len.is_finite() {
-                    return Err(ShapeError::Degenerate);
-                }
-                Ok(Shape {
-                    family,
-                    ends,
-                    beta,
-                    k,
-                    modulus: md,
-                    series: Series::new(&md),
-                    amp0: om0,
-                    ampl: oml,
-                    u0,
-                    ul,
-                    e0,
-                    el,
-                    a_l: 2.0 * (el - e0) / len - 1.0,
-                    b_l: 2.0 * k * (oml.cos() - om0.cos()) / len,
-                })
+                (s0.asin(), sign_m * sl.asin() + sign_p * (m as f64) * PI)
             }
+        };
+        let (u0, ul) = (f(amp0)?, f(ampl)?);
+        let (e0, el) = (e(amp0)?, e(ampl)?);
+        let len = ul - u0;
+        if len == 0.0 || !len.is_finite() {
+            return Err(ShapeError::Degenerate);
         }
+        let (a_l, b_l) = match family {
+            Family::NonInflectional => {
+                let k2 = k * k;
+                let dn = |chi: f64| {
+                    let (s, c) = chi.sin_cos();
+                    (md.kc2 * s).mul_add(s, c * c).max(0.0).sqrt()
+                };
+                (
+                    1.0 - 2.0 / k2 * (1.0 - (el - e0) / len),
+                    2.0 / k2 * (dn(chil) - dn(chi0)) / len,
+                )
+            }
+            Family::Inflectional { .. } => (
+                2.0 * (el - e0) / len - 1.0,
+                2.0 * k * (ampl.cos() - amp0.cos()) / len,
+            ),
+        };
+        Ok(Shape {
+            family,
+            ends,
+            beta,
+            k,
+            modulus: md,
+            series: Series::new(&md),
+            amp0,
+            ampl,
+            u0,
+            ul,
+            e0,
+            el,
+            a_l,
+            b_l,
+        })
     }
 
     /// Number of interior inflection points `m`.
