@@ -1,12 +1,13 @@
-//! All equilibria of given end conditions: every family with `m <= m_max`, Newton from a
-//! grid of seeds over the family's window, deduplicated.
+//! All equilibria of given end conditions: every family with `m <= m_max`, Newton from
+//! each cell of the sampled residual that brackets a root ([`crate::scan`]), deduplicated.
 //!
-//! This is the first, brute-force version: it is meant to be *complete* on its grid
-//! (correctness first); the fast enumerator replaces the grid later and must agree with
-//! it.
+//! [`seeded`] is the first, brute-force enumerator (Newton from every point of a seed
+//! grid, ~1000 times slower); it stays as the independent reference the tests compare
+//! the fast one with.
 
 use crate::ends::Ends;
 use crate::newton::newton;
+use crate::scan::{self, Resolution};
 use crate::shape::{Family, Shape};
 use std::f64::consts::PI;
 
@@ -24,23 +25,80 @@ pub fn families(m_max: u32) -> Vec<Family> {
     out
 }
 
-/// Every equilibrium of `ends` with `m <= m_max` found from the seed grid, sorted by
-/// family and energy. The rotations are first shifted by `2 j pi` so that `theta_A` lies
-/// in `[-pi, pi]` (eqn `shiftingrule`) and the solutions shifted back (eqn `transfperiod`),
-/// so `theta_A = 1000` costs the same as `theta_A = 0`.
+/// Every equilibrium of `ends` with `m <= m_max`, sorted by family and energy. The
+/// rotations are first shifted by `2 j pi` so that `theta_A` lies in `[-pi, pi]` (eqn
+/// `shiftingrule`) and the solutions shifted back (eqn `transfperiod`), so
+/// `theta_A = 1000` costs the same as `theta_A = 0`.
 pub fn equilibria(ends: Ends, m_max: u32) -> Vec<Shape> {
+    equilibria_with(ends, m_max, scan::RESOLUTION)
+}
+
+/// [`equilibria`] with the sampling resolution of the windows given.
+pub fn equilibria_with(ends: Ends, m_max: u32, res: Resolution) -> Vec<Shape> {
+    shifted(ends, |base| from_cells(base, m_max, res))
+}
+
+/// The brute-force enumerator: Newton from every point of a `SEEDS x SEEDS` grid in each
+/// family's window (`v <= V_MAX`, so not next to `d = l`). Slow; a reference for tests.
+pub fn seeded(ends: Ends, m_max: u32) -> Vec<Shape> {
+    shifted(ends, |base| from_seeds(base, m_max))
+}
+
+fn shifted(ends: Ends, solve: impl Fn(Ends) -> Vec<Shape>) -> Vec<Shape> {
     let (base, shift) = ends.shifted();
-    let found = equilibria_unshifted(base, m_max);
+    let found = solve(base);
     if shift == 0.0 {
         return found;
     }
     found
         .into_iter()
-        .filter_map(|sh| Shape::with_modulus(sh.family, ends, sh.beta + shift, sh.modulus).ok())
+        .filter_map(|sh| Shape::at(sh.family, ends, sh.beta + shift, sh.v).ok())
         .collect()
 }
 
-fn equilibria_unshifted(ends: Ends, m_max: u32) -> Vec<Shape> {
+fn from_cells(ends: Ends, m_max: u32, res: Resolution) -> Vec<Shape> {
+    let mut found: Vec<Shape> = Vec::new();
+    let add = |sh: Shape, found: &mut Vec<Shape>| {
+        if let Some(sh) = canonical(sh) {
+            if !found.iter().any(|o| same(o, &sh)) {
+                found.push(sh);
+            }
+        }
+    };
+    for cell in scan::cells(ends, m_max, res) {
+        let (b, v) = cell.centre();
+        let hit = newton(cell.family, ends, b, v).ok();
+        let inside = hit.is_some_and(|sh| cell.holds(sh.beta, sh.v, 0.5));
+        if let Some(sh) = hit {
+            add(sh, &mut found);
+        }
+        if !inside {
+            // the centre led elsewhere (or nowhere): the root the cell brackets is sought
+            // from its corners
+            for (b, v) in cell.corners {
+                if let Ok(sh) = newton(cell.family, ends, b, v) {
+                    let inside = cell.holds(sh.beta, sh.v, 0.5);
+                    add(sh, &mut found);
+                    if inside {
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    sort(&mut found);
+    found
+}
+
+fn sort(found: &mut [Shape]) {
+    found.sort_by(|a, b| {
+        a.family
+            .cmp(&b.family)
+            .then(a.energy().total_cmp(&b.energy()))
+    });
+}
+
+fn from_seeds(ends: Ends, m_max: u32) -> Vec<Shape> {
     let mut found: Vec<Shape> = Vec::new();
     for family in families(m_max) {
         for (beta, v) in seeds(family, ends) {
@@ -52,11 +110,7 @@ fn equilibria_unshifted(ends: Ends, m_max: u32) -> Vec<Shape> {
             }
         }
     }
-    found.sort_by(|a, b| {
-        a.family
-            .cmp(&b.family)
-            .then(a.energy().total_cmp(&b.energy()))
-    });
+    sort(&mut found);
     found
 }
 
@@ -72,7 +126,7 @@ fn canonical(sh: Shape) -> Option<Shape> {
             if j == 0.0 {
                 sh
             } else {
-                Shape::with_modulus(sh.family, sh.ends, sh.beta - 2.0 * PI * j, sh.modulus).ok()?
+                Shape::at(sh.family, sh.ends, sh.beta - 2.0 * PI * j, sh.v).ok()?
             }
         }
         Family::Inflectional { .. } => sh,
@@ -83,9 +137,12 @@ fn canonical(sh: Shape) -> Option<Shape> {
     finite.then_some(sh)
 }
 
-/// The same equilibrium reached twice (same family, same parameters to 1e-8).
+/// The same equilibrium reached twice (same family, same `beta` and `v = atanh k` to
+/// 1e-8; `v` relative, as it grows without bound next to the separatrix).
 fn same(a: &Shape, b: &Shape) -> bool {
-    a.family == b.family && (a.beta - b.beta).abs() < 1e-8 && (a.k - b.k).abs() < 1e-8
+    a.family == b.family
+        && (a.beta - b.beta).abs() < 1e-8
+        && (a.v - b.v).abs() < 1e-8 * (1.0 + a.v.abs())
 }
 
 /// Largest `v = atanh k` seeded: `k' = 1/cosh v ~ 1e-26`, tension `gamma l ~ 60`.

@@ -9,9 +9,12 @@
 pub mod ends;
 pub mod enumerate;
 pub mod newton;
+pub mod scan;
+pub mod separatrix;
 pub mod shape;
 
 pub use ends::{Ends, EndsError};
-pub use enumerate::{equilibria, families};
+pub use enumerate::{equilibria, equilibria_with, families, seeded};
 pub use newton::{newton, shape_at, NewtonError};
+pub use scan::Resolution;
 pub use shape::{Family, Shape, ShapeError};

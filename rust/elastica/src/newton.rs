@@ -2,7 +2,6 @@
 
 use crate::ends::Ends;
 use crate::shape::{Family, Shape};
-use snaprs_elliptic::Modulus;
 
 /// Tolerance on the residual `|r|_inf` of eqn `sistPOSnoflex` (units of `l`).
 pub const RESIDUAL_TOL: f64 = 1e-13;
@@ -22,14 +21,9 @@ pub enum NewtonError {
     MaxIter,
 }
 
-/// The shape of `family` at `(beta, v)`, `k = tanh v`, `k' = 1/cosh v` (both exact to
-/// rounding whatever `v >= 0`, so `1 - k` keeps its relative accuracy at the separatrix).
+/// The shape of `family` at `(beta, v)`, `k = tanh v`, `k' = 1/cosh v` ([`Shape::at`]).
 pub fn shape_at(family: Family, ends: Ends, beta: f64, v: f64) -> Option<Shape> {
-    if !(v > 0.0 && v.is_finite()) {
-        return None;
-    }
-    let md = Modulus::from_parts(v.tanh(), 1.0 / v.cosh()).ok()?;
-    Shape::with_modulus(family, ends, beta, md).ok()
+    Shape::at(family, ends, beta, v).ok()
 }
 
 /// Solves `residual = 0` for `family` from the seed `(beta, v)` with `k = tanh v`;
@@ -58,9 +52,8 @@ pub fn newton(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, Ne
             return Ok(sh);
         }
         let r = sh.residual();
-        let j = sh.jacobian();
-        let dkdv = sh.modulus.kc2;
-        let (j00, j01, j10, j11) = (j[0][0], j[0][1] * dkdv, j[1][0], j[1][1] * dkdv);
+        let j = sh.jacobian_v();
+        let (j00, j01, j10, j11) = (j[0][0], j[0][1], j[1][0], j[1][1]);
         let det = j00 * j11 - j01 * j10;
         if det == 0.0 || !det.is_finite() {
             return Err(NewtonError::Singular);

@@ -17,8 +17,10 @@
 //! kind at the end amplitudes.
 
 use crate::ends::Ends;
+use crate::separatrix::{self, Phase, V_SEPARATRIX};
 use snaprs_elliptic::{
-    e_with, ellipj_with, epsilon_with, f_with, EllipticError, Jacobi, Modulus, Series,
+    e_with, ellipj_with, epsilon_with, f_with, reduce_pi, rf_rd, EllipticError, Jacobi, Modulus,
+    Series,
 };
 use std::f64::consts::PI;
 use std::fmt;
@@ -78,7 +80,14 @@ pub struct Shape {
     pub k: f64,
     /// the modulus with its complement `k'` carried exactly (see [`Shape::with_modulus`])
     pub modulus: Modulus,
+    /// `v = atanh k` (`k = tanh v`, `k' = 1/cosh v`): the Newton variable, finite for any
+    /// shape, also where `k'` underflows (see [`crate::separatrix`])
+    pub v: f64,
     series: Series,
+    /// next to the separatrix (`v >= V_SEPARATRIX`): `K` and the end phases
+    sep: Option<Sep>,
+    /// `u_l - u_0`
+    len: f64,
     /// end amplitudes: `chi_0, chi_l` (non-inflectional) or `omega_0, omega_l`
     pub amp0: f64,
     pub ampl: f64,
@@ -93,7 +102,63 @@ pub struct Shape {
     pub b_l: f64,
 }
 
+/// The separatrix regime of a shape: `K = v + ln 2` and `u_0`, `u_l` as phases.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Sep {
+    big_k: f64,
+    u0: Phase,
+    ul: Phase,
+}
+
+/// Below this modulus [`Shape::jacobian_v`] differences the residual.
+pub const SMALL_K: f64 = 1e-3;
+
+/// `D(phi, k) = (F - E)/k^2 = int_0^phi sin^2 / Delta` (DLMF 19.2.6) without the
+/// cancellation of `F - E` at small `k`: `(s^3/3) R_D(c^2, Delta^2, 1) + 2 n D(K)` for
+/// `phi = n pi + r` (DLMF 19.25.2).
+fn d_integral(phi: f64, md: &Modulus) -> f64 {
+    let red = reduce_pi(phi);
+    let (s, c2) = (red.s, red.c * red.c);
+    let part = if s == 0.0 {
+        0.0
+    } else {
+        s * s * s / 3.0 * rf_rd(c2, (md.kc2 * s).mul_add(s, c2), 1.0).1
+    };
+    if red.n == 0.0 {
+        red.sign * part
+    } else {
+        let full = rf_rd(0.0, md.kc2, 1.0).1 / 3.0;
+        (2.0 * red.n).mul_add(full, red.sign * part)
+    }
+}
+
+/// `atanh k` from a modulus whose complement is exact: `ln((1 + k)/k')`.
+fn v_of(md: &Modulus) -> f64 {
+    if md.kc2 > 0.25 {
+        md.k.atanh()
+    } else {
+        ((1.0 + md.k) / md.kc()).ln()
+    }
+}
+
 impl Shape {
+    /// The elastica of `family` with resultant inclination `beta` and modulus
+    /// `k = tanh v`, `k' = 1/cosh v` (both exact to rounding for any `v > 0`): the form
+    /// every solver uses. From `v = V_SEPARATRIX` on (`k' < 1e-130`, the high-tension
+    /// shapes of `d -> l`) the elliptic functions take their separatrix forms, exact in
+    /// double there ([`crate::separatrix`]).
+    pub fn at(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, ShapeError> {
+        if !(v > 0.0 && v.is_finite()) {
+            return Err(ShapeError::Modulus { value: v.tanh() });
+        }
+        if v < V_SEPARATRIX {
+            let md = Modulus::from_parts(v.tanh(), 1.0 / v.cosh())?;
+            return Shape::build(family, ends, beta, md, v, None);
+        }
+        let md = Modulus::from_parts(1.0, 1.0 / v.cosh())?;
+        Shape::build(family, ends, beta, md, v, Some(separatrix::complete_k(v)))
+    }
+
     /// Evaluates the elastica of `family` with parameters `(beta, k)` through `ends`.
     pub fn new(family: Family, ends: Ends, beta: f64, k: f64) -> Result<Shape, ShapeError> {
         let md = Modulus::new(k).map_err(|_| ShapeError::Modulus { value: k })?;
@@ -108,6 +173,17 @@ impl Shape {
         ends: Ends,
         beta: f64,
         md: Modulus,
+    ) -> Result<Shape, ShapeError> {
+        Shape::build(family, ends, beta, md, v_of(&md), None)
+    }
+
+    fn build(
+        family: Family,
+        ends: Ends,
+        beta: f64,
+        md: Modulus,
+        v: f64,
+        sep_k: Option<f64>,
     ) -> Result<Shape, ShapeError> {
         let k = md.k;
         let chi0 = 0.5 * (ends.theta_0 - beta);
@@ -137,22 +213,45 @@ impl Shape {
                 (s0.asin(), sign_m * sl.asin() + sign_p * (m as f64) * PI)
             }
         };
-        let (u0, ul) = (f(amp0)?, f(ampl)?);
-        let (e0, el) = (e(amp0)?, e(ampl)?);
-        let len = ul - u0;
+        let (u0, ul, e0, el, sep) = match sep_k {
+            None => (f(amp0)?, f(ampl)?, e(amp0)?, e(ampl)?, None),
+            Some(big_k) => {
+                let ((p0, e0), (pl, el)) = (separatrix::f_e(amp0), separatrix::f_e(ampl));
+                let sep = Sep {
+                    big_k,
+                    u0: p0,
+                    ul: pl,
+                };
+                (p0.u(big_k), pl.u(big_k), e0, el, Some(sep))
+            }
+        };
+        let len = match sep {
+            None => ul - u0,
+            // exact where u_0, u_l sit in the same half period far out (2 n K >> w)
+            Some(sp) => (2.0 * (sp.ul.n - sp.u0.n)).mul_add(sp.big_k, sp.ul.w - sp.u0.w),
+        };
         if len == 0.0 || !len.is_finite() {
             return Err(ShapeError::Degenerate);
         }
         let (a_l, b_l) = match family {
+            // k = 1 - 0: D = F - E
+            Family::NonInflectional if sep.is_some() => (
+                2.0 * (el - e0) / len - 1.0,
+                2.0 * (chil.cos().abs() - chi0.cos().abs()) / len,
+            ),
+            // A = 1 - 2 (D(chi_l) - D(chi_0)) / len with D = (F - E)/k^2, and
+            // dn_l - dn_0 = k^2 (sin^2 chi_0 - sin^2 chi_l) / (dn_l + dn_0): free of the
+            // 1/k^2 cancellation of the paper's forms, so small-xi shapes (next to the
+            // force-free circular arc) keep full accuracy
             Family::NonInflectional => {
-                let k2 = k * k;
                 let dn = |chi: f64| {
                     let (s, c) = chi.sin_cos();
                     (md.kc2 * s).mul_add(s, c * c).max(0.0).sqrt()
                 };
+                let dsin2 = (chi0 - chil).sin() * (chi0 + chil).sin();
                 (
-                    1.0 - 2.0 / k2 * (1.0 - (el - e0) / len),
-                    2.0 / k2 * (dn(chil) - dn(chi0)) / len,
+                    1.0 - 2.0 * (d_integral(chil, &md) - d_integral(chi0, &md)) / len,
+                    2.0 * dsin2 / ((dn(chil) + dn(chi0)) * len),
                 )
             }
             Family::Inflectional { .. } => (
@@ -166,7 +265,10 @@ impl Shape {
             beta,
             k,
             modulus: md,
+            v,
             series: Series::new(&md),
+            sep,
+            len,
             amp0,
             ampl,
             u0,
@@ -279,9 +381,55 @@ impl Shape {
         [[a_b + d * sb, a_k], [b_b - d * cb, b_k]]
     }
 
+    /// Jacobian of [`Shape::residual`] with respect to `(beta, v)`, `k = tanh v`: the
+    /// Newton variables. Ordinary moduli: [`Shape::jacobian`] with `dk/dv = k'^2`. Next to
+    /// the separatrix `v` enters only through `K = v + ln 2` (`dK/dv = 1`, `E(k) = 1`):
+    /// `u_l - u_0` grows by `2 (n_l - n_0)` per unit of `v` and `A_m(l) + 1`, `B_m(l)`
+    /// scale with `1/(u_l - u_0)`.
+    ///
+    /// For `k < SMALL_K` the analytic forms lose `~1e-16 / k^2` to cancellation (`F - E`
+    /// and its derivatives are `O(k^2)`), so there both columns are central differences
+    /// of the residual, which is accurate at any `k` (relative error `~1e-10`).
+    pub fn jacobian_v(&self) -> [[f64; 2]; 2] {
+        if self.k < SMALL_K {
+            return self.jacobian_v_differences();
+        }
+        let j = self.jacobian();
+        match &self.sep {
+            None => {
+                let dkdv = self.modulus.kc2;
+                [[j[0][0], j[0][1] * dkdv], [j[1][0], j[1][1] * dkdv]]
+            }
+            Some(sp) => {
+                let l_v = 2.0 * (sp.ul.n - sp.u0.n);
+                let len = self.len;
+                [
+                    [j[0][0], -(self.a_l + 1.0) * l_v / len],
+                    [j[1][0], -self.b_l * l_v / len],
+                ]
+            }
+        }
+    }
+
+    fn jacobian_v_differences(&self) -> [[f64; 2]; 2] {
+        let r = |beta: f64, v: f64| {
+            Shape::at(self.family, self.ends, beta, v)
+                .map(|s| s.residual())
+                .unwrap_or([f64::NAN; 2])
+        };
+        let hb = 1e-6 * (1.0 + self.beta.abs());
+        let hv = 1e-5 * self.v;
+        let (bp, bm) = (r(self.beta + hb, self.v), r(self.beta - hb, self.v));
+        let (vp, vm) = (r(self.beta, self.v + hv), r(self.beta, self.v - hv));
+        [
+            [(bp[0] - bm[0]) / (2.0 * hb), (vp[0] - vm[0]) / (2.0 * hv)],
+            [(bp[1] - bm[1]) / (2.0 * hb), (vp[1] - vm[1]) / (2.0 * hv)],
+        ]
+    }
+
     /// `u_l - u_0` (the paper's `gamma l` up to sign and, for `xi`, a factor `xi`).
     pub fn span(&self) -> f64 {
-        self.ul - self.u0
+        self.len
     }
 
     /// Normalised load `gamma l = sqrt(R / B) l` (eqn `gammasol`).
@@ -317,22 +465,47 @@ impl Shape {
         Ok((self.curvature(0.0)?, self.curvature(1.0)?))
     }
 
-    fn jacobi(&self, s: f64) -> Result<(f64, Jacobi), ShapeError> {
-        let u = self.u0 + s * self.span();
-        let md = &self.modulus;
-        Ok((u, ellipj_with(u, md, &self.series, || md.complete_k_dd())))
-    }
-
-    fn epsilon(&self, u: f64) -> f64 {
-        let md = &self.modulus;
-        epsilon_with(u, md, &self.series, || {
-            (md.complete_k_dd(), md.complete_ke().1)
-        })
+    /// The Jacobi functions at `u(s) = u_0 + s (u_l - u_0)` and, if `with_eps`,
+    /// `eps(u(s)) - eps(u_0)`.
+    fn point(&self, s: f64, with_eps: bool) -> (Jacobi, f64) {
+        match &self.sep {
+            None => {
+                let u = self.u0 + s * self.span();
+                let md = &self.modulus;
+                let j = ellipj_with(u, md, &self.series, || md.complete_k_dd());
+                let eps = if with_eps {
+                    let e = |u: f64| {
+                        epsilon_with(u, md, &self.series, || {
+                            (md.complete_k_dd(), md.complete_ke().1)
+                        })
+                    };
+                    e(u) - e(self.u0)
+                } else {
+                    0.0
+                };
+                (j, eps)
+            }
+            Some(sp) => {
+                // from the nearer end, so the boundary layer there keeps its digits
+                let ph = if s <= 0.5 {
+                    sp.u0.shifted(s * self.len, sp.big_k)
+                } else {
+                    sp.ul.shifted(-(1.0 - s) * self.len, sp.big_k)
+                };
+                let (sn, cn, dn, am) = ph.jacobi();
+                let eps = if with_eps {
+                    2.0f64.mul_add(ph.n - sp.u0.n, ph.w.tanh() - sp.u0.w.tanh())
+                } else {
+                    0.0
+                };
+                (Jacobi { sn, cn, dn, am }, eps)
+            }
+        }
     }
 
     /// Rotation `theta(s)` (eqn `rotasol`), `s` in units of `l`.
     pub fn theta(&self, s: f64) -> Result<f64, ShapeError> {
-        let (_, j) = self.jacobi(s)?;
+        let (j, _) = self.point(s, false);
         Ok(match self.family {
             Family::NonInflectional => self.beta + 2.0 * j.am,
             // psi/2 = asin(eta sn), written as atan2(eta sn, dn) with dn = cos(psi/2): next
@@ -344,7 +517,7 @@ impl Shape {
 
     /// Curvature `theta'(s)` (units of `1/l`).
     pub fn curvature(&self, s: f64) -> Result<f64, ShapeError> {
-        let (_, j) = self.jacobi(s)?;
+        let (j, _) = self.point(s, false);
         let len = self.span();
         Ok(match self.family {
             Family::NonInflectional => 2.0 * len * j.dn,
@@ -354,11 +527,10 @@ impl Shape {
 
     /// Position `(x(s), y(s))` in the chord frame (eqns `X1X2`, `ABAB`), units of `l`.
     pub fn xy(&self, s: f64) -> Result<(f64, f64), ShapeError> {
-        let (u, j) = self.jacobi(s)?;
-        let (_, j0) = self.jacobi(0.0)?;
+        let (j, eps) = self.point(s, true);
+        let (j0, _) = self.point(0.0, false);
         let len = self.span();
         let k = self.k;
-        let eps = self.epsilon(u) - self.epsilon(self.u0);
         let (a, b) = match self.family {
             Family::NonInflectional => {
                 let k2 = k * k;

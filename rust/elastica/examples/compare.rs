@@ -1,0 +1,68 @@
+//! Compares the fast enumerator with the seed-grid one on random end conditions:
+//! `cargo run --release -p snaprs-elastica --example compare -- [points] [seed] [d_max]`.
+use snaprs_elastica::{equilibria, seeded, Ends, Shape};
+use std::time::Instant;
+
+fn main() {
+    let a: Vec<f64> = std::env::args()
+        .skip(1)
+        .filter_map(|s| s.parse().ok())
+        .collect();
+    let n = a.first().map_or(50, |x| *x as usize);
+    let mut state = a.get(1).map_or(12345u64, |x| *x as u64);
+    let d_max = a.get(2).copied().unwrap_or(0.95);
+    let mut rnd = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut t_fast, mut t_seed) = (0.0, 0.0);
+    let (mut missed, mut extra) = (0, 0);
+    for _ in 0..n {
+        let d = d_max * rnd();
+        let t0 = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
+        let tl = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
+        let ends = Ends::new(d, t0, tl).unwrap();
+        let t = Instant::now();
+        let fast = equilibria(ends, 2);
+        t_fast += t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let slow = seeded(ends, 2);
+        t_seed += t.elapsed().as_secs_f64();
+        let has = |set: &[Shape], s: &Shape| {
+            set.iter().any(|o| {
+                o.family == s.family && (o.energy() - s.energy()).abs() < 1e-8 * (1.0 + s.energy())
+            })
+        };
+        for s in &slow {
+            if !has(&fast, s) {
+                missed += 1;
+                println!(
+                    "MISSED d={d} t0={t0} tl={tl}: {:?} beta={} v={} E={}",
+                    s.family,
+                    s.beta,
+                    s.v,
+                    s.energy()
+                );
+            }
+        }
+        for s in &fast {
+            if !has(&slow, s) {
+                extra += 1;
+                println!(
+                    "EXTRA  d={d} t0={t0} tl={tl}: {:?} beta={} v={} E={}",
+                    s.family,
+                    s.beta,
+                    s.v,
+                    s.energy()
+                );
+            }
+        }
+    }
+    println!(
+        "{n} points: fast {:.1} us/pt, seeded {:.1} ms/pt, missed {missed}, extra {extra}",
+        1e6 * t_fast / n as f64,
+        1e3 * t_seed / n as f64
+    );
+}
