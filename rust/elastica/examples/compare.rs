@@ -18,12 +18,21 @@ fn main() {
         (state >> 11) as f64 / (1u64 << 53) as f64
     };
     let (mut t_fast, mut t_seed) = (0.0, 0.0);
+    let (mut t_scan, mut t_split, mut n_cells, mut n_leaves) = (0.0, 0.0, 0, 0);
     let (mut missed, mut extra) = (0, 0);
     for _ in 0..n {
         let d = d_max * rnd();
         let t0 = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
         let tl = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
         let ends = Ends::new(d, t0, tl).unwrap();
+        let t = Instant::now();
+        let cells = snaprs_elastica::scan::cells(ends, 2, snaprs_elastica::scan::RESOLUTION);
+        t_scan += t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let leaves: usize = cells.iter().map(|c| c.leaves(ends).len()).sum();
+        t_split += t.elapsed().as_secs_f64();
+        n_cells += cells.len();
+        n_leaves += leaves;
         let t = Instant::now();
         let fast = equilibria(ends, 2);
         t_fast += t.elapsed().as_secs_f64();
@@ -60,6 +69,24 @@ fn main() {
             }
         }
     }
+    let t = Instant::now();
+    let mut ncells = 0;
+    for i in 0..n {
+        let ends = Ends::new(0.9 * i as f64 / n as f64, 0.3, -0.5).unwrap();
+        ncells += snaprs_elastica::scan::cells(ends, 2, snaprs_elastica::scan::RESOLUTION).len();
+    }
+    println!(
+        "scan alone: {:.1} us/pt, {:.1} cells/pt",
+        1e6 * t.elapsed().as_secs_f64() / n as f64,
+        ncells as f64 / n as f64
+    );
+    println!(
+        "same points: scan {:.1} us/pt, split {:.1} us/pt, {:.1} cells/pt, {:.1} leaves/pt",
+        1e6 * t_scan / n as f64,
+        1e6 * t_split / n as f64,
+        n_cells as f64 / n as f64,
+        n_leaves as f64 / n as f64
+    );
     println!(
         "{n} points: fast {:.1} us/pt, seeded {:.1} ms/pt, missed {missed}, extra {extra}",
         1e6 * t_fast / n as f64,

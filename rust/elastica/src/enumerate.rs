@@ -66,21 +66,30 @@ fn from_cells(ends: Ends, m_max: u32, res: Resolution) -> Vec<Shape> {
         }
     };
     for cell in scan::cells(ends, m_max, res) {
-        let (b, v) = cell.centre();
-        let hit = newton(cell.family, ends, b, v).ok();
-        let inside = hit.is_some_and(|sh| cell.holds(sh.beta, sh.v, 0.5));
-        if let Some(sh) = hit {
-            add(sh, &mut found);
-        }
-        if !inside {
-            // the centre led elsewhere (or nowhere): the root the cell brackets is sought
-            // from its corners
-            for (b, v) in cell.corners {
-                if let Ok(sh) = newton(cell.family, ends, b, v) {
-                    let inside = cell.holds(sh.beta, sh.v, 0.5);
-                    add(sh, &mut found);
-                    if inside {
-                        break;
+        for leaf in cell.leaves(ends) {
+            // a root already found in this leaf is the one it brackets
+            let known = found
+                .iter()
+                .any(|o| o.family == leaf.family && leaf.holds(ends, o.beta, o.v, 0.0));
+            if known {
+                continue;
+            }
+            let (b, v) = leaf.centre(ends);
+            let hit = newton(leaf.family, ends, b, v).ok();
+            let inside = hit.is_some_and(|sh| leaf.holds(ends, sh.beta, sh.v, 0.5));
+            if let Some(sh) = hit {
+                add(sh, &mut found);
+            }
+            if !inside {
+                // the centre led elsewhere (or nowhere): the root the leaf brackets is
+                // sought from its corners
+                for (b, v) in leaf.corner_seeds(ends) {
+                    if let Ok(sh) = newton(leaf.family, ends, b, v) {
+                        let inside = leaf.holds(ends, sh.beta, sh.v, 0.5);
+                        add(sh, &mut found);
+                        if inside {
+                            break;
+                        }
                     }
                 }
             }

@@ -7,6 +7,10 @@ use crate::shape::{Family, Shape};
 pub const RESIDUAL_TOL: f64 = 1e-13;
 /// Iteration cap.
 pub const MAX_ITER: usize = 60;
+/// Slow progress: after this many iterations, a residual that has not halved over the
+/// last `SLOW_WINDOW` iterations stops the iteration (a seed drawn towards a pole of the
+/// residual, not a root: Newton from a bracketing cell converges in under ten).
+pub const SLOW_WINDOW: usize = 8;
 
 /// Why Newton stopped without an equilibrium.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -47,10 +51,16 @@ pub fn newton(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, Ne
     if !rn.is_finite() {
         return Err(NewtonError::BadSeed);
     }
-    for _ in 0..MAX_ITER {
+    let mut history = [f64::INFINITY; SLOW_WINDOW];
+    for it in 0..MAX_ITER {
         if rn <= RESIDUAL_TOL {
             return Ok(sh);
         }
+        let slot = it % SLOW_WINDOW;
+        if it >= 2 * SLOW_WINDOW && rn > 0.5 * history[slot] && rn > 1e3 * RESIDUAL_TOL {
+            return Err(NewtonError::Stalled);
+        }
+        history[slot] = rn;
         let r = sh.residual();
         let j = sh.jacobian_v();
         let (j00, j01, j10, j11) = (j[0][0], j[0][1], j[1][0], j[1][1]);
@@ -62,7 +72,7 @@ pub fn newton(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, Ne
         let dv = -(-j10 * r[0] + j00 * r[1]) / det;
         let mut t = 1.0;
         let mut next = None;
-        for _ in 0..40 {
+        for _ in 0..30 {
             let vn = v + t * dv;
             if let Some(cand) = shape_at(family, ends, sh.beta + t * db, vn) {
                 let cn = norm(cand.residual());

@@ -10,7 +10,7 @@
 use crate::ends::Ends;
 use crate::separatrix::{self, V_SEPARATRIX};
 use crate::shape::{Family, Shape};
-use snaprs_elliptic::{e_with, f_with, Modulus};
+use snaprs_elliptic::{reduce_pi, rf_rd, Modulus};
 use std::f64::consts::PI;
 
 /// Samples per direction of a window.
@@ -54,6 +54,65 @@ pub fn v_offsets(top: f64, n: usize) -> Vec<f64> {
         .collect()
 }
 
+/// `K`, `E` and `D = (K - E)/k^2` of one modulus from one Carlson pair (DLMF 19.25.1);
+/// next to the separatrix `K = v + ln 2`, `E = 1`.
+#[derive(Debug, Clone, Copy)]
+struct Complete {
+    md: Modulus,
+    k: f64,
+    e: f64,
+    d: f64,
+}
+
+impl Complete {
+    fn at(v: f64) -> Option<Complete> {
+        if v >= V_SEPARATRIX {
+            let k = separatrix::complete_k(v);
+            let md = Modulus::from_parts(1.0, 0.0).ok()?;
+            return Some(Complete {
+                md,
+                k,
+                e: 1.0,
+                d: k - 1.0,
+            });
+        }
+        let md = Modulus::from_parts(v.tanh(), 1.0 / v.cosh()).ok()?;
+        let (k, rd) = rf_rd(0.0, 1.0, md.kc2);
+        let b = md.kc2 / 3.0 * rd;
+        Some(Complete {
+            md,
+            k,
+            e: md.kc2.mul_add(k, md.m * b),
+            d: k - b,
+        })
+    }
+
+    /// `(F, E, D)` at amplitude `phi`: `F = s R_F`, `D = s^3 R_D / 3`, `E = F - k^2 D`
+    /// (one Carlson pair, DLMF 19.25.5), plus `2 n` complete integrals for `phi = n pi + r`.
+    #[inline]
+    fn fed(&self, phi: f64) -> (f64, f64, f64) {
+        let red = reduce_pi(phi);
+        let (s, c2) = (red.s, red.c * red.c);
+        let (f, d) = if s == 0.0 {
+            (0.0, 0.0)
+        } else {
+            let (rf, rd) = rf_rd(c2, (self.md.kc2 * s).mul_add(s, c2), 1.0);
+            (red.sign * s * rf, red.sign * s * s * s / 3.0 * rd)
+        };
+        let e = (-self.md.m).mul_add(d, f);
+        let two_n = 2.0 * red.n;
+        if two_n == 0.0 {
+            (f, e, d)
+        } else {
+            (
+                two_n.mul_add(self.k, f),
+                two_n.mul_add(self.e, e),
+                two_n.mul_add(self.d, d),
+            )
+        }
+    }
+}
+
 /// The residual at one sample: `[r_0, r_1]` of eqn `sistPOSnoflex`, or `None` where the
 /// family has no shape (outside its window).
 type Sample = Option<[f64; 2]>;
@@ -75,46 +134,26 @@ impl Inflectional {
     fn at(ends: Ends, beta: f64, v: f64) -> Option<Inflectional> {
         let chi0 = 0.5 * (ends.theta_0 - beta);
         let chil = 0.5 * (ends.theta_l - beta);
-        let (k, kc) = if v < V_SEPARATRIX {
-            (v.tanh(), 1.0 / v.cosh())
-        } else {
-            (1.0, 0.0)
-        };
+        let cp = Complete::at(v)?;
+        let k = cp.md.k;
         let (s0, sl) = (chi0.sin() / k, chil.sin() / k);
         if !(s0.abs() <= 1.0 && sl.abs() <= 1.0) {
             return None;
         }
         let (w0, wl) = (s0.asin(), sl.asin());
-        if v >= V_SEPARATRIX {
-            let (p0, e0) = separatrix::f_e(w0);
-            let (pl, el) = separatrix::f_e(wl);
-            return Some(Inflectional {
-                k,
-                w0,
-                wl,
-                f0: p0.w,
-                fl: pl.w,
-                e0,
-                el,
-                big_k: separatrix::complete_k(v),
-                big_e: 1.0,
-            });
-        }
-        let md = Modulus::from_parts(k, kc).ok()?;
-        let (big_k, big_e) = md.complete_ke();
-        // |omega| <= pi/2: no reduction, K is not called for
-        let f = |phi: f64| f_with(phi, &md, || (big_k, 0.0)).ok();
-        let e = |phi: f64| e_with(phi, &md, || big_e).ok();
+        // |omega| <= pi/2: no complete integral enters
+        let (f0, e0, _) = cp.fed(w0);
+        let (fl, el, _) = cp.fed(wl);
         Some(Inflectional {
             k,
             w0,
             wl,
-            f0: f(w0)?,
-            fl: f(wl)?,
-            e0: e(w0)?,
-            el: e(wl)?,
-            big_k,
-            big_e,
+            f0,
+            fl,
+            e0,
+            el,
+            big_k: cp.k,
+            big_e: cp.e,
         })
     }
 
@@ -151,27 +190,69 @@ fn brackets(corners: [Sample; 4]) -> bool {
     lo[0] <= 0.0 && hi[0] >= 0.0 && lo[1] <= 0.0 && hi[1] >= 0.0
 }
 
-/// A cell of the sampling grid that brackets a root: its corners `(beta, v)`.
+/// A cell of the sampling grid that brackets a root: its corners in the grid's own
+/// coordinates `(beta, delta)`, ordered `(0,0), (1,0), (1,1), (0,1)` (first index along
+/// `beta`), and the residual there. For the inflectional family `delta = v - v_min(beta)`
+/// (the grid follows the lower edge of the window), for the non-inflectional one `v`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Cell {
     pub family: Family,
     pub corners: [(f64, f64); 4],
+    pub values: [[f64; 2]; 4],
 }
 
+/// Lower edge of the inflectional window in `v`: `atanh(max(|sin chi_0|, |sin chi_l|))`,
+/// nudged inside so that rounding keeps `|sin chi / eta| <= 1`.
+fn v_min(ends: Ends, beta: f64) -> f64 {
+    let eta_min = (0.5 * (ends.theta_0 - beta))
+        .sin()
+        .abs()
+        .max((0.5 * (ends.theta_l - beta)).sin().abs());
+    (eta_min.atanh() * (1.0 + 1e-12) + 1e-12).max(1e-4)
+}
+
+/// Splits of a bracketing cell: depth of the recursive 2 x 2 subdivision applied to
+/// every bracketing cell, so that two roots sharing a coarse cell (a pair next to a fold)
+/// fall into different leaves.
+pub const SPLIT_DEPTH: u32 = 2;
+
 impl Cell {
-    /// The mean of the corners, the first Newton seed.
-    pub fn centre(&self) -> (f64, f64) {
-        let mut b = 0.0;
-        let mut v = 0.0;
-        for (cb, cv) in self.corners {
-            b += 0.25 * cb;
-            v += 0.25 * cv;
+    /// `v` of a point in grid coordinates.
+    pub fn v_of(&self, ends: Ends, beta: f64, delta: f64) -> f64 {
+        match self.family {
+            Family::Inflectional { .. } => v_min(ends, beta) + delta,
+            Family::NonInflectional => delta,
         }
-        (b, v)
     }
 
-    /// Whether `(beta, v)` lies in the cell's bounding box, widened by `slack` of its size.
-    pub fn holds(&self, beta: f64, v: f64, slack: f64) -> bool {
+    fn lerp(&self, a: f64, b: f64) -> (f64, f64) {
+        let w = [(1.0 - a) * (1.0 - b), a * (1.0 - b), a * b, (1.0 - a) * b];
+        let mut p = (0.0, 0.0);
+        for (c, wi) in self.corners.iter().zip(w) {
+            p.0 += wi * c.0;
+            p.1 += wi * c.1;
+        }
+        p
+    }
+
+    /// The cell's centre as a Newton seed `(beta, v)`.
+    pub fn centre(&self, ends: Ends) -> (f64, f64) {
+        let (b, dl) = self.lerp(0.5, 0.5);
+        (b, self.v_of(ends, b, dl))
+    }
+
+    /// Its corners as Newton seeds `(beta, v)`.
+    pub fn corner_seeds(&self, ends: Ends) -> [(f64, f64); 4] {
+        self.corners.map(|(b, dl)| (b, self.v_of(ends, b, dl)))
+    }
+
+    /// Whether `(beta, v)` lies in the cell's bounding box (grid coordinates), widened by
+    /// `slack` of its size.
+    pub fn holds(&self, ends: Ends, beta: f64, v: f64, slack: f64) -> bool {
+        let delta = match self.family {
+            Family::Inflectional { .. } => v - v_min(ends, beta),
+            Family::NonInflectional => v,
+        };
         let (mut b0, mut b1, mut v0, mut v1) = (
             f64::INFINITY,
             f64::NEG_INFINITY,
@@ -185,7 +266,66 @@ impl Cell {
             v1 = v1.max(cv);
         }
         let (db, dv) = (slack * (b1 - b0), slack * (v1 - v0));
-        beta >= b0 - db && beta <= b1 + db && v >= v0 - dv && v <= v1 + dv
+        beta >= b0 - db && beta <= b1 + db && delta >= v0 - dv && delta <= v1 + dv
+    }
+
+    /// The bracketing quarters of the cell (residual sampled at the five new points).
+    pub fn split(&self, ends: Ends) -> Vec<Cell> {
+        let at = |a: f64, b: f64| -> Option<((f64, f64), [f64; 2])> {
+            let (beta, dl) = self.lerp(a, b);
+            let r = Shape::at(self.family, ends, beta, self.v_of(ends, beta, dl))
+                .ok()?
+                .residual();
+            (r[0].is_finite() && r[1].is_finite()).then_some(((beta, dl), r))
+        };
+        let mut pts = [[None; 3]; 3];
+        for (i, row) in pts.iter_mut().enumerate() {
+            for (j, p) in row.iter_mut().enumerate() {
+                *p = match (i, j) {
+                    (0, 0) => Some((self.corners[0], self.values[0])),
+                    (2, 0) => Some((self.corners[1], self.values[1])),
+                    (2, 2) => Some((self.corners[2], self.values[2])),
+                    (0, 2) => Some((self.corners[3], self.values[3])),
+                    _ => at(0.5 * i as f64, 0.5 * j as f64),
+                };
+            }
+        }
+        let mut out = Vec::new();
+        for i in 0..2 {
+            for j in 0..2 {
+                let q = [pts[i][j], pts[i + 1][j], pts[i + 1][j + 1], pts[i][j + 1]];
+                if let [Some(a), Some(b), Some(c), Some(d)] = q {
+                    let values = [a.1, b.1, c.1, d.1];
+                    if brackets(values.map(Some)) {
+                        out.push(Cell {
+                            family: self.family,
+                            corners: [a.0, b.0, c.0, d.0],
+                            values,
+                        });
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// The bracketing leaves after [`SPLIT_DEPTH`] subdivisions (the cell itself where no
+    /// quarter brackets).
+    pub fn leaves(&self, ends: Ends) -> Vec<Cell> {
+        let mut cur = vec![*self];
+        for _ in 0..SPLIT_DEPTH {
+            let mut next = Vec::new();
+            for c in &cur {
+                let q = c.split(ends);
+                if q.is_empty() {
+                    next.push(*c);
+                } else {
+                    next.extend(q);
+                }
+            }
+            cur = next;
+        }
+        cur
     }
 }
 
@@ -232,35 +372,32 @@ fn inflectional_cells(
     betas.sort_by(f64::total_cmp);
     let mut prev: Option<Vec<(f64, f64, Vec<Sample>)>> = None;
     for beta in betas {
-        let eta_min = (0.5 * (ends.theta_0 - beta))
-            .sin()
-            .abs()
-            .max((0.5 * (ends.theta_l - beta)).sin().abs());
-        // just inside the window, so that rounding of tanh keeps |sin chi / eta| <= 1
-        let v_min = (eta_min.atanh() * (1.0 + 1e-12) + 1e-12).max(1e-4);
+        let v0 = v_min(ends, beta);
         let col: Vec<(f64, f64, Vec<Sample>)> = offsets
             .iter()
             .map(|&dv| {
-                let v = v_min + dv;
-                let samples = match Inflectional::at(ends, beta, v) {
+                let samples = match Inflectional::at(ends, beta, v0 + dv) {
                     Some(pt) => fams
                         .iter()
                         .map(|&(m, p)| pt.residual(ends, beta, m, p))
                         .collect(),
                     None => vec![None; fams.len()],
                 };
-                (beta, v, samples)
+                (beta, dv, samples)
             })
             .collect();
         if let Some(pc) = &prev {
             for j in 0..offsets.len() - 1 {
                 for (f, &(m, p)) in fams.iter().enumerate() {
-                    let corners = [&pc[j], &pc[j + 1], &col[j + 1], &col[j]];
-                    if brackets(corners.map(|c| c.2[f])) {
-                        out.push(Cell {
-                            family: Family::Inflectional { m, p },
-                            corners: corners.map(|c| (c.0, c.1)),
-                        });
+                    let corners = [&pc[j], &col[j], &col[j + 1], &pc[j + 1]];
+                    if let [Some(a), Some(b), Some(c), Some(d)] = corners.map(|c| c.2[f]) {
+                        if brackets([Some(a), Some(b), Some(c), Some(d)]) {
+                            out.push(Cell {
+                                family: Family::Inflectional { m, p },
+                                corners: corners.map(|c| (c.0, c.1)),
+                                values: [a, b, c, d],
+                            });
+                        }
                     }
                 }
             }
@@ -278,17 +415,30 @@ fn non_inflectional_cells(ends: Ends, res: Resolution, offsets: &[f64], out: &mu
     const V_MIN: f64 = 1e-3;
     const V_FIRST: f64 = 1e-8;
     let row = |j: usize| if j == 0 { V_FIRST } else { V_MIN + offsets[j] };
-    let sample = |beta: f64, v: f64| -> Sample {
-        let r = Shape::at(family, ends, beta, v).ok()?.residual();
+    let rows: Vec<Option<Complete>> = (0..offsets.len()).map(|j| Complete::at(row(j))).collect();
+    // A = 1 - 2 (D_l - D_0) / len, B = 2 (sin^2 chi_0 - sin^2 chi_l) / ((dn_l + dn_0) len),
+    // as in Shape::with_modulus
+    let sample = |beta: f64, cp: &Option<Complete>| -> Sample {
+        let cp = cp.as_ref()?;
+        let chi0 = 0.5 * (ends.theta_0 - beta);
+        let chil = 0.5 * (ends.theta_l - beta);
+        let (f0, _, d0) = cp.fed(chi0);
+        let (fl, _, dl) = cp.fed(chil);
+        let len = fl - f0;
+        let dn = |chi: f64| {
+            let (s, c) = chi.sin_cos();
+            (cp.md.kc2 * s).mul_add(s, c * c).max(0.0).sqrt()
+        };
+        let a = 1.0 - 2.0 * (dl - d0) / len;
+        let b = 2.0 * (chi0 - chil).sin() * (chi0 + chil).sin() / ((dn(chil) + dn(chi0)) * len);
+        let (sb, cb) = beta.sin_cos();
+        let r = [a - ends.d * cb, b - ends.d * sb];
         (r[0].is_finite() && r[1].is_finite()).then_some(r)
     };
     let cols: Vec<(f64, Vec<Sample>)> = (0..nb)
         .map(|i| {
             let beta = mid - PI + 2.0 * PI * i as f64 / nb as f64;
-            (
-                beta,
-                (0..offsets.len()).map(|j| sample(beta, row(j))).collect(),
-            )
+            (beta, rows.iter().map(|cp| sample(beta, cp)).collect())
         })
         .collect();
     for i in 0..nb {
@@ -297,11 +447,14 @@ fn non_inflectional_cells(ends: Ends, res: Resolution, offsets: &[f64], out: &mu
         let b1 = if i + 1 == nb { b1 + 2.0 * PI } else { *b1 };
         for j in 0..offsets.len() - 1 {
             let (v0, v1) = (row(j), row(j + 1));
-            if brackets([c0[j], c1[j], c1[j + 1], c0[j + 1]]) {
-                out.push(Cell {
-                    family,
-                    corners: [(*b0, v0), (b1, v0), (b1, v1), (*b0, v1)],
-                });
+            if let [Some(a), Some(b), Some(c), Some(d)] = [c0[j], c1[j], c1[j + 1], c0[j + 1]] {
+                if brackets([Some(a), Some(b), Some(c), Some(d)]) {
+                    out.push(Cell {
+                        family,
+                        corners: [(*b0, v0), (b1, v0), (b1, v1), (*b0, v1)],
+                        values: [a, b, c, d],
+                    });
+                }
             }
         }
     }
