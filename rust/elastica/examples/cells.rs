@@ -1,5 +1,5 @@
-//! Lists the bracketing cells and the Newton result from each, for one point:
-//! `cargo run --release -p snaprs-elastica --example cells -- d theta_0 theta_l`.
+//! Lists the bracketing cells, their leaves and the Newton result from each, for one
+//! point: `cargo run --release -p snaprs-elastica --example cells -- d theta_0 theta_l`.
 use snaprs_elastica::{newton, scan, Ends};
 fn main() {
     let a: Vec<f64> = std::env::args()
@@ -11,10 +11,19 @@ fn main() {
         let (b, v) = c.centre(ends);
         let r = newton(c.family, ends, b, v);
         println!(
-            "{:?} corners {:?} -> {:?}",
+            "{:?} seeds {:?} -> {:?}",
             c.family,
-            c.corners,
+            c.corner_seeds(ends),
             r.map(|s| (s.beta, s.v, s.energy()))
         );
+        for l in c.leaves(ends) {
+            let (b, v) = l.centre(ends);
+            let r = newton(l.family, ends, b, v);
+            println!(
+                "    leaf {:?} -> {:?}",
+                l.corner_seeds(ends),
+                r.map(|s| (s.beta, s.v, s.energy()))
+            );
+        }
     }
 }

@@ -1,6 +1,6 @@
 //! Compares the fast enumerator with the seed-grid one on random end conditions:
 //! `cargo run --release -p snaprs-elastica --example compare -- [points] [seed] [d_max]`.
-use snaprs_elastica::{equilibria, seeded, Ends, Shape};
+use snaprs_elastica::{equilibria_with, scan, seeded, Ends, Resolution, Shape};
 use std::time::Instant;
 
 fn main() {
@@ -11,6 +11,13 @@ fn main() {
     let n = a.first().map_or(50, |x| *x as usize);
     let mut state = a.get(1).map_or(12345u64, |x| *x as u64);
     let d_max = a.get(2).copied().unwrap_or(0.95);
+    let res = match (a.get(3), a.get(4)) {
+        (Some(&b), Some(&v)) => Resolution {
+            beta: b as usize,
+            v: v as usize,
+        },
+        _ => scan::RESOLUTION,
+    };
     let mut rnd = move || {
         state ^= state << 13;
         state ^= state >> 7;
@@ -26,7 +33,7 @@ fn main() {
         let tl = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
         let ends = Ends::new(d, t0, tl).unwrap();
         let t = Instant::now();
-        let cells = snaprs_elastica::scan::cells(ends, 2, snaprs_elastica::scan::RESOLUTION);
+        let cells = scan::cells(ends, 2, res);
         t_scan += t.elapsed().as_secs_f64();
         let t = Instant::now();
         let leaves: usize = cells.iter().map(|c| c.leaves(ends).len()).sum();
@@ -34,7 +41,7 @@ fn main() {
         n_cells += cells.len();
         n_leaves += leaves;
         let t = Instant::now();
-        let fast = equilibria(ends, 2);
+        let fast = equilibria_with(ends, 2, res);
         t_fast += t.elapsed().as_secs_f64();
         let t = Instant::now();
         let slow = seeded(ends, 2);
@@ -73,7 +80,7 @@ fn main() {
     let mut ncells = 0;
     for i in 0..n {
         let ends = Ends::new(0.9 * i as f64 / n as f64, 0.3, -0.5).unwrap();
-        ncells += snaprs_elastica::scan::cells(ends, 2, snaprs_elastica::scan::RESOLUTION).len();
+        ncells += scan::cells(ends, 2, res).len();
     }
     println!(
         "scan alone: {:.1} us/pt, {:.1} cells/pt",

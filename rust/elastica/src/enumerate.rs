@@ -80,9 +80,10 @@ fn from_cells(ends: Ends, m_max: u32, res: Resolution) -> Vec<Shape> {
             if let Some(sh) = hit {
                 add(sh, &mut found);
             }
-            if !inside {
-                // the centre led elsewhere (or nowhere): the root the leaf brackets is
-                // sought from its corners
+            if hit.is_some() && !inside {
+                // the centre led to another root: the one the leaf brackets is sought
+                // from its corners (no root at all from the centre of a small bracketing
+                // leaf is a jump of the residual, not a root)
                 for (b, v) in leaf.corner_seeds(ends) {
                     if let Ok(sh) = newton(leaf.family, ends, b, v) {
                         let inside = leaf.holds(ends, sh.beta, sh.v, 0.5);

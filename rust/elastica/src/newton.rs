@@ -1,12 +1,15 @@
 //! Damped Newton on the end-condition system of one family, with the analytic Jacobian.
 
 use crate::ends::Ends;
+use crate::scan;
 use crate::shape::{Family, Shape};
 
 /// Tolerance on the residual `|r|_inf` of eqn `sistPOSnoflex` (units of `l`).
 pub const RESIDUAL_TOL: f64 = 1e-13;
 /// Iteration cap.
 pub const MAX_ITER: usize = 60;
+/// Step halvings tried before a Newton step is declared a failure (`t >= 2^-12`).
+pub const MAX_HALVINGS: usize = 12;
 /// Slow progress: after this many iterations, a residual that has not halved over the
 /// last `SLOW_WINDOW` iterations stops the iteration (a seed drawn towards a pole of the
 /// residual, not a root: Newton from a bracketing cell converges in under ten).
@@ -36,9 +39,27 @@ pub fn shape_at(family: Family, ends: Ends, beta: f64, v: f64) -> Option<Shape> 
 /// The unknown `v = atanh k` is `~k` for small moduli and `~ln(2/k')` next to the
 /// separatrix (`k -> 1`: high tension, tight curls), where the derivatives in `k` grow
 /// like `1/k'^2` while those in `v` (`dk/dv = k'^2`) stay of order one.
+///
+/// For the inflectional family the iteration runs in `y = sqrt(v - v_min(beta))`, the
+/// height above the window's lower edge ([`crate::scan::window_edge`], where one end has
+/// zero curvature): the residual grows like `sqrt(v - v_min)` from that edge, and is
+/// smooth in `y`, so the roots next to it (the shapes where `m` changes) converge
+/// quadratically instead of stalling against it.
 pub fn newton(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, NewtonError> {
+    let inflectional = matches!(family, Family::Inflectional { .. });
+    let to_v = |beta: f64, y: f64| {
+        if inflectional {
+            scan::v_min(ends, beta) + y * y
+        } else {
+            y
+        }
+    };
     let mut sh = shape_at(family, ends, beta, v).ok_or(NewtonError::BadSeed)?;
-    let mut v = v;
+    let mut y = if inflectional {
+        (v - scan::v_min(ends, beta)).max(0.0).sqrt()
+    } else {
+        v
+    };
     // NaN-safe: a non-finite residual never counts as small (f64::max would drop a NaN)
     let norm = |r: [f64; 2]| {
         if r[0].is_finite() && r[1].is_finite() {
@@ -63,33 +84,51 @@ pub fn newton(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, Ne
         history[slot] = rn;
         let r = sh.residual();
         let j = sh.jacobian_v();
-        let (j00, j01, j10, j11) = (j[0][0], j[0][1], j[1][0], j[1][1]);
+        let (j00, j01, j10, j11) = if inflectional {
+            // v = v_min(beta) + y^2
+            let (_, slope) = scan::window_edge(ends, sh.beta);
+            let two_y = 2.0 * y;
+            (
+                j[0][0] + slope * j[0][1],
+                two_y * j[0][1],
+                j[1][0] + slope * j[1][1],
+                two_y * j[1][1],
+            )
+        } else {
+            (j[0][0], j[0][1], j[1][0], j[1][1])
+        };
         let det = j00 * j11 - j01 * j10;
         if det == 0.0 || !det.is_finite() {
             return Err(NewtonError::Singular);
         }
         let db = -(j11 * r[0] - j01 * r[1]) / det;
-        let dv = -(-j10 * r[0] + j00 * r[1]) / det;
+        let dy = -(-j10 * r[0] + j00 * r[1]) / det;
         let mut t = 1.0;
         let mut next = None;
-        for _ in 0..30 {
-            let vn = v + t * dv;
-            if let Some(cand) = shape_at(family, ends, sh.beta + t * db, vn) {
+        for _ in 0..MAX_HALVINGS {
+            // y < 0 is the mirror image of y > 0 (same v)
+            let yn = if inflectional {
+                (y + t * dy).abs()
+            } else {
+                y + t * dy
+            };
+            let bn = sh.beta + t * db;
+            if let Some(cand) = shape_at(family, ends, bn, to_v(bn, yn)) {
                 let cn = norm(cand.residual());
                 if cn < rn || cn <= RESIDUAL_TOL {
-                    next = Some((cand, cn, vn));
+                    next = Some((cand, cn, yn));
                     break;
                 }
             }
             t *= 0.5;
         }
         match next {
-            Some((cand, cn, vn)) => {
+            Some((cand, cn, yn)) => {
                 let tiny_step = (t * db).abs() <= 1e-15 * (1.0 + sh.beta.abs())
-                    && (t * dv).abs() <= 1e-15 * (1.0 + v.abs());
+                    && (t * dy).abs() <= 1e-15 * (1.0 + y.abs());
                 sh = cand;
                 rn = cn;
-                v = vn;
+                y = yn;
                 if tiny_step && rn <= 1e3 * RESIDUAL_TOL {
                     return Ok(sh);
                 }

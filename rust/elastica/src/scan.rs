@@ -203,12 +203,22 @@ pub struct Cell {
 
 /// Lower edge of the inflectional window in `v`: `atanh(max(|sin chi_0|, |sin chi_l|))`,
 /// nudged inside so that rounding keeps `|sin chi / eta| <= 1`.
-fn v_min(ends: Ends, beta: f64) -> f64 {
-    let eta_min = (0.5 * (ends.theta_0 - beta))
-        .sin()
-        .abs()
-        .max((0.5 * (ends.theta_l - beta)).sin().abs());
-    (eta_min.atanh() * (1.0 + 1e-12) + 1e-12).max(1e-4)
+pub fn v_min(ends: Ends, beta: f64) -> f64 {
+    window_edge(ends, beta).0
+}
+
+/// [`v_min`] and its slope in `beta` (`chi = (theta - beta)/2` of the end that binds:
+/// `d atanh|sin chi| / d beta = -sign(sin chi) / (2 cos chi)`).
+pub fn window_edge(ends: Ends, beta: f64) -> (f64, f64) {
+    let s0 = (0.5 * (ends.theta_0 - beta)).sin_cos();
+    let sl = (0.5 * (ends.theta_l - beta)).sin_cos();
+    let (s, c) = if s0.0.abs() >= sl.0.abs() { s0 } else { sl };
+    let v = s.abs().atanh() * (1.0 + 1e-12) + 1e-12;
+    if v < 1e-4 {
+        (1e-4, 0.0)
+    } else {
+        (v, -(1.0 + 1e-12) * s.signum() / (2.0 * c))
+    }
 }
 
 /// Splits of a bracketing cell: depth of the recursive 2 x 2 subdivision applied to
