@@ -10,7 +10,7 @@
 use crate::ends::Ends;
 use crate::separatrix::{self, V_SEPARATRIX};
 use crate::shape::{Family, Shape};
-use snaprs_elliptic::{reduce_pi, rf_rd, Modulus};
+use snaprs_elliptic::{reduce_pi, rf_rd_lanes, Modulus};
 use std::f64::consts::PI;
 
 /// Samples per direction of a window.
@@ -64,53 +64,94 @@ struct Complete {
     d: f64,
 }
 
-impl Complete {
-    fn at(v: f64) -> Option<Complete> {
-        if v >= V_SEPARATRIX {
-            let k = separatrix::complete_k(v);
-            let md = Modulus::from_parts(1.0, 0.0).ok()?;
-            return Some(Complete {
-                md,
-                k,
-                e: 1.0,
-                d: k - 1.0,
+/// The complete integrals for each `v`, the Carlson pairs on parallel lanes (each lane
+/// bitwise the one-lane value).
+fn complete_batch(vs: &[f64]) -> Vec<Option<Complete>> {
+    let mds: Vec<Option<Modulus>> = vs
+        .iter()
+        .map(|&v| {
+            if v >= V_SEPARATRIX {
+                Modulus::from_parts(1.0, 0.0).ok()
+            } else {
+                Modulus::from_parts(v.tanh(), 1.0 / v.cosh()).ok()
+            }
+        })
+        .collect();
+    let mut out = Vec::with_capacity(vs.len());
+    for (vc, mc) in vs.chunks(LANES).zip(mds.chunks(LANES)) {
+        let mut z = [1.0; LANES];
+        for (l, md) in mc.iter().enumerate() {
+            if let Some(md) = md {
+                z[l] = md.kc2.max(f64::MIN_POSITIVE);
+            }
+        }
+        let (rf, rd) = rf_rd_lanes([0.0; LANES], [1.0; LANES], z);
+        for (l, (&v, md)) in vc.iter().zip(mc).enumerate() {
+            out.push(md.map(|md| {
+                if v >= V_SEPARATRIX {
+                    let k = separatrix::complete_k(v);
+                    Complete {
+                        md,
+                        k,
+                        e: 1.0,
+                        d: k - 1.0,
+                    }
+                } else {
+                    let (k, b) = (rf[l], md.kc2 / 3.0 * rd[l]);
+                    Complete {
+                        md,
+                        k,
+                        e: md.kc2.mul_add(k, md.m * b),
+                        d: k - b,
+                    }
+                }
+            }));
+        }
+    }
+    out
+}
+
+/// Lanes of the batched Carlson evaluations.
+const LANES: usize = 4;
+
+/// `(F, E, D)` for many `(modulus, amplitude)` pairs, four Carlson pairs at a time:
+/// `F = s R_F`, `D = s^3 R_D / 3`, `E = F - k^2 D` with `x = cos^2 r`, `y = 1 - k^2 sin^2 r`,
+/// `z = 1` (DLMF 19.25.5), plus `2 n` complete integrals for `phi = n pi + r`.
+fn fed_batch(items: &[(&Complete, f64)]) -> Vec<(f64, f64, f64)> {
+    let mut out = Vec::with_capacity(items.len());
+    for chunk in items.chunks(LANES) {
+        let mut x = [1.0; LANES];
+        let mut y = [1.0; LANES];
+        let mut red = [reduce_pi(0.0); LANES];
+        for (l, &(cp, phi)) in chunk.iter().enumerate() {
+            red[l] = reduce_pi(phi);
+            let (s, c2) = (red[l].s, red[l].c * red[l].c);
+            x[l] = c2;
+            y[l] = (cp.md.kc2 * s).mul_add(s, c2);
+        }
+        let (rf, rd) = rf_rd_lanes(x, y, [1.0; LANES]);
+        for (l, &(cp, _)) in chunk.iter().enumerate() {
+            let r = red[l];
+            let s = r.s;
+            let (f, d) = if s == 0.0 {
+                (0.0, 0.0)
+            } else {
+                (r.sign * s * rf[l], r.sign * s * s * s / 3.0 * rd[l])
+            };
+            let e = (-cp.md.m).mul_add(d, f);
+            let two_n = 2.0 * r.n;
+            out.push(if two_n == 0.0 {
+                (f, e, d)
+            } else {
+                (
+                    two_n.mul_add(cp.k, f),
+                    two_n.mul_add(cp.e, e),
+                    two_n.mul_add(cp.d, d),
+                )
             });
         }
-        let md = Modulus::from_parts(v.tanh(), 1.0 / v.cosh()).ok()?;
-        let (k, rd) = rf_rd(0.0, 1.0, md.kc2);
-        let b = md.kc2 / 3.0 * rd;
-        Some(Complete {
-            md,
-            k,
-            e: md.kc2.mul_add(k, md.m * b),
-            d: k - b,
-        })
     }
-
-    /// `(F, E, D)` at amplitude `phi`: `F = s R_F`, `D = s^3 R_D / 3`, `E = F - k^2 D`
-    /// (one Carlson pair, DLMF 19.25.5), plus `2 n` complete integrals for `phi = n pi + r`.
-    #[inline]
-    fn fed(&self, phi: f64) -> (f64, f64, f64) {
-        let red = reduce_pi(phi);
-        let (s, c2) = (red.s, red.c * red.c);
-        let (f, d) = if s == 0.0 {
-            (0.0, 0.0)
-        } else {
-            let (rf, rd) = rf_rd(c2, (self.md.kc2 * s).mul_add(s, c2), 1.0);
-            (red.sign * s * rf, red.sign * s * s * s / 3.0 * rd)
-        };
-        let e = (-self.md.m).mul_add(d, f);
-        let two_n = 2.0 * red.n;
-        if two_n == 0.0 {
-            (f, e, d)
-        } else {
-            (
-                two_n.mul_add(self.k, f),
-                two_n.mul_add(self.e, e),
-                two_n.mul_add(self.d, d),
-            )
-        }
-    }
+    out
 }
 
 /// The residual at one sample: `[r_0, r_1]` of eqn `sistPOSnoflex`, or `None` where the
@@ -120,8 +161,8 @@ type Sample = Option<[f64; 2]>;
 /// The inflectional end integrals at one `(beta, v)`, shared by every `(m, p)`.
 struct Inflectional {
     k: f64,
-    w0: f64,
-    wl: f64,
+    cos_w0: f64,
+    cos_wl: f64,
     f0: f64,
     fl: f64,
     e0: f64,
@@ -131,34 +172,49 @@ struct Inflectional {
 }
 
 impl Inflectional {
-    fn at(ends: Ends, beta: f64, v: f64) -> Option<Inflectional> {
-        let chi0 = 0.5 * (ends.theta_0 - beta);
-        let chil = 0.5 * (ends.theta_l - beta);
-        let cp = Complete::at(v)?;
-        let k = cp.md.k;
-        let (s0, sl) = (chi0.sin() / k, chil.sin() / k);
-        if !(s0.abs() <= 1.0 && sl.abs() <= 1.0) {
-            return None;
+    /// One column of the window at `beta`: the samples at `vs`, `None` outside it.
+    fn column(ends: Ends, beta: f64, vs: &[f64]) -> Vec<Option<Inflectional>> {
+        let sc0 = (0.5 * (ends.theta_0 - beta)).sin();
+        let scl = (0.5 * (ends.theta_l - beta)).sin();
+        let cps = complete_batch(vs);
+        let mut items = Vec::with_capacity(2 * vs.len());
+        let mut amps = Vec::with_capacity(vs.len());
+        for cp in cps.iter() {
+            let amp = cp.as_ref().and_then(|cp| {
+                let (s0, sl) = (sc0 / cp.md.k, scl / cp.md.k);
+                (s0.abs() <= 1.0 && sl.abs() <= 1.0).then(|| (s0.asin(), sl.asin()))
+            });
+            if let (Some(cp), Some((w0, wl))) = (cp, amp) {
+                items.push((cp, w0));
+                items.push((cp, wl));
+            }
+            amps.push(amp);
         }
-        let (w0, wl) = (s0.asin(), sl.asin());
         // |omega| <= pi/2: no complete integral enters
-        let (f0, e0, _) = cp.fed(w0);
-        let (fl, el, _) = cp.fed(wl);
-        Some(Inflectional {
-            k,
-            w0,
-            wl,
-            f0,
-            fl,
-            e0,
-            el,
-            big_k: cp.k,
-            big_e: cp.e,
-        })
+        let fed = fed_batch(&items);
+        let mut next = fed.chunks(2);
+        cps.iter()
+            .zip(amps)
+            .map(|(cp, amp)| {
+                let (cp, (w0, wl)) = (cp.as_ref()?, amp?);
+                let pair = next.next()?;
+                Some(Inflectional {
+                    k: cp.md.k,
+                    cos_w0: w0.cos(),
+                    cos_wl: wl.cos(),
+                    f0: pair[0].0,
+                    fl: pair[1].0,
+                    e0: pair[0].1,
+                    el: pair[1].1,
+                    big_k: cp.k,
+                    big_e: cp.e,
+                })
+            })
+            .collect()
     }
 
     /// The residual of the family `(m, p)` (the same formulas as [`Shape::with_modulus`]).
-    fn residual(&self, ends: Ends, beta: f64, m: u32, p: u8) -> Sample {
+    fn residual(&self, d: f64, (sb, cb): (f64, f64), m: u32, p: u8) -> Sample {
         let sign_m = if m.is_multiple_of(2) { 1.0 } else { -1.0 };
         let sign_p = if m == 0 || p == 0 { 1.0 } else { -1.0 };
         let two_m = 2.0 * m as f64 * sign_p;
@@ -169,9 +225,8 @@ impl Inflectional {
             return None;
         }
         let a = 2.0 * (el - self.e0) / len - 1.0;
-        let b = 2.0 * self.k * (sign_m * self.wl.cos() - self.w0.cos()) / len;
-        let (sb, cb) = beta.sin_cos();
-        let r = [a - ends.d * cb, b - ends.d * sb];
+        let b = 2.0 * self.k * (sign_m * self.cos_wl - self.cos_w0) / len;
+        let r = [a - d * cb, b - d * sb];
         (r[0].is_finite() && r[1].is_finite()).then_some(r)
     }
 }
@@ -383,13 +438,16 @@ fn inflectional_cells(
     let mut prev: Option<Vec<(f64, f64, Vec<Sample>)>> = None;
     for beta in betas {
         let v0 = v_min(ends, beta);
-        let col: Vec<(f64, f64, Vec<Sample>)> = offsets
-            .iter()
-            .map(|&dv| {
-                let samples = match Inflectional::at(ends, beta, v0 + dv) {
+        let vs: Vec<f64> = offsets.iter().map(|&dv| v0 + dv).collect();
+        let sc = beta.sin_cos();
+        let col: Vec<(f64, f64, Vec<Sample>)> = Inflectional::column(ends, beta, &vs)
+            .into_iter()
+            .zip(offsets)
+            .map(|(pt, &dv)| {
+                let samples = match pt {
                     Some(pt) => fams
                         .iter()
-                        .map(|&(m, p)| pt.residual(ends, beta, m, p))
+                        .map(|&(m, p)| pt.residual(ends.d, sc, m, p))
                         .collect(),
                     None => vec![None; fams.len()],
                 };
@@ -425,30 +483,42 @@ fn non_inflectional_cells(ends: Ends, res: Resolution, offsets: &[f64], out: &mu
     const V_MIN: f64 = 1e-3;
     const V_FIRST: f64 = 1e-8;
     let row = |j: usize| if j == 0 { V_FIRST } else { V_MIN + offsets[j] };
-    let rows: Vec<Option<Complete>> = (0..offsets.len()).map(|j| Complete::at(row(j))).collect();
+    let vs: Vec<f64> = (0..offsets.len()).map(row).collect();
+    let rows = complete_batch(&vs);
     // A = 1 - 2 (D_l - D_0) / len, B = 2 (sin^2 chi_0 - sin^2 chi_l) / ((dn_l + dn_0) len),
     // as in Shape::with_modulus
-    let sample = |beta: f64, cp: &Option<Complete>| -> Sample {
-        let cp = cp.as_ref()?;
+    let column = |beta: f64| -> Vec<Sample> {
         let chi0 = 0.5 * (ends.theta_0 - beta);
         let chil = 0.5 * (ends.theta_l - beta);
-        let (f0, _, d0) = cp.fed(chi0);
-        let (fl, _, dl) = cp.fed(chil);
-        let len = fl - f0;
-        let dn = |chi: f64| {
-            let (s, c) = chi.sin_cos();
-            (cp.md.kc2 * s).mul_add(s, c * c).max(0.0).sqrt()
-        };
-        let a = 1.0 - 2.0 * (dl - d0) / len;
-        let b = 2.0 * (chi0 - chil).sin() * (chi0 + chil).sin() / ((dn(chil) + dn(chi0)) * len);
+        let items: Vec<(&Complete, f64)> = rows
+            .iter()
+            .flatten()
+            .flat_map(|cp| [(cp, chi0), (cp, chil)])
+            .collect();
+        let fed = fed_batch(&items);
         let (sb, cb) = beta.sin_cos();
-        let r = [a - ends.d * cb, b - ends.d * sb];
-        (r[0].is_finite() && r[1].is_finite()).then_some(r)
+        let (s0, c0) = chi0.sin_cos();
+        let (sl, cl) = chil.sin_cos();
+        let dsin2 = (chi0 - chil).sin() * (chi0 + chil).sin();
+        let mut next = fed.chunks(2);
+        rows.iter()
+            .map(|cp| {
+                let cp = cp.as_ref()?;
+                let pair = next.next()?;
+                let ((f0, _, d0), (fl, _, dl)) = (pair[0], pair[1]);
+                let len = fl - f0;
+                let dn = |s: f64, c: f64| (cp.md.kc2 * s).mul_add(s, c * c).max(0.0).sqrt();
+                let a = 1.0 - 2.0 * (dl - d0) / len;
+                let b = 2.0 * dsin2 / ((dn(sl, cl) + dn(s0, c0)) * len);
+                let r = [a - ends.d * cb, b - ends.d * sb];
+                (r[0].is_finite() && r[1].is_finite()).then_some(r)
+            })
+            .collect()
     };
     let cols: Vec<(f64, Vec<Sample>)> = (0..nb)
         .map(|i| {
             let beta = mid - PI + 2.0 * PI * i as f64 / nb as f64;
-            (beta, rows.iter().map(|cp| sample(beta, cp)).collect())
+            (beta, column(beta))
         })
         .collect();
     for i in 0..nb {
