@@ -6,6 +6,8 @@ use crate::shape::{Family, Shape};
 
 /// Tolerance on the residual `|r|_inf` of eqn `sistPOSnoflex` (units of `l`).
 pub const RESIDUAL_TOL: f64 = 1e-13;
+/// Newton steps taken past [`RESIDUAL_TOL`] while they keep halving the residual.
+pub const POLISH: usize = 3;
 /// Iteration cap.
 pub const MAX_ITER: usize = 60;
 /// Step halvings tried before a Newton step is declared a failure (`t >= 2^-12`).
@@ -73,10 +75,18 @@ pub fn newton(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, Ne
         return Err(NewtonError::BadSeed);
     }
     let mut history = [f64::INFINITY; SLOW_WINDOW];
+    // once below the tolerance, up to POLISH more steps while each at least halves the
+    // residual: its natural scale can be far below 1 (next to d = l it is ~1 - d)
+    let mut polish = 0;
+    let mut last = f64::INFINITY;
     for it in 0..MAX_ITER {
         if rn <= RESIDUAL_TOL {
-            return Ok(sh);
+            if polish == POLISH || rn == 0.0 || rn > 0.5 * last {
+                return Ok(sh);
+            }
+            polish += 1;
         }
+        last = rn;
         let slot = it % SLOW_WINDOW;
         if it >= 2 * SLOW_WINDOW && rn > 0.5 * history[slot] && rn > 1e3 * RESIDUAL_TOL {
             return Err(NewtonError::Stalled);
@@ -134,7 +144,7 @@ pub fn newton(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, Ne
                 }
             }
             None => {
-                return if rn <= 1e3 * RESIDUAL_TOL {
+                return if rn <= 1e3 * RESIDUAL_TOL || polish > 0 {
                     Ok(sh)
                 } else {
                     Err(NewtonError::Stalled)

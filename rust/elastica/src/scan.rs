@@ -419,9 +419,12 @@ fn inflectional_cells(
     let fams: Vec<(u32, u8)> = std::iter::once((0, 0))
         .chain((1..=m_max).flat_map(|m| [(m, 0), (m, 1)]))
         .collect();
-    // columns from just inside the window's ends (where eta_min = 1) across it, plus the
-    // kinks of the lower boundary eta_min(beta) = max(|sin chi_0|, |sin chi_l|) at
-    // beta = theta_A + j pi (a chord across a kink would cut off the roots just above it)
+    // columns from just inside the window's ends (where eta_min = 1) across it, plus
+    // - the kinks of the lower boundary eta_min(beta) = max(|sin chi_0|, |sin chi_l|) at
+    //   beta = theta_A + j pi (a chord across a kink would cut off the roots just above it),
+    // - the force along the chord, beta = j pi: next to d = l the roots lie in slivers
+    //   |beta - j pi| < sqrt(2 (1 - d)) (r_0 = A - d cos beta with A -> -+1), which the
+    //   uniform columns step over
     let nb = res.beta.max(2);
     let width = hi - lo;
     let mut betas: Vec<f64> = (0..nb)
@@ -429,9 +432,10 @@ fn inflectional_cells(
         .collect();
     let ta = ends.theta_a();
     for j in [-2.0, -1.0, 0.0, 1.0, 2.0] {
-        let kink = ta + j * PI;
-        if kink > betas[0] && kink < betas[nb - 1] {
-            betas.push(kink);
+        for special in [ta + j * PI, j * PI] {
+            if special > betas[0] && special < betas[nb - 1] {
+                betas.push(special);
+            }
         }
     }
     betas.sort_by(f64::total_cmp);
@@ -515,12 +519,20 @@ fn non_inflectional_cells(ends: Ends, res: Resolution, offsets: &[f64], out: &mu
             })
             .collect()
     };
-    let cols: Vec<(f64, Vec<Sample>)> = (0..nb)
-        .map(|i| {
-            let beta = mid - PI + 2.0 * PI * i as f64 / nb as f64;
-            (beta, column(beta))
-        })
+    // uniform over one period, plus beta = j pi (the slivers of d -> l, see
+    // inflectional_cells)
+    let mut betas: Vec<f64> = (0..nb)
+        .map(|i| mid - PI + 2.0 * PI * i as f64 / nb as f64)
         .collect();
+    for j in [-2.0, -1.0, 0.0, 1.0, 2.0] {
+        let special = j * PI;
+        if special > mid - PI && special < mid + PI && !betas.contains(&special) {
+            betas.push(special);
+        }
+    }
+    betas.sort_by(f64::total_cmp);
+    let nb = betas.len();
+    let cols: Vec<(f64, Vec<Sample>)> = betas.into_iter().map(|b| (b, column(b))).collect();
     for i in 0..nb {
         let (b0, c0) = &cols[i];
         let (b1, c1) = &cols[(i + 1) % nb];

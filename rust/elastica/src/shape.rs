@@ -100,6 +100,9 @@ pub struct Shape {
     /// `A_m(l)`, `B_m(l)` of eqn `sistPOSnoflex`
     pub a_l: f64,
     pub b_l: f64,
+    /// `A_m(l) + 1` and `A_m(l) - 1`, each accurate where it is small
+    a_plus: f64,
+    a_minus: f64,
 }
 
 /// The separatrix regime of a shape: `K = v + ln 2` and `u_0`, `u_l` as phases.
@@ -199,7 +202,7 @@ impl Shape {
                 (chi0, chil)
             }
             Family::Inflectional { m, p } => {
-                if !(k > 0.0 && md.kc2 > 0.0) {
+                if !(k > 0.0 && (md.kc2 > 0.0 || sep_k.is_some())) {
                     return Err(ShapeError::Modulus { value: k });
                 }
                 let (s0, sl) = (chi0.sin() / k, chil.sin() / k);
@@ -233,10 +236,15 @@ impl Shape {
         if len == 0.0 || !len.is_finite() {
             return Err(ShapeError::Degenerate);
         }
-        let (a_l, b_l) = match family {
+        // A_m(l) as A + 1 and A - 1, each free of cancellation where it is small (A -> -1:
+        // tension along the chord; A -> +1: compression), so that r_0 = A - d cos beta
+        // keeps its digits next to d = l (see Shape::residual)
+        let de = el - e0;
+        let (a_plus, a_minus, b_l) = match family {
             // k = 1 - 0: D = F - E
             Family::NonInflectional if sep.is_some() => (
-                2.0 * (el - e0) / len - 1.0,
+                2.0 * de / len,
+                -2.0 * (len - de) / len,
                 2.0 * (chil.cos().abs() - chi0.cos().abs()) / len,
             ),
             // A = 1 - 2 (D(chi_l) - D(chi_0)) / len with D = (F - E)/k^2, and
@@ -249,15 +257,30 @@ impl Shape {
                     (md.kc2 * s).mul_add(s, c * c).max(0.0).sqrt()
                 };
                 let dsin2 = (chi0 - chil).sin() * (chi0 + chil).sin();
+                let dd = d_integral(chil, &md) - d_integral(chi0, &md);
                 (
-                    1.0 - 2.0 * (d_integral(chil, &md) - d_integral(chi0, &md)) / len,
+                    2.0 * (-md.kc2).mul_add(len, de) / (k * k * len),
+                    -2.0 * dd / len,
                     2.0 * dsin2 / ((dn(chil) + dn(chi0)) * len),
                 )
             }
-            Family::Inflectional { .. } => (
-                2.0 * (el - e0) / len - 1.0,
-                2.0 * k * (ampl.cos() - amp0.cos()) / len,
-            ),
+            Family::Inflectional { .. } => {
+                let minus = if sep.is_some() {
+                    -2.0 * (len - de) / len
+                } else {
+                    -2.0 * k * k * (d_integral(ampl, &md) - d_integral(amp0, &md)) / len
+                };
+                (
+                    2.0 * de / len,
+                    minus,
+                    2.0 * k * (ampl.cos() - amp0.cos()) / len,
+                )
+            }
+        };
+        let a_l = if a_plus.abs() < a_minus.abs() {
+            a_plus - 1.0
+        } else {
+            a_minus + 1.0
         };
         Ok(Shape {
             family,
@@ -277,6 +300,8 @@ impl Shape {
             el,
             a_l,
             b_l,
+            a_plus,
+            a_minus,
         })
     }
 
@@ -300,7 +325,18 @@ impl Shape {
     /// `[A_m(l) - d cos beta, B_m(l) - d sin beta]`, zero at an equilibrium.
     pub fn residual(&self) -> [f64; 2] {
         let (sb, cb) = self.beta.sin_cos();
-        [self.a_l - self.ends.d * cb, self.b_l - self.ends.d * sb]
+        let d = self.ends.d;
+        // A - d cos beta = (A + 1) - (1 - d) - 2 d cos^2(beta/2)
+        //                = (A - 1) + (1 - d) + 2 d sin^2(beta/2):
+        // next to d = l both A and d cos beta are ~ -+1 and their difference ~ 1 - d
+        let r0 = if cb < 0.0 {
+            let c = (0.5 * self.beta).cos();
+            self.a_plus - (2.0 * d * c).mul_add(c, 1.0 - d)
+        } else {
+            let s = (0.5 * self.beta).sin();
+            self.a_minus + (2.0 * d * s).mul_add(s, 1.0 - d)
+        };
+        [r0, self.b_l - d * sb]
     }
 
     /// Jacobian of [`Shape::residual`] with respect to `(beta, k)`, analytic:
