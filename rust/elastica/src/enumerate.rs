@@ -29,19 +29,107 @@ pub fn families(m_max: u32) -> Vec<Family> {
 /// rotations are first shifted by `2 j pi` so that `theta_A` lies in `[-pi, pi]` (eqn
 /// `shiftingrule`) and the solutions shifted back (eqn `transfperiod`), so
 /// `theta_A = 1000` costs the same as `theta_A = 0`.
+///
+/// Degenerate end conditions, where the elliptic parametrisation does not hold:
+/// - `d = l`: only the straight strip ([`Shape::straight`]), if `theta_0 = theta_l = 2 j pi`;
+///   otherwise no equilibrium;
+/// - the force-free circular arc ([`Shape::force_free`]), where its chord is `(d, 0)`
+///   (for example `d = 0`, `theta_S = pi`: the closed circle);
+/// - `d = 0`, `theta_0 = theta_l`: the closed figure-eight (and its `m/2`-fold covers)
+///   can be clamped at any of its points, a continuum of equilibria of equal energy; one
+///   representative per `(m, p)`, clamped at the point of largest curvature
+///   (`beta = theta_0`), is returned with [`Shape::continuum`] set.
 pub fn equilibria(ends: Ends, m_max: u32) -> Vec<Shape> {
     equilibria_with(ends, m_max, scan::RESOLUTION)
 }
 
 /// [`equilibria`] with the sampling resolution of the windows given.
 pub fn equilibria_with(ends: Ends, m_max: u32, res: Resolution) -> Vec<Shape> {
-    shifted(ends, |base| from_cells(base, m_max, res))
+    shifted(ends, |base| {
+        special(base, m_max, |b| {
+            let mut found = Found::default();
+            from_cells(b, m_max, res, &mut found);
+            found
+        })
+    })
 }
 
 /// The brute-force enumerator: Newton from every point of a `SEEDS x SEEDS` grid in each
 /// family's window (`v <= V_MAX`, so not next to `d = l`). Slow; a reference for tests.
 pub fn seeded(ends: Ends, m_max: u32) -> Vec<Shape> {
-    shifted(ends, |base| from_seeds(base, m_max))
+    shifted(ends, |base| {
+        special(base, m_max, |b| {
+            let mut found = Found::default();
+            from_seeds(b, m_max, &mut found);
+            found
+        })
+    })
+}
+
+/// Rotations within this of `2 j pi` count as `2 j pi` at `d = l`; chords within this of
+/// `(d, 0)` make the force-free arc an equilibrium.
+pub const DEGENERATE_TOL: f64 = 1e-12;
+
+/// The degenerate cases of [`equilibria`] around a regular enumeration `solve`.
+fn special(ends: Ends, m_max: u32, solve: impl Fn(Ends) -> Found) -> Vec<Shape> {
+    if ends.d == 1.0 {
+        let straight = ends.theta_0.abs() <= DEGENERATE_TOL && ends.theta_l.abs() <= DEGENERATE_TOL;
+        return if straight {
+            vec![Shape::straight(ends)]
+        } else {
+            Vec::new()
+        };
+    }
+    let mut found = solve(ends);
+    if let Some(arc) = Shape::force_free(ends, DEGENERATE_TOL) {
+        // next to xi = 0 the family degenerates (beta is free): near-roots there are the
+        // arc, which replaces them
+        found.replace(arc);
+    }
+    if ends.d == 0.0 && ends.theta_0 == ends.theta_l {
+        let closed =
+            |f: Family| matches!(f, Family::Inflectional { m, .. } if m >= 2 && m % 2 == 0);
+        found.shapes.retain(|(s, _)| !closed(s.family));
+        for family in families(m_max).into_iter().filter(|&f| closed(f)) {
+            if let Some(mut sh) = figure_eight(family, ends) {
+                sh.continuum = true;
+                found.add(sh);
+            }
+        }
+    }
+    let mut out: Vec<Shape> = found.shapes.into_iter().map(|(s, _)| s).collect();
+    sort(&mut out);
+    out
+}
+
+/// The figure-eight of `family` (even `m >= 2`) clamped at its point of largest curvature
+/// (`beta = theta_0`, `omega_0 = 0`) at `d = 0`, `theta_0 = theta_l`: `m/2` whole periods,
+/// `A_m(l) = 2 E(eta)/K(eta) - 1 = 0`, solved for `v` by bisection (`B_m(l) = 0` holds).
+fn figure_eight(family: Family, ends: Ends) -> Option<Shape> {
+    let r0 = |v: f64| {
+        Shape::at(family, ends, ends.theta_0, v)
+            .ok()
+            .map(|s| s.residual()[0])
+    };
+    // 2E/K - 1 decreases from 1 (eta = 0) to -1 (eta = 1); the root is eta ~ 0.9089
+    let (mut lo, mut hi) = (0.5, 5.0);
+    let (flo, fhi) = (r0(lo)?, r0(hi)?);
+    if flo.signum() == fhi.signum() {
+        return None;
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid == lo || mid == hi {
+            break;
+        }
+        let fm = r0(mid)?;
+        if fm.signum() == flo.signum() {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Shape::at(family, ends, ends.theta_0, 0.5 * (lo + hi)).ok()
 }
 
 fn shifted(ends: Ends, solve: impl Fn(Ends) -> Vec<Shape>) -> Vec<Shape> {
@@ -52,33 +140,84 @@ fn shifted(ends: Ends, solve: impl Fn(Ends) -> Vec<Shape>) -> Vec<Shape> {
     }
     found
         .into_iter()
-        .filter_map(|sh| Shape::at(sh.family, ends, sh.beta + shift, sh.v).ok())
+        .filter_map(|sh| sh.rotated(ends, shift))
         .collect()
 }
 
-fn from_cells(ends: Ends, m_max: u32, res: Resolution) -> Vec<Shape> {
-    let mut found: Vec<Shape> = Vec::new();
-    let add = |sh: Shape, found: &mut Vec<Shape>| {
-        if let Some(sh) = canonical(sh) {
-            if !found.iter().any(|o| same(o, &sh)) {
-                found.push(sh);
-            }
+/// Distinct equilibria, each with its physical signature `(M_0, M_l, R_x, R_y, energy)`.
+/// Two solutions with the same signature are one equilibrium (with `theta(0)`, `M_0` and
+/// the reactions given, the equilibrium equation has one solution), whatever their
+/// parameters: this merges the copies Newton reaches with different `beta` where the
+/// parametrisation is ill-conditioned, and the shapes on the edge between families `m`
+/// and `m + 1` (an end with zero curvature), kept under the smaller family.
+#[derive(Default)]
+struct Found {
+    shapes: Vec<(Shape, [f64; 5])>,
+}
+
+impl Found {
+    fn add(&mut self, sh: Shape) {
+        let Some(sh) = canonical(sh) else { return };
+        let Ok((m0, ml)) = sh.end_moments() else {
+            return;
+        };
+        let (rx, ry) = sh.reactions();
+        let sig = [m0, ml, rx, ry, sh.energy()];
+        if !sig.iter().all(|x| x.is_finite()) {
+            return;
         }
-    };
+        match self
+            .shapes
+            .iter()
+            .position(|(_, o)| same_signature(o, &sig))
+        {
+            Some(i) => {
+                if sh.family < self.shapes[i].0.family {
+                    self.shapes[i] = (sh, sig);
+                }
+            }
+            None => self.shapes.push((sh, sig)),
+        }
+    }
+
+    /// Adds `sh` in place of every solution with its signature.
+    fn replace(&mut self, sh: Shape) {
+        let mut one = Found::default();
+        one.add(sh);
+        let Some((sh, sig)) = one.shapes.pop() else {
+            return;
+        };
+        self.shapes.retain(|(_, o)| !same_signature(o, &sig));
+        self.shapes.push((sh, sig));
+    }
+
+    /// Whether a root of `family` is known inside `leaf`.
+    fn holds(&self, ends: Ends, leaf: &scan::Cell) -> bool {
+        self.shapes
+            .iter()
+            .any(|(o, _)| o.family == leaf.family && leaf.holds(ends, o.beta, o.v, 0.0))
+    }
+}
+
+/// Equal signatures to `1e-9` relative.
+fn same_signature(a: &[f64; 5], b: &[f64; 5]) -> bool {
+    a.iter()
+        .zip(b)
+        .all(|(x, y)| (x - y).abs() <= 1e-9 * (1.0 + x.abs().max(y.abs())))
+}
+
+fn from_cells(ends: Ends, m_max: u32, res: Resolution, found: &mut Found) {
     for cell in scan::cells(ends, m_max, res) {
         for leaf in cell.leaves(ends) {
             // a root already found in this leaf is the one it brackets
-            let known = found
-                .iter()
-                .any(|o| o.family == leaf.family && leaf.holds(ends, o.beta, o.v, 0.0));
-            if known {
+            if found.holds(ends, &leaf) {
                 continue;
             }
             let (b, v) = leaf.centre(ends);
             let hit = newton(leaf.family, ends, b, v).ok();
             let inside = hit.is_some_and(|sh| leaf.holds(ends, sh.beta, sh.v, 0.5));
             if let Some(sh) = hit {
-                add(sh, &mut found);
+                found.add(sh);
             }
             if hit.is_some() && !inside {
                 // the centre led to another root: the one the leaf brackets is sought
@@ -87,7 +226,7 @@ fn from_cells(ends: Ends, m_max: u32, res: Resolution) -> Vec<Shape> {
                 for (b, v) in leaf.corner_seeds(ends) {
                     if let Ok(sh) = newton(leaf.family, ends, b, v) {
                         let inside = leaf.holds(ends, sh.beta, sh.v, 0.5);
-                        add(sh, &mut found);
+                        found.add(sh);
                         if inside {
                             break;
                         }
@@ -96,8 +235,6 @@ fn from_cells(ends: Ends, m_max: u32, res: Resolution) -> Vec<Shape> {
             }
         }
     }
-    sort(&mut found);
-    found
 }
 
 fn sort(found: &mut [Shape]) {
@@ -108,20 +245,14 @@ fn sort(found: &mut [Shape]) {
     });
 }
 
-fn from_seeds(ends: Ends, m_max: u32) -> Vec<Shape> {
-    let mut found: Vec<Shape> = Vec::new();
+fn from_seeds(ends: Ends, m_max: u32, found: &mut Found) {
     for family in families(m_max) {
         for (beta, v) in seeds(family, ends) {
             if let Ok(sh) = newton(family, ends, beta, v) {
-                let Some(sh) = canonical(sh) else { continue };
-                if !found.iter().any(|o| same(o, &sh)) {
-                    found.push(sh);
-                }
+                found.add(sh);
             }
         }
     }
-    sort(&mut found);
-    found
 }
 
 /// The representative of an equilibrium: for the non-inflectional family `beta` is
@@ -129,7 +260,7 @@ fn from_seeds(ends: Ends, m_max: u32) -> Vec<Shape> {
 /// `theta_A`; shapes whose energy or fields are not finite are dropped.
 fn canonical(sh: Shape) -> Option<Shape> {
     let sh = match sh.family {
-        Family::NonInflectional => {
+        Family::NonInflectional if sh.v > 0.0 => {
             let mid = sh.ends.theta_a();
             // into [mid - pi, mid + pi)
             let j = ((sh.beta - mid) / (2.0 * PI) + 0.5).floor();
@@ -139,20 +270,12 @@ fn canonical(sh: Shape) -> Option<Shape> {
                 Shape::at(sh.family, sh.ends, sh.beta - 2.0 * PI * j, sh.v).ok()?
             }
         }
-        Family::Inflectional { .. } => sh,
+        _ => sh,
     };
     let finite = sh.energy().is_finite()
         && sh.residual().iter().all(|r| r.is_finite())
         && sh.gamma_l().is_finite();
     finite.then_some(sh)
-}
-
-/// The same equilibrium reached twice (same family, same `beta` and `v = atanh k` to
-/// 1e-8; `v` relative, as it grows without bound next to the separatrix).
-fn same(a: &Shape, b: &Shape) -> bool {
-    a.family == b.family
-        && (a.beta - b.beta).abs() < 1e-8
-        && (a.v - b.v).abs() < 1e-8 * (1.0 + a.v.abs())
 }
 
 /// Largest `v = atanh k` seeded: `k' = 1/cosh v ~ 1e-26`, tension `gamma l ~ 60`.

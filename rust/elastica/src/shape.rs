@@ -103,6 +103,9 @@ pub struct Shape {
     /// `A_m(l) + 1` and `A_m(l) - 1`, each accurate where it is small
     a_plus: f64,
     a_minus: f64,
+    /// one representative of a continuum of equilibria with the same energy (`d = 0`,
+    /// `theta_S = 0`: the figure-eight can be clamped at any of its points)
+    pub continuum: bool,
 }
 
 /// The separatrix regime of a shape: `K = v + ln 2` and `u_0`, `u_l` as phases.
@@ -196,7 +199,8 @@ impl Shape {
         // end amplitudes: chi (non-inflectional) or omega (inflectional)
         let (amp0, ampl) = match family {
             Family::NonInflectional => {
-                if !(k > 0.0 && k <= 1.0) {
+                // k = 0: the force-free arc (Shape::force_free)
+                if !(0.0..=1.0).contains(&k) {
                     return Err(ShapeError::Modulus { value: k });
                 }
                 (chi0, chil)
@@ -258,9 +262,14 @@ impl Shape {
                 };
                 let dsin2 = (chi0 - chil).sin() * (chi0 + chil).sin();
                 let dd = d_integral(chil, &md) - d_integral(chi0, &md);
+                let minus = -2.0 * dd / len;
                 (
-                    2.0 * (-md.kc2).mul_add(len, de) / (k * k * len),
-                    -2.0 * dd / len,
+                    if k == 0.0 {
+                        minus + 2.0
+                    } else {
+                        2.0 * (-md.kc2).mul_add(len, de) / (k * k * len)
+                    },
+                    minus,
                     2.0 * dsin2 / ((dn(chil) + dn(chi0)) * len),
                 )
             }
@@ -302,6 +311,7 @@ impl Shape {
             b_l,
             a_plus,
             a_minus,
+            continuum: false,
         })
     }
 
@@ -562,22 +572,108 @@ impl Shape {
     }
 
     /// Position `(x(s), y(s))` in the chord frame (eqns `X1X2`, `ABAB`), units of `l`.
+    ///
+    /// For the non-inflectional family the paper's form `2/xi^2 (eps - eps_0)/len - ...`
+    /// cancels to `1e-16/xi^2`; it is evaluated as
+    /// `a = s - 2 (D(phi) - D(chi_0)) / len`, `b = 2 (sin^2 chi_0 - sin^2 phi) / ((dn + dn_0) len)`
+    /// with `phi = am(u(s))`, `D = (F - E)/xi^2` (the same algebra as `A_m(l)`, `B_m(l)`).
     pub fn xy(&self, s: f64) -> Result<(f64, f64), ShapeError> {
-        let (j, eps) = self.point(s, true);
-        let (j0, _) = self.point(0.0, false);
         let len = self.span();
+        if len == 0.0 {
+            // the straight strip (Shape::straight): along theta_0
+            let (st, ct) = self.ends.theta_0.sin_cos();
+            return Ok((s * ct, s * st));
+        }
         let k = self.k;
         let (a, b) = match self.family {
+            Family::NonInflectional if self.sep.is_none() => {
+                let (j, _) = self.point(s, false);
+                let (j0, _) = self.point(0.0, false);
+                let (phi, chi0) = (j.am, self.amp0);
+                let dd = d_integral(phi, &self.modulus) - d_integral(chi0, &self.modulus);
+                (
+                    s - 2.0 * dd / len,
+                    2.0 * (chi0 - phi).sin() * (chi0 + phi).sin() / ((j.dn + j0.dn) * len),
+                )
+            }
             Family::NonInflectional => {
+                let (j, eps) = self.point(s, true);
+                let (j0, _) = self.point(0.0, false);
                 let k2 = k * k;
                 (
                     2.0 / k2 * eps / len - (2.0 - k2) / k2 * s,
                     2.0 / k2 * (j.dn - j0.dn) / len,
                 )
             }
-            Family::Inflectional { .. } => (2.0 * eps / len - s, 2.0 * k * (j.cn - j0.cn) / len),
+            Family::Inflectional { .. } => {
+                let (j, eps) = self.point(s, true);
+                let (j0, _) = self.point(0.0, false);
+                (2.0 * eps / len - s, 2.0 * k * (j.cn - j0.cn) / len)
+            }
         };
         let (sb, cb) = self.beta.sin_cos();
         Ok((cb * a + sb * b, sb * a - cb * b))
+    }
+
+    /// The same equilibrium for the ends `ends`, which are these rotated by `shift` (a
+    /// multiple of `2 pi`, eqn `transfperiod`): `beta + shift` (the degenerate shapes
+    /// keep their form).
+    pub fn rotated(&self, ends: Ends, shift: f64) -> Option<Shape> {
+        let mut out = if self.len == 0.0 {
+            Shape::straight(ends)
+        } else if self.v == 0.0 {
+            Shape::build(self.family, ends, self.beta, self.modulus, 0.0, None).ok()?
+        } else {
+            Shape::at(self.family, ends, self.beta + shift, self.v).ok()?
+        };
+        out.continuum = self.continuum;
+        Some(out)
+    }
+
+    /// The straight strip along `theta_0` (`d = l`, `theta_0 = theta_l = 2 j pi`): no
+    /// bending, and reactions that the equilibrium leaves undetermined (any tension, and
+    /// any compression below the clamped Euler load, balance it); reported as zero.
+    pub fn straight(ends: Ends) -> Shape {
+        let md = Modulus::from_parts(0.0, 1.0).expect("k = 0 is a modulus");
+        Shape {
+            family: Family::NonInflectional,
+            ends,
+            beta: ends.theta_0,
+            k: 0.0,
+            modulus: md,
+            v: 0.0,
+            series: Series::new(&md),
+            sep: None,
+            len: 0.0,
+            amp0: 0.0,
+            ampl: 0.0,
+            u0: 0.0,
+            ul: 0.0,
+            e0: 0.0,
+            el: 0.0,
+            a_l: 1.0,
+            b_l: 0.0,
+            a_plus: 2.0,
+            a_minus: 0.0,
+            continuum: false,
+        }
+    }
+
+    /// The force-free circular arc `theta(s) = theta_0 + (theta_l - theta_0) s` (the
+    /// non-inflectional family at `xi = 0`, where `beta` is undetermined and set to 0),
+    /// if it meets the ends: its chord `e^(i theta_A) sin(theta_S)/theta_S` equals
+    /// `(d, 0)` to `tol`.
+    pub fn force_free(ends: Ends, tol: f64) -> Option<Shape> {
+        let ts = ends.theta_s();
+        if ts == 0.0 {
+            return None;
+        }
+        let r = ts.sin() / ts;
+        let (sa, ca) = ends.theta_a().sin_cos();
+        if (r * ca - ends.d).abs() > tol || (r * sa).abs() > tol {
+            return None;
+        }
+        let md = Modulus::from_parts(0.0, 1.0).ok()?;
+        Shape::build(Family::NonInflectional, ends, 0.0, md, 0.0, None).ok()
     }
 }

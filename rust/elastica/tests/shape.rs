@@ -6,58 +6,8 @@
 use snaprs_elastica::{Ends, Family, Shape};
 use std::f64::consts::PI;
 
-/// Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n).
-fn gauss(n: usize) -> Vec<(f64, f64)> {
-    (0..n)
-        .map(|i| {
-            let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-            let mut dp = 0.0;
-            for _ in 0..100 {
-                let (mut p0, mut p1) = (1.0, x);
-                for k in 2..=n {
-                    let kf = k as f64;
-                    let p2 = ((2.0 * kf - 1.0) * x * p1 - (kf - 1.0) * p0) / kf;
-                    p0 = p1;
-                    p1 = p2;
-                }
-                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-                let dx = p1 / dp;
-                x -= dx;
-                if dx.abs() < 1e-16 {
-                    break;
-                }
-            }
-            (x, 2.0 / ((1.0 - x * x) * dp * dp))
-        })
-        .collect()
-}
-
-/// `int_0^s f` by composite 20-point Gauss-Legendre on `panels` panels.
-fn integrate(f: &dyn Fn(f64) -> f64, s: f64, panels: usize) -> f64 {
-    let g = gauss(20);
-    let h = s / panels as f64;
-    let mut sum = 0.0;
-    for p in 0..panels {
-        let a = p as f64 * h;
-        for &(x, w) in &g {
-            sum += w * 0.5 * h * f(a + 0.5 * h * (x + 1.0));
-        }
-    }
-    sum
-}
-
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-}
+mod common;
+use common::{assert_meets_ends, integrate, Rng};
 
 /// Random shapes of every family, built so that the ends lie on the curve.
 fn random_shapes(n: usize) -> Vec<Shape> {
@@ -265,21 +215,6 @@ fn enumeration_finds_both_buckled_shapes_and_checks_out() {
                 .collect::<Vec<_>>()
         );
     }
-}
-
-/// The end conditions of an equilibrium, checked independently: quadrature of
-/// `cos theta`, `sin theta` of its rotation field, and its end rotations.
-fn assert_meets_ends(sh: &Shape, ends: Ends) {
-    let th = |s: f64| sh.theta(s).unwrap();
-    let panels = 60 + (sh.span().abs() * 4.0) as usize;
-    let x = integrate(&|t| th(t).cos(), 1.0, panels);
-    let y = integrate(&|t| th(t).sin(), 1.0, panels);
-    assert!(
-        (x - ends.d).abs() < 1e-10 && y.abs() < 1e-10,
-        "{ends:?} {:?}: ({x}, {y})",
-        sh.family
-    );
-    assert!((th(0.0) - ends.theta_0).abs() < 1e-11 && (th(1.0) - ends.theta_l).abs() < 1e-10);
 }
 
 #[test]

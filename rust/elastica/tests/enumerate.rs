@@ -1,0 +1,249 @@
+//! The fast enumerator checked against the brute-force seed grid, and on the hard and
+//! degenerate end conditions, every equilibrium checked independently by quadrature.
+
+mod common;
+use common::{assert_meets_ends, Rng};
+use snaprs_elastica::{equilibria, seeded, Ends, Family, Shape};
+use std::f64::consts::PI;
+
+/// Every root the seed grid finds, the cells find (same family, same energy).
+fn assert_contains_seeded(ends: Ends) {
+    let fast = equilibria(ends, 2);
+    for s in seeded(ends, 2) {
+        let hit = fast.iter().any(|f| {
+            f.family == s.family && (f.energy() - s.energy()).abs() < 1e-8 * (1.0 + s.energy())
+        });
+        assert!(
+            hit,
+            "{ends:?}: {:?} beta={} v={} energy={} missed",
+            s.family,
+            s.beta,
+            s.v,
+            s.energy()
+        );
+    }
+    for sh in &fast {
+        assert_meets_ends(sh, ends);
+    }
+}
+
+#[test]
+fn cells_find_every_root_of_the_seed_grid() {
+    let mut rng = Rng(0x5eed_0001);
+    for _ in 0..6 {
+        let ends = Ends::new(rng.range(0.02, 0.9), rng.range(-PI, PI), rng.range(-PI, PI)).unwrap();
+        assert_contains_seeded(ends);
+    }
+}
+
+/// The comparison on 600 points (about a minute in release):
+/// `cargo test --release -p snaprs-elastica --test enumerate -- --ignored`.
+#[test]
+#[ignore]
+fn cells_find_every_root_of_the_seed_grid_many() {
+    let mut rng = Rng(0x5eed_0002);
+    for _ in 0..600 {
+        let ends = Ends::new(rng.range(0.0, 0.95), rng.range(-PI, PI), rng.range(-PI, PI)).unwrap();
+        assert_contains_seeded(ends);
+    }
+}
+
+#[test]
+fn regressions_of_the_cell_search() {
+    // root pairs sharing a coarse cell, roots 1e-4 above the window's edge (m changes)
+    for (d, t0, tl) in [
+        (
+            0.588_322_596_504_423_2,
+            1.202_556_642_783_407_6,
+            -0.841_560_468_724_331_5,
+        ),
+        (
+            0.330_074_687_554_962_8,
+            1.352_113_808_664_434_2,
+            0.657_024_687_017_489_1,
+        ),
+        (
+            0.470_543_241_735_405_1,
+            -1.692_649_522_166_138_8,
+            1.498_653_072_191_024_7,
+        ),
+        (
+            0.475_292_475_437_182_2,
+            -2.123_000_162_567_865_8,
+            0.140_219_451_077_784_9,
+        ),
+        (
+            0.949_173_803_879_214_1,
+            0.280_701_556_736_414_4,
+            -1.903_049_494_788_082_5,
+        ),
+    ] {
+        assert_contains_seeded(Ends::new(d, t0, tl).unwrap());
+    }
+}
+
+fn families_of(eqs: &[Shape]) -> Vec<Family> {
+    eqs.iter().map(|s| s.family).collect()
+}
+
+#[test]
+fn high_tension_next_to_d_equal_l() {
+    // the ends rotated, d = l - 1e-6: boundary layers of width 1/gamma joined by straight
+    // parts. With theta = (0.5, 0.3) the layers turn the short way (m = 1, p = 1,
+    // gamma l ~ 8e4) or loop (m = 1, p = 0; m = 2 with one more loop: gamma l ~ 8e6,
+    // 1 - eta ~ e^(-4e6), below any double)
+    let ends = Ends::new(0.999_999, 0.5, 0.3).unwrap();
+    let eqs = equilibria(ends, 2);
+    assert_eq!(
+        families_of(&eqs),
+        [
+            Family::Inflectional { m: 1, p: 0 },
+            Family::Inflectional { m: 1, p: 1 },
+            Family::Inflectional { m: 2, p: 0 },
+            Family::Inflectional { m: 2, p: 1 },
+        ]
+    );
+    for sh in &eqs {
+        assert_meets_ends(sh, ends);
+        assert!(sh.gamma_l() > 5e4, "{:?}", sh.family);
+    }
+    assert!(eqs.iter().filter(|s| s.gamma_l() > 5e6).count() == 3);
+    // one layer turning each way: only the monotone (non-inflectional) shape
+    let ends = Ends::new(0.999_999, 0.5, -0.3).unwrap();
+    let eqs = equilibria(ends, 2);
+    assert_eq!(families_of(&eqs), [Family::NonInflectional]);
+    assert_meets_ends(&eqs[0], ends);
+    // and the same count at d = 0.99, where the seed grid cannot reach the loops
+    let ends = Ends::new(0.99, 0.5, 0.3).unwrap();
+    let eqs = equilibria(ends, 2);
+    assert_eq!(eqs.len(), 4);
+    for sh in &eqs {
+        assert_meets_ends(sh, ends);
+    }
+}
+
+#[test]
+fn d_equal_l_is_the_straight_strip_or_nothing() {
+    for t in [0.0, 2.0 * PI, -4.0 * PI] {
+        let ends = Ends::new(1.0, t, t).unwrap();
+        let eqs = equilibria(ends, 2);
+        assert_eq!(eqs.len(), 1, "{t}");
+        let sh = &eqs[0];
+        assert_eq!((sh.gamma_l(), sh.energy()), (0.0, 0.0));
+        assert_eq!(sh.end_moments().unwrap(), (0.0, 0.0));
+        for s in [0.0, 0.3, 1.0] {
+            assert!((sh.theta(s).unwrap() - t).abs() < 1e-12);
+            let (x, y) = sh.xy(s).unwrap();
+            assert!((x - s).abs() < 1e-12 && y.abs() < 1e-12);
+        }
+    }
+    for (t0, tl) in [(0.3, 0.3), (0.0, 2.0 * PI), (0.1, -0.1)] {
+        assert!(equilibria(Ends::new(1.0, t0, tl).unwrap(), 2).is_empty());
+    }
+}
+
+#[test]
+fn force_free_arc_is_returned_once() {
+    // the arc through theta = -+pi/4 has chord sin(pi/4)/(pi/4) along theta_A = 0
+    let ts = PI / 4.0;
+    let ends = Ends::from_as(ts.sin() / ts, 0.0, ts).unwrap();
+    let eqs = equilibria(ends, 2);
+    let arcs: Vec<&Shape> = eqs.iter().filter(|s| s.gamma_l() < 1e-6).collect();
+    assert_eq!(arcs.len(), 1, "{eqs:#?}");
+    let arc = arcs[0];
+    assert_eq!(
+        (arc.family, arc.k, arc.gamma_l()),
+        (Family::NonInflectional, 0.0, 0.0)
+    );
+    assert!((arc.energy() - 2.0 * ts * ts).abs() < 1e-14);
+    assert!((arc.curvature(0.4).unwrap() - 2.0 * ts).abs() < 1e-14);
+    assert_meets_ends(arc, ends);
+    // the closed circle at d = 0
+    let ends = Ends::new(0.0, -PI, PI).unwrap();
+    let eqs = equilibria(ends, 2);
+    let circle = eqs.iter().find(|s| s.gamma_l() == 0.0).expect("the circle");
+    assert!((circle.energy() - 2.0 * PI * PI).abs() < 1e-13);
+    assert_meets_ends(circle, ends);
+}
+
+#[test]
+fn figure_eight_continuum_has_one_representative_per_family() {
+    for t in [0.3, 0.0, -2.0] {
+        let ends = Ends::new(0.0, t, t).unwrap();
+        let eqs = equilibria(ends, 2);
+        let reps: Vec<&Shape> = eqs.iter().filter(|s| s.continuum).collect();
+        assert_eq!(
+            reps.iter().map(|s| s.family).collect::<Vec<_>>(),
+            [
+                Family::Inflectional { m: 2, p: 0 },
+                Family::Inflectional { m: 2, p: 1 }
+            ],
+            "{eqs:#?}"
+        );
+        let e8 = reps[0].energy();
+        for rep in &reps {
+            assert_meets_ends(rep, ends);
+            assert!((rep.energy() - e8).abs() < 1e-12 * e8);
+            // the continuum: the same modulus with any beta in the window is a solution
+            let lo = t - PI;
+            for j in 1..8 {
+                let beta = lo + 2.0 * PI * j as f64 / 8.0;
+                if let Ok(other) = Shape::at(rep.family, ends, beta, rep.v) {
+                    let r = other.residual();
+                    assert!(
+                        r[0].abs() < 1e-12 && r[1].abs() < 1e-12,
+                        "beta={beta}: {r:?}"
+                    );
+                    assert!((other.energy() - e8).abs() < 1e-10 * e8);
+                }
+            }
+        }
+        // 2 E(eta)/K(eta) = 1
+        let kk = snaprs_elliptic::ellipk(reps[0].k).unwrap();
+        let ee = snaprs_elliptic::ellipe(reps[0].k).unwrap();
+        assert!((2.0 * ee / kk - 1.0).abs() < 1e-13);
+        assert!(eqs.iter().all(|s| !s.continuum || s.inflections() == 2));
+    }
+}
+
+#[test]
+fn small_distances_and_the_edge_of_the_inflectional_window() {
+    // d -> 0 (the ends meet), |theta_S| at and next to pi (the inflectional window
+    // shrinks to a point), theta_A = +-pi: finite, distinct, meeting their ends
+    let cases = [
+        (0.0, 0.2, 0.5),
+        (1e-9, 0.2, 0.5),
+        (1e-9, -1.0, 2.0),
+        (1e-3, 0.2, 0.5),
+        (0.5, -PI / 2.0, PI / 2.0 + 2.0 * PI),
+        (0.4, -PI / 2.0, PI / 2.0),
+        (0.4, -PI / 2.0 + 1e-9, PI / 2.0),
+        (0.4, 0.0, 2.0 * PI),
+        (0.6, PI - 0.3, PI + 0.3),
+        (0.3, -10.0 * PI, 10.0 * PI),
+    ];
+    for (d, t0, tl) in cases {
+        let ends = Ends::new(d, t0, tl).unwrap();
+        let eqs = equilibria(ends, 2);
+        assert!(!eqs.is_empty(), "{ends:?}");
+        for (i, a) in eqs.iter().enumerate() {
+            assert_meets_ends(a, ends);
+            for b in &eqs[..i] {
+                let same = (a.energy() - b.energy()).abs() < 1e-9 * (1.0 + a.energy())
+                    && (a.end_moments().unwrap().0 - b.end_moments().unwrap().0).abs() < 1e-7;
+                assert!(!same, "{ends:?}: duplicate {:?} {:?}", a.family, b.family);
+            }
+        }
+    }
+}
+
+#[test]
+fn separatrix_shapes_with_eta_within_1e_12_of_1() {
+    let ends = Ends::new(0.95, 1.0, -2.5).unwrap();
+    let eqs = equilibria(ends, 2);
+    let near: Vec<&Shape> = eqs.iter().filter(|s| s.modulus.kc() < 1e-6).collect();
+    assert!(!near.is_empty(), "{eqs:#?}");
+    for sh in near {
+        assert_meets_ends(sh, ends);
+    }
+}
