@@ -107,3 +107,92 @@ def test_batch_equals_single_calls_for_any_thread_count() -> None:
         assert [(e.beta, e.energy) for e in one[i]] == [(e.beta, e.energy) for e in two[i]]
     with pytest.raises(DomainError, match="index 1"):
         snaprs.equilibria_batch([0.5, 1.5], 0.0, 0.0)
+
+
+def graded_ends_by_quadrature(e: snaprs.Equilibrium, width: float) -> tuple[float, float]:
+    """(x(l), y(l)) by Gauss-Legendre on panels graded geometrically towards both ends
+    from ``width`` (boundary layers of a strip under high tension), uniform inside."""
+    h = np.geomspace(width * 1e-3, 0.5, 80)
+    edges = np.unique(np.concatenate([[0.0, 1.0], h, 1.0 - h, np.linspace(0, 1, 41)]))
+    a, b = edges[:-1, None], edges[1:, None]
+    s = (0.5 * (b - a) * X + 0.5 * (a + b)).ravel()
+    th = np.asarray(e.theta(s)).reshape(len(edges) - 1, -1)
+    w = 0.5 * (b - a) * W
+    return float((np.cos(th) * w).sum()), float((np.sin(th) * w).sum())
+
+
+def test_sign_conventions_by_hand() -> None:
+    # the force-free arc from -pi/4 to pi/4: constant curvature pi/2, no reaction
+    ts = math.pi / 4
+    (arc,) = snaprs.equilibria_AS(math.sin(ts) / ts, 0.0, ts)
+    assert arc.family == "non-inflectional" and arc.xi == 0.0
+    assert abs(arc.M_0 - math.pi / 2) < 1e-14 and abs(arc.M_l - math.pi / 2) < 1e-14
+    assert arc.R_x == 0.0 and arc.R_y == 0.0
+    assert abs(arc.energy - 2 * ts**2) < 1e-14
+    # it leaves s = 0 heading down-right and turns left: a sag below the chord,
+    # y(1/2) = int_0^(1/2) sin(-pi/4 + pi s / 2) ds = -(1 - cos(pi/4)) / (pi/2)
+    assert abs(arc.y(0.5) + (1 - math.cos(ts)) / (math.pi / 2)) < 1e-15
+    assert abs(arc.x(0.5) - math.sin(ts) / (math.pi / 2)) < 1e-15
+    # buckled: the clamps push the ends together; pulled straight: they pull them apart
+    assert all(e.R_x > 0 for e in snaprs.equilibria(0.5, 0.0, 0.0) if e.m == 2)
+    (taut,) = snaprs.equilibria(0.999999, 0.5, -0.3)
+    assert taut.R_x < -1e9 and abs(taut.R_y) < 1e-3 * abs(taut.R_x)
+    # a clockwise end rotation at s = 0 bends the taut strip clockwise there
+    assert taut.M_0 < 0 and taut.M_l < 0
+
+
+@pytest.mark.parametrize(
+    ("d", "theta_0", "theta_l"),
+    [(0.6, 0.3, -0.5), (0.2, 1.0, 2.5), (0.9, -4.4496, -0.1955), (0.5, 2.0, -2.9),
+     (0.999999, 0.5, 0.3), (0.05, -3.0, 0.4)],
+)
+def test_balance_of_moments(d: float, theta_0: float, theta_l: float) -> None:
+    """M_l - M_0 = d R_y: the clamps' moments (M_l at s = l, -M_0 at s = 0) balance the
+    couple of the reactions (R at s = 0, -R at (d, 0))."""
+    eqs = snaprs.equilibria(d, theta_0, theta_l)
+    assert eqs
+    for e in eqs:
+        # under high tension beta sits 1e-7 from pi, where sin(beta), and so R_y, keeps
+        # only ~1e-9 of relative accuracy
+        scale = 1 + abs(e.M_0) + abs(e.M_l) + abs(d * e.R_y)
+        assert abs(e.M_l - e.M_0 - d * e.R_y) < 1e-8 * scale, e
+
+
+def test_high_tension_next_to_d_equal_l() -> None:
+    eqs = snaprs.equilibria(0.999999, 0.5, 0.3)
+    assert [(e.m, e.p) for e in eqs] == [(1, 0), (1, 1), (2, 0), (2, 1)]
+    assert sum(e.gamma_l > 5e6 for e in eqs) == 3
+    for e in eqs:
+        assert e.k_complement < 1e-300 and math.isfinite(e.energy)
+        assert abs(e.theta(0.0) - 0.5) < 1e-11 and abs(e.theta(1.0) - 0.3) < 1e-10
+        assert abs(e.x(1.0) - 0.999999) < 1e-12 and abs(e.y(1.0)) < 1e-12
+    # the short-layer shape (no interior loop) by graded quadrature
+    short = next(e for e in eqs if e.gamma_l < 1e6)
+    x, y = graded_ends_by_quadrature(short, 1.0 / short.gamma_l)
+    assert abs(x - 0.999999) < 1e-10 and abs(y) < 1e-10
+
+
+def test_degenerate_end_conditions() -> None:
+    (straight,) = snaprs.equilibria(1.0, 0.0, 0.0)
+    assert straight.energy == 0.0 and straight.gamma_l == 0.0 and straight.m == 0
+    assert straight.theta(np.linspace(0, 1, 5)).tolist() == [0.0] * 5
+    assert snaprs.equilibria(1.0, 0.3, 0.3) == []
+    assert snaprs.equilibria(1.0, 0.0, 2 * math.pi) == []
+    eights = [e for e in snaprs.equilibria(0.0, 0.3, 0.3) if e.continuum]
+    assert [(e.m, e.p) for e in eights] == [(2, 0), (2, 1)]
+    assert abs(eights[0].energy - eights[1].energy) < 1e-12 * eights[0].energy
+    for e in eights:
+        x, y = ends_by_quadrature(e, 80)
+        assert abs(x) < 1e-10 and abs(y) < 1e-10
+    assert not any(e.continuum for e in snaprs.equilibria(1e-9, 0.3, 0.3))
+
+
+@pytest.mark.parametrize("res", [(3, 24), (24, 2000), (-1, 5)])
+def test_resolution_is_checked(res: tuple[int, int]) -> None:
+    with pytest.raises((DomainError, OverflowError), match="resolution|negative|overflow"):
+        snaprs.equilibria(0.5, 0.0, 0.0, resolution=res)
+
+
+def test_coarse_resolution_still_finds_the_buckled_pair() -> None:
+    eqs = snaprs.equilibria(0.6, 0.0, 0.0, resolution=(8, 8))
+    assert sorted(e.p for e in eqs if e.m == 2 and abs(e.beta) < 1e-9) == [0, 1]

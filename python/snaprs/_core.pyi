@@ -62,6 +62,8 @@ class Equilibrium:
     @property
     def k_complement(self) -> float: ...
     @property
+    def continuum(self) -> bool: ...
+    @property
     def gamma_l(self) -> float: ...
     @property
     def energy(self) -> float: ...
@@ -98,11 +100,18 @@ class Equilibrium:
     @overload
     def y(self, s: NDArray[np.float64]) -> NDArray[np.float64]: ...
 
-def equilibria(d: float, theta_0: float, theta_l: float, m_max: int = 2) -> list[Equilibrium]: ...
+def equilibria(
+    d: float,
+    theta_0: float,
+    theta_l: float,
+    m_max: int = 2,
+    resolution: tuple[int, int] = (24, 24),
+) -> list[Equilibrium]: ...
 def equilibria_batch(
     d: NDArray[np.float64],
     theta_0: NDArray[np.float64],
     theta_l: NDArray[np.float64],
     m_max: int = 2,
     threads: int | None = None,
+    resolution: tuple[int, int] = (24, 24),
 ) -> list[list[Equilibrium]]: ...

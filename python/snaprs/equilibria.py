@@ -6,10 +6,17 @@ interior inflection points and ``p`` the sign of the curvature at ``s = 0``), so
 end-condition system of eqn (sistPOSnoflex). Units: lengths in ``l``, forces in ``B/l^2``,
 moments and energies in ``B/l``; angles are rotations in radians.
 
-Status: the enumeration is a first, brute-force version (Newton from a grid of seeds in
-each family's window, in the variable ``v = atanh(k)`` that reaches shapes next to the
-separatrix). It is complete on its grid but slow (~0.1-0.3 s per point); the fast
-enumerator of the equilibria issue replaces it.
+How every root is found: the residual of eqn (sistPOSnoflex) is sampled on a grid over
+each family's window in ``(beta, v = atanh k)`` (``resolution`` samples per direction; one
+sample serves every inflectional ``(m, p)``), each cell where both components change sign is
+split twice more, and Newton runs from the cells that bracket a root. The grid reaches
+``v ~ 10 / (1 - d)``: next to ``d = l`` the shapes are boundary layers under a tension
+``gamma l ~ 1 / (1 - d)``, with ``1 - eta`` far below any double, evaluated in their
+separatrix forms. Degenerate end conditions have their own answers: ``d = 1`` gives the
+straight strip (``theta_0 = theta_l = 2 j pi``) or nothing; the force-free circular arc is
+returned where it meets the ends; at ``d = 0``, ``theta_0 = theta_l`` the figure-eight can be
+clamped at any of its points, and one representative per ``(m, p)`` is returned with
+``continuum = True``.
 """
 
 from __future__ import annotations
@@ -23,7 +30,14 @@ from snaprs._core import Equilibrium
 __all__ = ["Equilibrium", "equilibria", "equilibria_AS", "equilibria_batch"]
 
 
-def equilibria(d: float, theta_0: float, theta_l: float, *, m_max: int = 2) -> list[Equilibrium]:
+def equilibria(
+    d: float,
+    theta_0: float,
+    theta_l: float,
+    *,
+    m_max: int = 2,
+    resolution: tuple[int, int] = (24, 24),
+) -> list[Equilibrium]:
     """All equilibria with at most ``m_max`` inflection points (eqn sistPOSnoflex).
 
     Args:
@@ -32,6 +46,9 @@ def equilibria(d: float, theta_0: float, theta_l: float, *, m_max: int = 2) -> l
         theta_l: rotation of the end ``s = l`` (radians, unbounded).
         m_max: largest number of interior inflection points searched (only ``m <= 2`` can
             be stable, paper Sect. 4).
+        resolution: samples ``(n_beta, n_v)`` of each family's window, each in
+            ``[4, 1024]``. Coarser is faster and may miss close pairs of roots
+            (``python -m snaprs.bench equilibria`` prints the trade-off).
 
     Returns:
         The equilibria, each an :class:`Equilibrium` with ``family``, ``m``, ``p``,
@@ -40,21 +57,42 @@ def equilibria(d: float, theta_0: float, theta_l: float, *, m_max: int = 2) -> l
         ``R_y`` (``B/l^2``; the Lagrange multipliers of eqn eptSP, ``R = B gamma^2`` at
         inclination ``beta``: for the buckled strip ``R_x > 0`` is the compressive thrust),
         end moments ``M_0 = B theta'(0)``, ``M_l = B theta'(l)`` (``B/l``, counter-clockwise
-        positive), and the fields ``theta(s)``, ``curvature(s)``, ``x(s)``, ``y(s)``
-        (eqns rotasol, X1X2; ``s`` in units of ``l``, scalar or array).
+        positive), ``continuum`` (a representative of a continuum, see the module notes),
+        and the fields ``theta(s)``, ``curvature(s)``, ``x(s)``, ``y(s)`` (eqns rotasol,
+        X1X2; ``s`` in units of ``l``, scalar or array).
+
+        Sign conventions (paper Fig. 1 and eqn eptSP): ``x`` runs along the chord from
+        the end ``s = 0`` to the end ``s = l``, ``y`` a quarter turn counter-clockwise
+        from it; rotations are counter-clockwise positive. ``M_0 = B theta'(0)`` and
+        ``M_l = B theta'(l)`` are the multipliers of eqn eptSP: the clamp at ``s = l``
+        applies the counter-clockwise moment ``M_l`` to the strip, the clamp at ``s = 0``
+        applies ``-M_0`` (the force-free arc from ``theta_0 = -pi/4`` to
+        ``theta_l = pi/4`` has ``M_0 = M_l = pi/2``). ``(R_x, R_y) = R (cos beta, sin beta)``
+        is the force the clamp at ``s = 0`` applies to the strip, the clamp at ``s = l``
+        applies the opposite: ``R_x > 0`` pushes the ends together (the buckled strip),
+        ``R_x < 0`` pulls them apart (the strip pulled straight next to ``d = l``). The
+        balance of moments reads ``M_l - M_0 = d R_y``.
 
     Raises:
-        DomainError: NaN/inf input or ``d`` outside ``[0, 1]``.
+        DomainError: NaN/inf input, ``d`` outside ``[0, 1]`` or ``resolution`` outside
+            its range.
     """
-    return _core.equilibria(float(d), float(theta_0), float(theta_l), int(m_max))
+    return _core.equilibria(float(d), float(theta_0), float(theta_l), int(m_max),
+                            (int(resolution[0]), int(resolution[1])))
 
 
 def equilibria_AS(
-    d: float, theta_A: float, theta_S: float, *, m_max: int = 2
+    d: float,
+    theta_A: float,
+    theta_S: float,
+    *,
+    m_max: int = 2,
+    resolution: tuple[int, int] = (24, 24),
 ) -> list[Equilibrium]:
     """:func:`equilibria` in the antisymmetric/symmetric parametrisation (eqn thetasymeasym):
     ``theta_0 = theta_A - theta_S``, ``theta_l = theta_A + theta_S`` (radians)."""
-    return equilibria(d, theta_A - theta_S, theta_A + theta_S, m_max=m_max)
+    return equilibria(d, theta_A - theta_S, theta_A + theta_S, m_max=m_max,
+                      resolution=resolution)
 
 
 def equilibria_batch(
@@ -64,6 +102,7 @@ def equilibria_batch(
     *,
     m_max: int = 2,
     threads: int | None = None,
+    resolution: tuple[int, int] = (24, 24),
 ) -> list[list[Equilibrium]]:
     """:func:`equilibria` at many end conditions, in parallel Rust threads.
 
@@ -72,6 +111,10 @@ def equilibria_batch(
             :func:`equilibria`); the result is flattened in C order.
         m_max: largest number of interior inflection points searched.
         threads: Rust threads (default: all cores); the result does not depend on it.
+        resolution: as in :func:`equilibria`.
+
+    The work runs in blocks of 512 points with the GIL released; Ctrl-C between blocks
+    raises ``KeyboardInterrupt``.
 
     Returns:
         One list of :class:`Equilibrium` per point.
@@ -87,4 +130,5 @@ def equilibria_batch(
             np.asarray(theta_l, dtype=np.float64),
         )
     )
-    return _core.equilibria_batch(dd, t0, tl, int(m_max), threads)
+    return _core.equilibria_batch(dd, t0, tl, int(m_max), threads,
+                                  (int(resolution[0]), int(resolution[1])))

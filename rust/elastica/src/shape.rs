@@ -496,9 +496,10 @@ impl Shape {
     }
 
     /// Reactions `(R_x, R_y) = gamma^2 (cos beta, sin beta)` in units of `B/l^2`: the
-    /// Lagrange multipliers of eqn `eptSP` (with `R = B gamma^2`, `beta` its inclination to
-    /// the chord, Fig. 1). For the buckled strip (`beta = 0`) `R_x > 0` is the thrust with
-    /// which the clamps compress it.
+    /// Lagrange multipliers of eqn `eptSP` (`R = B gamma^2` at inclination `beta`, Fig. 1),
+    /// the force the clamp at `s = 0` applies to the strip (the clamp at `s = l` applies
+    /// the opposite; `B theta'' + R_x sin theta - R_y cos theta = 0`). `R_x > 0` pushes the
+    /// ends together (the buckled strip), `R_x < 0` pulls them apart.
     pub fn reactions(&self) -> (f64, f64) {
         let g2 = self.gamma_l() * self.gamma_l();
         let (sb, cb) = self.beta.sin_cos();
@@ -506,7 +507,9 @@ impl Shape {
     }
 
     /// End moments `(M_0, M_l) = (B theta'(0), B theta'(l))` in units of `B/l` (the
-    /// multipliers of eqn `eptSP`; positive counter-clockwise curvature).
+    /// multipliers of eqn `eptSP`, counter-clockwise positive): the clamp at `s = l`
+    /// applies `M_l` to the strip, the clamp at `s = 0` applies `-M_0`; with the
+    /// reactions, `M_l - M_0 = d R_y` (the equilibrium of moments).
     pub fn end_moments(&self) -> Result<(f64, f64), ShapeError> {
         Ok((self.curvature(0.0)?, self.curvature(1.0)?))
     }

@@ -4,7 +4,7 @@ use crate::errors::DomainError;
 use numpy::ndarray::ArrayD;
 use numpy::{PyArrayDyn, PyReadonlyArray1, PyReadonlyArrayDyn};
 use pyo3::prelude::*;
-use snaprs_elastica::{equilibria as enumerate, Ends, Family, Shape, ShapeError};
+use snaprs_elastica::{equilibria_with, Ends, Family, Resolution, Shape, ShapeError};
 
 fn shape_err(e: ShapeError) -> PyErr {
     pyo3::exceptions::PyArithmeticError::new_err(format!("elastica field: {e}"))
@@ -77,6 +77,11 @@ impl PyEquilibrium {
     #[getter]
     fn k_complement(&self) -> f64 {
         self.shape.modulus.kc()
+    }
+    /// one representative of a continuum of equal-energy equilibria (d = 0, theta_0 = theta_l)
+    #[getter]
+    fn continuum(&self) -> bool {
+        self.shape.continuum
     }
     #[getter]
     fn gamma_l(&self) -> f64 {
@@ -154,30 +159,49 @@ impl PyEquilibrium {
     }
 }
 
+/// The sampling resolution `(n_beta, n_v)` of each family's window, checked.
+fn resolution(fname: &str, res: (usize, usize)) -> PyResult<Resolution> {
+    const RANGE: std::ops::RangeInclusive<usize> = 4..=1024;
+    if !RANGE.contains(&res.0) || !RANGE.contains(&res.1) {
+        return Err(DomainError::new_err(format!(
+            "{fname}: argument resolution: {res:?} outside the allowed range [4, 1024] x [4, 1024]"
+        )));
+    }
+    Ok(Resolution {
+        beta: res.0,
+        v: res.1,
+    })
+}
+
 /// Every equilibrium with `m <= m_max` of the end conditions `(d, theta_0, theta_l)`.
 #[pyfunction]
-#[pyo3(signature = (d, theta_0, theta_l, m_max=2))]
+#[pyo3(signature = (d, theta_0, theta_l, m_max=2, resolution=(24, 24)))]
 pub fn equilibria(
     py: Python<'_>,
     d: f64,
     theta_0: f64,
     theta_l: f64,
     m_max: u32,
+    resolution: (usize, usize),
 ) -> PyResult<Vec<PyEquilibrium>> {
+    let res = self::resolution("equilibria", resolution)?;
     let ends = Ends::new(d, theta_0, theta_l)
         .map_err(|e| DomainError::new_err(format!("equilibria: argument {}: {e}", e.arg())))?;
-    let found = py.detach(|| enumerate(ends, m_max));
+    let found = py.detach(|| equilibria_with(ends, m_max, res));
     Ok(found
         .into_iter()
         .map(|shape| PyEquilibrium { shape })
         .collect())
 }
 
+/// Points handed to the thread pool at a time; Ctrl-C is checked between blocks.
+const BLOCK: usize = 512;
+
 /// [`equilibria`] at many end conditions (equal-length 1-D arrays), in parallel Rust
 /// threads with the GIL released; one list of equilibria per point, independent of the
-/// number of threads.
+/// number of threads. Interruptible (Ctrl-C) between blocks of [`BLOCK`] points.
 #[pyfunction]
-#[pyo3(signature = (d, theta_0, theta_l, m_max=2, threads=None))]
+#[pyo3(signature = (d, theta_0, theta_l, m_max=2, threads=None, resolution=(24, 24)))]
 pub fn equilibria_batch(
     py: Python<'_>,
     d: PyReadonlyArray1<'_, f64>,
@@ -185,7 +209,9 @@ pub fn equilibria_batch(
     theta_l: PyReadonlyArray1<'_, f64>,
     m_max: u32,
     threads: Option<usize>,
+    resolution: (usize, usize),
 ) -> PyResult<Vec<Vec<PyEquilibrium>>> {
+    let res = self::resolution("equilibria_batch", resolution)?;
     let (d, t0, tl) = (d.as_array(), theta_0.as_array(), theta_l.as_array());
     if t0.len() != d.len() || tl.len() != d.len() {
         return Err(pyo3::exceptions::PyValueError::new_err(
@@ -204,15 +230,19 @@ pub fn equilibria_batch(
         .collect::<PyResult<Vec<Ends>>>()?;
     let t = snaprs_parallel::resolve_threads(threads);
     let mut out: Vec<Vec<Shape>> = vec![Vec::new(); ends.len()];
-    // one point per task: an enumeration is long enough to be worth a thread on its own
-    py.detach(|| {
-        snaprs_parallel::with_pool(t, || {
-            use snaprs_parallel::rayon_prelude::*;
-            out.par_iter_mut()
-                .zip(ends.par_iter())
-                .for_each(|(slot, e)| *slot = enumerate(*e, m_max));
-        })
-    });
+    for (slots, block) in out.chunks_mut(BLOCK).zip(ends.chunks(BLOCK)) {
+        // one point per task: an enumeration is long enough to be worth a thread on its own
+        py.detach(|| {
+            snaprs_parallel::with_pool(t, || {
+                use snaprs_parallel::rayon_prelude::*;
+                slots
+                    .par_iter_mut()
+                    .zip(block.par_iter())
+                    .for_each(|(slot, e)| *slot = equilibria_with(*e, m_max, res));
+            })
+        });
+        py.check_signals()?;
+    }
     Ok(out
         .into_iter()
         .map(|v| v.into_iter().map(|shape| PyEquilibrium { shape }).collect())
