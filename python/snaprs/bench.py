@@ -187,18 +187,22 @@ def bench_import(repeat: int = 7) -> dict[str, float]:
     }
 
 
-def bench_equilibria(n_single: int = 20, n_batch: int = 200, threads: int = 2,
-                     seed: int = 20261214) -> dict[str, Any]:
-    """Median time for all equilibria with ``m <= 2`` at one point, the throughput of the
-    batch API, and the largest end-condition residual reached."""
+def bench_equilibria(n_single: int = 200, n_batch: int = 10_000, threads: int = 2,
+                     n_sweep: int = 200, seed: int = 20261214) -> dict[str, Any]:
+    """All equilibria with ``m <= 2`` at random end conditions (``0 <= d <= 1``,
+    ``theta_A``, ``theta_S`` uniform in ``[-pi, pi]``): the median time per point on one
+    thread, the throughput of :func:`snaprs.equilibria_batch` on ``threads`` threads over
+    ``n_batch`` points, the largest end-condition residual reached, and what the sampling
+    resolution costs and buys: time per point and equilibria missed against a 2x finer
+    sampling, for resolutions 8 to 32."""
     import snaprs
 
     rng = np.random.default_rng(seed)
 
     def points(n: int) -> tuple[Arr, Arr, Arr]:
-        d = rng.uniform(0.05, 0.95, n)
+        d = rng.uniform(0.0, 1.0, n)
         ta = rng.uniform(-np.pi, np.pi, n)
-        ts = rng.uniform(-3.0, 3.0, n)
+        ts = rng.uniform(-np.pi, np.pi, n)
         return d, ta - ts, ta + ts
 
     d, t0, tl = points(n_single)
@@ -212,14 +216,44 @@ def bench_equilibria(n_single: int = 20, n_batch: int = 200, threads: int = 2,
             worst = max(worst, *(abs(r) for r in e.residual))
     d, t0, tl = points(n_batch)
     t = time.perf_counter()
-    snaprs.equilibria_batch(d, t0, tl, threads=threads)
+    found = snaprs.equilibria_batch(d, t0, tl, threads=threads)
     batch = time.perf_counter() - t
+    for eqs in found:
+        for e in eqs:
+            worst = max(worst, *(abs(r) for r in e.residual))
+
+    d, t0, tl = points(n_sweep)
+
+    def run(res: int) -> tuple[float, list[list[tuple[int, int, float]]]]:
+        t = time.perf_counter()
+        out = snaprs.equilibria_batch(d, t0, tl, threads=1, resolution=(res, res))
+        dt = (time.perf_counter() - t) / n_sweep
+        return dt, [[(e.m, e.p, e.energy) for e in eqs] for eqs in out]
+
+    def missed(got: list[list[tuple[int, int, float]]],
+               ref: list[list[tuple[int, int, float]]]) -> int:
+        n = 0
+        for g, r in zip(got, ref, strict=True):
+            for m, p, en in r:
+                n += not any(m == m2 and p == p2 and abs(en - e2) <= 1e-8 * (1 + abs(en))
+                             for m2, p2, e2 in g)
+        return n
+
+    sweep = []
+    for res in (8, 12, 16, 24, 32):
+        dt, got = run(res)
+        _, ref = run(2 * res)
+        sweep.append({"resolution": res, "us_per_point": dt * 1e6,
+                      "missed_vs_2x": missed(got, ref),
+                      "found": sum(len(g) for g in got)})
     return {
-        "median_ms_per_point": statistics.median(times) * 1e3,
+        "median_us_per_point": statistics.median(times) * 1e6,
         "batch_points": n_batch,
         "batch_threads": threads,
         "batch_points_per_s": n_batch / batch,
         "max_residual": worst,
+        "sweep_points": n_sweep,
+        "sweep": sweep,
     }
 
 
@@ -280,7 +314,13 @@ def main(argv: list[str] | None = None) -> int:
         else:
             print(f"snaprs.equilibria (m <= 2), random (d, theta_A, theta_S); {_machine()}")
             for key, v in eq.items():
-                print(f"{key:<22} {v:12.4g}")
+                if key != "sweep":
+                    print(f"{key:<22} {v:12.4g}")
+            print(f"resolution sweep on {eq['sweep_points']} points (1 thread):")
+            print(f"{'resolution':>10} {'us/point':>10} {'found':>7} {'missed vs 2x':>13}")
+            for r in eq["sweep"]:
+                print(f"{r['resolution']:>10} {r['us_per_point']:>10.0f} {r['found']:>7} "
+                      f"{r['missed_vs_2x']:>13}")
     else:
         res = bench_import()
         if a.json:

@@ -394,12 +394,24 @@ impl Cell {
     }
 }
 
+/// Rows (in `y = sqrt(v - v_min)`) between the lower edge of the inflectional window and
+/// its first regular row.
+pub const EDGE_ROWS: usize = 4;
+
 /// Every cell of the inflectional window (all `(m, p)` with `m <= m_max`) and of the
 /// non-inflectional one that brackets a root, in a fixed order.
 pub fn cells(ends: Ends, m_max: u32, res: Resolution) -> Vec<Cell> {
     let mut out = Vec::new();
     let offsets = v_offsets(v_top(ends.d), res.v);
-    inflectional_cells(ends, m_max, res, &offsets, &mut out);
+    // next to the window's lower edge the residual grows like sqrt(v - v_min): rows there
+    // evenly spaced in y = sqrt(v - v_min) up to the first regular row, so that the small
+    // pockets of sign next to the edge (roots where m changes) are sampled
+    let mut edge = offsets.clone();
+    if let Some(&first) = offsets.get(1) {
+        edge.extend((1..EDGE_ROWS).map(|j| first * (j as f64 / EDGE_ROWS as f64).powi(2)));
+        edge.sort_by(f64::total_cmp);
+    }
+    inflectional_cells(ends, m_max, res, &edge, &mut out);
     non_inflectional_cells(ends, res, &offsets, &mut out);
     out
 }
@@ -431,8 +443,15 @@ fn inflectional_cells(
         .map(|i| lo + width * (i as f64 / (nb - 1) as f64).clamp(1e-6, 1.0 - 1e-6))
         .collect();
     let ta = ends.theta_a();
+    let step = width / (nb - 1) as f64;
     for j in [-2.0, -1.0, 0.0, 1.0, 2.0] {
-        for special in [ta + j * PI, j * PI] {
+        // around a kink both ends are near zero curvature: columns at a quarter and half
+        // step on either side resolve the pockets of sign there
+        let kink = ta + j * PI;
+        for special in [kink, j * PI]
+            .into_iter()
+            .chain([-0.5, -0.25, 0.25, 0.5].map(|f| kink + f * step))
+        {
             if special > betas[0] && special < betas[nb - 1] {
                 betas.push(special);
             }

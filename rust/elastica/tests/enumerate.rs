@@ -36,7 +36,8 @@ fn cells_find_every_root_of_the_seed_grid() {
     }
 }
 
-/// The comparison on 600 points (about a minute in release):
+/// The comparison on 600 points (about a minute in release; every failure it finds goes
+/// into `regressions_of_the_cell_search`):
 /// `cargo test --release -p snaprs-elastica --test enumerate -- --ignored`.
 #[test]
 #[ignore]
@@ -50,7 +51,8 @@ fn cells_find_every_root_of_the_seed_grid_many() {
 
 #[test]
 fn regressions_of_the_cell_search() {
-    // root pairs sharing a coarse cell, roots 1e-4 above the window's edge (m changes)
+    // root pairs sharing a coarse cell, roots 1e-4 above the window's edge (m changes);
+    // found by the 600-point comparison below
     for (d, t0, tl) in [
         (
             0.588_322_596_504_423_2,

@@ -1,0 +1,15 @@
+"""The benchmarks run end to end on tiny sizes (their figures are not checked here)."""
+
+from __future__ import annotations
+
+import math
+
+from snaprs import bench
+
+
+def test_bench_equilibria_smoke() -> None:
+    r = bench.bench_equilibria(n_single=3, n_batch=8, threads=2, n_sweep=2)
+    assert r["batch_points"] == 8 and r["max_residual"] < 1e-10
+    assert [row["resolution"] for row in r["sweep"]] == [8, 12, 16, 24, 32]
+    for row in r["sweep"]:
+        assert math.isfinite(row["us_per_point"]) and row["missed_vs_2x"] >= 0
