@@ -442,6 +442,16 @@ fn inflectional_cells(
     let mut betas: Vec<f64> = (0..nb)
         .map(|i| lo + width * (i as f64 / (nb - 1) as f64).clamp(1e-6, 1.0 - 1e-6))
         .collect();
+    // towards the window's ends v_min grows without bound (an end's tangent turns normal
+    // to the force): columns graded geometrically there keep the cells in the corners
+    // (shapes next to the separatrix with an end on its straight part) from shearing
+    let first = 1.0 / (nb - 1) as f64;
+    for x in [1e-4, 1e-3, 1e-2, 0.25, 0.5].map(|f| if f < 0.2 { f } else { f * first }) {
+        if x < first {
+            betas.push(lo + width * x);
+            betas.push(hi - width * x);
+        }
+    }
     let ta = ends.theta_a();
     let step = width / (nb - 1) as f64;
     for j in [-2.0, -1.0, 0.0, 1.0, 2.0] {
@@ -539,14 +549,23 @@ fn non_inflectional_cells(ends: Ends, res: Resolution, offsets: &[f64], out: &mu
             .collect()
     };
     // uniform over one period, plus beta = j pi (the slivers of d -> l, see
-    // inflectional_cells)
+    // inflectional_cells),
     let mut betas: Vec<f64> = (0..nb)
         .map(|i| mid - PI + 2.0 * PI * i as f64 / nb as f64)
         .collect();
+    // and where an end's amplitude chi = (theta - beta)/2 crosses +-pi/2: next to the
+    // separatrix F(chi) steps by 2K across a width ~k' there
+    let step = 2.0 * PI / nb as f64;
     for j in [-2.0, -1.0, 0.0, 1.0, 2.0] {
-        let special = j * PI;
-        if special > mid - PI && special < mid + PI && !betas.contains(&special) {
-            betas.push(special);
+        let mut specials = vec![j * PI];
+        for theta in [ends.theta_0, ends.theta_l] {
+            let c = theta - PI + 2.0 * j * PI;
+            specials.extend([c, c - 0.25 * step, c + 0.25 * step]);
+        }
+        for special in specials {
+            if special > mid - PI && special < mid + PI && !betas.contains(&special) {
+                betas.push(special);
+            }
         }
     }
     betas.sort_by(f64::total_cmp);
