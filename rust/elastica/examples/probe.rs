@@ -21,11 +21,15 @@ fn main() {
                 match Shape::at(family, ends, b, v) {
                     Ok(s) => {
                         let r = s.residual();
-                        format!(
-                            "{}{}",
-                            if r[0] > 0.0 { "+" } else { "-" },
-                            if r[1] > 0.0 { "+" } else { "-" }
-                        )
+                        if std::env::var("PROBE_VALUES").is_ok() {
+                            format!("{:+.1e},{:+.1e}", r[0], r[1])
+                        } else {
+                            format!(
+                                "{}{}",
+                                if r[0] > 0.0 { "+" } else { "-" },
+                                if r[1] > 0.0 { "+" } else { "-" }
+                            )
+                        }
                     }
                     Err(_) => "..".into(),
                 }

@@ -44,15 +44,32 @@ pub fn equilibria(ends: Ends, m_max: u32) -> Vec<Shape> {
 }
 
 /// [`equilibria`] with the sampling resolution of the windows given.
+///
+/// For `d < l` the energy has a minimiser, which is stable and so has `m <= 2` (paper,
+/// Sect. 4): an empty answer with `m_max >= 2` is a miss, and the search is repeated on
+/// grids [`RETRY_FACTORS`] times finer.
 pub fn equilibria_with(ends: Ends, m_max: u32, res: Resolution) -> Vec<Shape> {
     shifted(ends, |base| {
         special(base, m_max, |b| {
             let mut found = Found::default();
             from_cells(b, m_max, res, &mut found);
+            for f in RETRY_FACTORS {
+                if !found.shapes.is_empty() || m_max < 2 {
+                    break;
+                }
+                let finer = Resolution {
+                    beta: res.beta * f,
+                    v: res.v * f,
+                };
+                from_cells(b, m_max, finer, &mut found);
+            }
             found
         })
     })
 }
+
+/// Refinements tried when a search with `m_max >= 2` finds nothing at `d < l`.
+pub const RETRY_FACTORS: [usize; 2] = [2, 4];
 
 /// The brute-force enumerator: Newton from every point of a `SEEDS x SEEDS` grid in each
 /// family's window (`v <= V_MAX`, so not next to `d = l`). Slow; a reference for tests.
@@ -208,14 +225,17 @@ fn same_signature(a: &[f64; 5], b: &[f64; 5]) -> bool {
 
 fn from_cells(ends: Ends, m_max: u32, res: Resolution, found: &mut Found) {
     for cell in scan::cells(ends, m_max, res) {
+        let mut explained = false;
         for leaf in cell.leaves(ends) {
             // a root already found in this leaf is the one it brackets
             if found.holds(ends, &leaf) {
+                explained = true;
                 continue;
             }
             let (b, v) = leaf.centre(ends);
             let hit = newton(leaf.family, ends, b, v).ok();
             let inside = hit.is_some_and(|sh| leaf.holds(ends, sh.beta, sh.v, 0.5));
+            explained |= inside;
             if let Some(sh) = hit {
                 found.add(sh);
             }
@@ -228,10 +248,20 @@ fn from_cells(ends: Ends, m_max: u32, res: Resolution, found: &mut Found) {
                         let inside = leaf.holds(ends, sh.beta, sh.v, 0.5);
                         found.add(sh);
                         if inside {
+                            explained = true;
                             break;
                         }
                     }
                 }
+            }
+        }
+        // a bracketing cell, or one on the window's lower edge (roots on the edge itself,
+        // where m changes, sit on the cell's boundary and need not bracket), whose leaves
+        // gave nothing: Newton from its centre
+        if !explained && (cell.brackets() || cell.on_edge()) && !found.holds(ends, &cell) {
+            let (b, v) = cell.centre(ends);
+            if let Ok(sh) = newton(cell.family, ends, b, v) {
+                found.add(sh);
             }
         }
     }

@@ -232,7 +232,7 @@ impl Inflectional {
 }
 
 /// Both components of the residual change sign (or vanish) over the four corners.
-fn brackets(corners: [Sample; 4]) -> bool {
+pub fn brackets(corners: [Sample; 4]) -> bool {
     let mut lo = [f64::INFINITY; 2];
     let mut hi = [f64::NEG_INFINITY; 2];
     for c in corners {
@@ -245,7 +245,30 @@ fn brackets(corners: [Sample; 4]) -> bool {
     lo[0] <= 0.0 && hi[0] >= 0.0 && lo[1] <= 0.0 && hi[1] >= 0.0
 }
 
-/// A cell of the sampling grid that brackets a root: its corners in the grid's own
+/// A component "nearly" changes sign over a cell when its values come closer to zero than
+/// this fraction of their spread (a shallow valley dipping below zero between samples:
+/// two roots next to a fold, invisible to the signs at the corners alone).
+pub const NEAR: f64 = 0.25;
+
+/// The cell may hold a root: one component changes sign over the corners and the other
+/// changes sign or nearly does ([`NEAR`]). Such cells are split; Newton runs only from
+/// leaves that [`brackets`].
+pub fn may_hold(corners: [Sample; 4]) -> bool {
+    let mut lo = [f64::INFINITY; 2];
+    let mut hi = [f64::NEG_INFINITY; 2];
+    for c in corners {
+        let Some(r) = c else { return false };
+        for i in 0..2 {
+            lo[i] = lo[i].min(r[i]);
+            hi[i] = hi[i].max(r[i]);
+        }
+    }
+    let sign = |i: usize| lo[i] <= 0.0 && hi[i] >= 0.0;
+    let near = |i: usize| sign(i) || lo[i].abs().min(hi[i].abs()) < NEAR * (hi[i] - lo[i]);
+    (sign(0) && near(1)) || (sign(1) && near(0))
+}
+
+/// A cell of the sampling grid that may hold a root ([`may_hold`]): its corners in the grid's own
 /// coordinates `(beta, delta)`, ordered `(0,0), (1,0), (1,1), (0,1)` (first index along
 /// `beta`), and the residual there. For the inflectional family `delta = v - v_min(beta)`
 /// (the grid follows the lower edge of the window), for the non-inflectional one `v`.
@@ -361,7 +384,7 @@ impl Cell {
                 let q = [pts[i][j], pts[i + 1][j], pts[i + 1][j + 1], pts[i][j + 1]];
                 if let [Some(a), Some(b), Some(c), Some(d)] = q {
                     let values = [a.1, b.1, c.1, d.1];
-                    if brackets(values.map(Some)) {
+                    if may_hold(values.map(Some)) {
                         out.push(Cell {
                             family: self.family,
                             corners: [a.0, b.0, c.0, d.0],
@@ -374,8 +397,8 @@ impl Cell {
         out
     }
 
-    /// The bracketing leaves after [`SPLIT_DEPTH`] subdivisions (the cell itself where no
-    /// quarter brackets).
+    /// The bracketing leaves after [`SPLIT_DEPTH`] subdivisions of the quarters that may
+    /// hold a root (a bracketing cell none of whose quarters may is its own leaf).
     pub fn leaves(&self, ends: Ends) -> Vec<Cell> {
         let mut cur = vec![*self];
         for _ in 0..SPLIT_DEPTH {
@@ -390,7 +413,19 @@ impl Cell {
             }
             cur = next;
         }
+        cur.retain(|c| c.brackets());
         cur
+    }
+
+    /// Whether the cell touches the lower edge of the inflectional window.
+    pub fn on_edge(&self) -> bool {
+        matches!(self.family, Family::Inflectional { .. })
+            && self.corners.iter().any(|c| c.1 == 0.0)
+    }
+
+    /// Both components change sign over the corners.
+    pub fn brackets(&self) -> bool {
+        brackets(self.values.map(Some))
     }
 }
 
@@ -439,8 +474,12 @@ fn inflectional_cells(
     //   uniform columns step over
     let nb = res.beta.max(2);
     let width = hi - lo;
+    // Chebyshev-spaced: denser towards the ends, where v_min(beta) grows fastest
     let mut betas: Vec<f64> = (0..nb)
-        .map(|i| lo + width * (i as f64 / (nb - 1) as f64).clamp(1e-6, 1.0 - 1e-6))
+        .map(|i| {
+            let t = i as f64 / (nb - 1) as f64;
+            lo + width * (0.5 - 0.5 * (PI * t).cos()).clamp(1e-6, 1.0 - 1e-6)
+        })
         .collect();
     // towards the window's ends v_min grows without bound (an end's tangent turns normal
     // to the force): columns graded geometrically there keep the cells in the corners
@@ -492,7 +531,7 @@ fn inflectional_cells(
                 for (f, &(m, p)) in fams.iter().enumerate() {
                     let corners = [&pc[j], &col[j], &col[j + 1], &pc[j + 1]];
                     if let [Some(a), Some(b), Some(c), Some(d)] = corners.map(|c| c.2[f]) {
-                        if brackets([Some(a), Some(b), Some(c), Some(d)]) {
+                        if may_hold([Some(a), Some(b), Some(c), Some(d)]) {
                             out.push(Cell {
                                 family: Family::Inflectional { m, p },
                                 corners: corners.map(|c| (c.0, c.1)),
@@ -578,7 +617,7 @@ fn non_inflectional_cells(ends: Ends, res: Resolution, offsets: &[f64], out: &mu
         for j in 0..offsets.len() - 1 {
             let (v0, v1) = (row(j), row(j + 1));
             if let [Some(a), Some(b), Some(c), Some(d)] = [c0[j], c1[j], c1[j + 1], c0[j + 1]] {
-                if brackets([Some(a), Some(b), Some(c), Some(d)]) {
+                if may_hold([Some(a), Some(b), Some(c), Some(d)]) {
                     out.push(Cell {
                         family,
                         corners: [(*b0, v0), (b1, v0), (b1, v1), (*b0, v1)],
