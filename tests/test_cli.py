@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import snaprs
 from snaprs.cli import main
 
 
@@ -52,3 +53,17 @@ def test_start_up_loads_no_plotting_or_scipy() -> None:
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip().splitlines()[-1] == "[]"
+
+
+def test_solve_in_the_theta_a_theta_s_parametrisation(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["solve", "--d", "0.6", "--thetaA", "-0.1", "--thetaS", "-0.4", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert abs(doc["theta_0"] - 0.3) < 1e-15 and abs(doc["theta_l"] + 0.5) < 1e-15
+    ref = snaprs.equilibria(0.6, 0.3, -0.5)
+    assert [r["energy"] for r in doc["equilibria"]] == [e.energy for e in ref]
+
+
+def test_solve_reports_the_figure_eight_continuum(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["solve", "--d", "0", "--theta0", "0.3", "--thetal", "0.3"]) == 0
+    out = capsys.readouterr().out
+    assert "figure-eight" in out and "representative" in out

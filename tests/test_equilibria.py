@@ -189,7 +189,7 @@ def test_degenerate_end_conditions() -> None:
 
 @pytest.mark.parametrize("res", [(3, 24), (24, 2000), (-1, 5)])
 def test_resolution_is_checked(res: tuple[int, int]) -> None:
-    with pytest.raises((DomainError, OverflowError), match="resolution|negative|overflow"):
+    with pytest.raises((DomainError, OverflowError), match=r"resolution|negative|overflow"):
         snaprs.equilibria(0.5, 0.0, 0.0, resolution=res)
 
 

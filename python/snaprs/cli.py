@@ -63,6 +63,11 @@ def _parser() -> argparse.ArgumentParser:
     so.add_argument("--d", type=float, required=True, help="end distance, 0 <= d <= 1")
     so.add_argument("--theta0", type=float, default=0.0, help="rotation at s = 0 (rad)")
     so.add_argument("--thetal", type=float, default=0.0, help="rotation at s = l (rad)")
+    so.add_argument("--thetaA", type=float, default=None,
+                    help="antisymmetric rotation (theta_0 + theta_l)/2; with --thetaS "
+                         "replaces --theta0/--thetal")
+    so.add_argument("--thetaS", type=float, default=None,
+                    help="symmetric rotation (theta_l - theta_0)/2")
     so.add_argument("--m-max", type=int, default=2, help="largest number of inflections")
     so.add_argument("--plot", metavar="PNG", help="draw the shapes")
     so.add_argument("--json", action="store_true", help="print one JSON document")
@@ -73,6 +78,10 @@ def _parser() -> argparse.ArgumentParser:
 def _cmd_solve(args: argparse.Namespace) -> int:
     from snaprs.equilibria import equilibria
 
+    if args.thetaA is not None or args.thetaS is not None:
+        ta = args.thetaA if args.thetaA is not None else 0.0
+        ts = args.thetaS if args.thetaS is not None else 0.0
+        args.theta0, args.thetal = ta - ts, ta + ts
     eqs = equilibria(args.d, args.theta0, args.thetal, m_max=args.m_max)
     rows = [
         {
@@ -89,6 +98,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
             "R_y": e.R_y,
             "M_0": e.M_0,
             "M_l": e.M_l,
+            "continuum": e.continuum,
         }
         for e in eqs
     ]
@@ -110,10 +120,15 @@ def _cmd_solve(args: argparse.Namespace) -> int:
         return 0
     print(f"{len(rows)} equilibria for d = {args.d:g}, theta_0 = {args.theta0:g}, "
           f"theta_l = {args.thetal:g} (m <= {args.m_max})")
-    cols = ["family", "m", "p", "beta", "eta", "xi", "gamma_l", "energy", "M_0", "M_l"]
+    cols = ["family", "m", "p", "beta", "eta", "xi", "gamma_l", "energy", "R_x", "R_y",
+            "M_0", "M_l"]
     print("  ".join(f"{c:>18}" for c in cols))
     for r in rows:
         print("  ".join(f"{_fmt(r[c]):>18}" for c in cols))
+    if any(r["continuum"] for r in rows):
+        print("note: at d = 0 with theta_0 = theta_l the closed figure-eight can be clamped at "
+              "any of its points; one representative (clamped at its largest curvature) is "
+              "listed per (m, p)")
     if figure:
         print(f"figure written to {figure}", file=sys.stderr)
     return 0
