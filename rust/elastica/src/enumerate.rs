@@ -99,8 +99,15 @@ fn special(ends: Ends, m_max: u32, solve: impl Fn(Ends) -> Found) -> Vec<Shape> 
     }
     let mut found = solve(ends);
     if let Some(arc) = Shape::force_free(ends, DEGENERATE_TOL) {
-        // next to xi = 0 the family degenerates (beta is free): near-roots there are the
-        // arc, which replaces them
+        // next to xi = 0 the family degenerates (beta is free, the residual is O(xi^2)
+        // for every beta): the near-roots Newton settles on there, with a vanishing load
+        // and the arc's energy, are the arc, which replaces them
+        let e = arc.energy();
+        found.shapes.retain(|(s, _)| {
+            !(s.family == Family::NonInflectional
+                && s.gamma_l() < 1e-3
+                && (s.energy() - e).abs() <= 1e-8 * (1.0 + e))
+        });
         found.replace(arc);
     }
     if ends.d == 0.0 && ends.theta_0 == ends.theta_l {

@@ -264,7 +264,9 @@ impl Shape {
                 let dd = d_integral(chil, &md) - d_integral(chi0, &md);
                 let minus = -2.0 * dd / len;
                 (
-                    if k == 0.0 {
+                    // (E - k'^2 F)/k^2 cancels by 1/k^2: only where A -> -1 (tension, k
+                    // near 1) is it needed
+                    if k <= 0.5 {
                         minus + 2.0
                     } else {
                         2.0 * (-md.kc2).mul_add(len, de) / (k * k * len)

@@ -150,7 +150,7 @@ fn force_free_arc_is_returned_once() {
     let ts = PI / 4.0;
     let ends = Ends::from_as(ts.sin() / ts, 0.0, ts).unwrap();
     let eqs = equilibria(ends, 2);
-    let arcs: Vec<&Shape> = eqs.iter().filter(|s| s.gamma_l() < 1e-6).collect();
+    let arcs: Vec<&Shape> = eqs.iter().filter(|s| s.gamma_l() < 1e-2).collect();
     assert_eq!(arcs.len(), 1, "{eqs:#?}");
     let arc = arcs[0];
     assert_eq!(
