@@ -105,7 +105,7 @@ def equilibria(
     theta_0: float,
     theta_l: float,
     m_max: int = 2,
-    resolution: tuple[int, int] = (24, 24),
+    resolution: tuple[int, int] = ...,
 ) -> list[Equilibrium]: ...
 def equilibria_batch(
     d: NDArray[np.float64],
@@ -113,5 +113,5 @@ def equilibria_batch(
     theta_l: NDArray[np.float64],
     m_max: int = 2,
     threads: int | None = None,
-    resolution: tuple[int, int] = (24, 24),
+    resolution: tuple[int, int] = ...,
 ) -> list[list[Equilibrium]]: ...

@@ -1,0 +1,156 @@
+//! The independent cross-check: the second variation (eqn `varia2`, after integration by
+//! parts `delta^2 V = B int (phi'^2 - w phi^2)`, `w = gamma^2 cos(theta - beta)`) on the
+//! sine basis `sin(j pi s)`, `j = 1..n` (which meets `phi(0) = phi(l) = 0`), with the
+//! isoperimetric constraints (eqns `isoperim`) projected out.
+//!
+//! In the basis scaled by the stiffness `K = diag((j pi)^2 / 2)` the problem is
+//! `Z^T (I - K^(-1/2) M K^(-1/2)) Z`, with `M_ij = int w sin(i pi s) sin(j pi s)` and `Z`
+//! an orthonormal basis of the vectors orthogonal to the two constraints. Its eigenvalues
+//! are `lambda = 1 - 1/zeta` for the eigenvalues `zeta` of eqn `SLproblem`: the number of
+//! negative ones is the number of unstable modes (the Morse index), and `lambda_min > 0`
+//! means stable. Independent of the scan: its own quadrature (Gauss-Legendre panels), its
+//! own discretisation, no ODE. The sine series of an eigenfunction converges like `j^-3`
+//! (its second derivative does not vanish at the ends), so eigenvalues carry an error
+//! `~n^-3`: enough to cross-check verdicts away from critical points.
+
+use crate::profile::StabilityError;
+use nalgebra::{DMatrix, DVector};
+use snaprs_elastica::Shape;
+use std::f64::consts::PI;
+
+/// Basis size and quadrature.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GalerkinOptions {
+    /// sine modes
+    pub modes: usize,
+    /// Gauss-Legendre panels (`None`: from the load, at least 32)
+    pub panels: Option<usize>,
+}
+
+impl Default for GalerkinOptions {
+    fn default() -> Self {
+        GalerkinOptions {
+            modes: 48,
+            panels: None,
+        }
+    }
+}
+
+/// The result of the cross-check.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Galerkin {
+    /// eigenvalues `lambda = 1 - 1/zeta` of the constrained second variation, increasing
+    pub eigenvalues: Vec<f64>,
+    /// number of negative eigenvalues (unstable modes)
+    pub morse_index: usize,
+}
+
+impl Galerkin {
+    /// The smallest eigenvalue (`> 0`: stable).
+    pub fn min_eigenvalue(&self) -> f64 {
+        self.eigenvalues.first().copied().unwrap_or(f64::NAN)
+    }
+}
+
+/// Points of the Gauss-Legendre rule.
+const GAUSS_POINTS: usize = 8;
+
+/// Gauss-Legendre nodes and weights on `[-1, 1]` (Newton on `P_n`).
+fn gauss(n: usize) -> Vec<(f64, f64)> {
+    (0..n)
+        .map(|i| {
+            let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+            let mut dp = 1.0;
+            for _ in 0..100 {
+                let (mut p0, mut p1) = (1.0, x);
+                for k in 2..=n {
+                    let kf = k as f64;
+                    let p2 = ((2.0 * kf - 1.0) * x * p1 - (kf - 1.0) * p0) / kf;
+                    p0 = p1;
+                    p1 = p2;
+                }
+                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
+                let dx = p1 / dp;
+                x -= dx;
+                if dx.abs() < 1e-16 {
+                    break;
+                }
+            }
+            (x, 2.0 / ((1.0 - x * x) * dp * dp))
+        })
+        .collect()
+}
+
+/// The constrained second variation of `shape` and its spectrum.
+pub fn galerkin(shape: &Shape, opts: GalerkinOptions) -> Result<Galerkin, StabilityError> {
+    let n = opts.modes.max(4);
+    let gl = shape.gamma_l();
+    let panels = opts
+        .panels
+        .unwrap_or_else(|| ((4.0 * gl).ceil() as usize).max(32).max(n));
+    let beta = shape.beta;
+    let g2 = gl * gl;
+    let rule = gauss(GAUSS_POINTS);
+    let hp = 1.0 / panels as f64;
+    // quadrature nodes: s, weight, w(s), sin theta, cos theta
+    let mut nodes = Vec::with_capacity(panels * GAUSS_POINTS);
+    for k in 0..panels {
+        for &(x, wt) in &rule {
+            let s = hp * (k as f64 + 0.5 * (x + 1.0));
+            let th = shape.theta(s)?;
+            let (st, ct) = th.sin_cos();
+            nodes.push((s, 0.5 * hp * wt, g2 * (th - beta).cos(), st, ct));
+        }
+    }
+    // sin(j pi s) at every node by the recurrence of Chebyshev (stable for these n)
+    let mut m = DMatrix::<f64>::zeros(n, n);
+    let mut c = DMatrix::<f64>::zeros(n, n + 2);
+    let mut basis = vec![0.0; n];
+    for &(s, wt, w, st, ct) in &nodes {
+        let (s1, c1) = (PI * s).sin_cos();
+        let (mut prev, mut cur) = (0.0, s1);
+        for b in basis.iter_mut() {
+            *b = cur;
+            let next = 2.0 * c1 * cur - prev;
+            prev = cur;
+            cur = next;
+        }
+        for i in 0..n {
+            let bi = wt * basis[i];
+            c[(i, 0)] += bi * st;
+            c[(i, 1)] += bi * ct;
+            let bw = bi * w;
+            for j in 0..=i {
+                m[(i, j)] += bw * basis[j];
+            }
+        }
+    }
+    // scale by K^(-1/2): k_j = (j pi)^2 / 2
+    let sc: Vec<f64> = (1..=n).map(|j| 2.0f64.sqrt() / (j as f64 * PI)).collect();
+    let mut bt = DMatrix::<f64>::identity(n, n);
+    for i in 0..n {
+        for j in 0..=i {
+            let v = sc[i] * m[(i, j)] * sc[j];
+            bt[(i, j)] -= v;
+            if i != j {
+                bt[(j, i)] -= v;
+            }
+        }
+        c[(i, 0)] *= sc[i];
+        c[(i, 1)] *= sc[i];
+        c[(i, i + 2)] = 1.0;
+    }
+    // an orthonormal basis whose first two vectors span the constraints
+    let q = c.qr().q();
+    let z = q.columns(2, n - 2).into_owned();
+    let reduced = z.transpose() * &bt * &z;
+    let sym = (&reduced + reduced.transpose()) * 0.5;
+    let eig: DVector<f64> = sym.symmetric_eigenvalues();
+    let mut eigenvalues: Vec<f64> = eig.iter().copied().collect();
+    eigenvalues.sort_by(f64::total_cmp);
+    let morse_index = eigenvalues.iter().filter(|&&l| l < 0.0).count();
+    Ok(Galerkin {
+        eigenvalues,
+        morse_index,
+    })
+}

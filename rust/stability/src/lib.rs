@@ -1,0 +1,26 @@
+//! # snaprs-stability
+//!
+//! Stability of an equilibrium of the strip with controlled ends (Cazzolli & Dal Corso
+//! 2019, Sect. 3.1): the second variation of the energy (eqn `varia2`) on the perturbations
+//! allowed by the constraints (`phi(0) = phi(l) = 0` and eqns `isoperim`) is positive
+//! definite iff `det A(zeta)` has no root for `zeta` in `[0, 1]` (eqn `solveeq2`).
+//!
+//! - [`profile`]: the equilibrium sampled once (`theta`, the weight `w = gamma^2 cos(theta -
+//!   beta)`) and reused for every `zeta`;
+//! - [`detscan`]: `det A(zeta)` and its `zeta`-derivative by Numerov integration, the scan
+//!   of `[0, 1]` that brackets sign changes and detects near-tangencies, roots refined
+//!   to 1e-12;
+//! - [`galerkin`]: the independent cross-check, `delta^2 V` on a sine basis with the two
+//!   constraints projected out, whose negative eigenvalues count the unstable modes;
+//! - [`verdict`]: stable / unstable / critical, with higher-order variations at
+//!   `zeta = 1`.
+
+pub mod detscan;
+pub mod galerkin;
+pub mod profile;
+pub mod verdict;
+
+pub use detscan::{det_a, scan, DetScan, ScanOptions};
+pub use galerkin::{galerkin, Galerkin, GalerkinOptions};
+pub use profile::{Profile, StabilityError};
+pub use verdict::{stability, Stability, Verdict};

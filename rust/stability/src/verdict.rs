@@ -1,0 +1,168 @@
+//! The verdict on an equilibrium (paper Sect. 3.1): stable when `det A(zeta)` has no root
+//! in `[0, 1]`, unstable when it has one in `(0, 1)`, critical when its only root is
+//! `zeta = 1`; then the higher-order variations on the eigenfunction decide
+//! (`delta^k V = (-1)^((k+1)/2) gamma^2 B int phi^k sin(theta - beta)` for odd `k`,
+//! `(-1)^(k/2) gamma^2 B int phi^k cos(theta - beta)` for even `k`): a non-null odd
+//! variation means unstable, the first non-null even one decides by its sign.
+
+use crate::detscan::{integrate, scan_profile, DetScan, ScanOptions};
+use crate::galerkin::{galerkin, Galerkin, GalerkinOptions};
+use crate::profile::{Profile, StabilityError};
+use snaprs_elastica::Shape;
+
+/// A root of `det A` within this of `zeta = 1` is "at 1" (critical).
+pub const ZETA_ONE_TOL: f64 = 1e-9;
+/// A higher variation below this (relative to `gamma^2 int |phi|^k`, with `max |phi| = 1`)
+/// counts as null.
+pub const VARIATION_TOL: f64 = 1e-8;
+
+/// The three outcomes of the criterion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Verdict {
+    Stable,
+    Unstable,
+    Critical,
+}
+
+/// Everything the judgement rests on.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stability {
+    pub verdict: Verdict,
+    /// roots of `det A` in `[0, 1]`, increasing (a double root once)
+    pub zeta_roots: Vec<f64>,
+    /// whether each root is double (a tangency)
+    pub double: Vec<bool>,
+    /// unstable modes: roots in `(0, 1)`, double ones twice
+    pub n_unstable: usize,
+    /// for a critical equilibrium: `delta^3 V .. delta^6 V` on the eigenfunction of
+    /// `zeta = 1` (normalised to `max |phi| = 1`), and what they decide (`None`: all null)
+    pub variations: Option<[f64; 4]>,
+    pub critical_stable: Option<bool>,
+    /// the scan's bookkeeping
+    pub scan: DetScan,
+    /// the Galerkin cross-check, if asked for
+    pub galerkin: Option<Galerkin>,
+}
+
+impl Stability {
+    /// Stable: no root in `[0, 1]`, or critical with the higher variations saying stable.
+    pub fn is_stable(&self) -> bool {
+        match self.verdict {
+            Verdict::Stable => true,
+            Verdict::Unstable => false,
+            Verdict::Critical => self.critical_stable == Some(true),
+        }
+    }
+}
+
+/// Judges `shape` by the `det A` scan, and cross-checks by Galerkin if `cross` is given.
+pub fn stability(
+    shape: &Shape,
+    opts: ScanOptions,
+    cross: Option<GalerkinOptions>,
+) -> Result<Stability, StabilityError> {
+    let p = Profile::new(shape, opts.steps)?;
+    let scan = scan_profile(&p, opts);
+    let (f1, d1) = scan.at_one;
+    let mut zeta_roots = Vec::new();
+    let mut double = Vec::new();
+    let mut n_unstable = 0;
+    let mut at_one = false;
+    for r in &scan.roots {
+        if r.zeta >= 1.0 - ZETA_ONE_TOL {
+            at_one = true;
+        } else if r.zeta > 0.0 {
+            n_unstable += if r.double { 2 } else { 1 };
+        }
+        zeta_roots.push(r.zeta);
+        double.push(r.double);
+    }
+    // a root just above 1 (outside the scan) within the tolerance
+    if !at_one && d1 != 0.0 && (f1 / d1).abs() <= ZETA_ONE_TOL {
+        at_one = true;
+        zeta_roots.push(1.0 - f1 / d1);
+        double.push(false);
+    }
+    let verdict = if n_unstable > 0 {
+        Verdict::Unstable
+    } else if at_one {
+        Verdict::Critical
+    } else {
+        Verdict::Stable
+    };
+    let (variations, critical_stable) = if verdict == Verdict::Critical {
+        let v = higher_variations(&p);
+        (Some(v), decide(&v, &p))
+    } else {
+        (None, None)
+    };
+    let galerkin = cross.map(|g| galerkin(shape, g)).transpose()?;
+    Ok(Stability {
+        verdict,
+        zeta_roots,
+        double,
+        n_unstable,
+        variations,
+        critical_stable,
+        scan,
+        galerkin,
+    })
+}
+
+/// `delta^3 .. delta^6` of eqn (k-th variation) on the eigenfunction of `zeta = 1`:
+/// `phi = C_2 phi^(2) + C_3 phi^(3) + C_4 phi^(4)` with `C` the null vector of `A(1)`.
+fn higher_variations(p: &Profile) -> [f64; 4] {
+    let it = integrate(p, 1.0, true);
+    let a = it.a;
+    // the null vector of a (numerically) singular 3 x 3 matrix: the largest cross product
+    // of two of its rows
+    let cross = |r: [f64; 3], s: [f64; 3]| {
+        [
+            r[1] * s[2] - r[2] * s[1],
+            r[2] * s[0] - r[0] * s[2],
+            r[0] * s[1] - r[1] * s[0],
+        ]
+    };
+    let norm = |v: [f64; 3]| v.iter().map(|x| x * x).sum::<f64>();
+    let cands = [cross(a[0], a[1]), cross(a[0], a[2]), cross(a[1], a[2])];
+    let c = cands
+        .into_iter()
+        .max_by(|x, y| norm(*x).total_cmp(&norm(*y)))
+        .unwrap_or([0.0; 3]);
+    let Some(paths) = it.paths else {
+        return [f64::NAN; 4];
+    };
+    let phi: Vec<f64> = (0..=p.n)
+        .map(|i| c[0] * paths[0][i] + c[1] * paths[1][i] + c[2] * paths[2][i])
+        .collect();
+    let top = phi.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if top == 0.0 {
+        return [f64::NAN; 4];
+    }
+    let phi: Vec<f64> = phi.iter().map(|x| x / top).collect();
+    let mut out = [0.0; 4];
+    for (slot, k) in (3u32..=6).enumerate() {
+        let sign = if (k / 2) % 2 == 0 { 1.0 } else { -1.0 };
+        let v = if k % 2 == 1 {
+            // (-1)^((k+1)/2)
+            let s = if k.div_ceil(2) % 2 == 0 { 1.0 } else { -1.0 };
+            s * p.gamma2 * p.simpson(|i| phi[i].powi(k as i32) * p.sin_tb[i])
+        } else {
+            sign * p.gamma2 * p.simpson(|i| phi[i].powi(k as i32) * p.cos_tb[i])
+        };
+        out[slot] = v;
+    }
+    out
+}
+
+/// What the higher variations decide: the first non-null one, odd meaning unstable, even
+/// by its sign.
+fn decide(v: &[f64; 4], p: &Profile) -> Option<bool> {
+    for (slot, k) in (3u32..=6).enumerate() {
+        let scale = p.gamma2.max(1.0);
+        if v[slot].abs() > VARIATION_TOL * scale {
+            return Some(k % 2 == 0 && v[slot] > 0.0);
+        }
+    }
+    None
+}
