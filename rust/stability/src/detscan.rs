@@ -48,17 +48,29 @@ impl Integration {
     }
 }
 
+/// Steps between two orthonormalisations of the three solutions.
+pub const ORTHO_EVERY: usize = 8;
+
+/// One solution of the augmented linear problem: `phi_{i-1}`, `phi_i`, the forcing
+/// coefficients `(c_3, c_4)` of `c_3 sin theta + c_4 cos theta`, and the running Simpson
+/// sums of `phi cos theta`, `phi sin theta` (weights 1, 4, 2, ..., without `h/3`).
+type Column = [f64; 6];
+
 /// Integrates the three problems of eqn `solveeq2` at `zeta`.
+///
+/// Under tension (`w < 0`) the solutions grow like `exp(gamma s)` and align with the
+/// dominant one, so that `det A` of the raw columns would cancel to noise beyond
+/// `gamma l ~ 20`. Every [`ORTHO_EVERY`] steps the three columns (each the whole state of
+/// a linear problem: the recursion is linear in them) are replaced by an orthonormal basis
+/// of their span, `V -> V R^-1` (Gram-Schmidt, `R` with positive diagonal), and their
+/// `zeta`-derivatives by the derivative of that map, `dV -> (dV - V R^-1 dR) R^-1` with
+/// `dR R^-1` the upper part of `R^-T dG R^-1`, `G = V^T V`. The returned `A` is then
+/// `A(zeta) R_total^-1` with `det R_total > 0`: the same roots and signs as `det A`, and
+/// its exact derivative. The steps where it happens do not depend on `zeta`.
 pub fn integrate(p: &Profile, zeta: f64, keep: bool) -> Integration {
     let n = p.n;
     let h = p.h;
     let q = h * h / 12.0;
-    // the forcing of each problem at node i
-    let forcing = |j: usize, i: usize| match j {
-        0 => 0.0,
-        1 => p.sin_t[i],
-        _ => p.cos_t[i],
-    };
     // Taylor start: y(h) to O(h^5) from y(0), y'(0) and derivatives of w and f at 0,
     // with psi = theta - beta, psi' = kappa, kappa' = -gamma^2 sin psi (the equilibrium)
     let (k0, g2) = (p.kappa0, p.gamma2);
@@ -75,15 +87,7 @@ pub fn integrate(p: &Profile, zeta: f64, keep: bool) -> Integration {
         (ct, -st * k0, -ct * k0 * k0 - st * dkappa),
     ];
     let start = [(0.0, 1.0), (0.0, 0.0), (0.0, 0.0)];
-    let mut y = [[0.0f64; 3]; 2]; // [previous, current] per problem
-    let mut z = [[0.0f64; 3]; 2];
-    let mut paths: Option<[Vec<f64>; 3]> =
-        keep.then(|| std::array::from_fn(|_| Vec::with_capacity(n + 1)));
-    // Simpson sums: value (y) and derivative (z) of int y cos, int y sin
-    let mut ic = [0.0f64; 3];
-    let mut is = [0.0f64; 3];
-    let mut dic = [0.0f64; 3];
-    let mut dis = [0.0f64; 3];
+    let forcing0 = [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)];
     let weight = |i: usize| {
         if i == 0 || i == n {
             1.0
@@ -93,6 +97,10 @@ pub fn integrate(p: &Profile, zeta: f64, keep: bool) -> Integration {
             2.0
         }
     };
+    let mut v: [Column; 3] = [[0.0; 6]; 3];
+    let mut dv: [Column; 3] = [[0.0; 6]; 3];
+    let mut paths: Option<[Vec<f64>; 3]> =
+        keep.then(|| std::array::from_fn(|_| Vec::with_capacity(n + 1)));
     let (g0, g1, g2d) = (-zeta * w0, -zeta * w1, -zeta * w2);
     for j in 0..3 {
         let (y0, yp0) = start[j];
@@ -106,15 +114,23 @@ pub fn integrate(p: &Profile, zeta: f64, keep: bool) -> Integration {
         let dy3 = -w1 * y0 - w0 * yp0;
         let dy4 = -w2 * y0 - 2.0 * w1 * yp0 - w0 * y2 + g0 * dy2;
         let z1 = h * h * (dy2 / 2.0 + h * (dy3 / 6.0 + h * dy4 / 24.0));
-        y[0][j] = y0;
-        y[1][j] = y1;
-        z[0][j] = 0.0;
-        z[1][j] = z1;
         let (wt0, wt1) = (weight(0), weight(1));
-        ic[j] += wt0 * y0 * p.cos_t[0] + wt1 * y1 * p.cos_t[1];
-        is[j] += wt0 * y0 * p.sin_t[0] + wt1 * y1 * p.sin_t[1];
-        dic[j] += wt1 * z1 * p.cos_t[1];
-        dis[j] += wt1 * z1 * p.sin_t[1];
+        v[j] = [
+            y0,
+            y1,
+            forcing0[j].0,
+            forcing0[j].1,
+            wt0 * y0 * p.cos_t[0] + wt1 * y1 * p.cos_t[1],
+            wt0 * y0 * p.sin_t[0] + wt1 * y1 * p.sin_t[1],
+        ];
+        dv[j] = [
+            0.0,
+            z1,
+            0.0,
+            0.0,
+            wt1 * z1 * p.cos_t[1],
+            wt1 * z1 * p.sin_t[1],
+        ];
         if let Some(ps) = paths.as_mut() {
             ps[j].push(y0);
             ps[j].push(y1);
@@ -127,38 +143,152 @@ pub fn integrate(p: &Profile, zeta: f64, keep: bool) -> Integration {
         let ap = 1.0 + zeta * q * wp;
         let wt = weight(i + 1);
         let (cp, sp) = (p.cos_t[i + 1], p.sin_t[i + 1]);
+        let fs = p.sin_t[i + 1] + 10.0 * p.sin_t[i] + p.sin_t[i - 1];
+        let fc = p.cos_t[i + 1] + 10.0 * p.cos_t[i] + p.cos_t[i - 1];
         for j in 0..3 {
-            let rhs = q * (forcing(j, i + 1) + 10.0 * forcing(j, i) + forcing(j, i - 1));
-            let yn = (2.0 * bi * y[1][j] - am * y[0][j] + rhs) / ap;
-            let zn = (2.0 * bi * z[1][j]
-                - am * z[0][j]
-                - q * (10.0 * wi * y[1][j] + wm * y[0][j] + wp * yn))
+            let (c, dc) = (&mut v[j], &mut dv[j]);
+            let rhs = q * (c[2] * fs + c[3] * fc);
+            let yn = (2.0 * bi * c[1] - am * c[0] + rhs) / ap;
+            let drhs = q * (dc[2] * fs + dc[3] * fc);
+            let zn = (2.0 * bi * dc[1] - am * dc[0] + drhs
+                - q * (10.0 * wi * c[1] + wm * c[0] + wp * yn))
                 / ap;
-            y[0][j] = y[1][j];
-            y[1][j] = yn;
-            z[0][j] = z[1][j];
-            z[1][j] = zn;
-            ic[j] += wt * yn * cp;
-            is[j] += wt * yn * sp;
-            dic[j] += wt * zn * cp;
-            dis[j] += wt * zn * sp;
+            c[0] = c[1];
+            c[1] = yn;
+            dc[0] = dc[1];
+            dc[1] = zn;
+            c[4] += wt * yn * cp;
+            c[5] += wt * yn * sp;
+            dc[4] += wt * zn * cp;
+            dc[5] += wt * zn * sp;
             if let Some(ps) = paths.as_mut() {
                 ps[j].push(yn);
             }
+        }
+        if (i + 1) % ORTHO_EVERY == 0 && i + 1 < n {
+            orthonormalise(&mut v, &mut dv, h, paths.as_mut());
         }
     }
     let k = h / 3.0;
     let mut a = [[0.0; 3]; 3];
     let mut da = [[0.0; 3]; 3];
     for j in 0..3 {
-        a[0][j] = y[1][j];
-        a[1][j] = k * ic[j];
-        a[2][j] = k * is[j];
-        da[0][j] = z[1][j];
-        da[1][j] = k * dic[j];
-        da[2][j] = k * dis[j];
+        a[0][j] = v[j][1];
+        a[1][j] = k * v[j][4];
+        a[2][j] = k * v[j][5];
+        da[0][j] = dv[j][1];
+        da[1][j] = k * dv[j][4];
+        da[2][j] = k * dv[j][5];
     }
     Integration { a, da, paths }
+}
+
+/// `V -> V R^-1` and `dV -> (dV - V R^-1 dR) R^-1` (see [`integrate`]), the inner product
+/// weighting the Simpson sums by `h/3` (so that they count like integrals).
+// 3 x 3 triangular kernels read best with explicit indices
+#[allow(clippy::needless_range_loop)]
+fn orthonormalise(
+    v: &mut [Column; 3],
+    dv: &mut [Column; 3],
+    h: f64,
+    paths: Option<&mut [Vec<f64>; 3]>,
+) {
+    let wts = [1.0, 1.0, 1.0, 1.0, h / 3.0, h / 3.0];
+    let dot =
+        |x: &Column, y: &Column| -> f64 { (0..6).map(|k| wts[k] * wts[k] * x[k] * y[k]).sum() };
+    // Gram matrix and its derivative
+    let mut gm = [[0.0; 3]; 3];
+    let mut dg = [[0.0; 3]; 3];
+    for a in 0..3 {
+        for b in 0..3 {
+            gm[a][b] = dot(&v[a], &v[b]);
+            dg[a][b] = dot(&dv[a], &v[b]) + dot(&v[a], &dv[b]);
+        }
+    }
+    // Cholesky G = R^T R (R upper, positive diagonal)
+    let mut r = [[0.0; 3]; 3];
+    for j in 0..3 {
+        for i in 0..=j {
+            let mut sum = gm[i][j];
+            for k in 0..i {
+                sum -= r[k][i] * r[k][j];
+            }
+            if i == j {
+                if sum.is_nan() || sum <= 0.0 {
+                    return; // degenerate (cannot happen for independent solutions)
+                }
+                r[i][i] = sum.sqrt();
+            } else {
+                r[i][j] = sum / r[i][i];
+            }
+        }
+    }
+    // R^-1 (upper)
+    let mut ri = [[0.0; 3]; 3];
+    for i in (0..3).rev() {
+        ri[i][i] = 1.0 / r[i][i];
+        for j in i + 1..3 {
+            let mut sum = 0.0;
+            for k in i + 1..=j {
+                sum += r[i][k] * ri[k][j];
+            }
+            ri[i][j] = -sum / r[i][i];
+        }
+    }
+    // X = R^-T dG R^-1, U = dR R^-1 = upper(X) with half diagonal
+    let mut x = [[0.0; 3]; 3];
+    for a in 0..3 {
+        for b in 0..3 {
+            let mut sum = 0.0;
+            for c in 0..3 {
+                for d in 0..3 {
+                    sum += ri[c][a] * dg[c][d] * ri[d][b];
+                }
+            }
+            x[a][b] = sum;
+        }
+    }
+    let mut u = [[0.0; 3]; 3];
+    for a in 0..3 {
+        u[a][a] = 0.5 * x[a][a];
+        for b in a + 1..3 {
+            u[a][b] = x[a][b];
+        }
+    }
+    // new columns: V R^-1 (column j of the new basis = sum_k V_k ri[k][j])
+    let mut nv: [Column; 3] = [[0.0; 6]; 3];
+    for j in 0..3 {
+        for k in 0..=j {
+            for c in 0..6 {
+                nv[j][c] += v[k][c] * ri[k][j];
+            }
+        }
+    }
+    // dV_new = (dV - V_new dR) R^-1 = dV R^-1 - V_new U
+    let mut ndv: [Column; 3] = [[0.0; 6]; 3];
+    for j in 0..3 {
+        for c in 0..6 {
+            let mut sum = 0.0;
+            for k in 0..=j {
+                sum += dv[k][c] * ri[k][j];
+            }
+            for k in 0..=j {
+                sum -= nv[k][c] * u[k][j];
+            }
+            ndv[j][c] = sum;
+        }
+    }
+    *v = nv;
+    *dv = ndv;
+    if let Some(ps) = paths {
+        let len = ps[0].len();
+        for i in 0..len {
+            let old = [ps[0][i], ps[1][i], ps[2][i]];
+            for j in 0..3 {
+                ps[j][i] = (0..=j).map(|k| old[k] * ri[k][j]).sum();
+            }
+        }
+    }
 }
 
 /// `det A(zeta)` and its derivative.
@@ -178,7 +308,7 @@ pub struct ScanOptions {
 impl Default for ScanOptions {
     fn default() -> Self {
         ScanOptions {
-            samples: 16,
+            samples: 32,
             steps: None,
         }
     }
@@ -206,9 +336,11 @@ pub struct DetScan {
     pub steps: usize,
 }
 
-/// Relative size of `|det A|` below which an extremum of the interpolant is examined.
-const EXAMINE: f64 = 0.05;
-/// Relative size of `|det A|` at a local minimum that counts as a double root.
+/// An extremum of the interpolant below this fraction of the smaller of its interval's
+/// two samples is examined.
+const EXAMINE: f64 = 0.25;
+/// `|det A|` at a local minimum, relative to the larger of its interval's samples, that
+/// counts as a double root.
 const DOUBLE: f64 = 1e-9;
 /// Width to which roots are refined.
 const ZETA_TOL: f64 = 1e-13;
@@ -254,11 +386,27 @@ impl Evaluator<'_> {
     }
 }
 
+/// The samples of the scan: a quarter of them uniform on `[0, 1/2]`, the rest uniform in
+/// `lambda = 1 - 1/zeta` on `[-1, 0]` (`zeta` on `[1/2, 1]`, denser towards 1), where the
+/// roots of marginal equilibria crowd (a Galerkin eigenvalue `lambda` near 0 is a root
+/// `zeta` near 1).
+pub fn zeta_grid(samples: usize) -> Vec<f64> {
+    let m = samples.max(4);
+    let low = m / 4;
+    let mut zs: Vec<f64> = (0..low).map(|k| 0.5 * k as f64 / low as f64).collect();
+    let high = m - low;
+    for k in 0..=high {
+        let lam = -1.0 + k as f64 / high as f64;
+        zs.push(1.0 / (1.0 - lam));
+    }
+    zs
+}
+
 /// Every root of `det A(zeta)` in `[0, 1]` for the equilibrium sampled in `p`.
 pub fn scan_profile(p: &Profile, opts: ScanOptions) -> DetScan {
-    let m = opts.samples.max(2);
+    let zs = zeta_grid(opts.samples);
+    let m = zs.len() - 1;
     let mut ev = Evaluator { p, count: 0 };
-    let zs: Vec<f64> = (0..=m).map(|k| k as f64 / m as f64).collect();
     let vals: Vec<(f64, f64)> = zs.iter().map(|&z| ev.at(z)).collect();
     let scale = vals.iter().map(|v| v.0.abs()).fold(0.0, f64::max);
     let mut roots: Vec<Root> = Vec::new();
@@ -288,7 +436,9 @@ pub fn scan_profile(p: &Profile, opts: ScanOptions) -> DetScan {
         // no sign change: the extrema of the Hermite cubic on [a, b]
         for t in hermite_extrema(fa, fb, da * dz, db * dz) {
             let pt = hermite(fa, fb, da * dz, db * dz, t);
-            let examine = pt.signum() != fa.signum() || pt.abs() < EXAMINE * scale;
+            // the size of det A varies by orders of magnitude over [0, 1]: "near zero" is
+            // judged against the interval's own samples
+            let examine = pt.signum() != fa.signum() || pt.abs() < EXAMINE * fa.abs().min(fb.abs());
             if !examine {
                 continue;
             }
@@ -306,7 +456,7 @@ pub fn scan_profile(p: &Profile, opts: ScanOptions) -> DetScan {
                 break;
             }
             // a touch, or a near miss: golden-section search of |det A| on [a, b]
-            if let Some(r) = tangency(&mut ev, a, b, zc, fa, scale) {
+            if let Some(r) = tangency(&mut ev, a, b, zc, fa, fa.abs().max(fb.abs())) {
                 roots.extend(r);
                 break;
             }
