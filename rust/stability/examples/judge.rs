@@ -19,6 +19,13 @@ fn main() {
         let t = Instant::now();
         let st = stability(&sh, ScanOptions::default(), None);
         let dt = t.elapsed().as_secs_f64() * 1e6;
+        let count = snaprs_stability::Profile::new(&sh, None)
+            .ok()
+            .and_then(|p| snaprs_stability::count_below(&p, 1.0));
+        let fine = snaprs_stability::Profile::new(&sh, Some(8192))
+            .ok()
+            .and_then(|p| snaprs_stability::count_below(&p, 1.0));
+        print!("count N(1)={count:?} (fine {fine:?}) ");
         let t = Instant::now();
         let g = snaprs_stability::galerkin(&sh, GalerkinOptions::default());
         let dg = t.elapsed().as_secs_f64() * 1e6;

@@ -14,6 +14,7 @@
 //! misses: the determinant is evaluated there, and the pair bracketed or the tangency
 //! located by a golden-section search of `|det A|`.
 
+use crate::inertia::count_below;
 use crate::profile::{Profile, StabilityError};
 use snaprs_elastica::Shape;
 
@@ -409,57 +410,28 @@ pub fn scan_profile(p: &Profile, opts: ScanOptions) -> DetScan {
     let mut ev = Evaluator { p, count: 0 };
     let vals: Vec<(f64, f64)> = zs.iter().map(|&z| ev.at(z)).collect();
     let scale = vals.iter().map(|v| v.0.abs()).fold(0.0, f64::max);
+    let counts: Vec<Option<usize>> = zs
+        .iter()
+        .map(|&z| if z == 0.0 { Some(0) } else { count_at(p, z) })
+        .collect();
     let mut roots: Vec<Root> = Vec::new();
     for k in 0..m {
         let (a, b) = (zs[k], zs[k + 1]);
-        let ((fa, da), (fb, db)) = (vals[k], vals[k + 1]);
-        let dz = b - a;
-        if fa == 0.0 {
-            roots.push(Root {
-                zeta: a,
-                double: false,
-            });
-            continue;
-        }
-        if fb != 0.0 && fa.signum() != fb.signum() {
-            let guess = a + dz * fa / (fa - fb);
-            let r = ev.refine(a, fa, b, guess);
-            roots.push(Root {
-                zeta: r,
-                double: false,
-            });
-            continue;
-        }
-        if fb == 0.0 {
-            continue; // counted with the next interval (or at 1)
-        }
-        // no sign change: the extrema of the Hermite cubic on [a, b]
-        for t in hermite_extrema(fa, fb, da * dz, db * dz) {
-            let pt = hermite(fa, fb, da * dz, db * dz, t);
-            // the size of det A varies by orders of magnitude over [0, 1]: "near zero" is
-            // judged against the interval's own samples
-            let examine = pt.signum() != fa.signum() || pt.abs() < EXAMINE * fa.abs().min(fb.abs());
-            if !examine {
-                continue;
-            }
-            let zc = a + t * dz;
-            let (fc, _) = ev.at(zc);
-            if fc.signum() != fa.signum() {
-                // a close pair
-                for (lo, flo, hi) in [(a, fa, zc), (zc, fc, b)] {
-                    let r = ev.refine(lo, flo, hi, 0.5 * (lo + hi));
-                    roots.push(Root {
-                        zeta: r,
-                        double: false,
-                    });
+        match (counts[k], counts[k + 1]) {
+            // the counting function says how many roots [a, b) holds: isolate each
+            (Some(ca), Some(cb)) => {
+                if cb > ca {
+                    isolate(
+                        p,
+                        &mut ev,
+                        (a, vals[k].0, ca),
+                        (b, vals[k + 1].0, cb),
+                        &mut roots,
+                    );
                 }
-                break;
             }
-            // a touch, or a near miss: golden-section search of |det A| on [a, b]
-            if let Some(r) = tangency(&mut ev, a, b, zc, fa, fa.abs().max(fb.abs())) {
-                roots.extend(r);
-                break;
-            }
+            // a sample where the discrete form is singular: the determinant alone
+            _ => det_interval(&mut ev, (a, vals[k]), (b, vals[k + 1]), &mut roots),
         }
     }
     roots.sort_by(|x, y| x.zeta.total_cmp(&y.zeta));
@@ -469,6 +441,144 @@ pub fn scan_profile(p: &Profile, opts: ScanOptions) -> DetScan {
         scale,
         evaluations: ev.count,
         steps: p.n,
+    }
+}
+
+/// [`count_below`] at `zeta`, or next to it where the discrete form is singular there.
+fn count_at(p: &Profile, zeta: f64) -> Option<usize> {
+    count_below(p, zeta)
+        .or_else(|| count_below(p, zeta * (1.0 - 1e-10)))
+        .or_else(|| count_below(p, zeta * (1.0 + 1e-10)))
+}
+
+/// Width below which an interval holding several roots reports them as one multiple root.
+const ISOLATE_TOL: f64 = 1e-12;
+
+/// The roots in `[a, b)`, `N(b) - N(a)` of them: halved by the count until each part holds
+/// one, which is then refined by Newton on `det A` where `det A` changes sign across it, or
+/// by bisection of the count where it does not (the two discretisations put a root
+/// `O(h^2)` apart; `det A`'s is the accurate one).
+fn isolate(
+    p: &Profile,
+    ev: &mut Evaluator<'_>,
+    (a, fa, ca): (f64, f64, usize),
+    (b, fb, cb): (f64, f64, usize),
+    roots: &mut Vec<Root>,
+) {
+    let k = cb - ca;
+    if k == 0 {
+        return;
+    }
+    if b - a <= ISOLATE_TOL {
+        let z = 0.5 * (a + b);
+        for _ in 0..k / 2 {
+            roots.push(Root {
+                zeta: z,
+                double: true,
+            });
+        }
+        if k % 2 == 1 {
+            roots.push(Root {
+                zeta: z,
+                double: false,
+            });
+        }
+        return;
+    }
+    if k == 1 {
+        if fa != 0.0 && fb != 0.0 && fa.signum() != fb.signum() {
+            let r = ev.refine(a, fa, b, a + (b - a) * fa / (fa - fb));
+            roots.push(Root {
+                zeta: r,
+                double: false,
+            });
+            return;
+        }
+        if fa == 0.0 {
+            roots.push(Root {
+                zeta: a,
+                double: false,
+            });
+            return;
+        }
+        // no sign change of det A across the count's interval: bisect the count
+        let (mut lo, mut hi) = (a, b);
+        while hi - lo > ISOLATE_TOL {
+            let mid = 0.5 * (lo + hi);
+            match count_at(p, mid) {
+                Some(c) if c > ca => hi = mid,
+                Some(_) => lo = mid,
+                None => break,
+            }
+        }
+        roots.push(Root {
+            zeta: 0.5 * (lo + hi),
+            double: false,
+        });
+        return;
+    }
+    let mid = 0.5 * (a + b);
+    let Some(cm) = count_at(p, mid) else {
+        det_interval(ev, (a, (fa, 0.0)), (b, (fb, 0.0)), roots);
+        return;
+    };
+    let cm = cm.clamp(ca, cb);
+    let (fm, _) = ev.at(mid);
+    isolate(p, ev, (a, fa, ca), (mid, fm, cm), roots);
+    isolate(p, ev, (mid, fm, cm), (b, fb, cb), roots);
+}
+
+/// The roots of `det A` in `[a, b]` from the determinant alone: a sign change, or an
+/// extremum of the Hermite interpolant dipping through or touching zero.
+fn det_interval(
+    ev: &mut Evaluator<'_>,
+    (a, (fa, da)): (f64, (f64, f64)),
+    (b, (fb, db)): (f64, (f64, f64)),
+    roots: &mut Vec<Root>,
+) {
+    let dz = b - a;
+    if fa == 0.0 {
+        roots.push(Root {
+            zeta: a,
+            double: false,
+        });
+        return;
+    }
+    if fb != 0.0 && fa.signum() != fb.signum() {
+        let r = ev.refine(a, fa, b, a + dz * fa / (fa - fb));
+        roots.push(Root {
+            zeta: r,
+            double: false,
+        });
+        return;
+    }
+    if fb == 0.0 {
+        return; // counted with the next interval (or at 1)
+    }
+    for t in hermite_extrema(fa, fb, da * dz, db * dz) {
+        let pt = hermite(fa, fb, da * dz, db * dz, t);
+        // the size of det A varies by orders of magnitude over [0, 1]: "near zero" is
+        // judged against the interval's own samples
+        let examine = pt.signum() != fa.signum() || pt.abs() < EXAMINE * fa.abs().min(fb.abs());
+        if !examine {
+            continue;
+        }
+        let zc = a + t * dz;
+        let (fc, _) = ev.at(zc);
+        if fc.signum() != fa.signum() {
+            for (lo, flo, hi) in [(a, fa, zc), (zc, fc, b)] {
+                let r = ev.refine(lo, flo, hi, 0.5 * (lo + hi));
+                roots.push(Root {
+                    zeta: r,
+                    double: false,
+                });
+            }
+            return;
+        }
+        if let Some(r) = tangency(ev, a, b, zc, fa, fa.abs().max(fb.abs())) {
+            roots.extend(r);
+            return;
+        }
     }
 }
 

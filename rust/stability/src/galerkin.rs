@@ -21,7 +21,8 @@ use std::f64::consts::PI;
 /// Basis size and quadrature.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GalerkinOptions {
-    /// sine modes
+    /// sine modes (at least; raised to `4 gamma l`, at most `MAX_MODES`, so that boundary
+    /// layers of width `1/gamma` are resolved)
     pub modes: usize,
     /// Gauss-Legendre panels (`None`: from the load, at least 32)
     pub panels: Option<usize>,
@@ -51,6 +52,9 @@ impl Galerkin {
         self.eigenvalues.first().copied().unwrap_or(f64::NAN)
     }
 }
+
+/// Largest basis the load raises [`GalerkinOptions::modes`] to.
+pub const MAX_MODES: usize = 320;
 
 /// Points of the Gauss-Legendre rule.
 const GAUSS_POINTS: usize = 8;
@@ -83,8 +87,11 @@ fn gauss(n: usize) -> Vec<(f64, f64)> {
 
 /// The constrained second variation of `shape` and its spectrum.
 pub fn galerkin(shape: &Shape, opts: GalerkinOptions) -> Result<Galerkin, StabilityError> {
-    let n = opts.modes.max(4);
     let gl = shape.gamma_l();
+    let n = opts
+        .modes
+        .max(4)
+        .max(((4.0 * gl).ceil() as usize).min(MAX_MODES));
     let panels = opts
         .panels
         .unwrap_or_else(|| ((4.0 * gl).ceil() as usize).max(32).max(n));

@@ -17,10 +17,12 @@
 
 pub mod detscan;
 pub mod galerkin;
+pub mod inertia;
 pub mod profile;
 pub mod verdict;
 
 pub use detscan::{det_a, scan, DetScan, ScanOptions};
 pub use galerkin::{galerkin, Galerkin, GalerkinOptions};
+pub use inertia::count_below;
 pub use profile::{Profile, StabilityError};
 pub use verdict::{stability, Stability, Verdict};

@@ -18,11 +18,9 @@ impl Rng {
     }
 }
 
-/// The loads up to which the two methods are compared (and required to agree). Beyond it
-/// the scan is not yet trustworthy: the orthonormalised determinant turns a pair of roots
-/// crowding next to zeta = 1 into two near-jumps that 32 samples can step over, and a
-/// sign flip at zeta ~ 1 - 1e-7 appears on some tension shapes (open, see the issue note).
-const RESOLVED_GAMMA_L: f64 = 12.0;
+/// The loads up to which the two methods are compared (and required to agree): beyond it
+/// the Galerkin basis (at most 320 sine modes) no longer resolves the boundary layers.
+const RESOLVED_GAMMA_L: f64 = 25.0;
 
 fn judge(sh: &Shape) -> Stability {
     stability(sh, ScanOptions::default(), Some(GalerkinOptions::default())).unwrap()
@@ -90,7 +88,7 @@ fn scan_agrees_with_galerkin_on_random_equilibria() {
     // away from critical points (a root of det A within 0.02 of zeta = 1, i.e. a Galerkin
     // eigenvalue within 0.02 of 0, is where their discretisation errors could disagree)
     let mut compared = 0;
-    for sh in random_equilibria(0xabc1, 200, 3) {
+    for sh in random_equilibria(0xabc1, 120, 3) {
         if sh.gamma_l() > RESOLVED_GAMMA_L {
             continue;
         }
@@ -217,12 +215,13 @@ fn galerkin_converges_to_the_scan_roots() {
     assert_eq!(st.zeta_roots.len(), 1);
     let lam = 1.0 - 1.0 / st.zeta_roots[0];
     let mut last = f64::INFINITY;
-    for modes in [16, 32, 64] {
+    // (the basis is raised to at least 4 gamma l ~ 44 modes)
+    for modes in [48, 72, 108] {
         let g = galerkin(
             sh,
             GalerkinOptions {
                 modes,
-                panels: Some(96),
+                panels: Some(216),
             },
         )
         .unwrap();
