@@ -67,3 +67,10 @@ def test_solve_reports_the_figure_eight_continuum(capsys: pytest.CaptureFixture[
     assert main(["solve", "--d", "0", "--theta0", "0.3", "--thetal", "0.3"]) == 0
     out = capsys.readouterr().out
     assert "figure-eight" in out and "representative" in out
+
+
+def test_solve_with_stability(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["solve", "--d", "0.3", "--stability", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert [r["verdict"] for r in doc["equilibria"]] == ["stable", "stable"]
+    assert all(r["n_unstable"] == 0 and r["min_eigenvalue"] > 0 for r in doc["equilibria"])

@@ -45,3 +45,7 @@ def test_snaprs_returns_every_stable_equilibrium_of_the_oracle(
             f"missing; snaprs energies "
             f"{[round(e.energy, 6) for e in eqs]}"
         )
+        # a minimiser of the energy: snaprs must judge it stable
+        assert any(e.stability(cross_check=False).stable for e in matches), (
+            f"oracle minimum with energy {energy:.6f} judged unstable"
+        )

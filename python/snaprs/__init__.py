@@ -9,6 +9,7 @@ Submodules:
 - :mod:`snaprs.special` -- elliptic integrals and Jacobi functions in the paper's modulus
   ``k`` (the numerical foundation of every closed-form elastica).
 - :func:`snaprs.equilibria` -- every equilibrium for end conditions ``(d, theta_0, theta_l)``.
+- :func:`snaprs.stable_equilibria`, ``Equilibrium.stability()`` -- which are stable.
 - :mod:`snaprs.errors` -- the exceptions snaprs raises.
 
 ``import snaprs`` loads neither matplotlib nor scipy: plotting is imported on demand.
@@ -19,16 +20,27 @@ from __future__ import annotations
 from snaprs import special
 from snaprs._core import __version__
 from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS, equilibria_batch
-from snaprs.errors import ConvergenceError, DomainError, SnaprsError
+from snaprs.errors import ConvergenceError, DomainError, ResolutionError, SnaprsError
+from snaprs.stability import (
+    Stability,
+    stability_batch,
+    stable_equilibria,
+    stable_equilibria_batch,
+)
 
 __all__ = [
     "ConvergenceError",
     "DomainError",
     "Equilibrium",
+    "ResolutionError",
     "SnaprsError",
+    "Stability",
     "__version__",
     "equilibria",
     "equilibria_AS",
     "equilibria_batch",
     "special",
+    "stability_batch",
+    "stable_equilibria",
+    "stable_equilibria_batch",
 ]

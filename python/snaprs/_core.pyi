@@ -7,6 +7,7 @@ from numpy.typing import NDArray
 
 __all__ = [
     "Equilibrium",
+    "Stability",
     "__version__",
     "default_threads",
     "ellipe",
@@ -23,6 +24,9 @@ __all__ = [
     "equilibria_batch",
     "jacobi_epsilon",
     "jacobi_epsilon_into",
+    "stability_batch",
+    "stable_equilibria",
+    "stable_equilibria_batch",
 ]
 
 __version__: str
@@ -44,6 +48,31 @@ def ellipj_into(
 def jacobi_epsilon(x: float, k: float) -> float: ...
 def jacobi_epsilon_into(x: _F, k: _F, out: _F, threads: int | None = None) -> None: ...
 def default_threads() -> int: ...
+
+@final
+class Stability:
+    @property
+    def verdict(self) -> str: ...
+    @property
+    def stable(self) -> bool: ...
+    @property
+    def zeta_roots(self) -> list[float]: ...
+    @property
+    def double_roots(self) -> list[bool]: ...
+    @property
+    def n_unstable(self) -> int: ...
+    @property
+    def min_eigenvalue(self) -> float | None: ...
+    @property
+    def morse_index(self) -> int | None: ...
+    @property
+    def variations(self) -> tuple[float, float, float, float] | None: ...
+    @property
+    def critical_stable(self) -> bool | None: ...
+    @property
+    def evaluations(self) -> int: ...
+    @property
+    def steps(self) -> int: ...
 
 @final
 class Equilibrium:
@@ -83,6 +112,9 @@ class Equilibrium:
     def theta_l(self) -> float: ...
     @property
     def residual(self) -> tuple[float, float]: ...
+    def stability(
+        self, cross_check: bool = True, samples: int = 32, steps: int | None = None
+    ) -> Stability: ...
     @overload
     def theta(self, s: float) -> float: ...
     @overload
@@ -115,3 +147,21 @@ def equilibria_batch(
     threads: int | None = None,
     resolution: tuple[int, int] = ...,
 ) -> list[list[Equilibrium]]: ...
+def stable_equilibria(
+    d: float,
+    theta_0: float,
+    theta_l: float,
+    m_max: int = 2,
+    resolution: tuple[int, int] = ...,
+) -> list[Equilibrium]: ...
+def stable_equilibria_batch(
+    d: NDArray[np.float64],
+    theta_0: NDArray[np.float64],
+    theta_l: NDArray[np.float64],
+    m_max: int = 2,
+    threads: int | None = None,
+    resolution: tuple[int, int] = ...,
+) -> list[list[Equilibrium]]: ...
+def stability_batch(
+    equilibria: list[Equilibrium], cross_check: bool = False, threads: int | None = None
+) -> list[Stability]: ...

@@ -69,6 +69,9 @@ def _parser() -> argparse.ArgumentParser:
     so.add_argument("--thetaS", type=float, default=None,
                     help="symmetric rotation (theta_l - theta_0)/2")
     so.add_argument("--m-max", type=int, default=2, help="largest number of inflections")
+    so.add_argument("--stability", action="store_true",
+                    help="judge each equilibrium stable/unstable/critical (det A scan, "
+                         "Galerkin cross-check)")
     so.add_argument("--plot", metavar="PNG", help="draw the shapes")
     so.add_argument("--json", action="store_true", help="print one JSON document")
     so.set_defaults(handler=_cmd_solve)
@@ -83,7 +86,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
         ts = args.thetaS if args.thetaS is not None else 0.0
         args.theta0, args.thetal = ta - ts, ta + ts
     eqs = equilibria(args.d, args.theta0, args.thetal, m_max=args.m_max)
-    rows = [
+    rows: list[dict[str, Any]] = [
         {
             "family": e.family,
             "m": e.m,
@@ -102,6 +105,11 @@ def _cmd_solve(args: argparse.Namespace) -> int:
         }
         for e in eqs
     ]
+    if args.stability:
+        for r, e in zip(rows, eqs, strict=True):
+            st = e.stability()
+            r.update({"verdict": st.verdict, "stable": st.stable, "zeta_roots": st.zeta_roots,
+                      "n_unstable": st.n_unstable, "min_eigenvalue": st.min_eigenvalue})
     figure = None
     if args.plot:
         from snaprs.plotting import plot_shapes
@@ -121,7 +129,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
     print(f"{len(rows)} equilibria for d = {args.d:g}, theta_0 = {args.theta0:g}, "
           f"theta_l = {args.thetal:g} (m <= {args.m_max})")
     cols = ["family", "m", "p", "beta", "eta", "xi", "gamma_l", "energy", "R_x", "R_y",
-            "M_0", "M_l"]
+            "M_0", "M_l"] + (["verdict", "n_unstable"] if args.stability else [])
     print("  ".join(f"{c:>18}" for c in cols))
     for r in rows:
         print("  ".join(f"{_fmt(r[c]):>18}" for c in cols))

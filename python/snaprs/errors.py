@@ -7,7 +7,7 @@ bad input the usual way.
 
 from __future__ import annotations
 
-__all__ = ["ConvergenceError", "DomainError", "SnaprsError"]
+__all__ = ["ConvergenceError", "DomainError", "ResolutionError", "SnaprsError"]
 
 
 class SnaprsError(Exception):
@@ -23,3 +23,9 @@ class DomainError(SnaprsError, ValueError):
 
 class ConvergenceError(SnaprsError, ArithmeticError):
     """An iterative solve did not converge to the requested tolerance."""
+
+
+class ResolutionError(SnaprsError, ArithmeticError):
+    """A quantity is beyond what the discretisation resolves (for example the stability of
+    an equilibrium under a tension ``gamma l`` above the resolved range); the message names
+    the quantity and the limit."""

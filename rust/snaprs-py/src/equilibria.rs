@@ -13,7 +13,7 @@ fn shape_err(e: ShapeError) -> PyErr {
 /// One equilibrium of the strip (see `snaprs.equilibria`).
 #[pyclass(frozen, name = "Equilibrium", module = "snaprs._core")]
 pub struct PyEquilibrium {
-    shape: Shape,
+    pub(crate) shape: Shape,
 }
 
 impl PyEquilibrium {
@@ -124,6 +124,17 @@ impl PyEquilibrium {
         let r = self.shape.residual();
         (r[0], r[1])
     }
+    /// the stability of this equilibrium (det A scan + Galerkin cross-check)
+    #[pyo3(signature = (cross_check=true, samples=32, steps=None))]
+    fn stability(
+        &self,
+        py: Python<'_>,
+        cross_check: bool,
+        samples: usize,
+        steps: Option<usize>,
+    ) -> PyResult<crate::stability::PyStability> {
+        crate::stability::judge(py, self.shape, cross_check, samples, steps)
+    }
     /// rotation theta(s)
     fn theta<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         self.map_s(py, s, |sh, x| sh.theta(x))
@@ -160,7 +171,7 @@ impl PyEquilibrium {
 }
 
 /// The sampling resolution `(n_beta, n_v)` of each family's window, checked.
-fn resolution(fname: &str, res: (usize, usize)) -> PyResult<Resolution> {
+pub(crate) fn resolution(fname: &str, res: (usize, usize)) -> PyResult<Resolution> {
     const RANGE: std::ops::RangeInclusive<usize> = 4..=1024;
     if !RANGE.contains(&res.0) || !RANGE.contains(&res.1) {
         return Err(DomainError::new_err(format!(

@@ -10,6 +10,7 @@ use snaprs_elliptic::EllipticError;
 
 mod equilibria;
 mod errors;
+mod stability;
 use errors::domain_error;
 
 fn n_threads(t: Option<usize>) -> usize {
@@ -190,5 +191,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<equilibria::PyEquilibrium>()?;
     m.add_function(wrap_pyfunction!(equilibria::equilibria, m)?)?;
     m.add_function(wrap_pyfunction!(equilibria::equilibria_batch, m)?)?;
+    m.add_class::<stability::PyStability>()?;
+    m.add_function(wrap_pyfunction!(stability::stable_equilibria, m)?)?;
+    m.add_function(wrap_pyfunction!(stability::stable_equilibria_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(stability::stability_batch, m)?)?;
     Ok(())
 }

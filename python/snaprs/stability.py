@@ -1,0 +1,92 @@
+"""Stability of the equilibria (paper Sect. 3.1).
+
+An equilibrium is stable when the second variation of the energy (eqn varia2) is positive
+definite on the perturbations that keep the ends fixed (``phi(0) = phi(l) = 0`` and the
+isoperimetric constraints, eqns isoperim): equivalently when ``det A(zeta)`` of eqn solveeq2
+has no root for ``zeta`` in ``[0, 1]``. ``Equilibrium.stability()`` returns a
+:class:`Stability` with:
+
+- ``verdict``: ``"stable"`` (no root in ``[0, 1]``), ``"unstable"`` (a root in ``(0, 1)``) or
+  ``"critical"`` (a root only at ``zeta = 1``, within 1e-9; then ``variations`` holds the
+  third to sixth variations on the eigenfunction, eqn after solveeq2, and
+  ``critical_stable`` what they decide), and ``stable``;
+- ``zeta_roots`` (each refined to 1e-12), ``double_roots``, ``n_unstable`` (the number of
+  unstable modes);
+- ``min_eigenvalue`` and ``morse_index``: the independent Galerkin cross-check (the
+  constrained second variation on a sine basis; its eigenvalues are ``1 - 1/zeta``).
+
+How the roots are found: ``det A`` and its exact ``zeta``-derivative come from a Numerov
+integration of the three problems of eqn solveeq2 (the equilibrium sampled once), with the
+three solutions re-orthonormalised every 8 steps so that tension does not drown the
+determinant in cancellation. A counting function, the number of eigenvalues below
+``zeta`` from the inertia of the discretised constrained form (Sturm pivots minus the index
+of the 2 x 2 constraint matrix), says how many roots each interval of the scan holds, so
+close pairs and tangencies are isolated, not stepped over. Loads beyond
+``gamma l = 1024`` raise :class:`snaprs.ResolutionError`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from snaprs import _core
+from snaprs._core import Equilibrium, Stability
+
+__all__ = ["Stability", "stability_batch", "stable_equilibria", "stable_equilibria_batch"]
+
+
+def stable_equilibria(
+    d: float,
+    theta_0: float,
+    theta_l: float,
+    *,
+    m_max: int = 2,
+    resolution: tuple[int, int] = (24, 24),
+) -> list[Equilibrium]:
+    """The stable equilibria among :func:`snaprs.equilibria` (paper Sect. 3.1, eqn solveeq2).
+
+    Args:
+        d: distance between the ends, units of ``l``, ``0 <= d <= 1``.
+        theta_0, theta_l: end rotations (radians, unbounded).
+        m_max: largest number of inflection points (only ``m <= 2`` can be stable).
+        resolution: the enumerator's sampling, as in :func:`snaprs.equilibria`.
+
+    Raises:
+        DomainError: bad input. ResolutionError: an equilibrium under a load beyond the
+            resolved range (``gamma l > 1024``).
+    """
+    return _core.stable_equilibria(float(d), float(theta_0), float(theta_l), int(m_max),
+                                   (int(resolution[0]), int(resolution[1])))
+
+
+def stable_equilibria_batch(
+    d: ArrayLike,
+    theta_0: ArrayLike,
+    theta_l: ArrayLike,
+    *,
+    m_max: int = 2,
+    threads: int | None = None,
+    resolution: tuple[int, int] = (24, 24),
+) -> list[list[Equilibrium]]:
+    """:func:`stable_equilibria` at many end conditions (arrays broadcast against each other,
+    flattened in C order), in parallel Rust threads with the GIL released; the result does
+    not depend on ``threads``. Interruptible (Ctrl-C) between blocks of 256 points."""
+    dd, t0, tl = (
+        np.ascontiguousarray(a, dtype=np.float64).reshape(-1)
+        for a in np.broadcast_arrays(
+            np.asarray(d, dtype=np.float64),
+            np.asarray(theta_0, dtype=np.float64),
+            np.asarray(theta_l, dtype=np.float64),
+        )
+    )
+    return _core.stable_equilibria_batch(dd, t0, tl, int(m_max), threads,
+                                         (int(resolution[0]), int(resolution[1])))
+
+
+def stability_batch(
+    equilibria: list[Equilibrium], *, cross_check: bool = False, threads: int | None = None
+) -> list[Stability]:
+    """``e.stability(cross_check=...)`` for many equilibria, in parallel Rust threads with
+    the GIL released; the result does not depend on ``threads``."""
+    return _core.stability_batch(list(equilibria), bool(cross_check), threads)

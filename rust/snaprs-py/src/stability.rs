@@ -1,0 +1,246 @@
+//! `Stability`, `Equilibrium.stability()`, `stable_equilibria` and the batch forms: thin
+//! wrappers of `snaprs_stability`.
+
+use crate::equilibria::PyEquilibrium;
+use crate::errors::{DomainError, ResolutionError};
+use numpy::PyReadonlyArray1;
+use pyo3::prelude::*;
+use snaprs_elastica::{equilibria_with, Ends, Resolution, Shape};
+use snaprs_stability::{stability, GalerkinOptions, ScanOptions, Stability, StabilityError, Verdict};
+
+fn stability_err(e: StabilityError) -> PyErr {
+    match e {
+        StabilityError::Unresolved { .. } => ResolutionError::new_err(format!("stability: {e}")),
+        StabilityError::Shape(_) => {
+            pyo3::exceptions::PyArithmeticError::new_err(format!("stability: {e}"))
+        }
+    }
+}
+
+/// The verdict on one equilibrium (see `Equilibrium.stability`).
+#[pyclass(frozen, name = "Stability", module = "snaprs._core")]
+pub struct PyStability {
+    st: Stability,
+}
+
+#[pymethods]
+impl PyStability {
+    /// "stable", "unstable" or "critical"
+    #[getter]
+    fn verdict(&self) -> &'static str {
+        match self.st.verdict {
+            Verdict::Stable => "stable",
+            Verdict::Unstable => "unstable",
+            Verdict::Critical => "critical",
+        }
+    }
+    /// stable, or critical with the higher variations saying stable
+    #[getter]
+    fn stable(&self) -> bool {
+        self.st.is_stable()
+    }
+    /// roots of det A(zeta) in [0, 1], increasing (a double root once)
+    #[getter]
+    fn zeta_roots(&self) -> Vec<f64> {
+        self.st.zeta_roots.clone()
+    }
+    /// whether each root is double
+    #[getter]
+    fn double_roots(&self) -> Vec<bool> {
+        self.st.double.clone()
+    }
+    /// unstable modes (roots in (0, 1), double ones twice)
+    #[getter]
+    fn n_unstable(&self) -> usize {
+        self.st.n_unstable
+    }
+    /// smallest eigenvalue lambda = 1 - 1/zeta of the Galerkin cross-check (None if skipped)
+    #[getter]
+    fn min_eigenvalue(&self) -> Option<f64> {
+        self.st.galerkin.as_ref().map(|g| g.min_eigenvalue())
+    }
+    /// negative eigenvalues of the Galerkin cross-check (None if skipped)
+    #[getter]
+    fn morse_index(&self) -> Option<usize> {
+        self.st.galerkin.as_ref().map(|g| g.morse_index)
+    }
+    /// delta^3 V .. delta^6 V on the eigenfunction of zeta = 1 (critical only)
+    #[getter]
+    fn variations(&self) -> Option<(f64, f64, f64, f64)> {
+        self.st.variations.map(|v| (v[0], v[1], v[2], v[3]))
+    }
+    /// what the higher variations decide for a critical equilibrium (None: undecided)
+    #[getter]
+    fn critical_stable(&self) -> Option<bool> {
+        self.st.critical_stable
+    }
+    /// det A evaluations and integration steps the scan used
+    #[getter]
+    fn evaluations(&self) -> usize {
+        self.st.scan.evaluations
+    }
+    #[getter]
+    fn steps(&self) -> usize {
+        self.st.scan.steps
+    }
+    fn __repr__(&self) -> String {
+        format!(
+            "Stability({}, zeta_roots={:?}, n_unstable={})",
+            self.verdict(),
+            self.st.zeta_roots,
+            self.st.n_unstable
+        )
+    }
+}
+
+fn options(samples: usize, steps: Option<usize>) -> PyResult<ScanOptions> {
+    if !(4..=4096).contains(&samples) {
+        return Err(DomainError::new_err(format!(
+            "stability: argument samples: {samples} outside the allowed range [4, 4096]"
+        )));
+    }
+    if let Some(n) = steps {
+        if !(16..=1 << 20).contains(&n) {
+            return Err(DomainError::new_err(format!(
+                "stability: argument steps: {n} outside the allowed range [16, 1048576]"
+            )));
+        }
+    }
+    Ok(ScanOptions { samples, steps })
+}
+
+/// `Equilibrium.stability`: the det A scan, and the Galerkin cross-check if `cross_check`.
+pub(crate) fn judge(
+    py: Python<'_>,
+    shape: Shape,
+    cross_check: bool,
+    samples: usize,
+    steps: Option<usize>,
+) -> PyResult<PyStability> {
+    let opts = options(samples, steps)?;
+    let cross = cross_check.then(GalerkinOptions::default);
+    let st = py
+        .detach(|| stability(&shape, opts, cross))
+        .map_err(stability_err)?;
+    Ok(PyStability { st })
+}
+
+fn stable_of(ends: Ends, m_max: u32, res: Resolution) -> Result<Vec<Shape>, StabilityError> {
+    let mut out = Vec::new();
+    for sh in equilibria_with(ends, m_max, res) {
+        if stability(&sh, ScanOptions::default(), None)?.is_stable() {
+            out.push(sh);
+        }
+    }
+    Ok(out)
+}
+
+/// Every stable equilibrium with `m <= m_max` of `(d, theta_0, theta_l)`.
+#[pyfunction]
+#[pyo3(signature = (d, theta_0, theta_l, m_max=2, resolution=(24, 24)))]
+pub fn stable_equilibria(
+    py: Python<'_>,
+    d: f64,
+    theta_0: f64,
+    theta_l: f64,
+    m_max: u32,
+    resolution: (usize, usize),
+) -> PyResult<Vec<PyEquilibrium>> {
+    let res = crate::equilibria::resolution("stable_equilibria", resolution)?;
+    let ends = Ends::new(d, theta_0, theta_l).map_err(|e| {
+        DomainError::new_err(format!("stable_equilibria: argument {}: {e}", e.arg()))
+    })?;
+    let found = py
+        .detach(|| stable_of(ends, m_max, res))
+        .map_err(stability_err)?;
+    Ok(found.into_iter().map(|shape| PyEquilibrium { shape }).collect())
+}
+
+/// The stability of many equilibria, in parallel Rust threads with the GIL released
+/// (independent of the number of threads), in blocks with Ctrl-C checks between them.
+#[pyfunction]
+#[pyo3(signature = (equilibria, cross_check=false, threads=None))]
+pub fn stability_batch(
+    py: Python<'_>,
+    equilibria: Vec<PyRef<'_, PyEquilibrium>>,
+    cross_check: bool,
+    threads: Option<usize>,
+) -> PyResult<Vec<PyStability>> {
+    let shapes: Vec<Shape> = equilibria.iter().map(|e| e.shape).collect();
+    let t = snaprs_parallel::resolve_threads(threads);
+    let cross = cross_check.then(GalerkinOptions::default);
+    let mut out: Vec<Option<Result<Stability, StabilityError>>> = vec![None; shapes.len()];
+    for (slots, block) in out.chunks_mut(256).zip(shapes.chunks(256)) {
+        py.detach(|| {
+            snaprs_parallel::with_pool(t, || {
+                use snaprs_parallel::rayon_prelude::*;
+                slots
+                    .par_iter_mut()
+                    .zip(block.par_iter())
+                    .for_each(|(slot, sh)| {
+                        *slot = Some(stability(sh, ScanOptions::default(), cross))
+                    });
+            })
+        });
+        py.check_signals()?;
+    }
+    out.into_iter()
+        .map(|r| match r {
+            Some(Ok(st)) => Ok(PyStability { st }),
+            Some(Err(e)) => Err(stability_err(e)),
+            None => Err(pyo3::exceptions::PyRuntimeError::new_err("stability_batch: not run")),
+        })
+        .collect()
+}
+
+/// `stable_equilibria` at many end conditions (equal-length 1-D arrays), in parallel.
+#[pyfunction]
+#[pyo3(signature = (d, theta_0, theta_l, m_max=2, threads=None, resolution=(24, 24)))]
+pub fn stable_equilibria_batch(
+    py: Python<'_>,
+    d: PyReadonlyArray1<'_, f64>,
+    theta_0: PyReadonlyArray1<'_, f64>,
+    theta_l: PyReadonlyArray1<'_, f64>,
+    m_max: u32,
+    threads: Option<usize>,
+    resolution: (usize, usize),
+) -> PyResult<Vec<Vec<PyEquilibrium>>> {
+    let res = crate::equilibria::resolution("stable_equilibria_batch", resolution)?;
+    let (d, t0, tl) = (d.as_array(), theta_0.as_array(), theta_l.as_array());
+    if t0.len() != d.len() || tl.len() != d.len() {
+        return Err(pyo3::exceptions::PyValueError::new_err(
+            "stable_equilibria_batch: d, theta_0 and theta_l must have the same length",
+        ));
+    }
+    let ends = (0..d.len())
+        .map(|i| {
+            Ends::new(d[i], t0[i], tl[i]).map_err(|e| {
+                DomainError::new_err(format!(
+                    "stable_equilibria_batch: argument {} at index {i}: {e}",
+                    e.arg()
+                ))
+            })
+        })
+        .collect::<PyResult<Vec<Ends>>>()?;
+    let t = snaprs_parallel::resolve_threads(threads);
+    let mut out: Vec<Option<Result<Vec<Shape>, StabilityError>>> = vec![None; ends.len()];
+    for (slots, block) in out.chunks_mut(256).zip(ends.chunks(256)) {
+        py.detach(|| {
+            snaprs_parallel::with_pool(t, || {
+                use snaprs_parallel::rayon_prelude::*;
+                slots
+                    .par_iter_mut()
+                    .zip(block.par_iter())
+                    .for_each(|(slot, e)| *slot = Some(stable_of(*e, m_max, res)));
+            })
+        });
+        py.check_signals()?;
+    }
+    out.into_iter()
+        .map(|r| match r {
+            Some(Ok(v)) => Ok(v.into_iter().map(|shape| PyEquilibrium { shape }).collect()),
+            Some(Err(e)) => Err(stability_err(e)),
+            None => Err(pyo3::exceptions::PyRuntimeError::new_err("not run")),
+        })
+        .collect()
+}
