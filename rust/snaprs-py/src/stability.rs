@@ -6,7 +6,9 @@ use crate::errors::{DomainError, ResolutionError};
 use numpy::PyReadonlyArray1;
 use pyo3::prelude::*;
 use snaprs_elastica::{equilibria_with, Ends, Resolution, Shape};
-use snaprs_stability::{stability, GalerkinOptions, ScanOptions, Stability, StabilityError, Verdict};
+use snaprs_stability::{
+    stability, GalerkinOptions, ScanOptions, Stability, StabilityError, Verdict,
+};
 
 fn stability_err(e: StabilityError) -> PyErr {
     match e {
@@ -153,7 +155,10 @@ pub fn stable_equilibria(
     let found = py
         .detach(|| stable_of(ends, m_max, res))
         .map_err(stability_err)?;
-    Ok(found.into_iter().map(|shape| PyEquilibrium { shape }).collect())
+    Ok(found
+        .into_iter()
+        .map(|shape| PyEquilibrium { shape })
+        .collect())
 }
 
 /// The stability of many equilibria, in parallel Rust threads with the GIL released
@@ -188,7 +193,9 @@ pub fn stability_batch(
         .map(|r| match r {
             Some(Ok(st)) => Ok(PyStability { st }),
             Some(Err(e)) => Err(stability_err(e)),
-            None => Err(pyo3::exceptions::PyRuntimeError::new_err("stability_batch: not run")),
+            None => Err(pyo3::exceptions::PyRuntimeError::new_err(
+                "stability_batch: not run",
+            )),
         })
         .collect()
 }
