@@ -13,3 +13,9 @@ def test_bench_equilibria_smoke() -> None:
     assert [row["resolution"] for row in r["sweep"]] == [8, 12, 16, 24, 32]
     for row in r["sweep"]:
         assert math.isfinite(row["us_per_point"]) and row["missed_vs_2x"] >= 0
+
+
+def test_bench_stability_smoke() -> None:
+    r = bench.bench_stability(n_points=3)
+    assert r["equilibria"] > 0 and len(r["grid"]) == 16
+    assert r["default_misclassified"] >= 0 and r["galerkin_us_per_equilibrium"] > 0

@@ -29,7 +29,7 @@ from numpy.typing import NDArray
 
 from snaprs import special as sp
 
-__all__ = ["bench_equilibria", "bench_import", "bench_special", "main"]
+__all__ = ["bench_equilibria", "bench_import", "bench_special", "bench_stability", "main"]
 
 Arr = NDArray[np.float64]
 
@@ -257,6 +257,61 @@ def bench_equilibria(n_single: int = 200, n_batch: int = 10_000, threads: int = 
     }
 
 
+def bench_stability(n_points: int = 150, seed: int = 20261215) -> dict[str, Any]:
+    """What accuracy costs in time for the stability verdict: on the equilibria (``m <= 3``,
+    ``gamma l <= 200``) of ``n_points`` random end conditions, for integration steps per
+    unit load (``steps = max(128, c gamma l)``) and zeta samples, the verdicts that differ
+    from a converged reference (``c = 96``, 128 samples; the set holds its share of
+    near-critical equilibria, counted separately) and the microseconds per equilibrium on
+    one thread; and the det-scan and Galerkin timings side by side."""
+    import snaprs
+
+    rng = np.random.default_rng(seed)
+    d = rng.uniform(0.02, 0.95, n_points)
+    ta = rng.uniform(-np.pi, np.pi, n_points)
+    ts = rng.uniform(-np.pi, np.pi, n_points)
+    eqs = [e for row in snaprs.equilibria_batch(d, ta - ts, ta + ts, m_max=3) for e in row
+           if e.gamma_l <= 200]
+
+    def run(c: float | None, samples: int) -> tuple[float, list[tuple[str, int]]]:
+        out = []
+        t = time.perf_counter()
+        for e in eqs:
+            steps = None if c is None else max(128, int(math.ceil(c * e.gamma_l)))
+            s = e.stability(cross_check=False, samples=samples, steps=steps)
+            out.append((s.verdict, s.n_unstable))
+        return (time.perf_counter() - t) / len(eqs) * 1e6, out
+
+    _, ref = run(96.0, 128)
+    near = set()
+    for i, e in enumerate(eqs):
+        s = e.stability(cross_check=False, samples=128, steps=max(128, int(96 * e.gamma_l)))
+        if any(abs(z - 1) < 1e-3 for z in s.zeta_roots):
+            near.add(i)
+    grid = []
+    for c in (8.0, 12.0, 24.0, 48.0):
+        for samples in (8, 16, 32, 64):
+            us, got = run(c, samples)
+            wrong = [i for i, (g, r) in enumerate(zip(got, ref, strict=True)) if g != r]
+            grid.append({"steps_per_gamma_l": c, "samples": samples, "us_per_equilibrium": us,
+                         "misclassified": len(wrong),
+                         "misclassified_near_critical": sum(i in near for i in wrong)})
+    us_default, got = run(None, 32)
+    default_wrong = sum(g != r for g, r in zip(got, ref, strict=True))
+    t = time.perf_counter()
+    for e in eqs:
+        e.stability(cross_check=True)
+    both = (time.perf_counter() - t) / len(eqs) * 1e6
+    return {
+        "equilibria": len(eqs),
+        "near_critical": len(near),
+        "default_us_per_equilibrium": us_default,
+        "default_misclassified": default_wrong,
+        "galerkin_us_per_equilibrium": both - us_default,
+        "grid": grid,
+    }
+
+
 def _machine() -> str:
     cpu = platform.processor() or platform.machine()
     try:
@@ -295,7 +350,7 @@ def _print_special(rows: list[dict[str, Any]], threads: int) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m snaprs.bench", description=__doc__.split("\n")[0])
-    p.add_argument("what", choices=["special", "import", "equilibria"])
+    p.add_argument("what", choices=["special", "import", "equilibria", "stability"])
     p.add_argument("--n", type=int, default=1_000_000, help="points per function")
     p.add_argument("--ref", type=int, default=1000, help="points checked against mpmath")
     p.add_argument("--threads", type=int, default=1)
@@ -321,6 +376,22 @@ def main(argv: list[str] | None = None) -> int:
             for r in eq["sweep"]:
                 print(f"{r['resolution']:>10} {r['us_per_point']:>10.0f} {r['found']:>7} "
                       f"{r['missed_vs_2x']:>13}")
+    elif a.what == "stability":
+        r = bench_stability()
+        if a.json:
+            print(json.dumps({"machine": _machine(), **r}))
+        else:
+            print(f"stability verdicts on {r['equilibria']} equilibria "
+                  f"({r['near_critical']} near critical); {_machine()}")
+            print(f"default (24 steps per gamma l, 32 samples): "
+                  f"{r['default_us_per_equilibrium']:.0f} us, "
+                  f"{r['default_misclassified']} misclassified; Galerkin cross-check "
+                  f"{r['galerkin_us_per_equilibrium']:.0f} us")
+            print(f"{'steps/gl':>9} {'samples':>8} {'us/eq':>8} {'wrong':>6} {'near':>5}")
+            for g in r["grid"]:
+                print(f"{g['steps_per_gamma_l']:>9.0f} {g['samples']:>8} "
+                      f"{g['us_per_equilibrium']:>8.0f} {g['misclassified']:>6} "
+                      f"{g['misclassified_near_critical']:>5}")
     else:
         res = bench_import()
         if a.json:

@@ -76,6 +76,12 @@ impl PyStability {
     fn critical_stable(&self) -> Option<bool> {
         self.st.critical_stable
     }
+    /// distance from zeta = 1 within which a root counts as at 1 (1e-9, or three estimated
+    /// discretisation errors of a root next to 1)
+    #[getter]
+    fn zeta_one_tolerance(&self) -> f64 {
+        self.st.one_tol
+    }
     /// det A evaluations and integration steps the scan used
     #[getter]
     fn evaluations(&self) -> usize {

@@ -4,6 +4,12 @@
 //! (`delta^k V = (-1)^((k+1)/2) gamma^2 B int phi^k sin(theta - beta)` for odd `k`,
 //! `(-1)^(k/2) gamma^2 B int phi^k cos(theta - beta)` for even `k`): a non-null odd
 //! variation means unstable, the first non-null even one decides by its sign.
+//!
+//! "Only at 1" is judged against the accuracy of the root: a root within [`NEAR_ONE`] of 1
+//! has its discretisation error estimated by a second scan on twice the steps, and counts
+//! as at 1 within three such errors (at least [`ZETA_ONE_TOL`]). Shapes under tension with
+//! a loop between straight parts have a mode whose `zeta` is exponentially close to 1
+//! (sliding the loop along the strip costs almost nothing): these come out critical.
 
 use crate::detscan::{integrate, scan_profile, DetScan, ScanOptions};
 use crate::galerkin::{galerkin, Galerkin, GalerkinOptions};
@@ -12,6 +18,22 @@ use snaprs_elastica::Shape;
 
 /// A root of `det A` within this of `zeta = 1` is "at 1" (critical).
 pub const ZETA_ONE_TOL: f64 = 1e-9;
+/// Roots closer than this to `zeta = 1` have their discretisation error estimated.
+pub const NEAR_ONE: f64 = 1e-3;
+
+/// The root of `det A` nearest to 1: among the roots found, and the Newton estimate from
+/// `zeta = 1` (a root just above 1).
+fn nearest_one(scan: &DetScan) -> Option<f64> {
+    let (f1, d1) = scan.at_one;
+    let above = (d1 != 0.0).then(|| 1.0 - f1 / d1);
+    scan.roots
+        .iter()
+        .map(|r| r.zeta)
+        .chain(above)
+        .filter(|z| z.is_finite())
+        .min_by(|a, b| (a - 1.0).abs().total_cmp(&(b - 1.0).abs()))
+}
+
 /// A higher variation below this (relative to `gamma^2 int |phi|^k`, with `max |phi| = 1`)
 /// counts as null.
 pub const VARIATION_TOL: f64 = 1e-8;
@@ -38,7 +60,10 @@ pub struct Stability {
     /// `zeta = 1` (normalised to `max |phi| = 1`), and what they decide (`None`: all null)
     pub variations: Option<[f64; 4]>,
     pub critical_stable: Option<bool>,
-    /// the scan's bookkeeping
+    /// distance from `zeta = 1` within which a root counts as at 1: `ZETA_ONE_TOL`, or
+    /// three estimated discretisation errors of a root next to 1
+    pub one_tol: f64,
+    /// the scan's bookkeeping (the finer one where a root lies next to 1)
     pub scan: DetScan,
     /// the Galerkin cross-check, if asked for
     pub galerkin: Option<Galerkin>,
@@ -61,15 +86,28 @@ pub fn stability(
     opts: ScanOptions,
     cross: Option<GalerkinOptions>,
 ) -> Result<Stability, StabilityError> {
-    let p = Profile::new(shape, opts.steps)?;
-    let scan = scan_profile(&p, opts);
+    let mut p = Profile::new(shape, opts.steps)?;
+    let mut scan = scan_profile(&p, opts);
+    // a root next to zeta = 1 decides by its side of 1: there the scan is repeated on
+    // twice the steps, the root's discretisation error estimated (Numerov, error ~h^4:
+    // 16/15 of the change), and a root within three such errors of 1 counts as at 1
+    let mut one_tol = ZETA_ONE_TOL;
+    if let Some(z1) = nearest_one(&scan).filter(|z| (z - 1.0).abs() < NEAR_ONE) {
+        let fine_p = Profile::new(shape, Some(2 * p.n))?;
+        let fine = scan_profile(&fine_p, opts);
+        if let Some(z2) = nearest_one(&fine) {
+            one_tol = one_tol.max(3.0 * 16.0 / 15.0 * (z2 - z1).abs());
+        }
+        p = fine_p;
+        scan = fine;
+    }
     let (f1, d1) = scan.at_one;
     let mut zeta_roots = Vec::new();
     let mut double = Vec::new();
     let mut n_unstable = 0;
     let mut at_one = false;
     for r in &scan.roots {
-        if r.zeta >= 1.0 - ZETA_ONE_TOL {
+        if r.zeta >= 1.0 - one_tol {
             at_one = true;
         } else if r.zeta > 0.0 {
             n_unstable += if r.double { 2 } else { 1 };
@@ -78,7 +116,7 @@ pub fn stability(
         double.push(r.double);
     }
     // a root just above 1 (outside the scan) within the tolerance
-    if !at_one && d1 != 0.0 && (f1 / d1).abs() <= ZETA_ONE_TOL {
+    if !at_one && d1 != 0.0 && (f1 / d1).abs() <= one_tol {
         at_one = true;
         zeta_roots.push(1.0 - f1 / d1);
         double.push(false);
@@ -104,6 +142,7 @@ pub fn stability(
         n_unstable,
         variations,
         critical_stable,
+        one_tol,
         scan,
         galerkin,
     })
