@@ -277,7 +277,7 @@ def bench_stability(n_points: int = 150, seed: int = 20261215) -> dict[str, Any]
         out = []
         t = time.perf_counter()
         for e in eqs:
-            steps = None if c is None else max(128, int(math.ceil(c * e.gamma_l)))
+            steps = None if c is None else max(128, math.ceil(c * e.gamma_l))
             s = e.stability(cross_check=False, samples=samples, steps=steps)
             out.append((s.verdict, s.n_unstable))
         return (time.perf_counter() - t) / len(eqs) * 1e6, out
@@ -288,16 +288,30 @@ def bench_stability(n_points: int = 150, seed: int = 20261215) -> dict[str, Any]
         s = e.stability(cross_check=False, samples=128, steps=max(128, int(96 * e.gamma_l)))
         if any(abs(z - 1) < 1e-3 for z in s.zeta_roots):
             near.add(i)
+    def wrong(got: list[tuple[str, int]]) -> tuple[list[int], int]:
+        # a misclassification: stable where the reference says unstable or the reverse, or
+        # another number of unstable modes; "critical" (a root at 1 within the estimated
+        # accuracy) is counted apart, as undecided
+        bad, undecided = [], 0
+        for i, ((g, gn), (r, rn)) in enumerate(zip(got, ref, strict=True)):
+            if "critical" in (g, r):
+                undecided += g != r
+            elif g != r or gn != rn:
+                bad.append(i)
+        return bad, undecided
+
     grid = []
     for c in (8.0, 12.0, 24.0, 48.0):
         for samples in (8, 16, 32, 64):
             us, got = run(c, samples)
-            wrong = [i for i, (g, r) in enumerate(zip(got, ref, strict=True)) if g != r]
+            bad, undecided = wrong(got)
             grid.append({"steps_per_gamma_l": c, "samples": samples, "us_per_equilibrium": us,
-                         "misclassified": len(wrong),
-                         "misclassified_near_critical": sum(i in near for i in wrong)})
+                         "misclassified": len(bad),
+                         "misclassified_near_critical": sum(i in near for i in bad),
+                         "critical_vs_decided": undecided})
     us_default, got = run(None, 32)
-    default_wrong = sum(g != r for g, r in zip(got, ref, strict=True))
+    default_bad, default_undecided = wrong(got)
+    default_wrong = len(default_bad)
     t = time.perf_counter()
     for e in eqs:
         e.stability(cross_check=True)
@@ -307,6 +321,7 @@ def bench_stability(n_points: int = 150, seed: int = 20261215) -> dict[str, Any]
         "near_critical": len(near),
         "default_us_per_equilibrium": us_default,
         "default_misclassified": default_wrong,
+        "default_critical_vs_decided": default_undecided,
         "galerkin_us_per_equilibrium": both - us_default,
         "grid": grid,
     }
@@ -385,13 +400,15 @@ def main(argv: list[str] | None = None) -> int:
                   f"({r['near_critical']} near critical); {_machine()}")
             print(f"default (24 steps per gamma l, 32 samples): "
                   f"{r['default_us_per_equilibrium']:.0f} us, "
-                  f"{r['default_misclassified']} misclassified; Galerkin cross-check "
-                  f"{r['galerkin_us_per_equilibrium']:.0f} us")
-            print(f"{'steps/gl':>9} {'samples':>8} {'us/eq':>8} {'wrong':>6} {'near':>5}")
+                  f"{r['default_misclassified']} misclassified, "
+                  f"{r['default_critical_vs_decided']} critical vs decided; Galerkin "
+                  f"cross-check {r['galerkin_us_per_equilibrium']:.0f} us")
+            print(f"{'steps/gl':>9} {'samples':>8} {'us/eq':>8} {'wrong':>6} {'near':>5} "
+                  f"{'crit/dec':>9}")
             for g in r["grid"]:
                 print(f"{g['steps_per_gamma_l']:>9.0f} {g['samples']:>8} "
                       f"{g['us_per_equilibrium']:>8.0f} {g['misclassified']:>6} "
-                      f"{g['misclassified_near_critical']:>5}")
+                      f"{g['misclassified_near_critical']:>5} {g['critical_vs_decided']:>9}")
     else:
         res = bench_import()
         if a.json:
