@@ -128,3 +128,17 @@ def test_bad_arguments_and_unresolved_loads() -> None:
     assert loops
     with pytest.raises(ResolutionError, match="gamma l"):
         loops[0].stability()
+
+
+def test_next_to_a_fold_verdicts_are_finite_and_deterministic() -> None:
+    # d = 0.5, theta_A = 0.1: two m = 2, p = 0 equilibria merge at theta_S ~ 1.2903467054468
+    # (found by bisection on their count); there the fold mode has zeta within ~1e-5 of 1
+    d, ta, ts = 0.5, 0.1, 1.2903467054468234
+    pair = [e for e in snaprs.equilibria_AS(d, ta, ts) if (e.m, e.p) == (2, 0)]
+    assert len(pair) == 2
+    assert abs(pair[0].beta - pair[1].beta) < 1e-5
+    for e in pair:
+        a, b = e.stability(), e.stability()
+        assert (a.verdict, a.zeta_roots) == (b.verdict, b.zeta_roots)
+        assert a.zeta_roots and all(abs(z - 1) < 1e-3 for z in a.zeta_roots)
+        assert a.min_eigenvalue is not None and abs(a.min_eigenvalue) < 1e-4
