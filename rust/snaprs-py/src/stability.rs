@@ -76,6 +76,11 @@ impl PyStability {
     fn critical_stable(&self) -> Option<bool> {
         self.st.critical_stable
     }
+    /// a root next to 1 whose side neither discretisation resolves (verdict critical)
+    #[getter]
+    fn ambiguous(&self) -> bool {
+        self.st.ambiguous
+    }
     /// distance from zeta = 1 within which a root counts as at 1 (1e-9, or three estimated
     /// discretisation errors of a root next to 1)
     #[getter]

@@ -329,6 +329,8 @@ pub struct DetScan {
     pub roots: Vec<Root>,
     /// `det A(1)` and its derivative
     pub at_one: (f64, f64),
+    /// `det A(0)` (its sign against that at 1 gives the parity of the roots in between)
+    pub at_zero: f64,
     /// the largest `|det A|` sampled (the scale of "near zero")
     pub scale: f64,
     /// determinant evaluations spent
@@ -438,6 +440,7 @@ pub fn scan_profile(p: &Profile, opts: ScanOptions) -> DetScan {
     DetScan {
         roots,
         at_one: vals[m],
+        at_zero: vals[0].0,
         scale,
         evaluations: ev.count,
         steps: p.n,

@@ -6,8 +6,9 @@
 //! variation means unstable, the first non-null even one decides by its sign.
 //!
 //! "Only at 1" is judged against the accuracy of the root: a root within [`NEAR_ONE`] of 1
-//! has its discretisation error estimated by a second scan on twice the steps, and counts
-//! as at 1 within three such errors (at least [`ZETA_ONE_TOL`]). Shapes under tension with
+//! is found again by a second scan on twice the steps, judged by its Richardson value
+//! (Numerov's error is `~h^4`), and counts as at 1 within three estimated errors of that
+//! (at least [`ZETA_ONE_TOL`]). Shapes under tension with
 //! a loop between straight parts have a mode whose `zeta` is exponentially close to 1
 //! (sliding the loop along the strip costs almost nothing): these come out critical.
 
@@ -21,17 +22,20 @@ pub const ZETA_ONE_TOL: f64 = 1e-9;
 /// Roots closer than this to `zeta = 1` have their discretisation error estimated.
 pub const NEAR_ONE: f64 = 1e-3;
 
-/// The root of `det A` nearest to 1: among the roots found, and the Newton estimate from
-/// `zeta = 1` (a root just above 1).
-fn nearest_one(scan: &DetScan) -> Option<f64> {
+/// The root of `det A` nearest to `target`: among the roots found, and the Newton
+/// estimate from `zeta = 1` (a root just above 1, outside the scan) when no root lies
+/// next to 1.
+fn nearest_one(scan: &DetScan, target: f64) -> Option<f64> {
     let (f1, d1) = scan.at_one;
-    let above = (d1 != 0.0).then(|| 1.0 - f1 / d1);
+    let above = (d1 != 0.0)
+        .then(|| 1.0 - f1 / d1)
+        .filter(|z| *z >= 1.0 && scan.roots.iter().all(|r| r.zeta < 1.0 - NEAR_ONE));
     scan.roots
         .iter()
         .map(|r| r.zeta)
         .chain(above)
         .filter(|z| z.is_finite())
-        .min_by(|a, b| (a - 1.0).abs().total_cmp(&(b - 1.0).abs()))
+        .min_by(|a, b| (a - target).abs().total_cmp(&(b - target).abs()))
 }
 
 /// A higher variation below this (relative to `gamma^2 int |phi|^k`, with `max |phi| = 1`)
@@ -60,6 +64,9 @@ pub struct Stability {
     /// `zeta = 1` (normalised to `max |phi| = 1`), and what they decide (`None`: all null)
     pub variations: Option<[f64; 4]>,
     pub critical_stable: Option<bool>,
+    /// the count of roots below 1 and the sign of `det A` disagree: a root next to 1 whose
+    /// side is not resolved (the verdict is then critical, undecided)
+    pub ambiguous: bool,
     /// distance from `zeta = 1` within which a root counts as at 1: `ZETA_ONE_TOL`, or
     /// three estimated discretisation errors of a root next to 1
     pub one_tol: f64,
@@ -92,11 +99,17 @@ pub fn stability(
     // twice the steps, the root's discretisation error estimated (Numerov, error ~h^4:
     // 16/15 of the change), and a root within three such errors of 1 counts as at 1
     let mut one_tol = ZETA_ONE_TOL;
-    if let Some(z1) = nearest_one(&scan).filter(|z| (z - 1.0).abs() < NEAR_ONE) {
+    let mut extrapolated: Option<(f64, f64)> = None;
+    if let Some(z1) = nearest_one(&scan, 1.0).filter(|z| (z - 1.0).abs() < NEAR_ONE) {
         let fine_p = Profile::new(shape, Some(2 * p.n))?;
         let fine = scan_profile(&fine_p, opts);
-        if let Some(z2) = nearest_one(&fine) {
-            one_tol = one_tol.max(3.0 * 16.0 / 15.0 * (z2 - z1).abs());
+        // the same root on the finer grid: the one nearest to z1
+        if let Some(z2) = nearest_one(&fine, z1) {
+            // Numerov's error ~h^4: z2 is off by ~(z2 - z1)/15; Richardson's value and
+            // three such errors
+            let err = (z2 - z1).abs() / 15.0;
+            one_tol = one_tol.max(3.0 * err);
+            extrapolated = Some((z2, z2 + (z2 - z1) / 15.0));
         }
         p = fine_p;
         scan = fine;
@@ -107,9 +120,14 @@ pub fn stability(
     let mut n_unstable = 0;
     let mut at_one = false;
     for r in &scan.roots {
-        if r.zeta >= 1.0 - one_tol {
+        // the root the error was estimated for is judged by its extrapolated value
+        let z = match extrapolated {
+            Some((z2, zx)) if r.zeta == z2 => zx,
+            _ => r.zeta,
+        };
+        if z >= 1.0 - one_tol {
             at_one = true;
-        } else if r.zeta > 0.0 {
+        } else if z > 0.0 {
             n_unstable += if r.double { 2 } else { 1 };
         }
         zeta_roots.push(r.zeta);
@@ -121,14 +139,27 @@ pub fn stability(
         zeta_roots.push(1.0 - f1 / d1);
         double.push(false);
     }
-    let verdict = if n_unstable > 0 {
+    // the roots in [0, 1) against the sign change of det A between 0 and 1 (the
+    // orthonormalised determinant keeps the sign): a disagreement means a root next to 1
+    // whose side neither discretisation resolves (the count is second order, det A fourth)
+    let below: usize = scan
+        .roots
+        .iter()
+        .filter(|r| r.zeta < 1.0)
+        .map(|r| if r.double { 2 } else { 1 })
+        .sum();
+    let parity = usize::from(scan.at_zero.signum() != scan.at_one.0.signum());
+    let ambiguous = scan.at_one.0 != 0.0 && below % 2 != parity;
+    let verdict = if ambiguous {
+        Verdict::Critical
+    } else if n_unstable > 0 {
         Verdict::Unstable
     } else if at_one {
         Verdict::Critical
     } else {
         Verdict::Stable
     };
-    let (variations, critical_stable) = if verdict == Verdict::Critical {
+    let (variations, critical_stable) = if verdict == Verdict::Critical && !ambiguous {
         let v = higher_variations(&p);
         (Some(v), decide(&v, &p))
     } else {
@@ -142,6 +173,7 @@ pub fn stability(
         n_unstable,
         variations,
         critical_stable,
+        ambiguous,
         one_tol,
         scan,
         galerkin,
