@@ -331,7 +331,7 @@ pub struct DetScan {
     pub at_one: (f64, f64),
     /// `det A(0)` (its sign against that at 1 gives the parity of the roots in between)
     pub at_zero: f64,
-    /// the largest `|det A|` sampled (the scale of "near zero")
+    /// the largest `|det A|` evaluated
     pub scale: f64,
     /// determinant evaluations spent
     pub evaluations: usize,
@@ -410,37 +410,48 @@ pub fn scan_profile(p: &Profile, opts: ScanOptions) -> DetScan {
     let zs = zeta_grid(opts.samples);
     let m = zs.len() - 1;
     let mut ev = Evaluator { p, count: 0 };
-    let vals: Vec<(f64, f64)> = zs.iter().map(|&z| ev.at(z)).collect();
-    let scale = vals.iter().map(|v| v.0.abs()).fold(0.0, f64::max);
-    let counts: Vec<Option<usize>> = zs
-        .iter()
-        .map(|&z| if z == 0.0 { Some(0) } else { count_at(p, z) })
-        .collect();
+    // the counting function, evaluated by halving the sample range where it changes
+    // (O(N) each: one evaluation at 1 settles a stable equilibrium); det A only where it
+    // is needed: at 0 and 1 (the parity check of the verdict) and at the ends of the
+    // sample intervals that hold roots
+    let mut counts: Vec<Option<Option<usize>>> = vec![None; m + 1];
+    counts[0] = Some(Some(0));
+    let mut count =
+        |k: usize| -> Option<usize> { *counts[k].get_or_insert_with(|| count_at(p, zs[k])) };
+    let mut vals: Vec<Option<(f64, f64)>> = vec![None; m + 1];
+    let mut det = |k: usize, ev: &mut Evaluator<'_>| -> (f64, f64) {
+        *vals[k].get_or_insert_with(|| ev.at(zs[k]))
+    };
+    let at_zero = det(0, &mut ev).0;
+    let at_one = det(m, &mut ev);
     let mut roots: Vec<Root> = Vec::new();
-    for k in 0..m {
-        let (a, b) = (zs[k], zs[k + 1]);
-        match (counts[k], counts[k + 1]) {
-            // the counting function says how many roots [a, b) holds: isolate each
-            (Some(ca), Some(cb)) => {
-                if cb > ca {
-                    isolate(
-                        p,
-                        &mut ev,
-                        (a, vals[k].0, ca),
-                        (b, vals[k + 1].0, cb),
-                        &mut roots,
-                    );
-                }
+    // sample ranges [i, j] still to examine
+    let mut stack = vec![(0usize, m)];
+    while let Some((i, j)) = stack.pop() {
+        match (count(i), count(j)) {
+            (Some(ci), Some(cj)) if cj <= ci => {} // no root in [zs[i], zs[j])
+            (Some(ci), Some(cj)) if j == i + 1 => {
+                let (fa, fb) = (det(i, &mut ev).0, det(j, &mut ev).0);
+                isolate(p, &mut ev, (zs[i], fa, ci), (zs[j], fb, cj), &mut roots);
             }
             // a sample where the discrete form is singular: the determinant alone
-            _ => det_interval(&mut ev, (a, vals[k]), (b, vals[k + 1]), &mut roots),
+            (None, _) | (_, None) if j == i + 1 => {
+                let (va, vb) = (det(i, &mut ev), det(j, &mut ev));
+                det_interval(&mut ev, (zs[i], va), (zs[j], vb), &mut roots)
+            }
+            _ => {
+                let mid = (i + j) / 2;
+                stack.push((mid, j));
+                stack.push((i, mid));
+            }
         }
     }
     roots.sort_by(|x, y| x.zeta.total_cmp(&y.zeta));
+    let scale = vals.iter().flatten().map(|v| v.0.abs()).fold(0.0, f64::max);
     DetScan {
         roots,
-        at_one: vals[m],
-        at_zero: vals[0].0,
+        at_one,
+        at_zero,
         scale,
         evaluations: ev.count,
         steps: p.n,
