@@ -566,6 +566,24 @@ impl Shape {
         })
     }
 
+    /// `(sin, cos)` of `psi(s) = theta(s) - beta` from the Jacobi functions alone, without
+    /// forming `theta`: inflectional `psi/2 = asin(eta sn)` with `cos(psi/2) = dn`, so
+    /// `sin psi = 2 eta sn dn`, `cos psi = 1 - 2 eta^2 sn^2`; non-inflectional
+    /// `psi = 2 am`, so `sin psi = 2 sn cn`, `cos psi = cn^2 - sn^2`.
+    pub fn psi_sin_cos(&self, s: f64) -> (f64, f64) {
+        if self.len == 0.0 {
+            return (0.0, 1.0);
+        }
+        let (j, _) = self.point(s, false);
+        match self.family {
+            Family::NonInflectional => (2.0 * j.sn * j.cn, (j.cn - j.sn) * (j.cn + j.sn)),
+            Family::Inflectional { .. } => {
+                let ks = self.k * j.sn;
+                (2.0 * ks * j.dn, (-2.0 * ks).mul_add(ks, 1.0))
+            }
+        }
+    }
+
     /// Curvature `theta'(s)` (units of `1/l`).
     pub fn curvature(&self, s: f64) -> Result<f64, ShapeError> {
         let (j, _) = self.point(s, false);

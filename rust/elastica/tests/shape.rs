@@ -291,3 +291,18 @@ fn hard_cases_give_finite_distinct_equilibria() {
         }
     }
 }
+
+#[test]
+fn psi_sin_cos_is_the_rotation_relative_to_the_force() {
+    for sh in random_shapes(200) {
+        for s in [0.0, 0.17, 0.5, 0.83, 1.0] {
+            let psi = sh.theta(s).unwrap() - sh.beta;
+            let (sp, cp) = sh.psi_sin_cos(s);
+            assert!(
+                (sp - psi.sin()).abs() < 1e-12 && (cp - psi.cos()).abs() < 1e-12,
+                "{:?} s={s}: ({sp}, {cp}) vs {psi}",
+                sh.family
+            );
+        }
+    }
+}

@@ -94,11 +94,13 @@ impl Profile {
             cos_tb: Vec::with_capacity(n + 1),
             kappa0: shape.curvature(0.0)?,
         };
+        let (sb0, cb0) = beta.sin_cos();
         for i in 0..=n {
             let s = if i == n { 1.0 } else { i as f64 * h };
-            let th = shape.theta(s)?;
-            let (st, ct) = th.sin_cos();
-            let (sb, cb) = (th - beta).sin_cos();
+            // psi = theta - beta from sn, cn, dn (no atan2, no sin/cos of theta)
+            let (sb, cb) = shape.psi_sin_cos(s);
+            let st = sb0.mul_add(cb, cb0 * sb);
+            let ct = cb0.mul_add(cb, -sb0 * sb);
             p.w.push(p.gamma2 * cb);
             p.sin_t.push(st);
             p.cos_t.push(ct);
