@@ -310,6 +310,12 @@ def bench_stability(n_points: int = 150, seed: int = 20261215) -> dict[str, Any]
                          "misclassified_near_critical": sum(i in near for i in bad),
                          "critical_vs_decided": undecided})
     us_default, got = run(None, 32)
+    each = []
+    for e in eqs:
+        t = time.perf_counter()
+        e.stability(cross_check=False)
+        each.append((time.perf_counter() - t) * 1e6)
+    stable_each = [u for u, (v, _) in zip(each, got, strict=True) if v == "stable"]
     default_bad, default_undecided = wrong(got)
     default_wrong = len(default_bad)
     t = time.perf_counter()
@@ -320,6 +326,8 @@ def bench_stability(n_points: int = 150, seed: int = 20261215) -> dict[str, Any]
         "equilibria": len(eqs),
         "near_critical": len(near),
         "default_us_per_equilibrium": us_default,
+        "default_median_us": statistics.median(each),
+        "default_median_us_stable": statistics.median(stable_each) if stable_each else 0.0,
         "default_misclassified": default_wrong,
         "default_critical_vs_decided": default_undecided,
         "galerkin_us_per_equilibrium": both - us_default,
@@ -399,7 +407,9 @@ def main(argv: list[str] | None = None) -> int:
             print(f"stability verdicts on {r['equilibria']} equilibria "
                   f"({r['near_critical']} near critical); {_machine()}")
             print(f"default (24 steps per gamma l, 32 samples): "
-                  f"{r['default_us_per_equilibrium']:.0f} us, "
+                  f"{r['default_us_per_equilibrium']:.0f} us mean, "
+                  f"{r['default_median_us']:.0f} us median "
+                  f"({r['default_median_us_stable']:.0f} us for the stable ones), "
                   f"{r['default_misclassified']} misclassified, "
                   f"{r['default_critical_vs_decided']} critical vs decided; Galerkin "
                   f"cross-check {r['galerkin_us_per_equilibrium']:.0f} us")
