@@ -137,13 +137,14 @@ def test_next_to_a_fold_verdicts_are_finite_and_deterministic() -> None:
     pair = [e for e in snaprs.equilibria_AS(d, ta, ts) if (e.m, e.p) == (2, 0)]
     assert len(pair) == 2
     assert abs(pair[0].beta - pair[1].beta) < 1e-5
-    verdicts = []
     for e in pair:
         a, b = e.stability(), e.stability()
         assert (a.verdict, a.zeta_roots) == (b.verdict, b.zeta_roots)
-        verdicts.append(a.verdict)
-        assert a.zeta_roots and all(abs(z - 1) < 1e-3 for z in a.zeta_roots)
+        assert all(abs(z - 1) < 1e-3 for z in a.zeta_roots)
         assert a.min_eigenvalue is not None and abs(a.min_eigenvalue) < 1e-4
-    # the branch that ends here is stable up to it (converged with 8x the steps): never
-    # both judged unstable; the unresolved one says so
-    assert verdicts.count("unstable") <= 1, verdicts
+        # the default agrees with eight times the steps (the fold mode's side of zeta = 1
+        # is decided by det A, fourth order, not by the second-order count)
+        fine = e.stability(cross_check=False, steps=8 * a.steps)
+        assert fine.verdict == a.verdict, (a, fine)
+    # the branch that ends at the fold is stable up to it, its partner unstable
+    assert sorted(e.stability().verdict for e in pair) == ["stable", "unstable"]

@@ -465,6 +465,13 @@ fn count_at(p: &Profile, zeta: f64) -> Option<usize> {
         .or_else(|| count_below(p, zeta * (1.0 + 1e-10)))
 }
 
+/// A bound on how far the counting function's second-order discretisation moves an
+/// eigenvalue near `zeta = 1`: `3 (h gamma)^2 / 12` relative.
+fn count_error(p: &Profile) -> f64 {
+    let hg2 = p.h * p.h * p.gamma2;
+    (0.25 * hg2).clamp(1e-9, 0.05)
+}
+
 /// Width below which an interval holding several roots reports them as one multiple root.
 const ISOLATE_TOL: f64 = 1e-12;
 
@@ -515,7 +522,18 @@ fn isolate(
             });
             return;
         }
-        // no sign change of det A across the count's interval: bisect the count
+        // no sign change of det A across the count's interval. At the top of the scan
+        // (b = 1) the count's root may sit below 1 where det A's, the accurate one (fourth
+        // order against second), is just above: det A decides, looking up to the count's
+        // error beyond 1, and a root it puts above 1 is no root of [0, 1]
+        if b == 1.0 {
+            let reach = count_error(p);
+            let (fc, _) = ev.at(1.0 + reach);
+            if fc != 0.0 && fc.signum() != fb.signum() {
+                return;
+            }
+        }
+        // otherwise bisect the count
         let (mut lo, mut hi) = (a, b);
         while hi - lo > ISOLATE_TOL {
             let mid = 0.5 * (lo + hi);
