@@ -95,6 +95,22 @@ def equilibria_AS(
                       resolution=resolution)
 
 
+def flat_ends(
+    d: ArrayLike, theta_0: ArrayLike, theta_l: ArrayLike
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``d``, ``theta_0``, ``theta_l`` broadcast against each other and flattened in C
+    order as contiguous float64 arrays (the batch functions' input)."""
+    dd, t0, tl = (
+        np.ascontiguousarray(a, dtype=np.float64).reshape(-1)
+        for a in np.broadcast_arrays(
+            np.asarray(d, dtype=np.float64),
+            np.asarray(theta_0, dtype=np.float64),
+            np.asarray(theta_l, dtype=np.float64),
+        )
+    )
+    return dd, t0, tl
+
+
 def equilibria_batch(
     d: ArrayLike,
     theta_0: ArrayLike,
@@ -122,13 +138,6 @@ def equilibria_batch(
     Raises:
         DomainError: a NaN/inf value or a ``d`` outside ``[0, 1]``, naming its index.
     """
-    dd, t0, tl = (
-        np.ascontiguousarray(a, dtype=np.float64).reshape(-1)
-        for a in np.broadcast_arrays(
-            np.asarray(d, dtype=np.float64),
-            np.asarray(theta_0, dtype=np.float64),
-            np.asarray(theta_l, dtype=np.float64),
-        )
-    )
+    dd, t0, tl = flat_ends(d, theta_0, theta_l)
     return _core.equilibria_batch(dd, t0, tl, int(m_max), threads,
                                   (int(resolution[0]), int(resolution[1])))

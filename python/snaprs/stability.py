@@ -29,11 +29,11 @@ close pairs and tangencies are isolated, not stepped over. Loads beyond
 
 from __future__ import annotations
 
-import numpy as np
 from numpy.typing import ArrayLike
 
 from snaprs import _core
 from snaprs._core import Equilibrium, Stability
+from snaprs.equilibria import flat_ends
 
 __all__ = ["Stability", "stability_batch", "stable_equilibria", "stable_equilibria_batch"]
 
@@ -74,14 +74,7 @@ def stable_equilibria_batch(
     """:func:`stable_equilibria` at many end conditions (arrays broadcast against each other,
     flattened in C order), in parallel Rust threads with the GIL released; the result does
     not depend on ``threads``. Interruptible (Ctrl-C) between blocks of 256 points."""
-    dd, t0, tl = (
-        np.ascontiguousarray(a, dtype=np.float64).reshape(-1)
-        for a in np.broadcast_arrays(
-            np.asarray(d, dtype=np.float64),
-            np.asarray(theta_0, dtype=np.float64),
-            np.asarray(theta_l, dtype=np.float64),
-        )
-    )
+    dd, t0, tl = flat_ends(d, theta_0, theta_l)
     return _core.stable_equilibria_batch(dd, t0, tl, int(m_max), threads,
                                          (int(resolution[0]), int(resolution[1])))
 

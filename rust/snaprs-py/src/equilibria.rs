@@ -205,6 +205,29 @@ pub fn equilibria(
         .collect())
 }
 
+/// Checked end conditions from three equal-length arrays; errors name the function, the
+/// argument and the index.
+pub(crate) fn ends_of(
+    fname: &str,
+    d: &PyReadonlyArray1<'_, f64>,
+    theta_0: &PyReadonlyArray1<'_, f64>,
+    theta_l: &PyReadonlyArray1<'_, f64>,
+) -> PyResult<Vec<Ends>> {
+    let (d, t0, tl) = (d.as_array(), theta_0.as_array(), theta_l.as_array());
+    if t0.len() != d.len() || tl.len() != d.len() {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "{fname}: d, theta_0 and theta_l must have the same length"
+        )));
+    }
+    (0..d.len())
+        .map(|i| {
+            Ends::new(d[i], t0[i], tl[i]).map_err(|e| {
+                DomainError::new_err(format!("{fname}: argument {} at index {i}: {e}", e.arg()))
+            })
+        })
+        .collect()
+}
+
 /// Points handed to the thread pool at a time; Ctrl-C is checked between blocks.
 const BLOCK: usize = 512;
 
@@ -223,22 +246,7 @@ pub fn equilibria_batch(
     resolution: (usize, usize),
 ) -> PyResult<Vec<Vec<PyEquilibrium>>> {
     let res = self::resolution("equilibria_batch", resolution)?;
-    let (d, t0, tl) = (d.as_array(), theta_0.as_array(), theta_l.as_array());
-    if t0.len() != d.len() || tl.len() != d.len() {
-        return Err(pyo3::exceptions::PyValueError::new_err(
-            "equilibria_batch: d, theta_0 and theta_l must have the same length",
-        ));
-    }
-    let ends = (0..d.len())
-        .map(|i| {
-            Ends::new(d[i], t0[i], tl[i]).map_err(|e| {
-                DomainError::new_err(format!(
-                    "equilibria_batch: argument {} at index {i}: {e}",
-                    e.arg()
-                ))
-            })
-        })
-        .collect::<PyResult<Vec<Ends>>>()?;
+    let ends = ends_of("equilibria_batch", &d, &theta_0, &theta_l)?;
     let t = snaprs_parallel::resolve_threads(threads);
     let mut out: Vec<Vec<Shape>> = vec![Vec::new(); ends.len()];
     for (slots, block) in out.chunks_mut(BLOCK).zip(ends.chunks(BLOCK)) {

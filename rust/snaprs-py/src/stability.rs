@@ -224,22 +224,7 @@ pub fn stable_equilibria_batch(
     resolution: (usize, usize),
 ) -> PyResult<Vec<Vec<PyEquilibrium>>> {
     let res = crate::equilibria::resolution("stable_equilibria_batch", resolution)?;
-    let (d, t0, tl) = (d.as_array(), theta_0.as_array(), theta_l.as_array());
-    if t0.len() != d.len() || tl.len() != d.len() {
-        return Err(pyo3::exceptions::PyValueError::new_err(
-            "stable_equilibria_batch: d, theta_0 and theta_l must have the same length",
-        ));
-    }
-    let ends = (0..d.len())
-        .map(|i| {
-            Ends::new(d[i], t0[i], tl[i]).map_err(|e| {
-                DomainError::new_err(format!(
-                    "stable_equilibria_batch: argument {} at index {i}: {e}",
-                    e.arg()
-                ))
-            })
-        })
-        .collect::<PyResult<Vec<Ends>>>()?;
+    let ends = crate::equilibria::ends_of("stable_equilibria_batch", &d, &theta_0, &theta_l)?;
     let t = snaprs_parallel::resolve_threads(threads);
     let mut out: Vec<Option<Result<Vec<Shape>, StabilityError>>> = vec![None; ends.len()];
     for (slots, block) in out.chunks_mut(256).zip(ends.chunks(256)) {
