@@ -148,3 +148,29 @@ def test_next_to_a_fold_verdicts_are_finite_and_deterministic() -> None:
         assert fine.verdict == a.verdict, (a, fine)
     # the branch that ends at the fold is stable up to it, its partner unstable
     assert sorted(e.stability().verdict for e in pair) == ["stable", "unstable"]
+
+
+def symmetric_buckled(d: float, theta_s: float) -> snaprs.Equilibrium:
+    """The m = 2, p = 0 equilibrium with beta = 0 at theta_A = 0 (next to the bifurcation
+    the asymmetric pair has beta ~ sqrt of the distance to it: the smallest |beta|)."""
+    cands = [e for e in snaprs.equilibria_AS(d, 0.0, theta_s) if (e.m, e.p) == (2, 0)]
+    e = min(cands, key=lambda e: abs(e.beta))
+    assert abs(e.beta) < 1e-9, [c.beta for c in cands]
+    return e
+
+
+def test_symmetric_bifurcation_is_critical_with_odd_variations_null() -> None:
+    # theta_A = 0, d = 0.5: the symmetric buckled branch loses stability at
+    # theta_S* = 1.4774570738996 (bisection on its verdict); there det A has its root at
+    # zeta = 1, the eigenfunction is antisymmetric, so delta^3 V and delta^5 V vanish and
+    # the even variations decide
+    ts = 1.477457073899635
+    assert symmetric_buckled(0.5, ts - 1e-6).stability().verdict == "stable"
+    assert symmetric_buckled(0.5, ts + 1e-6).stability().verdict == "unstable"
+    s = symmetric_buckled(0.5, ts).stability()
+    assert s.verdict == "critical" and not s.ambiguous, s
+    assert s.min_eigenvalue is not None and abs(s.min_eigenvalue) < 1e-6
+    assert s.variations is not None
+    d3, d4, d5, d6 = s.variations
+    assert abs(d3) < 1e-6 * abs(d4) and abs(d5) < 1e-6 * abs(d6)
+    assert s.critical_stable is (d4 > 0)
