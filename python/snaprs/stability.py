@@ -7,13 +7,14 @@ has no root for ``zeta`` in ``[0, 1]``. ``Equilibrium.stability()`` returns a
 :class:`Stability` with:
 
 - ``verdict``: ``"stable"`` (no root in ``[0, 1]``), ``"unstable"`` (a root in ``(0, 1)``) or
-  ``"critical"`` (a root only at ``zeta = 1``, within 1e-9; then ``variations`` holds the
-  third to sixth variations on the eigenfunction, eqn after solveeq2, and
-  ``critical_stable`` what they decide, by the paper's rule: the variations of the energy
+  ``"critical"`` (a root only at ``zeta = 1``, within its estimated accuracy; then
+  ``variations`` holds the third to sixth variations on the eigenfunction, eqn after
+  solveeq2, and ``critical_stable`` what they decide by the paper's rule: the variations
   along the eigenfunction itself, without the second-order correction that keeps the
-  constraints, which can mislead at a subcritical pitchfork), and ``stable``; a root so close to 1 that
-  neither discretisation resolves its side (the count of roots below 1 disagrees with the
-  sign change of ``det A``) is also ``"critical"``, with ``ambiguous = True``;
+  constraints, which can mislead at a subcritical pitchfork), and ``stable``. A root so
+  close to 1 that neither discretisation resolves its side (the count of roots below 1
+  disagrees with the sign change of ``det A``) is also ``"critical"``, with
+  ``ambiguous = True``;
 - ``zeta_roots`` (each refined to 1e-12), ``double_roots``, ``n_unstable`` (the number of
   unstable modes);
 - ``min_eigenvalue`` and ``morse_index``: the independent Galerkin cross-check (the
