@@ -76,7 +76,7 @@ def stable_equilibria_batch(
 ) -> list[list[Equilibrium]]:
     """:func:`stable_equilibria` at many end conditions (arrays broadcast against each other,
     flattened in C order), in parallel Rust threads with the GIL released; the result does
-    not depend on ``threads``. Interruptible (Ctrl-C) between blocks of 256 points."""
+    not depend on ``threads``. Interruptible (Ctrl-C) between blocks of 512 points."""
     dd, t0, tl = flat_ends(d, theta_0, theta_l)
     return _core.stable_equilibria_batch(dd, t0, tl, int(m_max), threads,
                                          (int(resolution[0]), int(resolution[1])))

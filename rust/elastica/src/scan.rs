@@ -231,18 +231,25 @@ impl Inflectional {
     }
 }
 
-/// Both components of the residual change sign (or vanish) over the four corners.
-pub fn brackets(corners: [Sample; 4]) -> bool {
+/// The range `(lo, hi)` of each residual component over the four corners, `None` if a
+/// corner is outside the window.
+fn ranges(corners: [Sample; 4]) -> Option<([f64; 2], [f64; 2])> {
     let mut lo = [f64::INFINITY; 2];
     let mut hi = [f64::NEG_INFINITY; 2];
     for c in corners {
-        let Some(r) = c else { return false };
+        let r = c?;
         for i in 0..2 {
             lo[i] = lo[i].min(r[i]);
             hi[i] = hi[i].max(r[i]);
         }
     }
-    lo[0] <= 0.0 && hi[0] >= 0.0 && lo[1] <= 0.0 && hi[1] >= 0.0
+    Some((lo, hi))
+}
+
+/// Both components of the residual change sign (or vanish) over the four corners.
+pub fn brackets(corners: [Sample; 4]) -> bool {
+    ranges(corners)
+        .is_some_and(|(lo, hi)| lo[0] <= 0.0 && hi[0] >= 0.0 && lo[1] <= 0.0 && hi[1] >= 0.0)
 }
 
 /// A component "nearly" changes sign over a cell when its values come closer to zero than
@@ -254,15 +261,9 @@ pub const NEAR: f64 = 0.25;
 /// changes sign or nearly does ([`NEAR`]). Such cells are split; Newton runs only from
 /// leaves that [`brackets`].
 pub fn may_hold(corners: [Sample; 4]) -> bool {
-    let mut lo = [f64::INFINITY; 2];
-    let mut hi = [f64::NEG_INFINITY; 2];
-    for c in corners {
-        let Some(r) = c else { return false };
-        for i in 0..2 {
-            lo[i] = lo[i].min(r[i]);
-            hi[i] = hi[i].max(r[i]);
-        }
-    }
+    let Some((lo, hi)) = ranges(corners) else {
+        return false;
+    };
     let sign = |i: usize| lo[i] <= 0.0 && hi[i] >= 0.0;
     let near = |i: usize| sign(i) || lo[i].abs().min(hi[i].abs()) < NEAR * (hi[i] - lo[i]);
     (sign(0) && near(1)) || (sign(1) && near(0))

@@ -228,7 +228,31 @@ pub(crate) fn ends_of(
         .collect()
 }
 
-/// Points handed to the thread pool at a time; Ctrl-C is checked between blocks.
+/// `f` over `items` on Rust threads with the GIL released, one item per task, in blocks of
+/// [`BLOCK`] with Ctrl-C checked between them; the results in order, independent of the
+/// number of threads.
+pub(crate) fn par_blocks<T: Sync, R: Send>(
+    py: Python<'_>,
+    items: &[T],
+    threads: Option<usize>,
+    f: impl Fn(&T) -> R + Sync,
+) -> PyResult<Vec<R>> {
+    let t = snaprs_parallel::resolve_threads(threads);
+    let mut out = Vec::with_capacity(items.len());
+    for block in items.chunks(BLOCK) {
+        let done: Vec<R> = py.detach(|| {
+            snaprs_parallel::with_pool(t, || {
+                use snaprs_parallel::rayon_prelude::*;
+                block.par_iter().map(&f).collect()
+            })
+        });
+        out.extend(done);
+        py.check_signals()?;
+    }
+    Ok(out)
+}
+
+/// Items handed to the thread pool at a time; Ctrl-C is checked between blocks.
 const BLOCK: usize = 512;
 
 /// [`equilibria`] at many end conditions (equal-length 1-D arrays), in parallel Rust
@@ -247,21 +271,8 @@ pub fn equilibria_batch(
 ) -> PyResult<Vec<Vec<PyEquilibrium>>> {
     let res = self::resolution("equilibria_batch", resolution)?;
     let ends = ends_of("equilibria_batch", &d, &theta_0, &theta_l)?;
-    let t = snaprs_parallel::resolve_threads(threads);
-    let mut out: Vec<Vec<Shape>> = vec![Vec::new(); ends.len()];
-    for (slots, block) in out.chunks_mut(BLOCK).zip(ends.chunks(BLOCK)) {
-        // one point per task: an enumeration is long enough to be worth a thread on its own
-        py.detach(|| {
-            snaprs_parallel::with_pool(t, || {
-                use snaprs_parallel::rayon_prelude::*;
-                slots
-                    .par_iter_mut()
-                    .zip(block.par_iter())
-                    .for_each(|(slot, e)| *slot = equilibria_with(*e, m_max, res));
-            })
-        });
-        py.check_signals()?;
-    }
+    // one point per task: an enumeration is long enough to be worth a thread on its own
+    let out = par_blocks(py, &ends, threads, |e| equilibria_with(*e, m_max, res))?;
     Ok(out
         .into_iter()
         .map(|v| v.into_iter().map(|shape| PyEquilibrium { shape }).collect())

@@ -173,7 +173,8 @@ pub fn stable_equilibria(
 }
 
 /// The stability of many equilibria, in parallel Rust threads with the GIL released
-/// (independent of the number of threads), in blocks with Ctrl-C checks between them.
+/// (independent of the number of threads), in blocks with Ctrl-C checks between them
+/// ([`crate::equilibria::par_blocks`]).
 #[pyfunction]
 #[pyo3(signature = (equilibria, cross_check=false, threads=None))]
 pub fn stability_batch(
@@ -183,31 +184,12 @@ pub fn stability_batch(
     threads: Option<usize>,
 ) -> PyResult<Vec<PyStability>> {
     let shapes: Vec<Shape> = equilibria.iter().map(|e| e.shape).collect();
-    let t = snaprs_parallel::resolve_threads(threads);
     let cross = cross_check.then(GalerkinOptions::default);
-    let mut out: Vec<Option<Result<Stability, StabilityError>>> = vec![None; shapes.len()];
-    for (slots, block) in out.chunks_mut(256).zip(shapes.chunks(256)) {
-        py.detach(|| {
-            snaprs_parallel::with_pool(t, || {
-                use snaprs_parallel::rayon_prelude::*;
-                slots
-                    .par_iter_mut()
-                    .zip(block.par_iter())
-                    .for_each(|(slot, sh)| {
-                        *slot = Some(stability(sh, ScanOptions::default(), cross))
-                    });
-            })
-        });
-        py.check_signals()?;
-    }
+    let out = crate::equilibria::par_blocks(py, &shapes, threads, |sh| {
+        stability(sh, ScanOptions::default(), cross)
+    })?;
     out.into_iter()
-        .map(|r| match r {
-            Some(Ok(st)) => Ok(PyStability { st }),
-            Some(Err(e)) => Err(stability_err(e)),
-            None => Err(pyo3::exceptions::PyRuntimeError::new_err(
-                "stability_batch: not run",
-            )),
-        })
+        .map(|r| r.map(|st| PyStability { st }).map_err(stability_err))
         .collect()
 }
 
@@ -225,25 +207,11 @@ pub fn stable_equilibria_batch(
 ) -> PyResult<Vec<Vec<PyEquilibrium>>> {
     let res = crate::equilibria::resolution("stable_equilibria_batch", resolution)?;
     let ends = crate::equilibria::ends_of("stable_equilibria_batch", &d, &theta_0, &theta_l)?;
-    let t = snaprs_parallel::resolve_threads(threads);
-    let mut out: Vec<Option<Result<Vec<Shape>, StabilityError>>> = vec![None; ends.len()];
-    for (slots, block) in out.chunks_mut(256).zip(ends.chunks(256)) {
-        py.detach(|| {
-            snaprs_parallel::with_pool(t, || {
-                use snaprs_parallel::rayon_prelude::*;
-                slots
-                    .par_iter_mut()
-                    .zip(block.par_iter())
-                    .for_each(|(slot, e)| *slot = Some(stable_of(*e, m_max, res)));
-            })
-        });
-        py.check_signals()?;
-    }
+    let out = crate::equilibria::par_blocks(py, &ends, threads, |e| stable_of(*e, m_max, res))?;
     out.into_iter()
-        .map(|r| match r {
-            Some(Ok(v)) => Ok(v.into_iter().map(|shape| PyEquilibrium { shape }).collect()),
-            Some(Err(e)) => Err(stability_err(e)),
-            None => Err(pyo3::exceptions::PyRuntimeError::new_err("not run")),
+        .map(|r| {
+            r.map(|v| v.into_iter().map(|shape| PyEquilibrium { shape }).collect())
+                .map_err(stability_err)
         })
         .collect()
 }
