@@ -459,7 +459,7 @@ pub fn scan_profile(p: &Profile, opts: ScanOptions) -> DetScan {
 }
 
 /// [`count_below`] at `zeta`, or next to it where the discrete form is singular there.
-fn count_at(p: &Profile, zeta: f64) -> Option<usize> {
+pub(crate) fn count_at(p: &Profile, zeta: f64) -> Option<usize> {
     count_below(p, zeta)
         .or_else(|| count_below(p, zeta * (1.0 - 1e-10)))
         .or_else(|| count_below(p, zeta * (1.0 + 1e-10)))
@@ -467,7 +467,7 @@ fn count_at(p: &Profile, zeta: f64) -> Option<usize> {
 
 /// A bound on how far the counting function's second-order discretisation moves an
 /// eigenvalue near `zeta = 1`: `3 (h gamma)^2 / 12` relative.
-fn count_error(p: &Profile) -> f64 {
+pub(crate) fn count_error(p: &Profile) -> f64 {
     let hg2 = p.h * p.h * p.gamma2;
     (0.25 * hg2).clamp(1e-9, 0.05)
 }

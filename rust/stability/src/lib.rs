@@ -25,4 +25,4 @@ pub use detscan::{det_a, scan, DetScan, ScanOptions};
 pub use galerkin::{galerkin, Galerkin, GalerkinOptions};
 pub use inertia::count_below;
 pub use profile::{Profile, StabilityError};
-pub use verdict::{stability, Stability, Verdict};
+pub use verdict::{judge, stability, Judgement, Stability, Verdict};

@@ -12,9 +12,9 @@
 //! a loop between straight parts have a mode whose `zeta` is exponentially close to 1
 //! (sliding the loop along the strip costs almost nothing): these come out critical.
 
-use crate::detscan::{integrate, scan_profile, DetScan, ScanOptions};
+use crate::detscan::{count_at, count_error, det_a, integrate, scan_profile, DetScan, ScanOptions};
 use crate::galerkin::{galerkin, Galerkin, GalerkinOptions};
-use crate::profile::{Profile, StabilityError};
+use crate::profile::{Profile, StabilityError, GAMMA_L_MAX, MAX_STEPS};
 use snaprs_elastica::Shape;
 
 /// A root of `det A` within this of `zeta = 1` is "at 1" (critical).
@@ -177,6 +177,96 @@ pub fn stability(
         one_tol,
         scan,
         galerkin,
+    })
+}
+
+/// [`judge`] decides the side of an eigenvalue next to 1 by itself only when `det A` shows
+/// it farther than this from 1 (a thousand times the tolerance of "at 1").
+pub const CLEAR_OF_ONE: f64 = 1e-6;
+
+/// Steps per unit of `gamma l` (and fewest steps) of the coarse profile on which [`judge`]
+/// first counts: the count's error is then ~`(h gamma)^2 / 4 = 0.4 %`.
+pub const COUNT_STEPS_PER_GAMMA: f64 = 8.0;
+pub const COUNT_MIN_STEPS: usize = 64;
+
+/// What a map needs of an equilibrium: whether it is stable ([`Stability::is_stable`]) and
+/// whether that rests on the critical case (a root of `det A` at `zeta = 1`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Judgement {
+    pub stable: bool,
+    pub critical: bool,
+}
+
+/// [`stability`]'s decision, from two evaluations of the counting function where it is
+/// clear-cut (first on a coarse profile, [`COUNT_STEPS_PER_GAMMA`], then on the scan's): no eigenvalue below `1 + delta` is stable, one below `1 - delta` unstable,
+/// with `delta` four times the count's discretisation error (at least [`NEAR_ONE`]); a
+/// single eigenvalue in between by the parity of the roots of `det A` in `(0, 1)`, where
+/// that is clear ([`CLEAR_OF_ONE`]); anything else by the full [`stability`].
+/// The same verdict at a fraction of the cost (no `det A` integration, no root
+/// isolation): what sweeps over many end conditions use.
+pub fn judge(shape: &Shape, opts: ScanOptions) -> Result<Judgement, StabilityError> {
+    let clear = |stable| Judgement {
+        stable,
+        critical: false,
+    };
+    // first on a coarse profile: most equilibria have no eigenvalue within a few percent
+    // of 1, and the count needs no more
+    if opts.steps.is_none() {
+        let gl = shape.gamma_l();
+        if gl.is_finite() && gl <= GAMMA_L_MAX {
+            let n =
+                ((gl * COUNT_STEPS_PER_GAMMA).ceil() as usize).clamp(COUNT_MIN_STEPS, MAX_STEPS);
+            let p = Profile::new(shape, Some(n))?;
+            let delta = (4.0 * count_error(&p)).max(NEAR_ONE);
+            if count_at(&p, 1.0 - delta).is_some_and(|n| n >= 1) {
+                return Ok(clear(false));
+            }
+            if count_at(&p, 1.0 + delta) == Some(0) {
+                return Ok(clear(true));
+            }
+        }
+    }
+    let p = Profile::new(shape, opts.steps)?;
+    let delta = (4.0 * count_error(&p)).max(NEAR_ONE);
+    let below = count_at(&p, 1.0 - delta);
+    if below.is_some_and(|n| n >= 1) {
+        return Ok(clear(false));
+    }
+    let above = count_at(&p, 1.0 + delta);
+    if above == Some(0) {
+        return Ok(clear(true));
+    }
+    if (below, above) == (Some(0), Some(1)) {
+        // one eigenvalue next to 1 and none below it: its side is the parity of the roots
+        // of det A (fourth order) between 0 and 1, taken where the Newton estimate of the
+        // root from 1 agrees and lies clear of 1 (else the full scan judges it, critical
+        // cases included)
+        let f0 = det_a(&p, 0.0).0;
+        let f1 = det_a(&p, 1.0).0;
+        if f0 != 0.0 && f1 != 0.0 {
+            let below_one = f0.signum() != f1.signum();
+            // the root below 1 - c (an odd count of sign changes up to there), or none
+            // in [1, 1 + c]
+            let c = if below_one {
+                -CLEAR_OF_ONE
+            } else {
+                CLEAR_OF_ONE
+            };
+            let fc = det_a(&p, 1.0 + c).0;
+            let clear_of_one = if below_one {
+                fc != 0.0 && fc.signum() != f0.signum()
+            } else {
+                fc != 0.0 && fc.signum() == f1.signum()
+            };
+            if clear_of_one {
+                return Ok(clear(!below_one));
+            }
+        }
+    }
+    let st = stability(shape, opts, None)?;
+    Ok(Judgement {
+        stable: st.is_stable(),
+        critical: st.verdict == Verdict::Critical,
     })
 }
 

@@ -2,7 +2,9 @@
 //! cross-check on random equilibria, and on hard cases.
 
 use snaprs_elastica::{equilibria, Ends, Family, Shape};
-use snaprs_stability::{galerkin, stability, GalerkinOptions, ScanOptions, Stability, Verdict};
+use snaprs_stability::{
+    galerkin, judge as judge_fast, stability, GalerkinOptions, ScanOptions, Stability, Verdict,
+};
 use std::f64::consts::PI;
 
 struct Rng(u64);
@@ -81,6 +83,52 @@ fn random_equilibria(seed: u64, points: usize, m_max: u32) -> Vec<Shape> {
         out.extend(equilibria(ends, m_max));
     }
     out
+}
+
+/// [`judge_fast`] against [`stability`] on the equilibria of `points` random end conditions;
+/// returns (judged, stable).
+fn fast_against_full(seed: u64, points: usize) -> (usize, usize) {
+    let mut n = 0;
+    let mut stable = 0;
+    for sh in random_equilibria(seed, points, 3) {
+        let (Ok(full), Ok(fast)) = (
+            stability(&sh, ScanOptions::default(), None),
+            judge_fast(&sh, ScanOptions::default()),
+        ) else {
+            continue;
+        };
+        n += 1;
+        stable += usize::from(full.is_stable());
+        let critical = full.verdict == Verdict::Critical;
+        assert_eq!(
+            (fast.stable, fast.critical),
+            (full.is_stable(), critical),
+            "{:?} {:?}: roots {:?}, ambiguous {}, one_tol {}",
+            sh.ends,
+            sh.family,
+            full.zeta_roots,
+            full.ambiguous,
+            full.one_tol
+        );
+    }
+    (n, stable)
+}
+
+#[test]
+fn the_fast_judgement_is_the_full_verdict() {
+    // the counts that settle clear-cut cases against the full scan, on random equilibria
+    // (near-critical ones included: they fall through to det A or the scan)
+    let (n, stable) = fast_against_full(0x5eed, 150);
+    assert!(n >= 400 && stable >= 100, "{n} judged, {stable} stable");
+}
+
+/// The same on 20 times as many points: `cargo test --release -p snaprs-stability --test
+/// stability -- --ignored`.
+#[test]
+#[ignore]
+fn the_fast_judgement_is_the_full_verdict_on_many_points() {
+    let (n, _) = fast_against_full(0xfa57, 3000);
+    assert!(n >= 8000, "{n} judged");
 }
 
 #[test]
