@@ -19,3 +19,11 @@ def test_bench_stability_smoke() -> None:
     r = bench.bench_stability(n_points=3)
     assert r["equilibria"] > 0 and len(r["grid"]) == 16
     assert r["default_misclassified"] >= 0 and r["galerkin_us_per_equilibrium"] > 0
+
+
+def test_bench_maps_smoke() -> None:
+    r = bench.bench_maps(resolutions=(9,), threads=(1,), finer_up_to=9, exact_up_to=9)
+    (row,) = r["rows"]
+    assert row["resolution"] == 9 and row["seconds_1t"] > 0
+    assert row["differ_from_every_point"] >= 0 and row["shared_points_differing"] >= 0
+    assert 0 <= row["area_error"] <= 1

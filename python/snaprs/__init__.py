@@ -10,6 +10,8 @@ Submodules:
   ``k`` (the numerical foundation of every closed-form elastica).
 - :func:`snaprs.equilibria` -- every equilibrium for end conditions ``(d, theta_0, theta_l)``.
 - :func:`snaprs.stable_equilibria`, ``Equilibrium.stability()`` -- which are stable.
+- :func:`snaprs.stable_map` -- maps of the stable states over a plane of end rotations, and
+  :func:`snaprs.grey_lines`, where their inflection number changes.
 - :mod:`snaprs.errors` -- the exceptions snaprs raises.
 
 ``import snaprs`` loads neither matplotlib nor scipy: plotting is imported on demand.
@@ -21,6 +23,7 @@ from snaprs import special
 from snaprs._core import __version__
 from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS, equilibria_batch
 from snaprs.errors import ConvergenceError, DomainError, ResolutionError, SnaprsError
+from snaprs.maps import GreyLine, StableMap, grey_lines, stable_map
 from snaprs.stability import (
     Stability,
     stability_batch,
@@ -32,15 +35,19 @@ __all__ = [
     "ConvergenceError",
     "DomainError",
     "Equilibrium",
+    "GreyLine",
     "ResolutionError",
     "SnaprsError",
     "Stability",
+    "StableMap",
     "__version__",
     "equilibria",
     "equilibria_AS",
     "equilibria_batch",
+    "grey_lines",
     "special",
     "stability_batch",
     "stable_equilibria",
     "stable_equilibria_batch",
+    "stable_map",
 ]

@@ -1,6 +1,6 @@
 """Type stub of the native module ``snaprs._core`` (pyo3; see rust/snaprs-py)."""
 
-from typing import final, overload
+from typing import Any, final, overload
 
 import numpy as np
 from numpy.typing import NDArray
@@ -169,3 +169,16 @@ def stable_equilibria_batch(
 def stability_batch(
     equilibria: list[Equilibrium], cross_check: bool = False, threads: int | None = None
 ) -> list[Stability]: ...
+def map_tiling(na: int, nb: int, coarse: int, tile: int) -> list[tuple[int, int, int, int]]: ...
+def map_tiles(
+    d: float,
+    plane: str,
+    a: NDArray[np.float64],
+    b: NDArray[np.float64],
+    tiles: list[tuple[int, int, int, int]],
+    m_max: int = 2,
+    resolution: tuple[int, int] = ...,
+    coarse: int = 16,
+    threads: int | None = None,
+) -> list[dict[str, Any]]: ...
+def hinge_curves(d: float, m_max: int = 2) -> list[dict[str, Any]]: ...

@@ -75,7 +75,83 @@ def _parser() -> argparse.ArgumentParser:
     so.add_argument("--plot", metavar="PNG", help="draw the shapes")
     so.add_argument("--json", action="store_true", help="print one JSON document")
     so.set_defaults(handler=_cmd_solve)
+
+    mp = sub.add_parser(
+        "map",
+        help="map of the number of stable equilibria over a plane of end rotations",
+        description=(
+            "The stable equilibria at every point of a grid of end rotations at end distance "
+            "d (paper Sect. 4, Figs. fig_map06inclined, fig_map06abs): regions I, II, III "
+            "labelled with the inflection numbers of their stable states, and the grey lines "
+            "where one of them changes (null end moment). Writes a PNG."
+        ),
+    )
+    mp.add_argument("--d", type=float, required=True, help="end distance, 0 <= d <= 1")
+    mp.add_argument("--plane", choices=["thetaA-thetaS", "theta0-thetal"],
+                    default="thetaA-thetaS", help="axes of the map (default: %(default)s)")
+    mp.add_argument("--res", type=int, default=128,
+                    help="points per axis (default: %(default)s)")
+    mp.add_argument("--extent", type=_angle, nargs=4, metavar=("A0", "A1", "B0", "B1"),
+                    help="axis ranges in radians, 'pi' allowed (e.g. 0 pi 0 pi, the default "
+                         "for thetaA-thetaS; -2pi 2pi -2pi 2pi for theta0-thetal)")
+    mp.add_argument("--m-max", type=int, default=2, help="largest number of inflections")
+    mp.add_argument("--coarse", type=int, default=16,
+                    help="cell size of the adaptive scheme in points; 1 enumerates every "
+                         "point (default: %(default)s)")
+    mp.add_argument("--threads", type=int, default=None, help="Rust threads (default: all)")
+    mp.add_argument("-o", "--output", default="map.png", metavar="PNG",
+                    help="figure to write (default: %(default)s)")
+    mp.add_argument("--npz", metavar="NPZ", help="also write every array to a .npz")
+    mp.add_argument("--csv", metavar="CSV", help="also write one row per point to a .csv")
+    mp.add_argument("--no-progress", action="store_true", help="no progress bar")
+    mp.add_argument("--json", action="store_true", help="print one JSON document")
+    mp.set_defaults(handler=_cmd_map)
     return p
+
+
+def _angle(text: str) -> float:
+    """An angle in radians: a number, or a multiple/fraction of pi ('pi', '-2pi', 'pi/2',
+    '0.16pi', '3*pi/4')."""
+    t = text.strip().replace(" ", "").replace("*", "")
+    try:
+        if "pi" not in t:
+            return float(t)
+        num, _, den = t.partition("pi")
+        den = den.lstrip("/")
+        coef = {"": 1.0, "-": -1.0, "+": 1.0}.get(num)
+        value = (coef if coef is not None else float(num)) * math.pi
+        return value / float(den) if den else value
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an angle: {text!r}") from None
+
+
+def _cmd_map(args: argparse.Namespace) -> int:
+    from snaprs.maps import stable_map
+
+    m = stable_map(args.d, plane=args.plane, extent=args.extent, shape=(args.res, args.res),
+                   m_max=args.m_max, threads=args.threads, coarse=args.coarse,
+                   progress=False if (args.no_progress or args.json) else None)
+    from snaprs.plotting import save_stable_map
+
+    figure = save_stable_map(m, args.output) if args.output else None
+    if args.npz:
+        m.to_npz(args.npz)
+    if args.csv:
+        m.to_csv(args.csv)
+    if args.json:
+        doc = {"command": "map", **m.to_dict(), "figure": figure, "npz": args.npz,
+               "csv": args.csv}
+        print(json.dumps(_jsonable(doc), allow_nan=False))
+        return 0
+    counts = {int(c): int((m.count == c).sum()) for c in sorted(set(m.count.ravel().tolist()))}
+    print(f"stable equilibria at d = {m.d:g} on a {args.res} x {args.res} grid of the "
+          f"{m.plane} plane in {m.seconds:.2f} s")
+    print("points per number of stable states: "
+          + ", ".join(f"{c}: {n}" for c, n in counts.items()))
+    print("regions: " + ", ".join(f"{k} ({v} points)" for k, v in m.regions().items()))
+    if figure:
+        print(f"figure written to {figure}", file=sys.stderr)
+    return 0
 
 
 def _cmd_solve(args: argparse.Namespace) -> int:

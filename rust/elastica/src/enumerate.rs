@@ -7,7 +7,7 @@
 
 use crate::ends::Ends;
 use crate::newton::newton;
-use crate::scan::{self, Resolution};
+use crate::scan::{self, Frame, Resolution};
 use crate::shape::{Family, Shape};
 use std::f64::consts::PI;
 
@@ -49,10 +49,19 @@ pub fn equilibria(ends: Ends, m_max: u32) -> Vec<Shape> {
 /// Sect. 4): an empty answer with `m_max >= 2` is a miss, and the search is repeated on
 /// grids [`RETRY_FACTORS`] times finer.
 pub fn equilibria_with(ends: Ends, m_max: u32, res: Resolution) -> Vec<Shape> {
+    equilibria_framed(ends, &Frame::new(ends.d, ends.theta_s(), m_max, res))
+}
+
+/// [`equilibria_with`] on the samples of `frame`, built for this `d` and (up to rounding)
+/// this `theta_S`, with its `m_max` and resolution: the end conditions of a map's column at
+/// fixed `theta_S` share one ([`Frame`]: the samples of `A_m(l)`, `B_m(l)` do not depend on
+/// `theta_A`).
+pub fn equilibria_framed(ends: Ends, frame: &Frame) -> Vec<Shape> {
+    let (m_max, res) = (frame.m_max, frame.res);
     shifted(ends, |base| {
         special(base, m_max, |b| {
             let mut found = Found::default();
-            from_cells(b, m_max, res, &mut found);
+            from_cells(b, frame.cells(b), &mut found);
             for f in RETRY_FACTORS {
                 if !found.shapes.is_empty() || m_max < 2 {
                     break;
@@ -61,7 +70,7 @@ pub fn equilibria_with(ends: Ends, m_max: u32, res: Resolution) -> Vec<Shape> {
                     beta: res.beta * f,
                     v: res.v * f,
                 };
-                from_cells(b, m_max, finer, &mut found);
+                from_cells(b, scan::cells(b, m_max, finer), &mut found);
             }
             found
         })
@@ -230,8 +239,8 @@ fn same_signature(a: &[f64; 5], b: &[f64; 5]) -> bool {
         .all(|(x, y)| (x - y).abs() <= 1e-9 * (1.0 + x.abs().max(y.abs())))
 }
 
-fn from_cells(ends: Ends, m_max: u32, res: Resolution, found: &mut Found) {
-    for cell in scan::cells(ends, m_max, res) {
+fn from_cells(ends: Ends, cells: Vec<scan::Cell>, found: &mut Found) {
+    for cell in cells {
         let mut explained = false;
         for leaf in cell.leaves(ends) {
             // a root already found in this leaf is the one it brackets

@@ -14,7 +14,7 @@ pub mod separatrix;
 pub mod shape;
 
 pub use ends::{Ends, EndsError};
-pub use enumerate::{equilibria, equilibria_with, families, seeded};
+pub use enumerate::{equilibria, equilibria_framed, equilibria_with, families, seeded};
 pub use newton::{newton, shape_at, NewtonError};
-pub use scan::Resolution;
+pub use scan::{Frame, Resolution};
 pub use shape::{Family, Shape, ShapeError};

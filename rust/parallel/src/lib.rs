@@ -28,14 +28,16 @@ pub fn resolve_threads(requested: Option<usize>) -> usize {
     }
 }
 
-/// Runs `body` on a fresh pool of `threads` threads (or inline for one thread).
+/// Runs `body` on a fresh pool of `threads` threads (at least one): rayon's parallel
+/// iterators inside `body` run on it, never on the global pool, also for one thread (a
+/// one-thread pool costs a thread spawn, ~50 us).
 pub fn with_pool<R: Send>(threads: usize, body: impl FnOnce() -> R + Send) -> R {
-    if threads <= 1 {
-        return body();
-    }
-    match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
+    match rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.max(1))
+        .build()
+    {
         Ok(pool) => pool.install(body),
-        // no threads could be spawned: the work is still done, serially
+        // no thread could be spawned: the work is still done, on the caller's thread
         Err(_) => body(),
     }
 }
@@ -166,6 +168,21 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_pool_has_the_threads_asked_for_also_one() {
+        for t in [1, 2, 3] {
+            assert_eq!(with_pool(t, rayon::current_num_threads), t);
+        }
+        // parallel iterators inside run on the call's pool, not the global one
+        let on: Vec<usize> = with_pool(1, || {
+            (0..64)
+                .into_par_iter()
+                .map(|_| rayon::current_num_threads())
+                .collect()
+        });
+        assert!(on.iter().all(|&n| n == 1));
+    }
 
     #[test]
     fn multi_output_matches_single() {

@@ -10,6 +10,7 @@ use snaprs_elliptic::EllipticError;
 
 mod equilibria;
 mod errors;
+mod maps;
 mod stability;
 use errors::domain_error;
 
@@ -195,5 +196,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(stability::stable_equilibria, m)?)?;
     m.add_function(wrap_pyfunction!(stability::stable_equilibria_batch, m)?)?;
     m.add_function(wrap_pyfunction!(stability::stability_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(maps::map_tiling, m)?)?;
+    m.add_function(wrap_pyfunction!(maps::map_tiles, m)?)?;
+    m.add_function(wrap_pyfunction!(maps::hinge_curves, m)?)?;
     Ok(())
 }

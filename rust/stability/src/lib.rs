@@ -10,7 +10,7 @@
 //! - [`detscan`]: `det A(zeta)` and its `zeta`-derivative by Numerov integration, the scan
 //!   of `[0, 1]` that brackets sign changes and detects near-tangencies, roots refined
 //!   to 1e-12;
-//! - [`galerkin`]: the independent cross-check, `delta^2 V` on a sine basis with the two
+//! - [`galerkin`](mod@galerkin): the independent cross-check, `delta^2 V` on a sine basis with the two
 //!   constraints projected out, whose negative eigenvalues count the unstable modes;
 //! - [`verdict`]: stable / unstable / critical, with higher-order variations at
 //!   `zeta = 1`.

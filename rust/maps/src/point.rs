@@ -1,0 +1,257 @@
+//! The stable equilibria at one end condition: every equilibrium ([`equilibria_framed`]),
+//! each judged ([`judge`]); or, inside a cell of the map where the corners agree, the
+//! stable states of a neighbouring point continued by Newton and judged again.
+
+use snaprs_elastica::scan::v_min;
+use snaprs_elastica::{equilibria_framed, newton, Ends, Family, Frame, Resolution, Shape};
+use snaprs_stability::{judge, ScanOptions, StabilityError};
+
+/// Flags of a map point ([`Point::flags`]).
+pub mod flags {
+    /// The stable states were continued from a neighbouring point of the map (whose
+    /// cell corners all have the same stable families), not enumerated afresh.
+    pub const WARM: u8 = 1;
+    /// A stable state rests on the critical case (a root of `det A` at `zeta = 1`, decided
+    /// by the higher-order variations): the point lies on a stability boundary.
+    pub const CRITICAL: u8 = 2;
+    /// An equilibrium could not be judged (a load beyond the resolved range, `gamma l >
+    /// 1024`): it is not counted, so the count may be low.
+    pub const UNRESOLVED: u8 = 4;
+    /// No stable state was found at `0 < d < l`, where the energy has a minimiser: the
+    /// enumerator missed a root. Seen within ~1e-3 of the points where the grey lines of
+    /// the two ends meet (`theta_A = 0, +-pi`: a stable state with null moments at both
+    /// ends, at the corner of its window) and exactly on a grey line (a root on the edge
+    /// of the window, which the enumerator's sampling keeps 1e-12 inside).
+    pub const MISSED: u8 = 8;
+}
+
+/// One stable equilibrium of a map point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StableState {
+    pub shape: Shape,
+    pub critical: bool,
+}
+
+/// The stable states at one end condition, sorted by family and energy.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Point {
+    pub states: Vec<StableState>,
+    /// [`flags`]
+    pub flags: u8,
+}
+
+impl Point {
+    /// The families of the stable states, in order: what the regions of a map are told
+    /// apart by (their number and their `(m, p)`).
+    pub fn signature(&self) -> Vec<Family> {
+        self.states.iter().map(|s| s.shape.family).collect()
+    }
+
+    /// No flag other than [`flags::WARM`]: nothing next to a stability boundary, nothing
+    /// unjudged or missed.
+    pub fn clean(&self) -> bool {
+        self.flags & !flags::WARM == 0
+    }
+}
+
+/// How a point is evaluated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Options {
+    /// largest number of inflection points enumerated (only `m <= 2` can be stable)
+    pub m_max: u32,
+    /// the enumerator's sampling of each family's window
+    pub resolution: Resolution,
+    /// the stability scan
+    pub scan: ScanOptions,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            m_max: 2,
+            resolution: snaprs_elastica::scan::RESOLUTION,
+            scan: ScanOptions::default(),
+        }
+    }
+}
+
+fn sort(states: &mut [StableState]) {
+    states.sort_by(|a, b| {
+        a.shape
+            .family
+            .cmp(&b.shape.family)
+            .then(a.shape.energy().total_cmp(&b.shape.energy()))
+    });
+}
+
+/// Keeps the stable ones of `shapes`, judged by [`judge`].
+fn stable_of(shapes: impl IntoIterator<Item = Shape>, opts: &Options) -> Point {
+    let mut states = Vec::new();
+    let mut fl = 0;
+    for shape in shapes {
+        match judge(&shape, opts.scan) {
+            Ok(j) if j.stable => {
+                if j.critical {
+                    fl |= flags::CRITICAL;
+                }
+                states.push(StableState {
+                    shape,
+                    critical: j.critical,
+                });
+            }
+            Ok(_) => {}
+            Err(StabilityError::Unresolved { .. }) | Err(StabilityError::Shape(_)) => {
+                fl |= flags::UNRESOLVED;
+            }
+        }
+    }
+    sort(&mut states);
+    Point { states, flags: fl }
+}
+
+/// Every stable equilibrium at `ends`: all equilibria with `m <= m_max`, each judged.
+pub fn cold(ends: Ends, opts: &Options) -> Point {
+    cold_framed(ends, &frame(ends.d, ends.theta_s(), opts), opts)
+}
+
+/// The enumerator's `theta_A`-independent samples for end distance `d` and `theta_S`.
+pub fn frame(d: f64, theta_s: f64, opts: &Options) -> Frame {
+    Frame::new(d, theta_s, opts.m_max, opts.resolution)
+}
+
+/// [`cold`] on the samples of `frame` (built by [`frame`] for this `d` and, up to
+/// rounding, this `theta_S`).
+pub fn cold_framed(ends: Ends, frame: &Frame, opts: &Options) -> Point {
+    let mut p = stable_of(equilibria_framed(ends, frame), opts);
+    if p.states.is_empty() && ends.d > 0.0 && ends.d < 1.0 && opts.m_max >= 2 {
+        p.flags |= flags::MISSED;
+    }
+    p
+}
+
+/// Two equilibria are the same when energy and end moments agree to this (as the
+/// enumerator's deduplication).
+const SAME: f64 = 1e-9;
+
+fn same(a: &Shape, b: &Shape) -> bool {
+    let key = |s: &Shape| {
+        let (m0, ml) = s.end_moments().unwrap_or((f64::NAN, f64::NAN));
+        [s.energy(), m0, ml]
+    };
+    let (ka, kb) = (key(a), key(b));
+    ka.iter()
+        .zip(kb)
+        .all(|(x, y)| (x - y).abs() <= SAME * (1.0 + x.abs().max(y.abs())))
+}
+
+/// The families an equilibrium of `family` can pass into as an inflection point crosses an
+/// end (a grey line): `m +- 1`, with `p` kept (crossing at `s = l`) or flipped (at `s = 0`).
+fn neighbours(family: Family, m_max: u32) -> Vec<Family> {
+    let Family::Inflectional { m, p } = family else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    for m2 in [m.wrapping_sub(1), m + 1] {
+        if m2 > m_max {
+            continue;
+        }
+        if m2 == 0 {
+            out.push(Family::Inflectional { m: 0, p: 0 });
+        } else {
+            out.push(Family::Inflectional { m: m2, p });
+            out.push(Family::Inflectional {
+                m: m2,
+                p: 1 - p.min(1),
+            });
+        }
+    }
+    out
+}
+
+/// Newton for `family` at `ends` from the state `from`, seeded at the same `beta` and the
+/// same height above the window's lower edge (the coordinate Newton runs in for the
+/// inflectional family: the edge moves with the ends).
+fn newton_from(from: &Shape, family: Family, ends: Ends) -> Option<Shape> {
+    let beta = from.beta;
+    let v = match family {
+        Family::Inflectional { .. } => {
+            let y2 = match from.family {
+                Family::Inflectional { .. } => (from.v - v_min(from.ends, beta)).max(0.0),
+                Family::NonInflectional => 0.0,
+            };
+            v_min(ends, beta) + y2
+        }
+        Family::NonInflectional => from.v,
+    };
+    newton(family, ends, beta, v).ok()
+}
+
+/// The equilibrium `from` continued to `ends`: Newton in its own family, or, where that
+/// fails (an inflection point crossed an end: a grey line), in the neighbouring families;
+/// the candidate closest to `from` in energy and end moments.
+pub fn continued(from: &Shape, ends: Ends, m_max: u32) -> Option<Shape> {
+    if let Some(sh) = newton_from(from, from.family, ends) {
+        return Some(sh);
+    }
+    let key = |s: &Shape| {
+        let (m0, ml) = s.end_moments().unwrap_or((f64::NAN, f64::NAN));
+        [s.energy(), m0, ml]
+    };
+    let k0 = key(from);
+    neighbours(from.family, m_max)
+        .into_iter()
+        .filter_map(|f| newton_from(from, f, ends))
+        .map(|sh| {
+            let k = key(&sh);
+            let dist = k.iter().zip(k0).map(|(a, b)| (a - b).abs()).sum::<f64>();
+            (dist, sh)
+        })
+        .filter(|(dist, _)| dist.is_finite())
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, sh)| sh)
+}
+
+/// The stable states of `from` continued to `ends` ([`continued`]), each judged again;
+/// `None` unless every one converges, stays stable and distinct, and no flag is raised:
+/// then the caller enumerates afresh ([`cold`]).
+pub fn warm(ends: Ends, from: &Point, opts: &Options) -> Option<Point> {
+    let mut shapes: Vec<Shape> = Vec::with_capacity(from.states.len());
+    for s in &from.states {
+        let sh = continued(&s.shape, ends, opts.m_max)?;
+        if shapes.iter().any(|o| same(o, &sh)) {
+            return None;
+        }
+        shapes.push(sh);
+    }
+    let mut p = stable_of(shapes, opts);
+    if p.states.len() != from.states.len() || p.flags != 0 {
+        return None;
+    }
+    p.flags = flags::WARM;
+    Some(p)
+}
+
+/// Whether the stable states of `a` continue ([`continued`]) one to one onto those of `b`
+/// (at `b`'s end conditions): the same states, whatever their `m` (a grey line may lie
+/// between them), none appearing or disappearing.
+pub fn continues_onto(a: &Point, b: &Point, ends_b: Ends, m_max: u32) -> bool {
+    if a.states.len() != b.states.len() {
+        return false;
+    }
+    let mut used = vec![false; b.states.len()];
+    for s in &a.states {
+        let Some(sh) = continued(&s.shape, ends_b, m_max) else {
+            return false;
+        };
+        match b
+            .states
+            .iter()
+            .enumerate()
+            .position(|(k, t)| !used[k] && same(&t.shape, &sh))
+        {
+            Some(k) => used[k] = true,
+            None => return false,
+        }
+    }
+    true
+}
