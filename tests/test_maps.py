@@ -225,3 +225,40 @@ def test_the_plot_draws_regions_labels_and_axes():
     assert any(t.startswith("II(") for t in texts) and any(t.startswith("I") for t in texts)
     # the inclined theta_A, theta_S axes and the grey lines
     assert len(ax.lines) >= 2
+
+
+def test_progress_bar_on_request(capsys):
+    stable_map(0.6, shape=(5, 5), coarse=1, tile=1, progress=True)
+    assert "stable_map" in capsys.readouterr().err
+    stable_map(0.6, shape=(5, 5), coarse=1, tile=1, progress=False)
+    assert capsys.readouterr().err == ""
+
+
+def test_ctrl_c_interrupts_a_long_map():
+    import os
+    import signal
+    import threading
+    import time
+
+    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            stable_map(0.6, shape=(96, 96), coarse=1, progress=False)  # ~10 s uninterrupted
+    finally:
+        timer.cancel()
+    assert time.perf_counter() - start < 5.0
+
+
+def test_an_error_in_the_progress_callback_stops_the_map():
+    from snaprs import _core
+
+    a = np.linspace(0, PI, 20)
+    tiles = _core.map_tiling(20, 20, 1, 1)
+
+    def boom(done: int) -> None:
+        raise RuntimeError(f"stop at {done}")
+
+    with pytest.raises(RuntimeError, match="stop at"):
+        _core.map_tiles(0.6, "thetaA-thetaS", a, a, tiles, 2, (24, 24), 1, 2, boom)

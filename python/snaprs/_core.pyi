@@ -1,5 +1,6 @@
 """Type stub of the native module ``snaprs._core`` (pyo3; see rust/snaprs-py)."""
 
+from collections.abc import Callable
 from typing import Any, final, overload
 
 import numpy as np
@@ -22,8 +23,11 @@ __all__ = [
     "ellipk_into",
     "equilibria",
     "equilibria_batch",
+    "hinge_curves",
     "jacobi_epsilon",
     "jacobi_epsilon_into",
+    "map_tiles",
+    "map_tiling",
     "stability_batch",
     "stable_equilibria",
     "stable_equilibria_batch",
@@ -180,5 +184,6 @@ def map_tiles(
     resolution: tuple[int, int] = ...,
     coarse: int = 16,
     threads: int | None = None,
+    progress: Callable[[int], None] | None = None,
 ) -> list[dict[str, Any]]: ...
 def hinge_curves(d: float, m_max: int = 2) -> list[dict[str, Any]]: ...

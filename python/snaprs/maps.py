@@ -16,10 +16,11 @@ four corners hold the same stable states (the first corner's continue one to one
 others', also across a grey line where their ``m`` changes), the other points of the cell
 continue the nearest corner's stable states by Newton and judge them again (status
 ``WARM``), falling back to a fresh enumeration wherever that fails; where the corners differ
-the cell is halved, down to single points. Each point's result depends only on the point and its cell, so the map is
-bitwise the same for any tiling, thread count or executor. What continuation could miss is a
-stable state that exists at none of a cell's four corners (a region narrower than a cell with
-its boundary crossing no corner); ``coarse=1`` enumerates every point.
+the cell is halved, down to single points. Each point's result depends only on the point
+and its cell, so the map is bitwise the same for any tiling, thread count or executor.
+What continuation could miss is a stable state that exists at none of a cell's four corners
+(a region narrower than a cell with its boundary crossing no corner); ``coarse=1``
+enumerates every point.
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ import csv
 import json
 import sys
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -290,10 +291,12 @@ def _core_domain(msg: str) -> Exception:
 
 def _run_tiles(d: float, plane: str, a: np.ndarray, b: np.ndarray,
                tiles: list[tuple[int, int, int, int]], m_max: int,
-               resolution: tuple[int, int], coarse: int,
-               threads: int | None) -> list[dict[str, Any]]:
-    """One job of a map: the given tiles (picklable, for any executor)."""
-    return list(_core.map_tiles(d, plane, a, b, tiles, m_max, resolution, coarse, threads))
+               resolution: tuple[int, int], coarse: int, threads: int | None,
+               progress: Callable[[int], None] | None = None) -> list[dict[str, Any]]:
+    """One job of a map: the given tiles (a module-level function: picklable for any
+    executor)."""
+    return list(_core.map_tiles(d, plane, a, b, tiles, m_max, resolution, coarse, threads,
+                                progress))
 
 
 def _progress_bar(total: int, progress: bool | None) -> Any:
@@ -373,14 +376,17 @@ def stable_map(
     results: list[dict[str, Any]] = []
     try:
         if executor is None:
-            nthreads = threads if threads else _core.default_threads()
-            group = max(1, 2 * nthreads)
-            for g in range(0, len(tiles), group):
-                chunk = tiles[g:g + group]
-                results += _run_tiles(d, plane, a, b, chunk, int(m_max), res, int(coarse),
-                                      threads)
+            # one call: the tiles run on Rust threads without a barrier between them, and
+            # the core reports progress and checks for Ctrl-C every 25 ms
+            shown = [0]
+
+            def report(done: int) -> None:
                 if bar is not None:
-                    bar.update(len(chunk))
+                    bar.update(done - shown[0])
+                    shown[0] = done
+
+            results = _run_tiles(d, plane, a, b, tiles, int(m_max), res, int(coarse), threads,
+                                 report if bar is not None else None)
         else:
             futures = [executor.submit(_run_tiles, d, plane, a, b, [t], int(m_max), res,
                                        int(coarse), threads or 1) for t in tiles]

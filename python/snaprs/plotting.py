@@ -180,8 +180,11 @@ def plot_stable_map(m: StableMap, ax: Axes | None = None, *, grey: bool = True,
         t = np.array([-r, r])
         ax.plot(t, t, color="0.55", lw=0.8, ls="--")     # theta_S = 0: the theta_A axis
         ax.plot(t, -t, color="0.55", lw=0.8, ls="--")    # theta_A = 0: the theta_S axis
-        ax.annotate(symbol["theta_A"], (0.93 * r, 0.86 * r), color="0.35")
-        ax.annotate(symbol["theta_S"], (-0.93 * r, 0.86 * r), color="0.35")
+        # labelled just outside the frame, at the ends of the inclined axes
+        ax.annotate(symbol["theta_A"], (r, r), xytext=(3, 3), textcoords="offset points",
+                    color="0.35", annotation_clip=False)
+        ax.annotate(symbol["theta_S"], (-r, r), xytext=(-14, 3), textcoords="offset points",
+                    color="0.35", annotation_clip=False)
     if labels:
         total = m.count.size
         for lab, pix in _components(m.labels):

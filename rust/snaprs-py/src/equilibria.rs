@@ -237,20 +237,9 @@ pub(crate) fn par_blocks<T: Sync, R: Send>(
     threads: Option<usize>,
     f: impl Fn(&T) -> R + Sync,
 ) -> PyResult<Vec<R>> {
-    par_blocks_of(py, items, threads, BLOCK, f)
-}
-
-/// [`par_blocks`] with blocks of `block` items (long items: a few per thread).
-pub(crate) fn par_blocks_of<T: Sync, R: Send>(
-    py: Python<'_>,
-    items: &[T],
-    threads: Option<usize>,
-    block: usize,
-    f: impl Fn(&T) -> R + Sync,
-) -> PyResult<Vec<R>> {
     let t = snaprs_parallel::resolve_threads(threads);
     let mut out = Vec::with_capacity(items.len());
-    for block in items.chunks(block.max(1)) {
+    for block in items.chunks(BLOCK) {
         let done: Vec<R> = py.detach(|| {
             snaprs_parallel::with_pool(t, || {
                 use snaprs_parallel::rayon_prelude::*;

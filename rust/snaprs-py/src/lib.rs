@@ -11,6 +11,7 @@ use snaprs_elliptic::EllipticError;
 mod equilibria;
 mod errors;
 mod maps;
+mod pool;
 mod stability;
 use errors::domain_error;
 

@@ -1,7 +1,8 @@
 //! Maps of stable states and the grey lines: thin wrappers of `snaprs_maps`.
 
-use crate::equilibria::{par_blocks_of, resolution};
+use crate::equilibria::resolution;
 use crate::errors::DomainError;
+use crate::pool::par_interruptible;
 use numpy::ndarray::{Array2, Array3};
 use numpy::{PyArray2, PyArray3, PyReadonlyArray1};
 use pyo3::prelude::*;
@@ -148,10 +149,11 @@ fn tile_dict<'py>(py: Python<'py>, r: &TileResult) -> PyResult<Bound<'py, PyDict
 }
 
 /// The stable states on the points owned by each of `tiles` (from [`map_tiling`]), one
-/// dict of arrays per tile, computed on Rust threads with the GIL released and Ctrl-C
-/// checked between groups of tiles; bitwise independent of the tiling and of `threads`.
+/// dict of arrays per tile, computed on Rust threads with the GIL released, Ctrl-C checked
+/// and `progress(tiles_done)` called every 25 ms; bitwise independent of the tiling and of
+/// `threads`.
 #[pyfunction]
-#[pyo3(signature = (d, plane, a, b, tiles, m_max=2, resolution=(24, 24), coarse=16, threads=None))]
+#[pyo3(signature = (d, plane, a, b, tiles, m_max=2, resolution=(24, 24), coarse=16, threads=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn map_tiles<'py>(
     py: Python<'py>,
@@ -164,6 +166,7 @@ pub fn map_tiles<'py>(
     resolution: (usize, usize),
     coarse: usize,
     threads: Option<usize>,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<Vec<Bound<'py, PyDict>>> {
     let spec = spec_of("stable_map", d, plane, &a, &b, m_max, resolution, coarse)?;
     let (ca, cb) = (
@@ -185,8 +188,7 @@ pub fn map_tiles<'py>(
             }
         })
         .collect::<PyResult<_>>()?;
-    let t = snaprs_parallel::resolve_threads(threads);
-    let results = par_blocks_of(py, &tiles, threads, 2 * t, |&tile| {
+    let results = par_interruptible(py, &tiles, threads, progress, |&tile| {
         grid::run_tile(&spec, tile)
     })?;
     results.iter().map(|r| tile_dict(py, r)).collect()

@@ -1,0 +1,82 @@
+//! Long parallel work that stays interruptible and reports progress: the items run on
+//! Rust threads with the GIL released, all at once (no barrier between blocks), while the
+//! calling thread checks for Ctrl-C and reports progress every few milliseconds.
+
+use pyo3::prelude::*;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::time::Duration;
+
+/// How often the calling thread checks for signals and reports progress.
+const POLL: Duration = Duration::from_millis(25);
+
+/// `f` over `items` on `threads` Rust threads (work-stealing, results in order and
+/// independent of the thread count). Every [`POLL`] the calling thread re-attaches to
+/// Python to check for Ctrl-C (which stops the items not yet started and raises
+/// `KeyboardInterrupt`) and to call `progress(done)` with the number of items finished.
+pub(crate) fn par_interruptible<T: Sync, R: Send>(
+    py: Python<'_>,
+    items: &[T],
+    threads: Option<usize>,
+    progress: Option<Py<PyAny>>,
+    f: impl Fn(&T) -> R + Sync,
+) -> PyResult<Vec<R>> {
+    let t = snaprs_parallel::resolve_threads(threads);
+    let cancel = AtomicBool::new(false);
+    let done = AtomicUsize::new(0);
+    let (results, err) = py.detach(|| {
+        std::thread::scope(|scope| {
+            let worker = scope.spawn(|| {
+                snaprs_parallel::with_pool(t, || {
+                    use snaprs_parallel::rayon_prelude::*;
+                    items
+                        .par_iter()
+                        .map(|it| {
+                            if cancel.load(Ordering::Relaxed) {
+                                return None;
+                            }
+                            let r = f(it);
+                            done.fetch_add(1, Ordering::Relaxed);
+                            Some(r)
+                        })
+                        .collect::<Vec<Option<R>>>()
+                })
+            });
+            let mut err: Option<PyErr> = None;
+            let mut reported = 0;
+            loop {
+                let finished = worker.is_finished();
+                let n = done.load(Ordering::Relaxed);
+                let polled = Python::attach(|py| -> PyResult<()> {
+                    py.check_signals()?;
+                    if n != reported {
+                        if let Some(cb) = &progress {
+                            cb.bind(py).call1((n,))?;
+                        }
+                    }
+                    Ok(())
+                });
+                reported = n;
+                if let Err(e) = polled {
+                    cancel.store(true, Ordering::Relaxed);
+                    err = Some(e);
+                    break;
+                }
+                if finished {
+                    break;
+                }
+                std::thread::sleep(POLL);
+            }
+            (worker.join(), err)
+        })
+    });
+    if let Some(e) = err {
+        return Err(e);
+    }
+    let results = results.map_err(|_| {
+        pyo3::exceptions::PyRuntimeError::new_err("a worker thread panicked (a bug in snaprs)")
+    })?;
+    results
+        .into_iter()
+        .map(|r| r.ok_or_else(|| pyo3::exceptions::PyKeyboardInterrupt::new_err("interrupted")))
+        .collect()
+}
