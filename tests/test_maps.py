@@ -96,7 +96,7 @@ def test_the_two_planes_agree_on_shared_points():
             assert np.allclose(one.energy[0, 0, :n], t0l.energy[i, j, :n], rtol=1e-9)
 
 
-@pytest.mark.parametrize("d", [0.3, 0.6])
+@pytest.mark.parametrize("d", [0.1, 0.3, 0.6, 0.8])
 def test_one_to_three_stable_states_on_the_papers_maps(d):
     m = stable_map(d, shape=(33, 33), progress=False)
     assert set(np.unique(m.count)) <= {1, 2, 3}, np.unique(m.count)

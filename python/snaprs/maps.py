@@ -321,7 +321,7 @@ def stable_map(
     executor: cf.Executor | None = None,
     progress: bool | None = None,
     coarse: int = 16,
-    tile: int = 4,
+    tile: int | None = None,
     resolution: tuple[int, int] = (24, 24),
 ) -> StableMap:
     """The stable equilibria over a grid of end rotations at end distance ``d`` (paper
@@ -341,7 +341,8 @@ def stable_map(
             ``get_executor()``): each tile is one job. The result does not depend on it.
         progress: a progress bar (tqdm) over the tiles; default: when stderr is a terminal.
         coarse: cell size of the adaptive scheme in points (``1``: every point enumerated).
-        tile: tile size in cells (the unit of parallel work).
+        tile: tile size in cells (the unit of parallel work; default: up to 4, small enough
+            for at least 9 tiles). The result does not depend on it.
         resolution: the enumerator's sampling, as in :func:`snaprs.equilibria`.
 
     Returns:
@@ -361,6 +362,9 @@ def stable_map(
     na, nb = (int(x) for x in shape)
     if not (1 <= na <= 1 << 14 and 1 <= nb <= 1 << 14):
         raise _core_domain(f"stable_map: argument shape: {shape!r} outside [1, 16384]^2")
+    if tile is None:
+        cells = max(1, -(-(max(na, nb) - 1) // max(1, int(coarse))))
+        tile = max(1, min(4, cells // 3))
     if int(tile) < 1:
         raise _core_domain(f"stable_map: argument tile: {tile} must be >= 1")
     if not 1 <= int(coarse) <= 64:

@@ -232,11 +232,26 @@ impl Found {
     }
 }
 
-/// Equal signatures to `1e-9` relative.
+/// Equal signatures to `1e-9` relative, each quantity against the size of its kind: the end
+/// moments against the larger moment, the reactions against the larger component (so the
+/// `R_y ~ 1e-9` of a symmetric shape under `R_x ~ 100`, ill-determined where the Jacobian
+/// is nearly singular at a bifurcation, does not keep copies apart), the energy against
+/// itself.
 fn same_signature(a: &[f64; 5], b: &[f64; 5]) -> bool {
-    a.iter()
-        .zip(b)
-        .all(|(x, y)| (x - y).abs() <= 1e-9 * (1.0 + x.abs().max(y.abs())))
+    let scale = |i: usize, j: usize| {
+        1.0 + [a[i], a[j], b[i], b[j]]
+            .iter()
+            .fold(0.0f64, |m, x| m.max(x.abs()))
+    };
+    let (moments, reactions) = (scale(0, 1), scale(2, 3));
+    let scales = [
+        moments,
+        moments,
+        reactions,
+        reactions,
+        1.0 + a[4].abs().max(b[4].abs()),
+    ];
+    (0..5).all(|k| (a[k] - b[k]).abs() <= 1e-9 * scales[k])
 }
 
 fn from_cells(ends: Ends, cells: Vec<scan::Cell>, found: &mut Found) {

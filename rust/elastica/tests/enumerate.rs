@@ -249,3 +249,28 @@ fn separatrix_shapes_with_eta_within_1e_12_of_1() {
         assert_meets_ends(sh, ends);
     }
 }
+
+#[test]
+fn copies_at_a_symmetric_bifurcation_are_one_equilibrium() {
+    // d = 0.1, theta_A = 0 next to the pitchfork of the symmetric m = 2 shape: Newton
+    // reached it from several cells with beta ~ 1e-10 apart and R_y ~ 1e-9 apart (the
+    // Jacobian nearly singular), which a per-component relative tolerance kept as four
+    // equilibria (regression: a map point with five "stable states")
+    let ends = Ends::from_as(0.1, 0.0, 0.9400041010741114).unwrap();
+    let found = equilibria(ends, 2);
+    for (i, a) in found.iter().enumerate() {
+        for b in &found[i + 1..] {
+            let (ea, eb) = (a.energy(), b.energy());
+            let (ma, mb) = (a.end_moments().unwrap(), b.end_moments().unwrap());
+            let near = (ea - eb).abs() < 1e-8 * ea.abs()
+                && (ma.0 - mb.0).abs() < 1e-6
+                && (ma.1 - mb.1).abs() < 1e-6;
+            assert!(!near, "{:?} twice: {ea} {eb} {ma:?} {mb:?}", a.family);
+        }
+    }
+    let symmetric = found
+        .iter()
+        .filter(|s| s.family == Family::Inflectional { m: 2, p: 0 } && s.beta.abs() < 1e-6)
+        .count();
+    assert_eq!(symmetric, 1);
+}
