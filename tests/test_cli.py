@@ -59,8 +59,13 @@ def test_solve_in_the_theta_a_theta_s_parametrisation(capsys: pytest.CaptureFixt
     assert main(["solve", "--d", "0.6", "--thetaA", "-0.1", "--thetaS", "-0.4", "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert abs(doc["theta_0"] - 0.3) < 1e-15 and abs(doc["theta_l"] + 0.5) < 1e-15
+    # the same end conditions to the last bit give the same equilibria to the last bit
+    same = snaprs.equilibria(0.6, doc["theta_0"], doc["theta_l"])
+    assert [r["energy"] for r in doc["equilibria"]] == [e.energy for e in same]
+    # and theta_0 = 0.3 (the CLI's is 0.30000000000000004) the same ones to rounding
     ref = snaprs.equilibria(0.6, 0.3, -0.5)
-    assert [r["energy"] for r in doc["equilibria"]] == [e.energy for e in ref]
+    assert [r["energy"] for r in doc["equilibria"]] == pytest.approx(
+        [e.energy for e in ref], rel=1e-12)
 
 
 def test_solve_reports_the_figure_eight_continuum(capsys: pytest.CaptureFixture[str]) -> None:

@@ -182,15 +182,14 @@ def test_grey_lines_have_a_null_end_moment():
     assert lines, "no grey line at d = 0.6"
     checked = 0
     for line in lines:
-        # away from theta_A = 0, +-pi, where the lines of the two ends meet: there a stable
-        # state has null moments at both ends, at the corner of its window, and the
-        # enumerator misses it within ~1e-3 (the map flags such points MISSED)
-        ok = np.flatnonzero(np.isfinite(line.a) & (np.abs(np.sin(line.a)) > 0.02))
+        # away from theta_A = +-pi, where the lines of the two ends meet in a loop state
+        # with null moments at both ends (beta = pi, at the corner of its window): the
+        # enumerator misses it within ~1e-3 there (a map flags such points MISSED)
+        ok = np.flatnonzero(np.isfinite(line.a) & (np.abs(line.a) < PI - 0.02))
         for k in ok[:: max(1, len(ok) // 4)]:
             ta, ts = float(line.a[k]), float(line.b[k])
-            # just off the line (on it, the stable state's root lies exactly on the edge of
-            # its window, where the enumerator can lose it: the map flags that MISSED)
-            # the end moment of the stable state closest to a null one changes sign across
+            # just off the line, on both sides: the end moment of the stable state closest
+            # to a null one changes sign across
             nearest = []
             for off in (-1e-5, 1e-5):
                 eqs = snaprs.stable_equilibria(0.6, ta - ts - off, ta + ts + off)
@@ -199,6 +198,11 @@ def test_grey_lines_have_a_null_end_moment():
                 nearest.append(min(moments, key=abs))
             assert nearest[0] * nearest[1] < 0 or max(map(abs, nearest)) < 1e-3, (
                 line.m, line.p, line.end, ta, ts, nearest)
+            # on the line the state has a null end moment: its root lies on the edge of
+            # its window, which the enumerator reaches exactly
+            eqs = snaprs.stable_equilibria(0.6, ta - ts, ta + ts)
+            moments = [abs(e.M_0 if line.end == 0 else e.M_l) for e in eqs]
+            assert min(moments, default=1.0) < 1e-6, (line.m, line.p, line.end, ta, ts)
             checked += 1
     assert checked >= 8
 

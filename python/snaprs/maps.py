@@ -60,8 +60,8 @@ CRITICAL = 2
 UNRESOLVED = 4
 
 #: status flag: no stable state found at 0 < d < l, where one must exist (the enumerator
-#: missed a root: seen within ~1e-3 of where the grey lines of the two ends meet, at
-#: theta_A = 0, +-pi, and exactly on a grey line)
+#: missed a root: seen within ~1e-3 of where the grey lines of the two ends meet at
+#: theta_A = +-pi, and at d = 0.9, theta_A = theta_S = pi)
 MISSED = 8
 
 #: the planes a map can span, with the names of their first and second axes

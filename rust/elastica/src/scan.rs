@@ -281,7 +281,9 @@ pub struct Cell {
 }
 
 /// Lower edge of the inflectional window in `v`: `atanh(max(|sin chi_0|, |sin chi_l|))`,
-/// nudged inside so that rounding keeps `|sin chi / eta| <= 1`.
+/// the smallest double whose `tanh` is not below it (so that `|sin chi / eta| <= 1` holds in
+/// rounding, with the end that binds exactly at its inflection: the shapes with a null end
+/// moment, on a grey line of the maps, lie on this edge and are reached by Newton).
 pub fn v_min(ends: Ends, beta: f64) -> f64 {
     window_edge(ends, beta).0
 }
@@ -289,14 +291,28 @@ pub fn v_min(ends: Ends, beta: f64) -> f64 {
 /// [`v_min`] and its slope in `beta` (`chi = (theta - beta)/2` of the end that binds:
 /// `d atanh|sin chi| / d beta = -sign(sin chi) / (2 cos chi)`).
 pub fn window_edge(ends: Ends, beta: f64) -> (f64, f64) {
-    let s0 = (0.5 * (ends.theta_0 - beta)).sin_cos();
-    let sl = (0.5 * (ends.theta_l - beta)).sin_cos();
-    let (s, c) = if s0.0.abs() >= sl.0.abs() { s0 } else { sl };
-    let v = s.abs().atanh() * (1.0 + 1e-12) + 1e-12;
+    // sin itself, as the shape and the samples evaluate it (sin_cos may differ by an ulp)
+    let (chi0, chil) = (0.5 * (ends.theta_0 - beta), 0.5 * (ends.theta_l - beta));
+    let (s0, sl) = (chi0.sin(), chil.sin());
+    let (s, chi) = if s0.abs() >= sl.abs() {
+        (s0, chi0)
+    } else {
+        (sl, chil)
+    };
+    let c = chi.cos();
+    let a = s.abs();
+    let mut v = a.atanh();
+    // atanh and tanh are each within an ulp or two: a few steps at most
+    for _ in 0..8 {
+        if !(v.is_finite() && v.tanh() < a) {
+            break;
+        }
+        v = v.next_up();
+    }
     if v < 1e-4 {
         (1e-4, 0.0)
     } else {
-        (v, -(1.0 + 1e-12) * s.signum() / (2.0 * c))
+        (v, -s.signum() / (2.0 * c))
     }
 }
 

@@ -274,3 +274,28 @@ fn copies_at_a_symmetric_bifurcation_are_one_equilibrium() {
         .count();
     assert_eq!(symmetric, 1);
 }
+
+#[test]
+fn shapes_with_a_null_end_moment_are_found() {
+    // end conditions exactly on a grey line of the maps (found by the clamped-hinged tracer,
+    // rust/maps/src/hinge.rs): the shape's root lies on the lower edge of its window, which
+    // the window's edge used to keep 1e-12 inside (out of Newton's reach: regression, the
+    // enumerator returned nothing at the first point)
+    for (d, ta, ts, both) in [
+        (0.3, 0.5595719578826477, 1.9800399637965438, false),
+        (0.6, 0.01909091694360121, 1.3312572238359235, false),
+        (0.6, 0.0, 1.3236361763731048, true), // null at both ends
+    ] {
+        let ends = Ends::from_as(d, ta, ts).unwrap();
+        let found = equilibria(ends, 2);
+        let hinged = found.iter().any(|s| {
+            let (m0, ml) = s.end_moments().unwrap();
+            m0.abs() < 1e-8 && (!both || ml.abs() < 1e-8)
+        });
+        assert!(
+            hinged,
+            "d={d} ({ta}, {ts}): {:?}",
+            found.iter().map(|s| s.end_moments()).collect::<Vec<_>>()
+        );
+    }
+}

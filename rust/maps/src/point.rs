@@ -18,10 +18,10 @@ pub mod flags {
     /// 1024`): it is not counted, so the count may be low.
     pub const UNRESOLVED: u8 = 4;
     /// No stable state was found at `0 < d < l`, where the energy has a minimiser: the
-    /// enumerator missed a root. Seen within ~1e-3 of the points where the grey lines of
-    /// the two ends meet (`theta_A = 0, +-pi`: a stable state with null moments at both
-    /// ends, at the corner of its window) and exactly on a grey line (a root on the edge
-    /// of the window, which the enumerator's sampling keeps 1e-12 inside).
+    /// enumerator missed a root. Seen within ~1e-3 of where the grey lines of the two ends
+    /// meet at `theta_A = +-pi` (a loop with null moments at both ends, `beta = pi`, at
+    /// the corner of its window), and at `d = 0.9`, `theta_A = theta_S = pi` (a loop on
+    /// the separatrix between the two families).
     pub const MISSED: u8 = 8;
 }
 
