@@ -159,7 +159,8 @@ impl Run<'_> {
         p
     }
 
-    /// A (sub)cell with corners `lo..=hi` on each axis, owning `own` on each.
+    /// A (sub)cell with corners `lo..=hi` on each axis, owning the points of the ranges
+    /// `ri` (first axis) and `rj` (second).
     fn cell(
         &mut self,
         (ri, lo_i, hi_i): (Range<usize>, usize, usize),
