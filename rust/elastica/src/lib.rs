@@ -6,6 +6,7 @@
 //! residual of eqn `sistPOSnoflex`, the load, energy, reactions, end moments and fields.
 //! Units: `l = 1`, `B = 1`.
 
+pub mod continuation;
 pub mod ends;
 pub mod enumerate;
 pub mod newton;
@@ -13,6 +14,7 @@ pub mod scan;
 pub mod separatrix;
 pub mod shape;
 
+pub use continuation::continued;
 pub use ends::{Ends, EndsError};
 pub use enumerate::{equilibria, equilibria_framed, equilibria_with, families, seeded};
 pub use newton::{newton, shape_at, NewtonError};

@@ -1,0 +1,15 @@
+//! # snaprs-paths
+//!
+//! Quasi-static loading paths of the strip with controlled ends (Cazzolli & Dal Corso 2019,
+//! Sect. 4.1): the end conditions evolve with a time-like parameter `tau`, the strip
+//! follows its equilibrium branch while that stays stable, and where it stops being stable
+//! (a fold of the response: snap-back) the point is located by bisection, as the paper does.
+//!
+//! - [`path`]: a piecewise-linear evolution `tau -> (d, theta_0, theta_l)`;
+//! - [`follow`]: continuation with step control, stability judged at every step.
+
+pub mod follow;
+pub mod path;
+
+pub use follow::{follow, Branch, End, FollowError, FollowOptions, Step};
+pub use path::{Path, PathError};
