@@ -8,13 +8,15 @@ use crate::scan::v_min;
 use crate::shape::{Family, Shape};
 
 /// The families an equilibrium of `family` can pass into as an inflection point crosses an
-/// end (a grey line): `m +- 1`, with `p` kept (crossing at `s = l`) or flipped (at `s = 0`).
+/// end (a grey line): `m +- 1`, with `p` kept (crossing at `s = l`) or flipped (at `s = 0`);
+/// and `m +- 2` where two cross at once (a symmetric shape through the point where the grey
+/// lines of both ends meet).
 fn neighbours(family: Family, m_max: u32) -> Vec<Family> {
     let Family::Inflectional { m, p } = family else {
         return Vec::new();
     };
     let mut out = Vec::new();
-    for m2 in [m.wrapping_sub(1), m + 1] {
+    for m2 in [m.wrapping_sub(1), m + 1, m.wrapping_sub(2), m + 2] {
         if m2 > m_max {
             continue;
         }

@@ -1,7 +1,7 @@
 //! Follows the two buckled shapes along a path in `(d, theta_A, theta_S)` and prints where
 //! each snaps: `cargo run --release -p snaprs-paths --example follow -- D TA0 TS0 TA1 TS1`.
 use snaprs_elastica::{equilibria, Ends, Family};
-use snaprs_paths::{follow, FollowOptions, Path};
+use snaprs_paths::{critical_point, follow, End, FollowOptions, Path};
 use std::time::Instant;
 
 fn main() {
@@ -34,6 +34,18 @@ fn main() {
                     b.end,
                     e.theta_s()
                 );
+                if let End::Snap { tau, .. } = b.end {
+                    let t = Instant::now();
+                    let c = critical_point(&path, &last.shape, tau);
+                    let dt = t.elapsed().as_secs_f64() * 1e3;
+                    match c {
+                        Some((tc, _)) => println!(
+                            "  direct: tau* = {tc:.13} (bisection {tau:.13}, diff {:.1e}), {dt:.2} ms",
+                            tc - tau
+                        ),
+                        None => println!("  direct: no convergence ({dt:.2} ms)"),
+                    }
+                }
             }
             Err(e) => println!("{:?}: {e} ({dt:.2} ms)", sh.family),
         }

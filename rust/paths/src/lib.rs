@@ -6,10 +6,14 @@
 //! (a fold of the response: snap-back) the point is located by bisection, as the paper does.
 //!
 //! - [`path`]: a piecewise-linear evolution `tau -> (d, theta_0, theta_l)`;
-//! - [`follow`]: continuation with step control, stability judged at every step.
+//! - [`follow`]: continuation with step control, stability judged at every step;
+//! - [`critical`]: the critical condition (`det J = 0` with the end conditions) solved
+//!   directly, the independent check of the bisection.
 
+pub mod critical;
 pub mod follow;
 pub mod path;
 
+pub use critical::{critical_of, critical_point};
 pub use follow::{follow, Branch, End, FollowError, FollowOptions, Step};
 pub use path::{Path, PathError};

@@ -3,7 +3,7 @@
 //! the symmetric bifurcation, located to 1e-10 in `tau`.
 
 use snaprs_elastica::{equilibria, Ends, Family, Shape};
-use snaprs_paths::{follow, End, FollowOptions, Path};
+use snaprs_paths::{critical_of, critical_point, follow, End, FollowOptions, Path};
 use snaprs_stability::{judge, ScanOptions};
 use std::f64::consts::PI;
 
@@ -87,6 +87,11 @@ fn the_snap_at_a_fold_is_located_to_1e_10() {
         after.iter().all(|x| (x - e).abs() > 1e-3),
         "{after:?} vs {e}"
     );
+    // the critical condition solved directly puts it at the same tau
+    let (tc, crit) = critical_point(&path, &last.shape, tau).expect("the fold solved");
+    assert!((tc - tau).abs() < 1e-8, "direct {tc} vs bisection {tau}");
+    let r = crit.residual();
+    assert!(r[0].abs().max(r[1].abs()) < 1e-12);
 }
 
 #[test]
@@ -107,9 +112,80 @@ fn the_symmetric_strip_loses_stability_at_its_bifurcation() {
         (ts - 1.477_457_073_9).abs() < 1e-7,
         "theta_S at the loss {ts}"
     );
+    let (tc, _) = critical_point(&path, &b.steps.last().unwrap().shape, tau)
+        .expect("the symmetric bifurcation solved");
+    assert!((tc - tau).abs() < 1e-8, "direct {tc} vs bisection {tau}");
     // the branch exists beyond it, unstable
     let beyond =
         snaprs_elastica::continued(&b.steps.last().unwrap().shape, path.at(upper + 1e-3), 2)
             .expect("the symmetric branch continues");
     assert!(!judge(&beyond, ScanOptions::default()).unwrap().stable);
+}
+
+/// A small deterministic generator (xorshift), for random paths.
+struct Rng(u64);
+
+impl Rng {
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        lo + (hi - lo) * (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Bisection and the direct solve of the critical condition on random straight paths
+/// `theta_S: 0 -> 2` at fixed `d`, `theta_A`, from both buckled shapes; returns (snaps,
+/// agreeing).
+fn bisection_against_direct(seed: u64, paths: usize) -> (usize, usize) {
+    let mut rng = Rng(seed);
+    let (mut snaps, mut agree) = (0, 0);
+    for _ in 0..paths {
+        let d = rng.uniform(0.2, 0.8);
+        let ta = rng.uniform(-1.0, 1.0);
+        let path = Path::from_as(&[(d, ta, 0.0), (d, ta, 2.0)]).unwrap();
+        for p in [0, 1] {
+            let start = buckled(path.at(0.0), p);
+            let b = follow(&path, &start, FollowOptions::default()).unwrap();
+            if let End::Snap { tau, .. } = b.end {
+                snaps += 1;
+                if let Some((tc, _)) = critical_of(&path, &b) {
+                    assert!(
+                        (tc - tau).abs() < 1e-8,
+                        "d={d} theta_A={ta} p={p}: direct {tc} vs bisection {tau}"
+                    );
+                    agree += 1;
+                } else {
+                    eprintln!("d={d} theta_A={ta} p={p}: direct solve failed at {tau}");
+                }
+            }
+        }
+    }
+    (snaps, agree)
+}
+
+#[test]
+fn bisection_and_the_direct_solve_agree_on_random_paths() {
+    let (snaps, agree) = bisection_against_direct(0x5a9, 8);
+    assert!(snaps >= 6, "only {snaps} snaps");
+    assert_eq!(
+        agree,
+        snaps,
+        "the direct solve failed on {} of {snaps}",
+        snaps - agree
+    );
+}
+
+/// Many more: `cargo test --release -p snaprs-paths -- --ignored`.
+#[test]
+#[ignore]
+fn bisection_and_the_direct_solve_agree_on_many_random_paths() {
+    let (snaps, agree) = bisection_against_direct(0xb15ec7, 200);
+    assert!(snaps >= 150, "only {snaps} snaps");
+    assert_eq!(
+        agree,
+        snaps,
+        "the direct solve failed on {} of {snaps}",
+        snaps - agree
+    );
 }
