@@ -12,6 +12,8 @@ Submodules:
 - :func:`snaprs.stable_equilibria`, ``Equilibrium.stability()`` -- which are stable.
 - :func:`snaprs.stable_map` -- maps of the stable states over a plane of end rotations, and
   :func:`snaprs.grey_lines`, where their inflection number changes.
+- :func:`snaprs.follow` -- a stable state followed along a loading :class:`snaprs.Path`, and
+  where it snaps.
 - :mod:`snaprs.errors` -- the exceptions snaprs raises.
 
 ``import snaprs`` loads neither matplotlib nor scipy: plotting is imported on demand.
@@ -24,6 +26,7 @@ from snaprs._core import __version__
 from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS, equilibria_batch
 from snaprs.errors import ConvergenceError, DomainError, ResolutionError, SnaprsError
 from snaprs.maps import GreyLine, StableMap, grey_lines, stable_map
+from snaprs.paths import Branch, Event, Path, follow
 from snaprs.stability import (
     Stability,
     stability_batch,
@@ -32,10 +35,13 @@ from snaprs.stability import (
 )
 
 __all__ = [
+    "Branch",
     "ConvergenceError",
     "DomainError",
     "Equilibrium",
+    "Event",
     "GreyLine",
+    "Path",
     "ResolutionError",
     "SnaprsError",
     "Stability",
@@ -44,6 +50,7 @@ __all__ = [
     "equilibria",
     "equilibria_AS",
     "equilibria_batch",
+    "follow",
     "grey_lines",
     "special",
     "stability_batch",

@@ -23,6 +23,7 @@ __all__ = [
     "ellipk_into",
     "equilibria",
     "equilibria_batch",
+    "follow",
     "hinge_curves",
     "jacobi_epsilon",
     "jacobi_epsilon_into",
@@ -187,3 +188,11 @@ def map_tiles(
     progress: Callable[[int], None] | None = None,
 ) -> list[dict[str, Any]]: ...
 def hinge_curves(d: float, m_max: int = 2) -> list[dict[str, Any]]: ...
+def follow(
+    vertices: list[tuple[float, float, float]],
+    start: Equilibrium,
+    as_: bool = False,
+    max_step: float = ...,
+    tol: float = 1e-10,
+    m_max: int = 2,
+) -> dict[str, Any]: ...

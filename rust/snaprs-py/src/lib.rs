@@ -11,6 +11,7 @@ use snaprs_elliptic::EllipticError;
 mod equilibria;
 mod errors;
 mod maps;
+mod paths;
 mod pool;
 mod stability;
 use errors::domain_error;
@@ -200,5 +201,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(maps::map_tiling, m)?)?;
     m.add_function(wrap_pyfunction!(maps::map_tiles, m)?)?;
     m.add_function(wrap_pyfunction!(maps::hinge_curves, m)?)?;
+    m.add_function(wrap_pyfunction!(paths::follow, m)?)?;
     Ok(())
 }

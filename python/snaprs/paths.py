@@ -1,0 +1,192 @@
+"""Quasi-static loading paths (paper Sect. 4.1): the end conditions evolve with a time-like
+parameter ``tau``, the strip follows its equilibrium while that stays stable, and where it
+stops being stable (a fold of the response, or the symmetric bifurcation at
+``theta_A = 0``) it snaps.
+
+How: natural-parameter continuation in ``tau`` (Newton from the last state, in its family or
+the neighbouring ones where an inflection point crosses an end), with step control and
+rejection of steps that jump to another branch; the stability of every step is judged
+(``det A`` counting function, eqn solveeq2). The loss of stability is located twice: by
+bisection on "continued and still stable" to ``tol`` in ``tau`` (the paper's method), and
+by solving the critical condition directly (the end conditions of eqn sistPOSnoflex with
+a singular Jacobian in the shape's parameters); the two agree to 1e-8 in ``tau`` on 332
+snaps of random paths (``rust/paths/tests/follow.rs``).
+
+Not yet: the state the strip lands on after a snap, the snap type and the energy
+released, bifurcation and ``m``/``p`` change events, snap curves and domain maps.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from snaprs import _core
+from snaprs._core import Equilibrium
+from snaprs.errors import DomainError
+
+__all__ = ["Branch", "Event", "Path", "follow"]
+
+
+class Path:
+    """A piecewise-linear evolution ``tau in [0, 1] -> (d, theta_0, theta_l)`` through the
+    vertices (vertex ``k`` of ``n`` at ``tau = k / (n - 1)``); lengths in ``l``, radians.
+
+    ``Path([(d, theta_0, theta_l), ...])``, or ``Path.AS([(d, theta_A, theta_S), ...])`` in
+    the parametrisation of eqn thetasymeasym (linear in one is linear in the other).
+    """
+
+    def __init__(self, vertices: Sequence[tuple[float, float, float]]) -> None:
+        vs = [tuple(float(x) for x in v) for v in vertices]
+        if len(vs) < 2 or any(len(v) != 3 for v in vs):
+            raise DomainError("Path: argument vertices: at least two (d, theta_0, theta_l)")
+        self._vertices: list[tuple[float, float, float]] = [(v[0], v[1], v[2]) for v in vs]
+
+    @classmethod
+    def AS(cls, vertices: Sequence[tuple[float, float, float]]) -> Path:
+        """Through the vertices ``(d, theta_A, theta_S)``: ``theta_0 = theta_A - theta_S``,
+        ``theta_l = theta_A + theta_S``."""
+        return cls([(d, a - s, a + s) for d, a, s in vertices])
+
+    @property
+    def vertices(self) -> list[tuple[float, float, float]]:
+        """The vertices ``(d, theta_0, theta_l)``."""
+        return list(self._vertices)
+
+    def at(self, tau: float) -> tuple[float, float, float]:
+        """``(d, theta_0, theta_l)`` at ``tau`` (clamped to ``[0, 1]``)."""
+        n = len(self._vertices) - 1
+        t = min(max(float(tau), 0.0), 1.0) * n
+        k = min(int(np.floor(t)), n - 1)
+        f = t - k
+        a, b = self._vertices[k], self._vertices[k + 1]
+        return tuple(x + f * (y - x) for x, y in zip(a, b, strict=True))  # type: ignore[return-value]
+
+
+@dataclass(frozen=True)
+class Event:
+    """An event along a branch: ``kind`` (``"snap"``), ``tau`` and the end conditions there
+    (``d`` in ``l``, rotations in radians). For a snap: ``tau`` is the last stable step of
+    the bisection (``tau_upper`` the first ``tau`` past it, ``tol`` apart) and
+    ``tau_critical`` the direct solve of the critical condition (None if it did not
+    converge), ``critical`` the equilibrium there."""
+
+    kind: str
+    tau: float
+    d: float
+    theta_0: float
+    theta_l: float
+    tau_upper: float | None = None
+    tau_critical: float | None = None
+    critical: Equilibrium | None = None
+
+    @property
+    def theta_A(self) -> float:
+        """``(theta_0 + theta_l)/2`` (radians)."""
+        return 0.5 * (self.theta_0 + self.theta_l)
+
+    @property
+    def theta_S(self) -> float:
+        """``(theta_l - theta_0)/2`` (radians)."""
+        return 0.5 * (self.theta_l - self.theta_0)
+
+
+@dataclass(frozen=True, eq=False)
+class Branch:
+    """The states followed along a path, as parallel arrays over the accepted steps:
+    ``tau``, ``d``, ``theta_0``, ``theta_l`` (and ``theta_A``, ``theta_S``), ``beta``,
+    ``modulus`` (``eta`` or ``xi``), ``M_0``, ``M_l`` (``B/l``), ``R_x``, ``R_y``
+    (``B/l^2``), ``energy`` (``B/l``), ``m``, ``p``, ``inflectional``, ``stable``,
+    ``critical``; ``states`` the equilibria themselves; ``end`` (``"completed"``,
+    ``"snap"`` or ``"lost"``: an unstable start that could not be continued) and
+    ``events``."""
+
+    tau: np.ndarray
+    d: np.ndarray
+    theta_0: np.ndarray
+    theta_l: np.ndarray
+    beta: np.ndarray
+    modulus: np.ndarray
+    M_0: np.ndarray
+    M_l: np.ndarray
+    R_x: np.ndarray
+    R_y: np.ndarray
+    energy: np.ndarray
+    m: np.ndarray
+    p: np.ndarray
+    inflectional: np.ndarray
+    stable: np.ndarray
+    critical: np.ndarray
+    states: list[Equilibrium]
+    end: str
+    events: tuple[Event, ...] = field(default=())
+
+    @property
+    def theta_A(self) -> np.ndarray:
+        """``(theta_0 + theta_l)/2`` at each step (radians)."""
+        return np.asarray(0.5 * (self.theta_0 + self.theta_l))
+
+    @property
+    def theta_S(self) -> np.ndarray:
+        """``(theta_l - theta_0)/2`` at each step (radians)."""
+        return np.asarray(0.5 * (self.theta_l - self.theta_0))
+
+
+def _buckled(path: Path, p: int) -> Equilibrium:
+    d, t0, tl = path.at(0.0)
+    if abs(t0) > 1e-12 or abs(tl) > 1e-12:
+        raise DomainError("follow: argument start: 'buckled' needs a path starting at "
+                          f"theta_0 = theta_l = 0, not ({t0}, {tl})")
+    if p not in (0, 1):
+        raise DomainError(f"follow: argument p: {p!r} must be 0 or 1 with start='buckled'")
+    for e in _core.stable_equilibria(d, 0.0, 0.0, 2, (24, 24)):
+        if e.m == 2 and e.p == p:
+            return e
+    raise DomainError(f"follow: no stable buckled shape with p = {p} at d = {d}")
+
+
+def follow(
+    path: Path,
+    start: Equilibrium | str,
+    *,
+    p: int | None = None,
+    ds: float = 1.0 / 64.0,
+    tol: float = 1e-10,
+    m_max: int = 2,
+) -> Branch:
+    """Follows an equilibrium along ``path`` while it is stable (paper Sect. 4.1).
+
+    Args:
+        path: the loading path.
+        start: an :class:`Equilibrium` at ``path.at(0)``, or ``"buckled"`` with ``p`` (the
+            two ``m = 2`` shapes at ``theta_A = theta_S = 0``; the path must start there).
+        p: with ``start="buckled"``: 0 or 1, the curvature sign at ``s = 0``.
+        ds: largest step in ``tau``.
+        tol: width in ``tau`` to which a loss of stability is located by bisection.
+        m_max: largest inflection number the state may pass into.
+
+    Returns:
+        A :class:`Branch`; a snap is its event of kind ``"snap"``.
+
+    Raises:
+        DomainError: a bad path, start or option. ResolutionError: a state under a load
+            beyond the resolved range (``gamma l > 1024``).
+    """
+    if isinstance(start, str):
+        if start != "buckled":
+            raise DomainError(f"follow: argument start: {start!r} is not 'buckled' or an "
+                              "Equilibrium")
+        start = _buckled(path, -1 if p is None else int(p))
+    r = _core.follow(path.vertices, start, False, float(ds), float(tol), int(m_max))
+    events: list[Event] = []
+    if r["end"] == "snap":
+        d, t0, tl = path.at(r["tau_snap"])
+        events.append(Event(kind="snap", tau=float(r["tau_snap"]), d=d, theta_0=t0,
+                            theta_l=tl, tau_upper=float(r["tau_upper"]),
+                            tau_critical=r["tau_critical"], critical=r["critical_state"]))
+    fields = ("tau", "d", "theta_0", "theta_l", "beta", "modulus", "M_0", "M_l", "R_x", "R_y",
+              "energy", "m", "p", "inflectional", "stable", "critical")
+    return Branch(**{f: np.asarray(r[f]) for f in fields}, states=list(r["states"]),
+                  end=str(r["end"]), events=tuple(events))
