@@ -27,3 +27,10 @@ def test_bench_maps_smoke() -> None:
     assert row["resolution"] == 9 and row["seconds_1t"] > 0
     assert row["differ_from_every_point"] >= 0 and row["shared_points_differing"] >= 0
     assert 0 <= row["area_error"] <= 1
+
+
+def test_bench_paths_smoke() -> None:
+    r = bench.bench_paths(repeat=1)
+    assert len(r["rows"]) == 9
+    for row in r["rows"]:
+        assert row["ms"] > 0 and row["steps"] > 2 and row["tau_error"] < 1e-4

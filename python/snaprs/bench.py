@@ -1,4 +1,4 @@
-"""Benchmarks: ``python -m snaprs.bench special|import|equilibria|stability|maps [--json]``.
+"""Benchmarks: ``python -m snaprs.bench special|import|equilibria|stability|maps|paths``.
 
 Benchmarks print figures; they assert nothing (tests check correctness). Needs the
 ``bench`` extra (scipy for the side-by-side comparison, mpmath for the error column).
@@ -29,8 +29,8 @@ from numpy.typing import NDArray
 
 from snaprs import special as sp
 
-__all__ = ["bench_equilibria", "bench_import", "bench_maps", "bench_special", "bench_stability",
-           "main"]
+__all__ = ["bench_equilibria", "bench_import", "bench_maps", "bench_paths", "bench_special",
+           "bench_stability", "main"]
 
 Arr = NDArray[np.float64]
 
@@ -380,6 +380,31 @@ def bench_maps(resolutions: Sequence[int] = (64, 128, 256, 512), d: float = 0.6,
     return {"d": d, "rows": rows}
 
 
+def bench_paths(repeat: int = 5) -> dict[str, Any]:
+    """Time to follow a path with one snap (d = 0.5: theta_A 0 -> 0.1, then theta_S 0 ->
+    1.5 from the p = 0 buckled shape; the fold at theta_S ~ 1.2903467) and the error of its
+    location (bisection against the direct solve of the critical condition) as the largest
+    step ``ds`` and the bisection tolerance ``tol`` change."""
+    from snaprs.paths import Path, follow
+
+    path = Path.AS([(0.5, 0.0, 0.0), (0.5, 0.1, 0.0), (0.5, 0.1, 1.5)])
+    rows = []
+    for ds in (1 / 16, 1 / 64, 1 / 256):
+        for tol in (1e-6, 1e-8, 1e-10):
+            times = []
+            b = None
+            for _ in range(repeat):
+                t = time.perf_counter()
+                b = follow(path, "buckled", p=0, ds=ds, tol=tol)
+                times.append(time.perf_counter() - t)
+            assert b is not None and b.events
+            ev = b.events[0]
+            err = abs(ev.tau - ev.tau_critical) if ev.tau_critical is not None else math.nan
+            rows.append({"ds": ds, "tol": tol, "ms": 1e3 * statistics.median(times),
+                         "steps": len(b.tau), "tau_error": err})
+    return {"rows": rows}
+
+
 def _boundary(labels: np.ndarray) -> np.ndarray:
     """Points with a neighbour of another label."""
     b = np.zeros(labels.shape, dtype=bool)
@@ -428,7 +453,8 @@ def _print_special(rows: list[dict[str, Any]], threads: int) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m snaprs.bench", description=__doc__.split("\n")[0])
-    p.add_argument("what", choices=["special", "import", "equilibria", "stability", "maps"])
+    p.add_argument("what",
+                   choices=["special", "import", "equilibria", "stability", "maps", "paths"])
     p.add_argument("--res", type=int, nargs="+", default=[64, 128, 256, 512],
                    help="maps: resolutions")
     p.add_argument("--n", type=int, default=1_000_000, help="points per function")
@@ -496,6 +522,17 @@ def main(argv: list[str] | None = None) -> int:
                       f"{g('seconds_every_point', '11.2f')} {g('differ_from_every_point', '5d')}")
             for w in r["rows"]:
                 print(f"regions at {w['resolution']}: {w['regions']}")
+    elif a.what == "paths":
+        r = bench_paths()
+        if a.json:
+            print(json.dumps({"machine": _machine(), **r}))
+        else:
+            print(f"snaprs.follow, d = 0.5, theta_A = 0.1, theta_S 0 -> 1.5 (one snap); "
+                  f"{_machine()}")
+            print(f"{'ds':>8} {'tol':>8} {'ms':>8} {'steps':>6} {'|tau bisection - direct|':>26}")
+            for w in r["rows"]:
+                print(f"{w['ds']:>8.4f} {w['tol']:>8.0e} {w['ms']:>8.2f} {w['steps']:>6} "
+                      f"{w['tau_error']:>26.2e}")
     else:
         res = bench_import()
         if a.json:

@@ -3,8 +3,10 @@
 //! neighbouring ones where `m` changes), with step control, the stability of every step
 //! judged ([`judge`]). Where a stable branch stops being stable, or ends (a fold: the
 //! response curve's vertical tangent, where the stable and an unstable branch meet), the
-//! strip snaps; that point is located by bisection in `tau` to [`FollowOptions::tol`], on
-//! "continued and still stable" (the paper's bisection).
+//! strip snaps. A loss of stability between two steps is located by bisection in `tau` to
+//! [`FollowOptions::tol`], on "continued and still stable" (the paper's bisection); the end
+//! of a branch (Newton no longer converges) by halving the step down to
+//! [`FollowOptions::min_step`], which also rides over steps rejected as jumps.
 
 use crate::path::Path;
 use snaprs_elastica::{continued, Shape};
