@@ -4,9 +4,11 @@
 //! judged ([`judge`]). Where a stable branch stops being stable, or ends (a fold: the
 //! response curve's vertical tangent, where the stable and an unstable branch meet), the
 //! strip snaps. A loss of stability between two steps is located by bisection in `tau` to
-//! [`FollowOptions::tol`], on "continued and still stable" (the paper's bisection); the end
-//! of a branch (Newton no longer converges) by halving the step down to
-//! [`FollowOptions::min_step`], which also rides over steps rejected as jumps.
+//! [`FollowOptions::tol`], on "continued and still stable" (the paper's bisection). Where a
+//! step from a stable state fails, the critical condition is solved from it
+//! ([`crate::critical::critical_point`]); a root inside the step is a fold, bracketed by the
+//! same bisection. Otherwise the step is halved (down to [`FollowOptions::min_step`]), which
+//! also rides over steps rejected as jumps to another branch.
 
 use crate::path::Path;
 use snaprs_elastica::{continued, Shape};
@@ -154,6 +156,27 @@ pub fn follow(path: &Path, start: &Shape, opts: FollowOptions) -> Result<Branch,
         let prev = steps.len().checked_sub(2).map(|k| &steps[k]);
         let next =
             continued(&cur.shape, path.at(tn), opts.m_max).filter(|sh| smooth(prev, &cur, sh, tn));
+        if next.is_none() && cur.stable {
+            // no state at tn on this branch (Newton failed, or landed on another branch):
+            // if the critical condition has a root between cur.tau and tn, the branch ends
+            // there at a fold; the bisection then brackets it from the stable side to `tol`
+            // (instead of halving the step down to it)
+            if let Some((tc, _)) = crate::critical::critical_point(path, &cur.shape, cur.tau) {
+                if tc > cur.tau && tc <= tn {
+                    let hi = (tc + 10.0 * opts.tol).min(tn);
+                    let (lo, upper) = bisect(path, cur, hi, opts)?;
+                    if upper <= tc + 10.0 * opts.tol && tc - lo.tau <= 10.0 * opts.tol {
+                        if lo.tau > cur.tau {
+                            steps.push(lo);
+                        }
+                        return Ok(Branch {
+                            steps,
+                            end: End::Snap { tau: lo.tau, upper },
+                        });
+                    }
+                }
+            }
+        }
         match next {
             Some(sh) => {
                 let step = step_at(tn, sh)?;
