@@ -277,16 +277,22 @@ class StableMap:
                                inclined_axes=inclined_axes, title=title)
 
 
-def _check_extent(extent: Sequence[float]) -> tuple[float, float, float, float]:
+def _plane_extent(fname: str, plane: str,
+                  extent: Sequence[float] | None) -> tuple[float, float, float, float]:
+    """``plane`` checked and ``extent`` (``(a0, a1, b0, b1)``, radians) checked, or the
+    default of the plane: the ``|theta_A| - |theta_S|`` quadrant ``[0, pi]^2``, or
+    ``[-2 pi, 2 pi]^2`` in the ``theta_0 - theta_l`` plane."""
+    if plane not in PLANES:
+        raise DomainError(f"{fname}: argument plane: {plane!r} is not one of "
+                          f"{', '.join(PLANES)}")
+    if extent is None:
+        extent = ((0.0, np.pi, 0.0, np.pi) if plane == "thetaA-thetaS"
+                  else (-2 * np.pi, 2 * np.pi, -2 * np.pi, 2 * np.pi))
     ext = tuple(float(x) for x in extent)
     if len(ext) != 4 or not all(np.isfinite(ext)):
-        raise _core_domain(f"stable_map: argument extent: {extent!r} is not four finite "
-                           "numbers (a0, a1, b0, b1)")
+        raise DomainError(f"{fname}: argument extent: {extent!r} is not four finite "
+                          "numbers (a0, a1, b0, b1)")
     return ext[0], ext[1], ext[2], ext[3]
-
-
-def _core_domain(msg: str) -> Exception:
-    return DomainError(msg)
 
 
 def _run_tiles(d: float, plane: str, a: np.ndarray, b: np.ndarray,
@@ -352,23 +358,17 @@ def stable_map(
         DomainError: ``d`` outside ``[0, 1]``, a non-finite extent, an unknown plane, or
             ``shape``/``coarse``/``tile`` out of range.
     """
-    if plane not in PLANES:
-        raise _core_domain(f"stable_map: argument plane: {plane!r} is not one of "
-                           f"{', '.join(PLANES)}")
-    if extent is None:
-        extent = ((0.0, np.pi, 0.0, np.pi) if plane == "thetaA-thetaS"
-                  else (-2 * np.pi, 2 * np.pi, -2 * np.pi, 2 * np.pi))
-    a0, a1, b0, b1 = _check_extent(extent)
+    a0, a1, b0, b1 = _plane_extent("stable_map", plane, extent)
     na, nb = (int(x) for x in shape)
     if not (1 <= na <= 1 << 14 and 1 <= nb <= 1 << 14):
-        raise _core_domain(f"stable_map: argument shape: {shape!r} outside [1, 16384]^2")
+        raise DomainError(f"stable_map: argument shape: {shape!r} outside [1, 16384]^2")
     if tile is None:
         cells = max(1, -(-(max(na, nb) - 1) // max(1, int(coarse))))
         tile = max(1, min(4, cells // 3))
     if int(tile) < 1:
-        raise _core_domain(f"stable_map: argument tile: {tile} must be >= 1")
+        raise DomainError(f"stable_map: argument tile: {tile} must be >= 1")
     if not 1 <= int(coarse) <= 64:
-        raise _core_domain(f"stable_map: argument coarse: {coarse} outside the allowed range "
+        raise DomainError(f"stable_map: argument coarse: {coarse} outside the allowed range "
                            "[1, 64]")
     a = np.linspace(a0, a1, na)
     b = np.linspace(b0, b1, nb)
@@ -454,13 +454,7 @@ def grey_lines(
         stable_only: keep only the parts where the state on the line is stable (what the
             paper draws); the others are NaN-separated gaps.
     """
-    if plane not in PLANES:
-        raise _core_domain(f"grey_lines: argument plane: {plane!r} is not one of "
-                           f"{', '.join(PLANES)}")
-    if extent is None:
-        extent = ((0.0, np.pi, 0.0, np.pi) if plane == "thetaA-thetaS"
-                  else (-2 * np.pi, 2 * np.pi, -2 * np.pi, 2 * np.pi))
-    a0, a1, b0, b1 = _check_extent(extent)
+    a0, a1, b0, b1 = _plane_extent("grey_lines", plane, extent)
     curves = _core.hinge_curves(float(d), int(m_max))
     if plane == "thetaA-thetaS":
         shifts = range(int(np.floor((a0 - np.pi) / (2 * np.pi))),

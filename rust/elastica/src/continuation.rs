@@ -58,10 +58,7 @@ pub fn continued(from: &Shape, ends: Ends, m_max: u32) -> Option<Shape> {
     if let Some(sh) = newton_from(from, from.family, ends) {
         return Some(sh);
     }
-    let key = |s: &Shape| {
-        let (m0, ml) = s.end_moments().unwrap_or((f64::NAN, f64::NAN));
-        [s.energy(), m0, ml]
-    };
+    let key = energy_and_moments;
     let k0 = key(from);
     neighbours(from.family, m_max)
         .into_iter()
@@ -74,4 +71,11 @@ pub fn continued(from: &Shape, ends: Ends, m_max: u32) -> Option<Shape> {
         .filter(|(dist, _)| dist.is_finite())
         .min_by(|a, b| a.0.total_cmp(&b.0))
         .map(|(_, sh)| sh)
+}
+
+/// Energy and end moments `(E, M_0, M_l)`: what tells one equilibrium of given end
+/// conditions from another (NaN where the moments cannot be evaluated).
+pub fn energy_and_moments(s: &Shape) -> [f64; 3] {
+    let (m0, ml) = s.end_moments().unwrap_or((f64::NAN, f64::NAN));
+    [s.energy(), m0, ml]
 }

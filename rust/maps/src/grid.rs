@@ -150,10 +150,7 @@ impl Run<'_> {
                 point::cold_framed(e, frame, opts)
             }
             // the axes are checked by the caller; an invalid point has no states
-            Err(_) => Point {
-                states: Vec::new(),
-                flags: point::flags::UNRESOLVED,
-            },
+            Err(_) => Point::unresolved(),
         };
         self.memo.insert((i, j), p.clone());
         p
@@ -283,10 +280,7 @@ pub fn run_tile(spec: &Spec, tile: Tile) -> TileResult {
     let mut points = Vec::with_capacity((i1 - i0) * (j1 - j0));
     for i in i0..i1 {
         for j in j0..j1 {
-            points.push(run.out.remove(&(i, j)).unwrap_or(Point {
-                states: Vec::new(),
-                flags: point::flags::UNRESOLVED,
-            }));
+            points.push(run.out.remove(&(i, j)).unwrap_or(Point::unresolved()));
         }
     }
     TileResult {
@@ -312,13 +306,7 @@ pub fn run(spec: &Spec, tile: usize, threads: usize) -> Vec<Point> {
 /// Tiles' values put in place, row-major.
 pub fn assemble(spec: &Spec, results: &[TileResult]) -> Vec<Point> {
     let nb = spec.grid.b.len();
-    let mut out = vec![
-        Point {
-            states: Vec::new(),
-            flags: point::flags::UNRESOLVED,
-        };
-        spec.grid.a.len() * nb
-    ];
+    let mut out = vec![Point::unresolved(); spec.grid.a.len() * nb];
     for r in results {
         for (k, p) in r.points.iter().enumerate() {
             let (i, j) = (r.i0 + k / r.cols, r.j0 + k % r.cols);

@@ -2,7 +2,9 @@
 //! each judged ([`judge`]); or, inside a cell of the map where the corners agree, the
 //! stable states of a neighbouring point continued by Newton and judged again.
 
-use snaprs_elastica::{continued, equilibria_framed, Ends, Family, Frame, Resolution, Shape};
+use snaprs_elastica::{
+    continued, energy_and_moments, equilibria_framed, Ends, Family, Frame, Resolution, Shape,
+};
 use snaprs_stability::{judge, ScanOptions, StabilityError};
 
 /// Flags of a map point ([`Point::flags`]).
@@ -44,6 +46,14 @@ impl Point {
     /// apart by (their number and their `(m, p)`).
     pub fn signature(&self) -> Vec<Family> {
         self.states.iter().map(|s| s.shape.family).collect()
+    }
+
+    /// No state, flagged [`flags::UNRESOLVED`]: a point that could not be evaluated.
+    pub fn unresolved() -> Point {
+        Point {
+            states: Vec::new(),
+            flags: flags::UNRESOLVED,
+        }
     }
 
     /// No flag other than [`flags::WARM`]: nothing next to a stability boundary, nothing
@@ -133,11 +143,7 @@ pub fn cold_framed(ends: Ends, frame: &Frame, opts: &Options) -> Point {
 const SAME: f64 = 1e-9;
 
 fn same(a: &Shape, b: &Shape) -> bool {
-    let key = |s: &Shape| {
-        let (m0, ml) = s.end_moments().unwrap_or((f64::NAN, f64::NAN));
-        [s.energy(), m0, ml]
-    };
-    let (ka, kb) = (key(a), key(b));
+    let (ka, kb) = (energy_and_moments(a), energy_and_moments(b));
     ka.iter()
         .zip(kb)
         .all(|(x, y)| (x - y).abs() <= SAME * (1.0 + x.abs().max(y.abs())))

@@ -11,7 +11,7 @@
 //! also rides over steps rejected as jumps to another branch.
 
 use crate::path::Path;
-use snaprs_elastica::{continued, Shape};
+use snaprs_elastica::{continued, energy_and_moments, Shape};
 use snaprs_stability::{judge, ScanOptions, StabilityError};
 use std::fmt;
 
@@ -101,12 +101,6 @@ impl From<StabilityError> for FollowError {
     }
 }
 
-/// Energy and end moments: what tells one equilibrium from another.
-fn key(s: &Shape) -> [f64; 3] {
-    let (m0, ml) = s.end_moments().unwrap_or((f64::NAN, f64::NAN));
-    [s.energy(), m0, ml]
-}
-
 /// A step that lands far from the straight extrapolation of the last two has jumped to
 /// another branch: its deviation may be at most this fraction of the last change (plus a
 /// floor for steps along which nothing changes).
@@ -114,14 +108,14 @@ const JUMP: f64 = 0.5;
 
 /// Whether `next` (at `tn`) continues the branch through `prev` (at `tp`) and `cur` (at `tc`).
 fn smooth(prev: Option<&Step>, cur: &Step, next: &Shape, tn: f64) -> bool {
-    let (kc, kn) = (key(&cur.shape), key(next));
+    let (kc, kn) = (energy_and_moments(&cur.shape), energy_and_moments(next));
     if !kn.iter().all(|x| x.is_finite()) {
         return false;
     }
     let Some(prev) = prev else {
         return true;
     };
-    let kp = key(&prev.shape);
+    let kp = energy_and_moments(&prev.shape);
     let r = (tn - cur.tau) / (cur.tau - prev.tau);
     (0..3).all(|i| {
         let last = kc[i] - kp[i];

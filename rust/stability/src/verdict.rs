@@ -197,6 +197,23 @@ pub struct Judgement {
     pub critical: bool,
 }
 
+/// What the counting function just below and above `zeta = 1` (at `1 -+ delta`, `delta`
+/// four times the count's discretisation error on `p`, at least [`NEAR_ONE`]) settles:
+/// `Ok(stable)` where it is clear-cut, else the two counts (the one above is not evaluated
+/// where the one below already decides).
+fn by_counts(p: &Profile) -> Result<bool, (Option<usize>, Option<usize>)> {
+    let delta = (4.0 * count_error(p)).max(NEAR_ONE);
+    let below = count_at(p, 1.0 - delta);
+    if below.is_some_and(|n| n >= 1) {
+        return Ok(false);
+    }
+    let above = count_at(p, 1.0 + delta);
+    if above == Some(0) {
+        return Ok(true);
+    }
+    Err((below, above))
+}
+
 /// [`stability`]'s decision, from two evaluations of the counting function where it is
 /// clear-cut (first on a coarse profile, [`COUNT_STEPS_PER_GAMMA`], then on the scan's): no eigenvalue below `1 + delta` is stable, one below `1 - delta` unstable,
 /// with `delta` four times the count's discretisation error (at least [`NEAR_ONE`]); a
@@ -216,31 +233,20 @@ pub fn judge(shape: &Shape, opts: ScanOptions) -> Result<Judgement, StabilityErr
         if gl.is_finite() && gl <= GAMMA_L_MAX {
             let n =
                 ((gl * COUNT_STEPS_PER_GAMMA).ceil() as usize).clamp(COUNT_MIN_STEPS, MAX_STEPS);
-            let p = Profile::new(shape, Some(n))?;
-            let delta = (4.0 * count_error(&p)).max(NEAR_ONE);
-            if count_at(&p, 1.0 - delta).is_some_and(|n| n >= 1) {
-                return Ok(clear(false));
-            }
-            if count_at(&p, 1.0 + delta) == Some(0) {
-                return Ok(clear(true));
+            if let Ok(stable) = by_counts(&Profile::new(shape, Some(n))?) {
+                return Ok(clear(stable));
             }
         }
     }
     let p = Profile::new(shape, opts.steps)?;
-    let delta = (4.0 * count_error(&p)).max(NEAR_ONE);
-    let below = count_at(&p, 1.0 - delta);
-    if below.is_some_and(|n| n >= 1) {
-        return Ok(clear(false));
-    }
-    let above = count_at(&p, 1.0 + delta);
-    if above == Some(0) {
-        return Ok(clear(true));
-    }
+    let (below, above) = match by_counts(&p) {
+        Ok(stable) => return Ok(clear(stable)),
+        Err(counts) => counts,
+    };
     if (below, above) == (Some(0), Some(1)) {
         // one eigenvalue next to 1 and none below it: its side is the parity of the roots
-        // of det A (fourth order) between 0 and 1, taken where the Newton estimate of the
-        // root from 1 agrees and lies clear of 1 (else the full scan judges it, critical
-        // cases included)
+        // of det A (fourth order) between 0 and 1, taken where det A also shows it clear
+        // of 1 (else the full scan judges it, critical cases included)
         let f0 = det_a(&p, 0.0).0;
         let f1 = det_a(&p, 1.0).0;
         if f0 != 0.0 && f1 != 0.0 {
