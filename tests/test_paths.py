@@ -43,7 +43,36 @@ def test_the_snap_at_a_fold_by_bisection_and_by_the_critical_condition():
 def test_the_other_buckled_shape_does_not_snap_there():
     path = Path.AS([(0.5, 0.0, 0.0), (0.5, 0.1, 0.0), (0.5, 0.1, 1.5)])
     b = follow(path, "buckled", p=1)
-    assert b.end == "completed" and b.events == () and b.tau[-1] == 1.0
+    assert b.end == "completed" and b.tau[-1] == 1.0
+    # it crosses a grey line: an inflection point leaves through an end, whose moment
+    # vanishes there
+    (ev,) = b.events
+    assert ev.kind == "m_change" and (ev.before.m, ev.after.m) == (2, 1)
+    assert min(abs(ev.before.M_0), abs(ev.before.M_l)) < 1e-9
+    k = int(np.searchsorted(b.tau, ev.tau))
+    assert b.m[k - 1] == 2 and b.m[k] == 1 and b.p[k - 1] == b.p[k]
+
+
+def test_a_pitchfork_at_the_red_spot_offers_both_branches():
+    # Fig. bifurcation1: d = 0.4, theta_S = 0, theta_A increasing from outside the type 1
+    # snap curve: at c (null end moments) the m = 1 state splits into the two m = 2 shapes
+    path = Path.AS([(0.4, -2.5, 0.0), (0.4, 2.5, 0.0)])
+    start = next(e for e in snaprs.stable_equilibria(*path.at(0.0)) if e.m == 1 and e.p == 0)
+    ps = []
+    for branch in (0, 1):
+        b = follow(path, start, branch=branch)
+        assert b.end == "completed" and b.stable.all()
+        (bif,) = [e for e in b.events if e.kind == "bifurcation"]
+        assert abs(bif.before.M_0) < 1e-5 and abs(bif.before.M_l) < 1e-5
+        assert len(bif.branches) == 2
+        assert bif.after.M_0 == bif.branches[branch].M_0 and bif.after.p == bif.branches[branch].p
+        assert {e.m for e in bif.branches} == {2} and {e.p for e in bif.branches} == {0, 1}
+        assert bif.theta_A == pytest.approx(-1.6637943, abs=1e-6) and bif.theta_S == 0.0
+        assert bif.tau_upper is not None and bif.tau_upper > bif.tau
+        k = int(np.searchsorted(b.tau, 0.5))
+        assert b.m[k] == 2 and b.p[k] == bif.after.p
+        ps.append(int(b.p[k]))
+    assert ps[0] != ps[1]
 
 
 def test_bad_input():

@@ -195,4 +195,5 @@ def follow(
     max_step: float = ...,
     tol: float = 1e-10,
     m_max: int = 2,
+    branch: int = 0,
 ) -> dict[str, Any]: ...

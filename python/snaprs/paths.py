@@ -27,7 +27,7 @@ from snaprs import _core
 from snaprs._core import Equilibrium
 from snaprs.errors import DomainError
 
-__all__ = ["Branch", "Event", "Path", "follow"]
+__all__ = ["EVENT_KINDS", "Branch", "Event", "Path", "follow"]
 
 
 class Path:
@@ -65,19 +65,40 @@ class Path:
         return tuple(x + f * (y - x) for x, y in zip(a, b, strict=True))  # type: ignore[return-value]
 
 
+EVENT_KINDS = ("snap", "bifurcation", "m_change", "p_change", "shift")
+"""The kinds of :class:`Event` (paper Sect. 4.1, the lines of the domain maps, and 4.3):
+
+- ``"snap"``: the followed state stops being stable (a fold, or at ``theta_A = 0`` the
+  symmetric bifurcation) and no stable branch goes on from it;
+- ``"bifurcation"``: a pitchfork (red spot): the followed state stops being stable, or its
+  branch ends, and stable branches go on from it (``branches``; the one followed is
+  ``after``, chosen with ``follow(..., branch=k)``);
+- ``"m_change"``: an inflection point crosses an end, ``p`` kept (dashed grey line);
+- ``"p_change"``: an inflection point crosses an end and ``p`` flips (continuous grey line);
+- ``"shift"``: ``theta_S`` crosses an odd multiple of ``pi`` (dash-dotted grey line): the
+  state varies smoothly, its place in the domain map shifts (eqn shiftingrule).
+"""
+
+
 @dataclass(frozen=True)
 class Event:
-    """An event along a branch: ``kind`` (``"snap"``), ``tau`` and the end conditions there
-    (``d`` in ``l``, rotations in radians). For a snap: ``tau`` is the last stable step of
-    the bisection (``tau_upper`` the first ``tau`` past it, ``tol`` apart) and
-    ``tau_critical`` the direct solve of the critical condition (None if it did not
-    converge), ``critical`` the equilibrium there."""
+    """An event along a branch: ``kind`` (one of :data:`EVENT_KINDS`), ``tau`` and the end
+    conditions there (``d`` in ``l``, rotations in radians); ``before`` and ``after`` the
+    states either side (for a bifurcation ``before`` is the critical state and ``after``
+    the branch followed; ``branches`` all the stable ones, found at ``tau_upper``).
+
+    For a snap: ``tau`` is the last stable step of the bisection (``tau_upper`` the first
+    ``tau`` past it, ``tol`` apart), ``tau_critical`` the direct solve of the critical
+    condition (None if it did not converge) and ``critical`` the equilibrium there."""
 
     kind: str
     tau: float
     d: float
     theta_0: float
     theta_l: float
+    before: Equilibrium | None = None
+    after: Equilibrium | None = None
+    branches: tuple[Equilibrium, ...] = ()
     tau_upper: float | None = None
     tau_critical: float | None = None
     critical: Equilibrium | None = None
@@ -155,6 +176,7 @@ def follow(
     ds: float = 1.0 / 64.0,
     tol: float = 1e-10,
     m_max: int = 2,
+    branch: int = 0,
 ) -> Branch:
     """Follows an equilibrium along ``path`` while it is stable (paper Sect. 4.1).
 
@@ -166,9 +188,11 @@ def follow(
         ds: largest step in ``tau``.
         tol: width in ``tau`` to which a loss of stability is located by bisection.
         m_max: largest inflection number the state may pass into.
+        branch: at a pitchfork, the index of the stable branch followed on (in the
+            event's ``branches``, ordered by ``M_0`` then ``p``; clamped to the last).
 
     Returns:
-        A :class:`Branch`; a snap is its event of kind ``"snap"``.
+        A :class:`Branch`; its ``events`` by ``tau`` (kinds in :data:`EVENT_KINDS`).
 
     Raises:
         DomainError: a bad path, start or option. ResolutionError: a state under a load
@@ -179,12 +203,18 @@ def follow(
             raise DomainError(f"follow: argument start: {start!r} is not 'buckled' or an "
                               "Equilibrium")
         start = _buckled(path, -1 if p is None else int(p))
-    r = _core.follow(path.vertices, start, False, float(ds), float(tol), int(m_max))
+    r = _core.follow(path.vertices, start, False, float(ds), float(tol), int(m_max), int(branch))
     events: list[Event] = []
+    for e in r["events"]:
+        d, t0, tl = path.at(e["tau"])
+        events.append(Event(kind=str(e["kind"]), tau=float(e["tau"]), d=d, theta_0=t0,
+                            theta_l=tl, before=e["before"], after=e["after"],
+                            branches=tuple(e["branches"]),
+                            tau_upper=float(e["beyond"]) if e["branches"] else None))
     if r["end"] == "snap":
         d, t0, tl = path.at(r["tau_snap"])
         events.append(Event(kind="snap", tau=float(r["tau_snap"]), d=d, theta_0=t0,
-                            theta_l=tl, tau_upper=float(r["tau_upper"]),
+                            theta_l=tl, before=r["states"][-1], tau_upper=float(r["tau_upper"]),
                             tau_critical=r["tau_critical"], critical=r["critical_state"]))
     fields = ("tau", "d", "theta_0", "theta_l", "beta", "modulus", "M_0", "M_l", "R_x", "R_y",
               "energy", "m", "p", "inflectional", "stable", "critical")

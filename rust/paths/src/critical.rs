@@ -42,13 +42,17 @@ pub fn critical_point(path: &Path, near: &Shape, tau: f64) -> Option<(f64, Shape
         })
 }
 
-/// [`critical_point`] of a branch that ended in a snap, from its last step or, where
+/// [`critical_point`] of a branch that ended in a snap (the one [`crate::follow()`] solved, or
+/// else), from its last step or, where
 /// Newton does not converge from there (next to a cusp, or under high tension, the extended
 /// system is ill-conditioned), from earlier ones.
 pub fn critical_of(path: &Path, branch: &Branch) -> Option<(f64, Shape)> {
     let End::Snap { .. } = branch.end else {
         return None;
     };
+    if branch.critical.is_some() {
+        return branch.critical;
+    }
     let n = branch.steps.len();
     [0usize, 1, 2, 5, 10, 20]
         .into_iter()

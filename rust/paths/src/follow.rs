@@ -11,8 +11,10 @@
 //! also rides over steps rejected as jumps to another branch.
 
 use crate::path::Path;
-use snaprs_elastica::{continued, energy_and_moments, Shape};
+use snaprs_elastica::scan::v_min;
+use snaprs_elastica::{continued, energy_and_moments, equilibria, newton, Family, Shape};
 use snaprs_stability::{judge, ScanOptions, StabilityError};
+use std::f64::consts::PI;
 use std::fmt;
 
 /// How a path is followed.
@@ -28,6 +30,9 @@ pub struct FollowOptions {
     pub m_max: u32,
     /// the stability scan
     pub scan: ScanOptions,
+    /// at a pitchfork (more than one stable branch beyond it), the index of the branch
+    /// followed in [`Event::branches`] (clamped to the last)
+    pub branch: usize,
 }
 
 impl Default for FollowOptions {
@@ -38,6 +43,7 @@ impl Default for FollowOptions {
             tol: 1e-10,
             m_max: 2,
             scan: ScanOptions::default(),
+            branch: 0,
         }
     }
 }
@@ -64,11 +70,48 @@ pub enum End {
     Lost { tau: f64 },
 }
 
-/// The states followed and how it ended.
+/// What happens to the followed state at an [`Event`] (paper Sect. 4.1, the lines of the
+/// domain maps, and Sect. 4.3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EventKind {
+    /// an inflection point crosses an end, `p` kept (dashed grey line)
+    MChange,
+    /// an inflection point crosses an end and `p` flips (continuous grey line)
+    PChange,
+    /// `theta_S` crosses an odd multiple of `pi` (dash-dotted grey line): the state varies
+    /// smoothly, its representation in the domain map shifts (eqn `shiftingrule`)
+    Shift,
+    /// the followed state stops being stable, or its branch ends, and stable branches go
+    /// on from it (a pitchfork, red spot): [`Event::branches`] lists them
+    Bifurcation,
+}
+
+/// An event along the path, at `tau` (within [`FollowOptions::tol`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Event {
+    pub kind: EventKind,
+    pub tau: f64,
+    /// the state just before (for a bifurcation: the critical state at `tau`)
+    pub before: Shape,
+    /// the state just after (for a bifurcation: the branch followed on)
+    pub after: Shape,
+    /// at a bifurcation, the stable branches beyond it (at [`Event::beyond`]), ordered by
+    /// `M_0` then `p`; empty for the other kinds
+    pub branches: Vec<Shape>,
+    /// at a bifurcation, the `tau` at which the branches were found
+    pub beyond: f64,
+}
+
+/// The states followed, the events met and how it ended.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Branch {
     pub steps: Vec<Step>,
     pub end: End,
+    /// by `tau`
+    pub events: Vec<Event>,
+    /// at a snap, the critical condition solved directly: `(tau*, critical shape)` (None
+    /// where it did not converge)
+    pub critical: Option<(f64, Shape)>,
 }
 
 /// Why a path could not be followed at all.
@@ -126,83 +169,454 @@ fn smooth(prev: Option<&Step>, cur: &Step, next: &Shape, tn: f64) -> bool {
 
 /// Follows `start` (an equilibrium at `path.at(0)`) along `path`.
 pub fn follow(path: &Path, start: &Shape, opts: FollowOptions) -> Result<Branch, FollowError> {
-    let first = continued(start, path.at(0.0), opts.m_max).ok_or(FollowError::Start)?;
-    let step_at = |tau: f64, shape: Shape| -> Result<Step, FollowError> {
-        let j = judge(&shape, opts.scan)?;
-        Ok(Step {
-            tau,
-            shape,
-            stable: j.stable,
-            critical: j.critical,
-        })
-    };
-    let mut steps = vec![step_at(0.0, first)?];
+    follow_from(path, start, 0.0, opts)
+}
+
+/// Follows `start` (an equilibrium at `path.at(tau0)`) along `path` from `tau0` to 1.
+pub fn follow_from(
+    path: &Path,
+    start: &Shape,
+    tau0: f64,
+    opts: FollowOptions,
+) -> Result<Branch, FollowError> {
+    let tau0 = tau0.clamp(0.0, 1.0);
+    let first = continued(start, path.at(tau0), opts.m_max).ok_or(FollowError::Start)?;
+    let mut steps = vec![step_at(tau0, first, opts)?];
+    let mut events: Vec<Event> = Vec::new();
     let mut h = opts.max_step;
+    // index of the first step of the current smooth piece (a bifurcation is a kink: the
+    // jump filter does not extrapolate across it)
+    let mut piece = 0usize;
+    let finish = |steps: Vec<Step>, mut events: Vec<Event>, end: End, critical| {
+        events.extend(family_events(path, &steps, &events, opts));
+        events.extend(shift_events(path, &steps, opts));
+        events.sort_by(|a, b| a.tau.total_cmp(&b.tau));
+        Branch {
+            steps,
+            end,
+            events,
+            critical,
+        }
+    };
     loop {
         let cur = *steps.last().expect("at least the start");
         if cur.tau >= 1.0 {
-            return Ok(Branch {
-                steps,
-                end: End::Completed,
-            });
+            return Ok(finish(steps, events, End::Completed, None));
         }
         let tn = (cur.tau + h).min(1.0);
-        let prev = steps.len().checked_sub(2).map(|k| &steps[k]);
+        let prev = (steps.len() >= piece + 2).then(|| &steps[steps.len() - 2]);
         let next =
             continued(&cur.shape, path.at(tn), opts.m_max).filter(|sh| smooth(prev, &cur, sh, tn));
+        // where the stable branch stops: the last stable step and the first tau beyond it,
+        // and the critical point solved directly
+        let mut loss: Option<Loss> = None;
         if next.is_none() && cur.stable {
             // no state at tn on this branch (Newton failed, or landed on another branch):
             // if the critical condition has a root between cur.tau and tn, the branch ends
             // there at a fold; the bisection then brackets it from the stable side to `tol`
             // (instead of halving the step down to it)
-            if let Some((tc, _)) = crate::critical::critical_point(path, &cur.shape, cur.tau) {
+            if let Some((tc, crit)) = crate::critical::critical_point(path, &cur.shape, cur.tau) {
                 if tc > cur.tau && tc <= tn {
                     let hi = (tc + 10.0 * opts.tol).min(tn);
                     let (lo, upper) = bisect(path, cur, hi, opts)?;
                     if upper <= tc + 10.0 * opts.tol && tc - lo.tau <= 10.0 * opts.tol {
-                        if lo.tau > cur.tau {
-                            steps.push(lo);
-                        }
-                        return Ok(Branch {
-                            steps,
-                            end: End::Snap { tau: lo.tau, upper },
-                        });
+                        loss = Some((lo, upper, Some((tc, crit))));
                     }
                 }
             }
         }
-        match next {
-            Some(sh) => {
-                let step = step_at(tn, sh)?;
-                if cur.stable && !step.stable {
-                    // stability lost in (cur.tau, tn)
-                    let (lo, upper) = bisect(path, cur, tn, opts)?;
-                    steps.push(lo);
-                    return Ok(Branch {
-                        steps,
-                        end: End::Snap { tau: lo.tau, upper },
-                    });
-                }
-                steps.push(step);
-                h = (1.5 * h).min(opts.max_step);
-            }
-            None => {
-                h *= 0.5;
-                if h < opts.min_step {
-                    // the branch ends: a fold (where a stable branch meets an unstable one)
-                    let end = if cur.stable {
-                        End::Snap {
-                            tau: cur.tau,
-                            upper: (cur.tau + 2.0 * h).min(1.0),
-                        }
+        if loss.is_none() {
+            match next {
+                Some(sh) => {
+                    let step = step_at(tn, sh, opts)?;
+                    if cur.stable && !step.stable {
+                        // stability lost in (cur.tau, tn)
+                        let (lo, upper) = bisect(path, cur, tn, opts)?;
+                        let c = crate::critical::critical_point(path, &lo.shape, lo.tau);
+                        loss = Some((lo, upper, c));
                     } else {
-                        End::Lost { tau: cur.tau }
-                    };
-                    return Ok(Branch { steps, end });
+                        steps.push(step);
+                        h = (1.5 * h).min(opts.max_step);
+                        continue;
+                    }
+                }
+                None => {
+                    h *= 0.5;
+                    if h >= opts.min_step {
+                        continue;
+                    }
+                    if !cur.stable {
+                        return Ok(finish(steps, events, End::Lost { tau: cur.tau }, None));
+                    }
+                    // the branch ends: a fold (where a stable branch meets an unstable one)
+                    let upper = (cur.tau + 2.0 * h).min(1.0);
+                    let c = crate::critical::critical_point(path, &cur.shape, cur.tau);
+                    loss = Some((cur, upper, c));
                 }
             }
         }
+        let (lo, upper, critical) = loss.expect("set above");
+        if lo.tau > steps.last().expect("at least the start").tau {
+            steps.push(lo);
+        }
+        // a pitchfork, or the branch's end where another stable branch takes over: stable
+        // states next to the critical one just beyond it; otherwise the strip snaps
+        let (tc, crit) = critical.unwrap_or((lo.tau, lo.shape));
+        let (beyond, branches) = stable_beyond(path, &crit, tc.max(lo.tau), opts)?;
+        if branches.is_empty() {
+            return Ok(finish(
+                steps,
+                events,
+                End::Snap { tau: lo.tau, upper },
+                critical,
+            ));
+        }
+        let chosen = branches[opts.branch.min(branches.len() - 1)];
+        if branches.len() == 1 {
+            // one branch goes on: the followed one (Newton failed next to a singular point
+            // of its parameters, or the critical condition has a root off the branch), or
+            // where its family ends the one it passes into (a red spot crossed from inside
+            // the snap curve, or the separatrix between the families): no bifurcation (a
+            // change of family is an m / p change event)
+            steps.push(step_at(beyond, chosen, opts)?);
+            piece = steps.len() - 1;
+            h = AFTER_KINK.min(opts.max_step);
+            continue;
+        }
+        events.push(Event {
+            kind: EventKind::Bifurcation,
+            tau: tc,
+            before: crit,
+            after: chosen,
+            branches,
+            beyond,
+        });
+        steps.push(step_at(beyond, chosen, opts)?);
+        // next to the pitchfork the other branches are within Newton's reach: the chosen
+        // one is led away first
+        for (tau, sh) in leave(path, &crit, tc, beyond, &chosen) {
+            let step = step_at(tau, sh, opts)?;
+            if !step.stable {
+                break;
+            }
+            steps.push(step);
+        }
+        piece = steps.len() - 1;
+        // a fresh piece, from a point where the response has a kink: the jump filter's
+        // slope is estimated over the first steps, which therefore start short
+        h = AFTER_KINK.min(opts.max_step);
     }
+}
+
+/// Where a stable branch stops: the last stable step, the first `tau` beyond it, and the
+/// critical point solved directly (None where that did not converge).
+type Loss = (Step, f64, Option<(f64, Shape)>);
+
+/// The stable state judged at `tau`.
+fn step_at(tau: f64, shape: Shape, opts: FollowOptions) -> Result<Step, FollowError> {
+    let j = judge(&shape, opts.scan)?;
+    Ok(Step {
+        tau,
+        shape,
+        stable: j.stable,
+        critical: j.critical,
+    })
+}
+
+/// A pitchfork's branch `state` (at `t1`) led away from the critical state `crit` (at
+/// `tc`): `t - tc` grows fourfold a step, up to [`LEAVE_TO`], Newton in its family from
+/// the branch's parameters extrapolated as `sqrt(t - tc)` (a pitchfork's branches leave
+/// it so), which keeps Newton off the other branches; stops where Newton fails.
+fn leave(path: &Path, crit: &Shape, tc: f64, t1: f64, state: &Shape) -> Vec<(f64, Shape)> {
+    let mut out = Vec::new();
+    let (mut t, mut last) = (t1, *state);
+    loop {
+        let tn = tc + 4.0 * (t - tc);
+        if tn - tc > LEAVE_TO || tn > 1.0 {
+            return out;
+        }
+        let r = ((tn - tc) / (t - tc)).sqrt();
+        let beta = crit.beta + r * (last.beta - crit.beta);
+        let v = crit.v + r * (last.v - crit.v);
+        match newton(last.family, path.at(tn), beta, v) {
+            Ok(sh) => {
+                out.push((tn, sh));
+                (t, last) = (tn, sh);
+            }
+            Err(_) => return out,
+        }
+    }
+}
+
+/// How far (in `tau`) [`leave`] leads a pitchfork's branch.
+const LEAVE_TO: f64 = 1e-3;
+
+/// The first step after a bifurcation.
+const AFTER_KINK: f64 = 1e-4;
+
+/// How far beyond a critical point (in `tau`) branches through it are looked for.
+const BEYOND: [f64; 2] = [1e-6, 1e-5];
+
+/// The stable states at `tc + delta` that go on from the critical state `crit` (at `tc`),
+/// for the first `delta` of [`BEYOND`] that has any: every equilibrium there is
+/// enumerated (Newton from nearby seeds misses the branches of a pitchfork, which leave
+/// the critical state along the window's edge), and a state goes on from `crit` if its
+/// energy and end moments lie within `50 sqrt(delta)` (relative) of the critical ones: a
+/// branch through the critical point moves by `O(sqrt(delta))` at most, a snap's landing
+/// by a finite amount. Ordered by `M_0`, then `p`.
+fn stable_beyond(
+    path: &Path,
+    crit: &Shape,
+    tc: f64,
+    opts: FollowOptions,
+) -> Result<(f64, Vec<Shape>), FollowError> {
+    let kc = energy_and_moments(crit);
+    let scale = 1.0 + kc.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    for delta in BEYOND {
+        let t = tc + delta;
+        if t > 1.0 {
+            break;
+        }
+        let mut found: Vec<Shape> = Vec::new();
+        for sh in equilibria(path.at(t), opts.m_max) {
+            let k = energy_and_moments(&sh);
+            let near = (0..3).all(|i| (k[i] - kc[i]).abs() <= 50.0 * delta.sqrt() * scale);
+            if near && judge(&sh, opts.scan)?.stable {
+                found.push(sh);
+            }
+        }
+        if !found.is_empty() {
+            found.sort_by(|a, b| {
+                let (ka, kb) = (energy_and_moments(a), energy_and_moments(b));
+                ka[1]
+                    .total_cmp(&kb[1])
+                    .then(a.p().unwrap_or(0).cmp(&b.p().unwrap_or(0)))
+            });
+            return Ok((t, found));
+        }
+    }
+    Ok((tc, Vec::new()))
+}
+
+/// The `m` and `p` changes between consecutive steps (grey lines crossed), each located
+/// by bisection on "continued from the step before keeps its family" to `tol`; not
+/// across a bifurcation (there the change is the bifurcation's).
+fn family_events(path: &Path, steps: &[Step], known: &[Event], opts: FollowOptions) -> Vec<Event> {
+    let mut out = Vec::new();
+    for w in steps.windows(2) {
+        let (a, b) = (&w[0], &w[1]);
+        if a.shape.family == b.shape.family
+            || known
+                .iter()
+                .any(|e| e.tau >= a.tau - opts.tol && e.beyond <= b.tau + opts.tol)
+        {
+            continue;
+        }
+        let (mut lo, mut hi, mut hi_shape) = (a.tau, b.tau, b.shape);
+        let mut lo_shape = a.shape;
+        while hi - lo > opts.tol {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            match continued(&lo_shape, path.at(mid), opts.m_max) {
+                Some(sh) if sh.family == a.shape.family => {
+                    lo = mid;
+                    lo_shape = sh;
+                }
+                Some(sh) => {
+                    hi = mid;
+                    hi_shape = sh;
+                }
+                None => break,
+            }
+        }
+        // the line itself: the state of either family on its window's edge (an end's
+        // curvature null), solved for directly; the bisection's bracket where that fails
+        let line = [a.shape.family, hi_shape.family]
+            .into_iter()
+            .find_map(|f| grey_point(path, f, lo_shape.beta, 0.5 * (lo + hi)))
+            .filter(|(t, _)| *t >= a.tau - opts.tol && *t <= b.tau + opts.tol);
+        if let Some((t, sh)) = line {
+            lo_shape = sh;
+            (lo, hi) = (t, t);
+            if let Some(after) = continued(&sh, path.at((t + opts.tol).min(1.0)), opts.m_max) {
+                if after.family != a.shape.family {
+                    hi_shape = after;
+                }
+            }
+        }
+        let same_p = a.shape.p().ok() == hi_shape.p().ok();
+        if same_p && a.shape.inflections() == hi_shape.inflections() {
+            // the family's form changed, not the shape's (the separatrix between the
+            // non-inflectional family and the inflectional one without inflection point)
+            continue;
+        }
+        let kind = if same_p {
+            EventKind::MChange
+        } else {
+            EventKind::PChange
+        };
+        out.push(Event {
+            kind,
+            tau: 0.5 * (lo + hi),
+            before: lo_shape,
+            after: hi_shape,
+            branches: Vec::new(),
+            beyond: hi,
+        });
+    }
+    out
+}
+
+/// The state of `family` on a grey line crossed by the path (the curvature null at an end:
+/// `v` on the window's lower edge, [`v_min`]): Newton on the end conditions in
+/// `(beta, tau)` from `(beta, tau)`, the Jacobian by central differences.
+fn grey_point(path: &Path, family: Family, beta: f64, tau: f64) -> Option<(f64, Shape)> {
+    if !matches!(family, Family::Inflectional { .. }) {
+        return None;
+    }
+    let at = |x: [f64; 2]| -> Option<Shape> {
+        let ends = path.at(x[1]);
+        Shape::at(family, ends, x[0], v_min(ends, x[0])).ok()
+    };
+    let res = |x: [f64; 2]| -> Option<[f64; 2]> {
+        let r = at(x)?.residual();
+        r.iter().all(|v| v.is_finite()).then_some(r)
+    };
+    two_unknowns(&at, &res, beta, tau).or_else(|| beta_held(&at, &res, beta, tau))
+}
+
+/// [`grey_point`] in `(beta, tau)`.
+fn two_unknowns(
+    at: &dyn Fn([f64; 2]) -> Option<Shape>,
+    res: &dyn Fn([f64; 2]) -> Option<[f64; 2]>,
+    beta: f64,
+    tau: f64,
+) -> Option<(f64, Shape)> {
+    let mut x = [beta, tau];
+    let mut r = res(x)?;
+    for _ in 0..30 {
+        let norm = r[0].abs().max(r[1].abs());
+        if norm <= GREY_TOL {
+            return at(x).map(|sh| (x[1], sh));
+        }
+        let hs = [1e-7 * (1.0 + x[0].abs()), 1e-8];
+        let mut j = [[0.0; 2]; 2];
+        for c in 0..2 {
+            let (mut xp, mut xm) = (x, x);
+            xp[c] += hs[c];
+            xm[c] -= hs[c];
+            let (rp, rm) = (res(xp)?, res(xm)?);
+            for i in 0..2 {
+                j[i][c] = (rp[i] - rm[i]) / (2.0 * hs[c]);
+            }
+        }
+        let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+        if det == 0.0 || !det.is_finite() {
+            return None;
+        }
+        let dx = [
+            -(r[0] * j[1][1] - j[0][1] * r[1]) / det,
+            -(j[0][0] * r[1] - r[0] * j[1][0]) / det,
+        ];
+        let mut t = 1.0;
+        let mut next = None;
+        for _ in 0..20 {
+            let xn = [x[0] + t * dx[0], x[1] + t * dx[1]];
+            if (0.0..=1.0).contains(&xn[1]) {
+                if let Some(rn) = res(xn) {
+                    if rn[0].abs().max(rn[1].abs()) < norm {
+                        next = Some((xn, rn));
+                        break;
+                    }
+                }
+            }
+            t *= 0.5;
+        }
+        (x, r) = next?;
+    }
+    None
+}
+
+/// [`grey_point`] where both ends reach their edge at once (a symmetric shape crossing
+/// both grey lines, `m +- 2`: the edge has a kink in `beta` there): `beta` held, the
+/// secant method on `r_0` in `tau`, `r_1` checked (it vanishes by symmetry).
+fn beta_held(
+    at: &dyn Fn([f64; 2]) -> Option<Shape>,
+    res: &dyn Fn([f64; 2]) -> Option<[f64; 2]>,
+    beta: f64,
+    tau: f64,
+) -> Option<(f64, Shape)> {
+    let (mut t0, mut t1) = (tau, tau + 1e-7);
+    let (mut f0, mut f1) = (res([beta, t0])?[0], res([beta, t1])?[0]);
+    for _ in 0..40 {
+        if f1.abs() <= GREY_TOL {
+            let r = res([beta, t1])?;
+            return (r[1].abs() <= 1e2 * GREY_TOL && (0.0..=1.0).contains(&t1))
+                .then(|| at([beta, t1]).map(|sh| (t1, sh)))
+                .flatten();
+        }
+        if f1 == f0 {
+            return None;
+        }
+        let t2 = t1 - f1 * (t1 - t0) / (f1 - f0);
+        if !(0.0..=1.0).contains(&t2) {
+            return None;
+        }
+        (t0, f0) = (t1, f1);
+        t1 = t2;
+        f1 = res([beta, t1])?[0];
+    }
+    None
+}
+
+/// Residual to which [`grey_point`] solves.
+const GREY_TOL: f64 = 1e-12;
+
+/// Where `theta_S` crosses an odd multiple of `pi` between the first and the last step
+/// (exactly: `theta_S` is linear in `tau` along each piece of the path), with the state
+/// continued there from the step before.
+fn shift_events(path: &Path, steps: &[Step], opts: FollowOptions) -> Vec<Event> {
+    let (Some(first), Some(last)) = (steps.first(), steps.last()) else {
+        return Vec::new();
+    };
+    let vs = path.vertices();
+    let n = vs.len() - 1;
+    let mut out = Vec::new();
+    for k in 0..n {
+        let (t0, t1) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
+        let (s0, s1) = (vs[k].theta_s(), vs[k + 1].theta_s());
+        let (lo, hi) = (s0.min(s1), s0.max(s1));
+        let mut j = ((lo / PI - 1.0) / 2.0).ceil();
+        while (2.0 * j + 1.0) * PI <= hi {
+            let target = (2.0 * j + 1.0) * PI;
+            j += 1.0;
+            if s1 == s0 || target <= lo {
+                continue;
+            }
+            let tau = t0 + (t1 - t0) * (target - s0) / (s1 - s0);
+            if tau < first.tau || tau > last.tau {
+                continue;
+            }
+            let before = steps
+                .iter()
+                .rev()
+                .find(|s| s.tau <= tau)
+                .expect("tau >= the first step");
+            if let Some(sh) = continued(&before.shape, path.at(tau), opts.m_max) {
+                out.push(Event {
+                    kind: EventKind::Shift,
+                    tau,
+                    before: sh,
+                    after: sh,
+                    branches: Vec::new(),
+                    beyond: tau,
+                });
+            }
+        }
+    }
+    out
 }
 
 /// Bisection on "continued from the last stable state and still stable" between `lo`

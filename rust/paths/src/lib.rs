@@ -15,5 +15,7 @@ pub mod follow;
 pub mod path;
 
 pub use critical::{critical_of, critical_point};
-pub use follow::{follow, Branch, End, FollowError, FollowOptions, Step};
+pub use follow::{
+    follow, follow_from, Branch, End, Event, EventKind, FollowError, FollowOptions, Step,
+};
 pub use path::{Path, PathError};

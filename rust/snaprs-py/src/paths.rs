@@ -4,9 +4,11 @@ use crate::equilibria::PyEquilibrium;
 use crate::errors::{DomainError, ResolutionError};
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyList};
 use snaprs_elastica::Family;
-use snaprs_paths::{critical_of, follow as follow_path, End, FollowError, FollowOptions, Path};
+use snaprs_paths::{
+    critical_of, follow as follow_path, End, EventKind, FollowError, FollowOptions, Path,
+};
 use snaprs_stability::StabilityError;
 
 /// Follows `start` along the piecewise-linear path through `vertices` (`(d, theta_0,
@@ -15,7 +17,8 @@ use snaprs_stability::StabilityError;
 /// with `tau_upper`) and by the direct solve of the critical condition (`tau_critical`,
 /// None where it did not converge) with the critical equilibrium.
 #[pyfunction]
-#[pyo3(signature = (vertices, start, as_=false, max_step=1.0 / 64.0, tol=1e-10, m_max=2))]
+#[pyo3(signature = (vertices, start, as_=false, max_step=1.0 / 64.0, tol=1e-10, m_max=2, branch=0))]
+#[allow(clippy::too_many_arguments)]
 pub fn follow<'py>(
     py: Python<'py>,
     vertices: Vec<(f64, f64, f64)>,
@@ -24,6 +27,7 @@ pub fn follow<'py>(
     max_step: f64,
     tol: f64,
     m_max: u32,
+    branch: usize,
 ) -> PyResult<Bound<'py, PyDict>> {
     let path = if as_ {
         Path::from_as(&vertices)
@@ -45,6 +49,7 @@ pub fn follow<'py>(
         max_step,
         tol,
         m_max,
+        branch,
         ..FollowOptions::default()
     };
     let shape = start.shape;
@@ -117,6 +122,31 @@ pub fn follow<'py>(
         .map(|s| PyEquilibrium { shape: s.shape })
         .collect();
     dict.set_item("states", states)?;
+    let events = PyList::empty(py);
+    for e in &branch.events {
+        let ev = PyDict::new(py);
+        ev.set_item(
+            "kind",
+            match e.kind {
+                EventKind::MChange => "m_change",
+                EventKind::PChange => "p_change",
+                EventKind::Shift => "shift",
+                EventKind::Bifurcation => "bifurcation",
+            },
+        )?;
+        ev.set_item("tau", e.tau)?;
+        ev.set_item("before", PyEquilibrium { shape: e.before })?;
+        ev.set_item("after", PyEquilibrium { shape: e.after })?;
+        let branches: Vec<PyEquilibrium> = e
+            .branches
+            .iter()
+            .map(|&shape| PyEquilibrium { shape })
+            .collect();
+        ev.set_item("branches", branches)?;
+        ev.set_item("beyond", e.beyond)?;
+        events.append(ev)?;
+    }
+    dict.set_item("events", events)?;
     match branch.end {
         End::Completed => dict.set_item("end", "completed")?,
         End::Lost { tau } => {
