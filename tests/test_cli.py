@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -79,3 +80,26 @@ def test_solve_with_stability(capsys: pytest.CaptureFixture[str]) -> None:
     doc = json.loads(capsys.readouterr().out)
     assert [r["verdict"] for r in doc["equilibria"]] == ["stable", "stable"]
     assert all(r["n_unstable"] == 0 and r["min_eigenvalue"] > 0 for r in doc["equilibria"])
+
+
+def test_follow_prints_the_snap_and_writes_the_response(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # the example: d = 0.4, theta_A = 0.16 pi, theta_S from 0 to pi/2
+    png = tmp_path / "follow.png"
+    args = ["follow", "--d", "0.4", "--thetaA", "0.16pi", "--thetaS", "0:pi/2", "--p", "0"]
+    assert main([*args, "-o", str(png)]) == 0
+    out = capsys.readouterr().out
+    assert "snap" in out and "theta_S = 0.84482" in out
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert main([*args, "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    (snap,) = [e for e in doc["events"] if e["kind"] == "snap"]
+    assert snap["theta_A"] == pytest.approx(0.16 * math.pi)
+    assert abs(snap["tau_critical"] - snap["tau"]) < 1e-8
+    assert doc["end"] == "snap" and doc["final"]["m"] == 2
+    # the other buckled shape does not snap on this path
+    assert main(["follow", "--d", "0.4", "--thetaA", "0.16pi", "--thetaS", "0:pi/2", "--p", "1",
+                 "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["end"] == "completed" and "snap" not in [e["kind"] for e in doc["events"]]

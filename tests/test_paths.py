@@ -75,10 +75,21 @@ def test_a_pitchfork_at_the_red_spot_offers_both_branches():
     assert ps[0] != ps[1]
 
 
+def test_a_buckled_start_is_brought_to_the_path_start():
+    b = follow(Path.AS([(0.5, 0.1, 0.0), (0.5, 0.1, 1.5)]), "buckled", p=0)
+    direct = follow(Path.AS([(0.5, 0.0, 0.0), (0.5, 0.1, 0.0), (0.5, 0.1, 1.5)]), "buckled", p=0)
+    assert b.lead_in is not None and b.lead_in.end == "completed"
+    assert b.lead_in.theta_A[-1] == pytest.approx(0.1) and b.lead_in.m[0] == 2
+    assert b.states[0].energy == pytest.approx(b.lead_in.states[-1].energy, rel=1e-12)
+    (snap,) = [e for e in b.events if e.kind == "snap"]
+    (snap_direct,) = [e for e in direct.events if e.kind == "snap"]
+    assert snap.theta_S == pytest.approx(snap_direct.theta_S, abs=1e-9)
+
+
 def test_bad_input():
-    path = Path.AS([(0.5, 0.1, 0.0), (0.5, 0.1, 1.0)])
-    with pytest.raises(snaprs.DomainError):
-        follow(path, "buckled", p=0)  # does not start at theta_0 = theta_l = 0
+    with pytest.raises(snaprs.DomainError, match="snaps on the way"):
+        # the buckled shape is brought to theta_A = 0.1, theta_S = 1.5: it snaps first
+        follow(Path.AS([(0.5, 0.1, 1.5), (0.5, 0.1, 2.0)]), "buckled", p=0)
     with pytest.raises(snaprs.DomainError):
         follow(Path.AS([(0.5, 0.0, 0.0), (0.5, 0.0, 1.0)]), "buckled", p=2)
     with pytest.raises(snaprs.DomainError):

@@ -14,6 +14,7 @@ import argparse
 import json
 import math
 import sys
+import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -106,7 +107,126 @@ def _parser() -> argparse.ArgumentParser:
     mp.add_argument("--no-progress", action="store_true", help="no progress bar")
     mp.add_argument("--json", action="store_true", help="print one JSON document")
     mp.set_defaults(handler=_cmd_map)
+
+    fp = sub.add_parser(
+        "follow",
+        help="follow the strip along a loading path and print where it snaps",
+        description=(
+            "Follow a stable equilibrium quasi-statically along the straight path from "
+            "(d, theta_A, theta_S) to (d', theta_A', theta_S') (paper Sect. 4.1) and print its "
+            "events: snaps (located to --tol in tau by bisection and by the critical "
+            "condition), pitchforks, grey lines crossed (m or p changes) and theta_S = pi. "
+            "Each of --d, --thetaA, --thetaS is a value or a range FROM:TO; angles in radians, "
+            "'pi' allowed (0.16pi, pi/2). The buckled start is brought from theta_A = "
+            "theta_S = 0 to the path's start first."
+        ),
+    )
+    fp.add_argument("--d", type=_range(float), required=True, help="end distance (or D0:D1)")
+    fp.add_argument("--thetaA", type=_range(_angle), default=(0.0, 0.0),
+                    help="antisymmetric rotation (theta_0 + theta_l)/2, or A0:A1")
+    fp.add_argument("--thetaS", type=_range(_angle), default=(0.0, 0.0),
+                    help="symmetric rotation (theta_l - theta_0)/2, or S0:S1")
+    fp.add_argument("--start", choices=["buckled"], default="buckled",
+                    help="the start: the buckled shape of curvature sign --p at s = 0")
+    fp.add_argument("--p", type=int, choices=[0, 1], default=0,
+                    help="curvature sign of the buckled start at s = 0 (default: %(default)s)")
+    fp.add_argument("--branch", type=int, default=0,
+                    help="branch followed at a pitchfork (default: %(default)s)")
+    fp.add_argument("--ds", type=float, default=1.0 / 64.0, help="largest step in tau")
+    fp.add_argument("--tol", type=float, default=1e-10,
+                    help="width in tau to which a snap is located (default: %(default)s)")
+    fp.add_argument("--m-max", type=int, default=2, help="largest number of inflections")
+    fp.add_argument("--y", nargs="+", default=["M_0", "M_l"],
+                    help="quantities drawn (M_0 M_l M_S M_A R_x R_y energy)")
+    fp.add_argument("-o", "--output", metavar="PNG", help="draw the response and the shapes")
+    fp.add_argument("--json", action="store_true", help="print one JSON document")
+    fp.set_defaults(handler=_cmd_follow)
     return p
+
+
+def _range(parse: Callable[[str], float]) -> Callable[[str], tuple[float, float]]:
+    """A value ``X`` (as ``X:X``) or a range ``FROM:TO``, each parsed by ``parse``."""
+
+    def read(text: str) -> tuple[float, float]:
+        a, sep, b = text.partition(":")
+        lo = parse(a)
+        return (lo, parse(b) if sep else lo)
+
+    read.__name__ = getattr(parse, "__name__", "value")
+    return read
+
+
+def _state(e: Any) -> dict[str, Any] | None:
+    """An equilibrium as a JSON object."""
+    if e is None:
+        return None
+    return {"family": e.family, "m": e.m, "p": e.p, "beta": e.beta, "eta": e.eta, "xi": e.xi,
+            "energy": e.energy, "M_0": e.M_0, "M_l": e.M_l, "R_x": e.R_x, "R_y": e.R_y,
+            "d": e.d, "theta_0": e.theta_0, "theta_l": e.theta_l}
+
+
+def _event_row(e: Any) -> dict[str, Any]:
+    row = {"kind": e.kind, "tau": e.tau, "d": e.d, "theta_0": e.theta_0, "theta_l": e.theta_l,
+           "theta_A": e.theta_A, "theta_S": e.theta_S, "before": _state(e.before),
+           "after": _state(e.after), "branches": [_state(x) for x in e.branches]}
+    for k in ("tau_upper", "tau_critical", "snap_type", "energy_release"):
+        if getattr(e, k, None) is not None:
+            row[k] = getattr(e, k)
+    for k in ("critical", "landing"):
+        if getattr(e, k, None) is not None:
+            row[k] = _state(getattr(e, k))
+    return row
+
+
+def _cmd_follow(args: argparse.Namespace) -> int:
+    from snaprs.paths import Path, follow
+
+    (d0, d1), (a0, a1), (s0, s1) = args.d, args.thetaA, args.thetaS
+    path = Path.AS([(d0, a0, s0), (d1, a1, s1)])
+    t = time.perf_counter()
+    b = follow(path, args.start, p=args.p, ds=args.ds, tol=args.tol, m_max=args.m_max,
+               branch=args.branch)
+    seconds = time.perf_counter() - t
+    figure = None
+    if args.output:
+        from snaprs.plotting import save_branch
+
+        figure = save_branch(b, args.output, y=args.y)
+    rows = [_event_row(e) for e in b.events]
+    if args.json:
+        doc = {"command": "follow", "path": path.vertices, "start": args.start, "p": args.p,
+               "end": b.end, "steps": len(b.tau), "seconds": seconds, "events": rows,
+               "final": _state(b.states[-1]), "figure": figure}
+        print(json.dumps(_jsonable(doc), allow_nan=False))
+        return 0
+    print(f"followed the buckled shape p = {args.p} from (d, theta_A, theta_S) = "
+          f"({d0:g}, {a0:.6g}, {s0:.6g}) to ({d1:g}, {a1:.6g}, {s1:.6g}): {len(b.tau)} steps "
+          f"in {seconds * 1e3:.1f} ms, {b.end}")
+    for r in rows:
+        before, after = r["before"], r["after"]
+        change = ""
+        if before and after:
+            change = f"  (m, p) {before['m']},{before['p']} -> {after['m']},{after['p']}"
+        extra = ""
+        if r["kind"] == "snap":
+            if "tau_critical" in r:
+                extra += f"  direct solve tau = {r['tau_critical']:.12f}"
+            if "snap_type" in r:
+                extra += f"  type {r['snap_type']}"
+            if "energy_release" in r:
+                extra += f"  energy released {r['energy_release']:.6g} B/l"
+            if "landing" in r:
+                la = r["landing"]
+                change = f"  (m, p) {before['m']},{before['p']} -> {la['m']},{la['p']} (landing)"
+        if r["kind"] == "bifurcation":
+            extra += f"  {len(r['branches'])} stable branches, followed {args.branch}"
+        print(f"  {r['kind']:<12} tau = {r['tau']:.12f}  d = {r['d']:.6g}  theta_A = "
+              f"{r['theta_A']:.10f}  theta_S = {r['theta_S']:.10f}{change}{extra}")
+    if not rows:
+        print("  no events")
+    if figure:
+        print(f"figure written to {figure}", file=sys.stderr)
+    return 0
 
 
 def _angle(text: str) -> float:

@@ -121,8 +121,9 @@ class Branch:
     ``modulus`` (``eta`` or ``xi``), ``M_0``, ``M_l`` (``B/l``), ``R_x``, ``R_y``
     (``B/l^2``), ``energy`` (``B/l``), ``m``, ``p``, ``inflectional``, ``stable``,
     ``critical``; ``states`` the equilibria themselves; ``end`` (``"completed"``,
-    ``"snap"`` or ``"lost"``: an unstable start that could not be continued) and
-    ``events``."""
+    ``"snap"`` or ``"lost"``: an unstable start that could not be continued),
+    ``events`` and ``lead_in`` (the leg from the buckled shape to the path's start, if
+    any)."""
 
     tau: np.ndarray
     d: np.ndarray
@@ -143,6 +144,7 @@ class Branch:
     states: list[Equilibrium]
     end: str
     events: tuple[Event, ...] = field(default=())
+    lead_in: Branch | None = None
 
     @property
     def theta_A(self) -> np.ndarray:
@@ -155,11 +157,9 @@ class Branch:
         return np.asarray(0.5 * (self.theta_l - self.theta_0))
 
 
-def _buckled(path: Path, p: int) -> Equilibrium:
-    d, t0, tl = path.at(0.0)
-    if abs(t0) > 1e-12 or abs(tl) > 1e-12:
-        raise DomainError("follow: argument start: 'buckled' needs a path starting at "
-                          f"theta_0 = theta_l = 0, not ({t0}, {tl})")
+def _buckled(d: float, p: int) -> Equilibrium:
+    """The stable buckled shape (``m = 2``) with curvature sign ``p`` at ``s = 0`` at
+    ``theta_0 = theta_l = 0``."""
     if p not in (0, 1):
         raise DomainError(f"follow: argument p: {p!r} must be 0 or 1 with start='buckled'")
     for e in _core.stable_equilibria(d, 0.0, 0.0, 2, (24, 24)):
@@ -183,7 +183,10 @@ def follow(
     Args:
         path: the loading path.
         start: an :class:`Equilibrium` at ``path.at(0)``, or ``"buckled"`` with ``p`` (the
-            two ``m = 2`` shapes at ``theta_A = theta_S = 0``; the path must start there).
+            two ``m = 2`` shapes at ``theta_A = theta_S = 0`` of the path's first ``d``;
+            where the path starts elsewhere, the shape is first brought to its start
+            along a straight leg in ``(theta_0, theta_l)``, kept as ``lead_in``, which
+            must not snap).
         p: with ``start="buckled"``: 0 or 1, the curvature sign at ``s = 0``.
         ds: largest step in ``tau``.
         tol: width in ``tau`` to which a loss of stability is located by bisection.
@@ -198,11 +201,25 @@ def follow(
         DomainError: a bad path, start or option. ResolutionError: a state under a load
             beyond the resolved range (``gamma l > 1024``).
     """
+    lead_in = None
     if isinstance(start, str):
         if start != "buckled":
             raise DomainError(f"follow: argument start: {start!r} is not 'buckled' or an "
                               "Equilibrium")
-        start = _buckled(path, -1 if p is None else int(p))
+        d, t0, tl = path.at(0.0)
+        start = _buckled(d, -1 if p is None else int(p))
+        if abs(t0) > 1e-12 or abs(tl) > 1e-12:
+            # brought from theta_0 = theta_l = 0 to the path's start along a straight leg
+            lead_in = follow(Path([(d, 0.0, 0.0), (d, t0, tl)]), start, ds=ds, tol=tol,
+                             m_max=m_max, branch=branch)
+            if lead_in.end != "completed":
+                e = lead_in.events[-1]
+                raise DomainError(
+                    "follow: argument start: the buckled shape brought from theta_0 = "
+                    f"theta_l = 0 to the path's start ({t0:.6g}, {tl:.6g}) snaps on the way, "
+                    f"at theta_A = {e.theta_A:.6g}, theta_S = {e.theta_S:.6g}; start from "
+                    "an Equilibrium instead")
+            start = lead_in.states[-1]
     r = _core.follow(path.vertices, start, False, float(ds), float(tol), int(m_max), int(branch))
     events: list[Event] = []
     for e in r["events"]:
@@ -219,4 +236,4 @@ def follow(
     fields = ("tau", "d", "theta_0", "theta_l", "beta", "modulus", "M_0", "M_l", "R_x", "R_y",
               "energy", "m", "p", "inflectional", "stable", "critical")
     return Branch(**{f: np.asarray(r[f]) for f in fields}, states=list(r["states"]),
-                  end=str(r["end"]), events=tuple(events))
+                  end=str(r["end"]), events=tuple(events), lead_in=lead_in)

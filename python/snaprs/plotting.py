@@ -17,8 +17,10 @@ if TYPE_CHECKING:
 
     from snaprs._core import Equilibrium
     from snaprs.maps import StableMap
+    from snaprs.paths import Branch, Event
 
-__all__ = ["plot_shapes", "plot_special", "plot_stable_map", "save_stable_map"]
+__all__ = ["plot_branch", "plot_shapes", "plot_special", "plot_stable_map", "plot_stages",
+           "save_branch", "save_stable_map"]
 
 
 def _figure(nrows: int, ncols: int, size: tuple[float, float]) -> Figure:
@@ -211,3 +213,164 @@ def save_stable_map(m: StableMap, path: str | Path, **kw: object) -> str:
     plot_stable_map(m, ax=ax, **kw)  # type: ignore[arg-type]  # keyword options as given
     fig.savefig(path, dpi=150)
     return str(path)
+
+
+#: marker and colour of each event kind on a response plot (snap: the jump to the landing)
+EVENT_STYLE = {
+    "snap": ("X", "#c0392b"),
+    "bifurcation": ("o", "#e74c3c"),
+    "m_change": ("d", "0.45"),
+    "p_change": ("s", "0.2"),
+    "shift": ("|", "0.45"),
+}
+
+#: axis labels of the Branch quantities a response can be drawn in
+_QUANTITY = {
+    "tau": "$\\tau$", "d": "$d / l$", "theta_0": "$\\theta_0$", "theta_l": "$\\theta_l$",
+    "theta_A": "$\\theta_A$", "theta_S": "$\\theta_S$", "M_0": "$M_0 l / B$",
+    "M_l": "$M_l l / B$", "M_S": "$(M_0 + M_l) l / (2B)$", "M_A": "$(M_0 - M_l) l / (2B)$",
+    "R_x": "$R_x l^2 / B$", "R_y": "$R_y l^2 / B$", "energy": "$\\mathcal{E} l / B$",
+}
+
+
+def _quantity(branch: Branch, name: str) -> np.ndarray:
+    if name == "M_S":
+        return np.asarray(0.5 * (branch.M_0 + branch.M_l))
+    if name == "M_A":
+        return np.asarray(0.5 * (branch.M_0 - branch.M_l))
+    if name not in _QUANTITY:
+        from snaprs.errors import DomainError
+
+        raise DomainError(f"plot: {name!r} is not one of {', '.join(_QUANTITY)}")
+    return np.asarray(getattr(branch, name))
+
+
+_ENDS = ("tau", "d", "theta_0", "theta_l", "theta_A", "theta_S")
+
+
+def _state_value(s: Equilibrium, name: str) -> float:
+    """A state quantity of one equilibrium (``M_S``, ``M_A`` or an attribute)."""
+    if name == "M_S":
+        return 0.5 * (s.M_0 + s.M_l)
+    if name == "M_A":
+        return 0.5 * (s.M_0 - s.M_l)
+    return float(getattr(s, name))
+
+
+def _event_value(e: Event, name: str) -> float | None:
+    """The quantity ``name`` at an event (None if the event carries no state)."""
+    if name in _ENDS:
+        return float(getattr(e, name))
+    return None if e.before is None else _state_value(e.before, name)
+
+
+def _varying(branch: Branch) -> str:
+    """The end parameter that changes most along the branch."""
+    spans = {n: float(np.ptp(getattr(branch, n))) if len(branch.tau) else 0.0
+             for n in ("theta_S", "theta_A", "d")}
+    return max(spans, key=lambda n: spans[n])
+
+
+def plot_branch(branch: Branch, ax: Axes | None = None, *, x: str | None = None,
+                y: str | Sequence[str] = ("M_0", "M_l"), events: bool = True) -> Axes:
+    """Draws the response along a :class:`snaprs.Branch` (paper Figs. bifurcation1,
+    bifurcation2, fig_mom3D): each quantity in ``y`` (``M_0``, ``M_l``, ``M_S`` =
+    ``(M_0 + M_l)/2``, ``M_A``, ``R_x``, ``R_y``, ``energy``, in units of ``B/l`` or
+    ``B/l^2``) against ``x`` (an end parameter, or ``tau``; default the one that varies
+    most), solid where stable, the events marked (:data:`EVENT_STYLE`), a snap as a dotted
+    jump to its landing. Returns the axes."""
+    if ax is None:
+        fig = _figure(1, 1, (6.4, 4.8))
+        ax = fig.subplots()
+    xname = x or _varying(branch)
+    xs = _quantity(branch, xname)
+    names = [y] if isinstance(y, str) else list(y)
+    seg = getattr(branch, "segment", np.zeros(len(xs), dtype=int))
+    for k, name in enumerate(names):
+        ys = _quantity(branch, name)
+        colour = f"C{k}"
+        for sgm in np.unique(seg) if len(seg) else []:
+            on = seg == sgm
+            ax.plot(xs[on], np.where(branch.stable[on], ys[on], np.nan), color=colour,
+                    lw=1.4, label=_QUANTITY[name] if sgm == seg[0] else None)
+            ax.plot(xs[on], np.where(branch.stable[on], np.nan, ys[on]), color=colour,
+                    lw=1.0, ls="--")
+        if not events:
+            continue
+        for e in branch.events:
+            marker, c = EVENT_STYLE.get(e.kind, ("o", "k"))
+            ex, ey = _event_value(e, xname), _event_value(e, name)
+            if ex is None or ey is None:
+                continue
+            ax.plot([ex], [ey], marker=marker, color=c, ms=7 if e.kind == "snap" else 5,
+                    ls="none", zorder=5)
+            landing = getattr(e, "landing", None)
+            if e.kind == "snap" and landing is not None and name not in _ENDS:
+                ly = _state_value(landing, name)
+                ax.plot([ex, ex], [ey, ly], color=c, ls=":", lw=1.2)
+                ax.plot([ex], [ly], marker="o", mfc="white", color=c, ms=5, ls="none")
+    ax.set_xlabel(_QUANTITY[xname])
+    ax.set_ylabel(", ".join(_QUANTITY[n] for n in names))
+    if xname.startswith("theta"):
+        lo, hi = float(np.min(xs)), float(np.max(xs))
+        if hi - lo > math.pi / 4:
+            _pi_ticks(ax, lo, hi, "x")
+    ax.grid(alpha=0.3)
+    if len(names) > 1:
+        ax.legend(fontsize=8)
+    if len(branch.tau):
+        ax.set_title(f"d = {branch.d[0]:g} l" if np.ptp(branch.d) == 0 else "")
+    return ax
+
+
+def plot_stages(branch: Branch, taus: Sequence[float], axes: Sequence[Axes]) -> None:
+    """Draws the shapes ``(x(s), y(s))`` (units of ``l``, chord frame) at the steps next to
+    ``taus``, one per axes, labelled a, b, c, ... with their end conditions."""
+    s = np.linspace(0.0, 1.0, 401)
+    for k, (t, ax) in enumerate(zip(taus, axes, strict=False)):
+        i = int(np.argmin(np.abs(branch.tau - t)))
+        e = branch.states[i]
+        ax.plot(e.x(s), e.y(s), color="C3" if not branch.stable[i] else "C0", lw=1.5)
+        ax.plot([0.0, e.d], [0.0, 0.0], "ko", ms=3)
+        ax.set_aspect("equal")
+        ax.set_title(f"{chr(97 + k)}: $\\theta_A$={branch.theta_A[i]:.3f}, "
+                     f"$\\theta_S$={branch.theta_S[i]:.3f}\nm={e.m}, p={e.p}", fontsize=7)
+        ax.set_xticks([])
+        ax.set_yticks([])
+
+
+def save_branch(branch: Branch, path: str | Path, *, x: str | None = None,
+                y: str | Sequence[str] = ("M_0", "M_l"), stages: int = 5) -> str:
+    """The response (:func:`plot_branch`), the path in the ``theta_A - theta_S`` plane with
+    the events, and the shapes at ``stages`` evenly spaced steps (:func:`plot_stages`);
+    writes a PNG and returns its path."""
+    n = max(int(stages), 0)
+    fig = _figure(2, max(n, 2), (max(2.2 * n, 9.0), 6.8))
+    grid = fig.add_gridspec(2, max(n, 2), height_ratios=[2.2, 1.0])
+    half = max(n, 2) // 2
+    ax_path = fig.add_subplot(grid[0, :half])
+    ax_resp = fig.add_subplot(grid[0, half:])
+    ax_path.plot(branch.theta_A, branch.theta_S, color="0.3", lw=1.2)
+    for e in branch.events:
+        marker, c = EVENT_STYLE.get(e.kind, ("o", "k"))
+        ax_path.plot([e.theta_A], [e.theta_S], marker=marker, color=c, ls="none")
+    ax_path.set_xlabel(_QUANTITY["theta_A"])
+    ax_path.set_ylabel(_QUANTITY["theta_S"])
+    ax_path.set_title("loading path")
+    ax_path.grid(alpha=0.3)
+    plot_branch(branch, ax=ax_resp, x=x, y=y)
+    if n and len(branch.tau):
+        taus = np.linspace(float(branch.tau[0]), float(branch.tau[-1]), n)
+        axes = [fig.add_subplot(grid[1, k]) for k in range(n)]
+        plot_stages(branch, list(taus), axes)
+        for k, t in enumerate(taus):
+            i = int(np.argmin(np.abs(branch.tau - t)))
+            xv = _quantity(branch, x or _varying(branch))[i]
+            yv = _quantity(branch, y if isinstance(y, str) else y[0])[i]
+            ax_resp.annotate(chr(97 + k), (xv, yv), xytext=(3, 3), textcoords="offset points",
+                             fontsize=8)
+    out = Path(path)
+    if out.parent and not out.parent.exists():
+        out.parent.mkdir(parents=True)
+    fig.savefig(out, dpi=130)
+    return str(out)
