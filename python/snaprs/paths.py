@@ -20,6 +20,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -155,6 +156,21 @@ class Branch:
     def theta_S(self) -> np.ndarray:
         """``(theta_l - theta_0)/2`` at each step (radians)."""
         return np.asarray(0.5 * (self.theta_l - self.theta_0))
+
+    def plot(self, output: str | None = None, *, x: str | None = None,
+             y: str | Sequence[str] = ("M_0", "M_l"), stages: int = 5) -> Any:
+        """Draws the response (paper Figs. bifurcation1, bifurcation2, fig_mom3D): ``y``
+        (``M_0``, ``M_l``, ``M_S``, ``M_A`` in ``B/l``; ``R_x``, ``R_y`` in ``B/l^2``;
+        ``energy``) against ``x`` (an end parameter or ``tau``; default the one that varies
+        most), stable solid and unstable dashed, with the events marked and a snap's jump to
+        its landing. With ``output`` (a PNG path): also the path in the ``theta_A -
+        theta_S`` plane and the shapes at ``stages`` evenly spaced steps, written there;
+        returns the path. Without: returns the matplotlib axes of the response."""
+        from snaprs import plotting
+
+        if output is not None:
+            return plotting.save_branch(self, output, x=x, y=y, stages=stages)
+        return plotting.plot_branch(self, x=x, y=y)
 
 
 def _buckled(d: float, p: int) -> Equilibrium:

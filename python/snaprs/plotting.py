@@ -272,13 +272,15 @@ def _varying(branch: Branch) -> str:
 
 
 def plot_branch(branch: Branch, ax: Axes | None = None, *, x: str | None = None,
-                y: str | Sequence[str] = ("M_0", "M_l"), events: bool = True) -> Axes:
+                y: str | Sequence[str] = ("M_0", "M_l"), events: bool = True,
+                color: str | None = None, label: str | None = None) -> Axes:
     """Draws the response along a :class:`snaprs.Branch` (paper Figs. bifurcation1,
     bifurcation2, fig_mom3D): each quantity in ``y`` (``M_0``, ``M_l``, ``M_S`` =
     ``(M_0 + M_l)/2``, ``M_A``, ``R_x``, ``R_y``, ``energy``, in units of ``B/l`` or
     ``B/l^2``) against ``x`` (an end parameter, or ``tau``; default the one that varies
     most), solid where stable, the events marked (:data:`EVENT_STYLE`), a snap as a dotted
-    jump to its landing. Returns the axes."""
+    jump to its landing; ``color`` and ``label`` (default: one colour per quantity,
+    labelled by it) for drawing several branches on one axes. Returns the axes."""
     if ax is None:
         fig = _figure(1, 1, (6.4, 4.8))
         ax = fig.subplots()
@@ -288,11 +290,12 @@ def plot_branch(branch: Branch, ax: Axes | None = None, *, x: str | None = None,
     seg = getattr(branch, "segment", np.zeros(len(xs), dtype=int))
     for k, name in enumerate(names):
         ys = _quantity(branch, name)
-        colour = f"C{k}"
+        colour = color or f"C{k}"
+        text = label if label is not None else _QUANTITY[name]
         for sgm in np.unique(seg) if len(seg) else []:
             on = seg == sgm
             ax.plot(xs[on], np.where(branch.stable[on], ys[on], np.nan), color=colour,
-                    lw=1.4, label=_QUANTITY[name] if sgm == seg[0] else None)
+                    lw=1.4, label=text if sgm == seg[0] else None)
             ax.plot(xs[on], np.where(branch.stable[on], np.nan, ys[on]), color=colour,
                     lw=1.0, ls="--")
         if not events:
@@ -316,7 +319,7 @@ def plot_branch(branch: Branch, ax: Axes | None = None, *, x: str | None = None,
         if hi - lo > math.pi / 4:
             _pi_ticks(ax, lo, hi, "x")
     ax.grid(alpha=0.3)
-    if len(names) > 1:
+    if len(names) > 1 or label is not None:
         ax.legend(fontsize=8)
     if len(branch.tau):
         ax.set_title(f"d = {branch.d[0]:g} l" if np.ptp(branch.d) == 0 else "")
