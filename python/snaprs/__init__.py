@@ -13,7 +13,9 @@ Submodules:
 - :func:`snaprs.stable_map` -- maps of the stable states over a plane of end rotations, and
   :func:`snaprs.grey_lines`, where their inflection number changes.
 - :func:`snaprs.follow` -- a stable state followed along a loading :class:`snaprs.Path`, and
-  where it snaps.
+  its events: where it snaps, bifurcates, changes ``m`` or ``p``.
+- :func:`snaprs.domain_map` -- the domain maps per ``p``: the state reached from the buckled
+  shape at each point of the ``theta_A - theta_S`` plane.
 - :mod:`snaprs.errors` -- the exceptions snaprs raises.
 
 ``import snaprs`` loads neither matplotlib nor scipy: plotting is imported on demand.
@@ -23,6 +25,7 @@ from __future__ import annotations
 
 from snaprs import special
 from snaprs._core import __version__
+from snaprs.domains import DomainMap, domain_map
 from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS, equilibria_batch
 from snaprs.errors import ConvergenceError, DomainError, ResolutionError, SnaprsError
 from snaprs.maps import GreyLine, StableMap, grey_lines, stable_map
@@ -38,6 +41,7 @@ __all__ = [
     "Branch",
     "ConvergenceError",
     "DomainError",
+    "DomainMap",
     "Equilibrium",
     "Event",
     "GreyLine",
@@ -47,6 +51,7 @@ __all__ = [
     "Stability",
     "StableMap",
     "__version__",
+    "domain_map",
     "equilibria",
     "equilibria_AS",
     "equilibria_batch",

@@ -11,6 +11,7 @@ __all__ = [
     "Stability",
     "__version__",
     "default_threads",
+    "domain_map",
     "ellipe",
     "ellipe_into",
     "ellipeinc",
@@ -196,4 +197,12 @@ def follow(
     tol: float = 1e-10,
     m_max: int = 2,
     branch: int = 0,
+) -> dict[str, Any]: ...
+def domain_map(
+    d: float,
+    p: int,
+    shape: tuple[int, int] = ...,
+    extent: tuple[float, float, float, float] | None = None,
+    m_max: int = 2,
+    threads: int | None = None,
 ) -> dict[str, Any]: ...

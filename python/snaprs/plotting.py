@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from fractions import Fraction
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -16,11 +16,12 @@ if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
     from snaprs._core import Equilibrium
+    from snaprs.domains import DomainMap
     from snaprs.maps import StableMap
     from snaprs.paths import Branch, Event
 
-__all__ = ["plot_branch", "plot_shapes", "plot_special", "plot_stable_map", "plot_stages",
-           "save_branch", "save_stable_map"]
+__all__ = ["plot_branch", "plot_domain_map", "plot_shapes", "plot_special", "plot_stable_map",
+           "plot_stages", "save_branch", "save_stable_map"]
 
 
 def _figure(nrows: int, ncols: int, size: tuple[float, float]) -> Figure:
@@ -377,3 +378,75 @@ def save_branch(branch: Branch, path: str | Path, *, x: str | None = None,
         out.parent.mkdir(parents=True)
     fig.savefig(out, dpi=130)
     return str(out)
+
+
+#: domain map colours (paper Sect. 4.1): white (no stable state of this p), blue, green, red
+#: (its unique stable state has m = 0, 1, 2), and the grey region |theta_A| > pi
+DOMAIN_COLOURS = ("#ffffff", "#7fa7e0", "#86c98f", "#e58c8c")
+GREY_REGION = "#9a9a9a"
+SNAP_COLOURS = {1: "#f39c12", 2: "#8e5b2f"}
+
+
+def plot_domain_map(dm: DomainMap, ax: Axes | None = None, *, curves: Any = None,
+                    grey_lines: bool = True, title: str | None = None) -> Axes:
+    """Draws a :class:`snaprs.DomainMap` like the paper's Fig. fig_incremdxp06: blue, green
+    and red where the state of this ``p`` has ``m = 0, 1, 2``, white where there is none,
+    the grey region ``|theta_A| > pi`` shaded over, the grey lines along the coloured
+    regions (dashed: ``m`` changes, ``p`` kept, the hinge at ``s = l``; continuous: ``p``
+    flips, the hinge at ``s = 0``), dash-dotted ``theta_S = +-pi``, and the snap curves of
+    this ``p`` from ``curves`` (a :class:`snaprs.SnapCurves`; orange type 1, brown type 2)
+    with the red and yellow spots. Returns the axes."""
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+
+    from snaprs.maps import grey_lines as hinge_lines
+
+    if ax is None:
+        fig = _figure(1, 1, (6.4, 6.0))
+        ax = fig.subplots()
+    a, b = dm.theta_A, dm.theta_S
+    cmap = ListedColormap(DOMAIN_COLOURS)
+    norm = BoundaryNorm([-1.5, -0.5, 0.5, 1.5, 2.5], cmap.N)
+    ax.pcolormesh(a, b, np.clip(dm.m, -1, 2).T, cmap=cmap, norm=norm, shading="nearest",
+                  rasterized=True)
+    lo, hi = float(a.min()), float(a.max())
+    for x0, x1 in ((lo, -math.pi), (math.pi, hi)):
+        if x1 > x0:
+            ax.axvspan(x0, x1, color=GREY_REGION, alpha=0.45, lw=0)
+    ext = (lo, hi, float(b.min()), float(b.max()))
+    if grey_lines:
+        da = (hi - lo) / max(len(a) - 1, 1)
+        db = (ext[3] - ext[2]) / max(len(b) - 1, 1)
+        for line in hinge_lines(dm.d, extent=ext):
+            keep = np.zeros(len(line.a), dtype=bool)
+            for k, (x, y, e) in enumerate(zip(line.a, line.b, line.energy, strict=True)):
+                if not (line.stable[k] and math.isfinite(x) and math.isfinite(y)):
+                    continue
+                i = round((x - lo) / da) if da > 0 else 0
+                j = round((y - ext[2]) / db) if db > 0 else 0
+                sl = (slice(max(i - 1, 0), i + 2), slice(max(j - 1, 0), j + 2))
+                near = dm.energy[sl]
+                keep[k] = bool(np.any(np.abs(near - e) <= 1e-2 * (1.0 + abs(e))))
+            ax.plot(line.a, np.where(keep, line.b, np.nan), color="0.35", lw=0.9,
+                    ls="-" if line.end == 0 else "--")
+    for s in (-math.pi, math.pi):
+        if ext[2] <= s <= ext[3]:
+            ax.axhline(s, color="0.35", lw=0.9, ls="-.")
+    if curves is not None:
+        for c in curves.curves:
+            if c.p != dm.p:
+                continue
+            ax.plot(c.theta_A, c.theta_S, color=SNAP_COLOURS.get(c.type, "k"), lw=2.2)
+        for spot, colour in (("red", "#d62728"), ("yellow", "#f1c40f")):
+            pts = getattr(curves, spot, None)
+            if pts is not None and len(pts):
+                pts = np.asarray(pts)
+                ax.plot(pts[:, 0], pts[:, 1], "o", color=colour, mec="k", ms=5, zorder=6)
+    ax.set_xlim(lo, hi)
+    ax.set_ylim(ext[2], ext[3])
+    ax.set_aspect("equal")
+    _pi_ticks(ax, lo, hi, "x")
+    _pi_ticks(ax, ext[2], ext[3], "y")
+    ax.set_xlabel("$\\theta_A$")
+    ax.set_ylabel("$\\theta_S$")
+    ax.set_title(title if title is not None else f"domains, d = {dm.d:g} l, p = {dm.p}")
+    return ax
