@@ -8,12 +8,19 @@
 //! - [`path`]: a piecewise-linear evolution `tau -> (d, theta_0, theta_l)`;
 //! - [`follow`]: continuation with step control, stability judged at every step;
 //! - [`critical`]: the critical condition (`det J = 0` with the end conditions) solved
-//!   directly, the independent check of the bisection.
+//!   directly, the independent check of the bisection;
+//! - [`landing`](mod@landing): where the strip lands after a snap (energy descent of a
+//!   discrete strip from the critical shape, polished analytically), the energy released
+//!   (Sect. 4.6) and the snap type (Sect. 4.1).
 
 pub mod critical;
 pub mod follow;
+pub mod landing;
 pub mod path;
 
 pub use critical::{critical_of, critical_point};
 pub use follow::{follow, Branch, End, FollowError, FollowOptions, Step};
+pub use landing::{
+    landing, mean_rotation, snap_type, Discrete, Landing, LandingError, LandingOptions, SnapType,
+};
 pub use path::{Path, PathError};
