@@ -1,5 +1,7 @@
 //! The landing of the snap of a buckled strip along a straight path in `theta_S`:
-//! `cargo run --release -p snaprs-paths --example landing -- D TA TS1 P [N] [DIR]`.
+//! `cargo run --release -p snaprs-paths --example landing -- D TA TS1 P [N] [DIR]` (the path
+//! `theta_S: 0 -> TS1` at `theta_A = TA`), or `... -- D TA0 TS0 TA1 TS1 P N DIR` (the path
+//! `(0, 0) -> (TA0, TS0) -> (TA1, TS1)` in `(theta_A, theta_S)`).
 use snaprs_elastica::{equilibria, Family};
 use snaprs_paths::{critical_of, follow, landing, snap_type, FollowOptions, LandingOptions, Path};
 use snaprs_stability::{judge, ScanOptions};
@@ -10,13 +12,27 @@ fn main() {
         .skip(1)
         .filter_map(|s| s.parse().ok())
         .collect();
-    let (d, ta, ts1, p) = match a[..] {
-        [d, ta, ts1, p, ..] => (d, ta, ts1, p as u8),
-        _ => (0.5, 0.1, 1.5, 0),
+    let (path, p, n, dir) = match a[..] {
+        [d, ta0, ts0, ta1, ts1, p, n, dir] => (
+            Path::from_as(&[(d, 0.0, 0.0), (d, ta0, ts0), (d, ta1, ts1)]).unwrap(),
+            p as u8,
+            n as usize,
+            dir as i8,
+        ),
+        [d, ta, ts1, p, ..] => (
+            Path::from_as(&[(d, ta, 0.0), (d, ta, ts1)]).unwrap(),
+            p as u8,
+            a.get(4).map_or(128, |x| *x as usize),
+            a.get(5).map_or(1, |x| *x as i8),
+        ),
+        _ => (
+            Path::from_as(&[(0.5, 0.1, 0.0), (0.5, 0.1, 1.5)]).unwrap(),
+            0,
+            128,
+            1,
+        ),
     };
-    let n = a.get(4).map_or(128, |x| *x as usize);
-    let dir = a.get(5).map_or(1, |x| *x as i8);
-    let path = Path::from_as(&[(d, ta, 0.0), (d, ta, ts1)]).unwrap();
+    let d = path.at(0.0).d;
     let start = equilibria(path.at(0.0), 2)
         .into_iter()
         .filter(|s| s.family == Family::Inflectional { m: 2, p })
@@ -30,7 +46,8 @@ fn main() {
     };
     let xy = crit.xy(1.0).unwrap();
     println!(
-        "critical tau {tc} theta_S {} {:?} p {:?} E {} xy(1) {xy:?} (d {d})",
+        "critical tau {tc} theta_A {} theta_S {} {:?} p {:?} E {} xy(1) {xy:?} (d {d})",
+        crit.ends.theta_a(),
         crit.ends.theta_s(),
         crit.family,
         crit.p(),
@@ -51,9 +68,10 @@ fn main() {
     match l {
         Ok(l) => {
             println!(
-                "landing {:?} p {:?} E {} release {} (discrete {}), travel {:.4}, err {:.3e}, it {}, push {}, side {} tie {} newton {} type {:?}; {dt:.2} ms",
+                "landing {:?} p {:?} mean-rotation jump {:.4} E {} release {} (discrete {}), travel {:.4}, err {:.3e}, it {}, push {}, side {} tie {} newton {} type {:?}; {dt:.2} ms",
                 l.shape.family,
                 l.shape.p(),
+                snaprs_paths::mean_rotation(&l.shape).unwrap() - snaprs_paths::mean_rotation(&crit).unwrap(),
                 l.shape.energy(),
                 l.energy_release,
                 l.discrete_release,

@@ -338,6 +338,9 @@ impl Kkt {
 struct Descent {
     theta: Vec<f64>,
     iterations: usize,
+    /// the minimum was reached (else the descent stalled: no decrease of the energy, nor
+    /// of the reduced gradient at the energy's resolution, before the tolerance)
+    converged: bool,
 }
 
 impl Discrete {
@@ -503,7 +506,8 @@ impl Discrete {
     /// shifted (where needed) to make the reduced Hessian positive definite, backtracks
     /// (Armijo) on the energy of the step projected back onto the constraints, so the
     /// energy decreases strictly; at a saddle (null gradient, negative curvature) it steps
-    /// along the negative mode. `None` if it does not converge in `max_iter` iterations.
+    /// along the negative mode. `None` if it does not converge in `max_iter` iterations (or
+    /// a KKT solve fails); a stall is returned as not [`Descent::converged`].
     fn descend(&self, theta: &[f64], max_iter: usize) -> Option<Descent> {
         const GTOL: f64 = 1e-10;
         let mut t = theta.to_vec();
@@ -523,6 +527,7 @@ impl Discrete {
                     return Some(Descent {
                         theta: t,
                         iterations: it,
+                        converged: true,
                     });
                 }
             }
@@ -572,7 +577,7 @@ impl Discrete {
                     // smaller reduced gradient
                     let flat = ep <= e + 8.0 * f64::EPSILON * e.abs()
                         && rn < 1e-4
-                        && max_abs(&self.reduced_gradient(&p)) < 0.5 * rn;
+                        && max_abs(&self.reduced_gradient(&p)) < 0.9 * rn;
                     if armijo || flat {
                         accepted = Some((p, ep));
                         break;
@@ -588,9 +593,10 @@ impl Discrete {
                 None => {
                     // no decrease at the resolution of the energy: converged if the
                     // gradient is at rounding level and the reduced Hessian positive
-                    return (rn <= 1e3 * GTOL && neg == Some(0)).then_some(Descent {
+                    return Some(Descent {
                         theta: t,
                         iterations: it,
+                        converged: rn <= 1e3 * GTOL && neg == Some(0),
                     });
                 }
             }
@@ -654,6 +660,15 @@ fn distance(theta: &[f64], shape: &Shape, nodes: &[f64]) -> Result<f64, ShapeErr
 /// `shape` sampled at the nodes.
 fn sampled(shape: &Shape, nodes: &[f64]) -> Result<Vec<f64>, ShapeError> {
     nodes.iter().map(|s| shape.theta(*s)).collect()
+}
+
+/// `shape` sampled at the nodes, with the end rotations exactly those imposed.
+fn sampled_at_ends(shape: &Shape, nodes: &[f64]) -> Result<Vec<f64>, ShapeError> {
+    let mut t = sampled(shape, nodes)?;
+    let n = t.len() - 1;
+    t[0] = shape.ends.theta_0;
+    t[n] = shape.ends.theta_l;
+    Ok(t)
 }
 
 /// The accepted distance between a discrete minimum and its analytic equilibrium: the
@@ -743,7 +758,9 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
     let nodes = disc.nodes();
     let h = disc.h();
     let crit_nodes = sampled(critical, &nodes)?;
-    let x0 = disc.project(&crit_nodes).ok_or(LandingError::Constraints)?;
+    let x0 = disc
+        .project(&sampled_at_ends(critical, &nodes)?)
+        .ok_or(LandingError::Constraints)?;
     let e0 = disc.energy(&x0);
     let (_, v) = disc.unstable_mode(&x0).ok_or(LandingError::Constraints)?;
 
@@ -811,17 +828,20 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
             .descend(&start, MAX_DESCENT)
             .ok_or(LandingError::Descent)?;
         iterations += d.iterations;
+        let back = max_diff(&d.theta, &crit_nodes);
         let near = if opts.enumerate {
             nearest_stable(&mut cands, &d.theta, &nodes, opts.scan)?
                 .map(|(i, dist)| (cands[i].shape, dist, false))
         } else {
             newton_near(&disc, &d.theta, critical, &nodes, opts)?
         };
-        let back = max_diff(&d.theta, &crit_nodes);
         if near.is_some_and(|(_, dist, _)| dist < back) {
+            if !d.converged {
+                return Err(LandingError::Descent);
+            }
             break (d.theta, side, tie, near);
         }
-        if near.is_none() && back > MAX_PUSH {
+        if near.is_none() && back > MAX_PUSH && d.converged {
             // far from the critical shape and no stable equilibrium enumerated: the
             // estimate from the discrete minimum decides below
             break (d.theta, side, tie, None);
@@ -894,13 +914,13 @@ fn accept(
     if dist > error_bound(disc.h(), s, nodes)? {
         return Ok(false);
     }
-    let Some(start) = disc.project(&sampled(s, nodes)?) else {
+    let Some(start) = disc.project(&sampled_at_ends(s, nodes)?) else {
         return Ok(false);
     };
     let Some(d) = disc.descend(&start, MAX_DESCENT) else {
         return Ok(false);
     };
-    Ok(max_diff(theta, &d.theta) <= 1e-6)
+    Ok(d.converged && max_diff(theta, &d.theta) <= 1e-6)
 }
 
 /// The stable equilibrium Newton finds from the parameters of the discrete minimum
