@@ -59,12 +59,19 @@ fn main() {
     let opts = LandingOptions {
         segments: n,
         direction: dir,
-        enumerate: std::env::var("NEWTON_ONLY").is_err(),
+        enumerate: std::env::var("ENUMERATE").is_ok(),
         ..LandingOptions::default()
     };
+    let reps: usize = std::env::var("BENCH")
+        .ok()
+        .and_then(|x| x.parse().ok())
+        .unwrap_or(1);
     let t = Instant::now();
-    let l = landing(&crit, opts);
-    let dt = t.elapsed().as_secs_f64() * 1e3;
+    let mut l = landing(&crit, opts);
+    for _ in 1..reps {
+        l = landing(&crit, opts);
+    }
+    let dt = t.elapsed().as_secs_f64() * 1e3 / reps as f64;
     match l {
         Ok(l) => {
             println!(

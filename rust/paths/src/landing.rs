@@ -15,13 +15,18 @@
 //!    constraints), pushed along the discrete unstable eigenfunction of the reduced Hessian
 //!    (the discrete counterpart of the null mode of `delta^2 V`, eqn `varia2`) by a finite
 //!    amplitude, on the side where the energy falls;
-//! 3. a descent on the constraint manifold ([`Discrete::descend`]: Newton on the reduced
+//! 3. a descent on the constraint manifold (`Discrete::descend`: Newton on the reduced
 //!    Hessian, shifted to be positive definite, with a line search and projection back
 //!    onto the constraints; the energy decreases at every step) runs to a local minimum;
-//! 4. the minimum is polished analytically: among the stable equilibria enumerated at the
-//!    critical ends ([`equilibria`], [`judge`]) the one nearest to it in `theta(s)` at the
-//!    nodes, accepted only if its own discrete minimum is the one reached and their
-//!    distance is of the order of the discretisation error (`O(h^2)`).
+//! 4. the minimum is polished analytically: Newton ([`newton`]) from the parameters the
+//!    discrete minimum gives (its multipliers are the reaction `R = B gamma^2` at
+//!    inclination `beta`, eqn `eptSP`; the curvature signs give `m`, `p`; the first
+//!    integral, eqn `psiconstnoflex`, the modulus) or, where that fails, among the stable
+//!    equilibria enumerated at the critical ends ([`equilibria`], [`judge`]) the one
+//!    nearest to it in `theta(s)` at the nodes ([`LandingOptions::enumerate`] puts the
+//!    enumeration first). Either is accepted only if its own discrete minimum (the descent
+//!    from it sampled at the nodes) is the one reached and their distance is of the order
+//!    of the discretisation error (`O(h^2)`); otherwise [`LandingError::NoMatch`].
 //!
 //! The Hessian of the discrete Lagrangian is tridiagonal and the constraints are two: every
 //! linear solve is a tridiagonal `LDL^T` plus a `2 x 2` Schur complement (`O(N)`), and the
@@ -50,10 +55,15 @@ pub struct LandingOptions {
     pub m_max: u32,
     /// the stability scan that judges the candidates
     pub scan: ScanOptions,
-    /// Polish among the equilibria enumerated at the critical ends ([`equilibria`], the
-    /// default), falling back to Newton from the discrete minimum where none matches; or,
-    /// if `false`, by Newton from the discrete minimum alone (faster: the enumeration is
-    /// most of the cost; the same acceptance checks).
+    /// How the discrete minimum is polished. `false` (the default): Newton from the
+    /// parameters of the discrete minimum ([`newton`]: reaction from the multipliers,
+    /// family from the curvature signs, modulus from the first integral), falling back to
+    /// the enumeration where that finds no stable equilibrium apart from the critical one
+    /// or fails the checks. `true`: the stable equilibrium nearest to the minimum among
+    /// those enumerated at the critical ends ([`equilibria`], judged by [`judge`]),
+    /// falling back to Newton. The acceptance checks are the same (see [`landing`]), so
+    /// both return the same landing or an error (the survey test compares them); the
+    /// enumeration is most of the cost (5-25 ms a landing against 2-3 ms).
     pub enumerate: bool,
 }
 
@@ -64,7 +74,7 @@ impl Default for LandingOptions {
             direction: 1,
             m_max: 2,
             scan: ScanOptions::default(),
-            enumerate: true,
+            enumerate: false,
         }
     }
 }
@@ -95,7 +105,7 @@ pub struct Landing {
     /// the discrete minimum `theta_0 .. theta_N`
     pub discrete: Vec<f64>,
     /// the analytic landing came from Newton on parameters estimated from the discrete
-    /// minimum, the enumeration having missed it
+    /// minimum (else from the enumeration)
     pub from_newton: bool,
 }
 
@@ -704,6 +714,48 @@ struct Candidate {
     stable: Option<bool>,
 }
 
+/// The equilibria of the critical ends other than the critical shape itself (told apart
+/// by [`SAME_AS_CRITICAL`]), deduplicated the same way.
+fn enumerated(critical: &Shape, m_max: u32) -> Vec<Candidate> {
+    let key0 = energy_and_moments(critical);
+    let scale = 1.0 + key0.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let mut cands: Vec<Candidate> = Vec::new();
+    for s in equilibria(critical.ends, m_max) {
+        let k = energy_and_moments(&s);
+        let apart = |k2: [f64; 3]| {
+            k.iter()
+                .zip(k2)
+                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+                > SAME_AS_CRITICAL * scale
+        };
+        if k.iter().all(|x| x.is_finite())
+            && apart(key0)
+            && cands.iter().all(|c| apart(energy_and_moments(&c.shape)))
+        {
+            cands.push(Candidate {
+                shape: s,
+                nodes: None,
+                stable: None,
+            });
+        }
+    }
+    cands
+}
+
+/// The stable enumerated equilibrium nearest to `theta` (enumerating on first use):
+/// `(shape, distance, false)`.
+fn by_enumeration(
+    cands: &mut Option<Vec<Candidate>>,
+    critical: &Shape,
+    theta: &[f64],
+    nodes: &[f64],
+    opts: LandingOptions,
+) -> Result<Option<(Shape, f64, bool)>, LandingError> {
+    let cands = cands.get_or_insert_with(|| enumerated(critical, opts.m_max));
+    Ok(nearest_stable(cands, theta, nodes, opts.scan)?
+        .map(|(i, dist)| (cands[i].shape, dist, false)))
+}
+
 /// The stable candidate nearest to `theta` (in `max |delta theta|` at the nodes):
 /// `(index, distance)`.
 fn nearest_stable(
@@ -764,34 +816,8 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
     let e0 = disc.energy(&x0);
     let (_, v) = disc.unstable_mode(&x0).ok_or(LandingError::Constraints)?;
 
-    // the other equilibria of the critical ends
-    let key0 = energy_and_moments(critical);
-    let scale = 1.0 + key0.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    let mut cands: Vec<Candidate> = Vec::new();
-    let listed = if opts.enumerate {
-        equilibria(ends, opts.m_max)
-    } else {
-        Vec::new()
-    };
-    for s in listed {
-        let k = energy_and_moments(&s);
-        let apart = |k2: [f64; 3]| {
-            k.iter()
-                .zip(k2)
-                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
-                > SAME_AS_CRITICAL * scale
-        };
-        if k.iter().all(|x| x.is_finite())
-            && apart(key0)
-            && cands.iter().all(|c| apart(energy_and_moments(&c.shape)))
-        {
-            cands.push(Candidate {
-                shape: s,
-                nodes: None,
-                stable: None,
-            });
-        }
-    }
+    // the other equilibria of the critical ends, enumerated when first needed
+    let mut cands: Option<Vec<Candidate>> = None;
 
     let push = |a: f64| -> Option<(Vec<f64>, f64)> {
         let t: Vec<f64> = x0.iter().zip(&v).map(|(x, vi)| x + a * vi).collect();
@@ -830,10 +856,12 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
         iterations += d.iterations;
         let back = max_diff(&d.theta, &crit_nodes);
         let near = if opts.enumerate {
-            nearest_stable(&mut cands, &d.theta, &nodes, opts.scan)?
-                .map(|(i, dist)| (cands[i].shape, dist, false))
+            by_enumeration(&mut cands, critical, &d.theta, &nodes, opts)?
         } else {
-            newton_near(&disc, &d.theta, critical, &nodes, opts)?
+            match newton_near(&disc, &d.theta, critical, &nodes, opts)? {
+                Some(n) => Some(n),
+                None => by_enumeration(&mut cands, critical, &d.theta, &nodes, opts)?,
+            }
         };
         if near.is_some_and(|(_, dist, _)| dist < back) {
             if !d.converged {
@@ -861,14 +889,20 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
             found = Some((s, dist, newton));
         }
     }
-    if found.is_none() && opts.enumerate {
-        if let Some((s, dist, _)) = newton_near(&disc, &theta, critical, &nodes, opts)? {
+    if found.is_none() {
+        // the other method
+        let other = if near.is_some_and(|n| n.2) {
+            by_enumeration(&mut cands, critical, &theta, &nodes, opts)?
+        } else {
+            newton_near(&disc, &theta, critical, &nodes, opts)?
+        };
+        if let Some((s, dist, newton)) = other {
             if dist < nearest {
                 nearest = dist;
                 bound = error_bound(h, &s, &nodes)?;
             }
             if accept(&disc, &theta, &s, dist, &nodes)? {
-                found = Some((s, dist, true));
+                found = Some((s, dist, newton));
             }
         }
     }
@@ -1000,6 +1034,46 @@ fn from_discrete(disc: &Discrete, theta: &[f64], m_max: u32) -> Option<Shape> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_discrete_minimum_next_to_a_stable_equilibrium() {
+        // the stable p = 0 buckled strip at d = 0.5, theta_A = 0.1, theta_S = 0.5
+        let ends = Ends::from_as(0.5, 0.1, 0.5).unwrap();
+        let sh = equilibria(ends, 2)
+            .into_iter()
+            .filter(|s| s.family == Family::Inflectional { m: 2, p: 0 })
+            .find(|s| judge(s, ScanOptions::default()).is_ok_and(|j| j.stable))
+            .unwrap();
+        let mut errs = Vec::new();
+        for n in [64, 128] {
+            let disc = Discrete::new(n, ends);
+            let nodes = disc.nodes();
+            let x = disc
+                .project(&sampled_at_ends(&sh, &nodes).unwrap())
+                .unwrap();
+            let g = disc.constraints(&x);
+            assert!(g[0].abs().max(g[1].abs()) <= 1e-14);
+            let d = disc.descend(&x, MAX_DESCENT).unwrap();
+            assert!(d.converged && d.iterations < 10, "{}", d.iterations);
+            let r = disc.reduced_gradient(&d.theta);
+            assert!(max_abs(&r) <= 1e-10);
+            // a minimum: the lowest reduced eigenvalue is positive
+            let (mu, v) = disc.unstable_mode(&d.theta).unwrap();
+            assert!(mu > 0.0, "{mu}");
+            assert_eq!((v[0], v[n]), (0.0, 0.0));
+            // the multipliers are the reactions (eqn eptSP)
+            let (lam, _) = disc.multipliers(&disc.gradient(&d.theta), &disc.jacobian(&d.theta));
+            let (rx, ry) = sh.reactions();
+            let h2 = 1.0 / (n * n) as f64;
+            assert!((lam[0] - rx).abs() + (lam[1] - ry).abs() < 100.0 * h2 * rx.hypot(ry));
+            // energy and rotations O(h^2) from the analytic ones
+            let de = (disc.energy(&d.theta) - sh.energy()).abs();
+            assert!(de < 50.0 * h2 * sh.energy(), "{de}");
+            errs.push(distance(&d.theta, &sh, &nodes).unwrap());
+        }
+        let ratio = errs[0] / errs[1];
+        assert!((3.5..4.5).contains(&ratio), "{errs:?}");
+    }
 
     #[test]
     fn tridiagonal_ldl_solves_and_counts() {

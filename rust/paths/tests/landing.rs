@@ -80,18 +80,20 @@ fn the_fold_at_theta_a_0_1_lands_on_the_other_buckled_shape() {
     assert!(!l.tie);
     let other = landing(&crit, opts(128, -l.side)).unwrap();
     assert_eq!(other.shape, l.shape);
-    // Newton from the discrete minimum alone finds the same equilibrium
-    let fast = landing(
+    // by Newton from the discrete minimum (the default) or among the enumerated
+    // equilibria: the same equilibrium
+    assert!(l.from_newton);
+    let listed = landing(
         &crit,
         LandingOptions {
-            enumerate: false,
+            enumerate: true,
             ..LandingOptions::default()
         },
     )
     .unwrap();
-    assert!(fast.from_newton);
-    assert!((fast.shape.energy() - l.shape.energy()).abs() < 1e-10);
-    assert!((fast.shape.beta - l.shape.beta).abs() < 1e-9);
+    assert!(!listed.from_newton);
+    assert!((listed.shape.energy() - l.shape.energy()).abs() < 1e-10);
+    assert!((listed.shape.beta - l.shape.beta).abs() < 1e-9);
 }
 
 #[test]
@@ -243,6 +245,10 @@ struct Tally {
     failures: Vec<String>,
     /// failures at critical shapes next to the separatrix or with a tight loop (`v > 3`)
     failures_looped: usize,
+    /// landings where the default polish (Newton first) finds another equilibrium than
+    /// the enumeration, or none
+    newton_disagrees: Vec<String>,
+    newton_fails: Vec<String>,
 }
 
 /// Follows the buckled shapes along `paths`, lands every snap, prints one row per snap:
@@ -266,10 +272,25 @@ fn survey(paths: &[Path]) -> Tally {
                 crit.p().unwrap(),
                 crit.v
             );
-            match landing(&crit, LandingOptions::default()) {
+            let listed = LandingOptions {
+                enumerate: true,
+                ..LandingOptions::default()
+            };
+            match landing(&crit, listed) {
                 Ok(l) => {
                     check_landing_with(&crit, &l, 128, false);
                     t.landed += 1;
+                    let fast = landing(&crit, LandingOptions::default());
+                    match fast {
+                        Ok(f) => {
+                            if (f.shape.energy() - l.shape.energy()).abs() > 1e-9
+                                || f.shape.family != l.shape.family
+                            {
+                                t.newton_disagrees.push(format!("{row}: {:?}", f.shape));
+                            }
+                        }
+                        Err(e) => t.newton_fails.push(format!("{row}: {e}")),
+                    }
                     let jump = mean_rotation(&l.shape).unwrap() - mean_rotation(&crit).unwrap();
                     let ty = snap_type(&crit, &l.shape).unwrap();
                     let (m, lp) = (l.shape.inflections(), l.shape.p().unwrap());
@@ -363,4 +384,12 @@ fn snap_types_on_random_paths() {
     // where no landing is found the critical shape sits next to the separatrix (a branch
     // end of the continuation, not a snap: the shape is still stable) or has a tight loop
     assert_eq!(t.failures_looped, t.failures.len(), "{:?}", t.failures);
+    // the polish by Newton alone finds the same landings, or none (never another)
+    println!("Newton alone found none for: {:?}", t.newton_fails);
+    assert!(t.newton_disagrees.is_empty(), "{:?}", t.newton_disagrees);
+    assert!(
+        t.newton_fails.len() <= t.landed / 10,
+        "{:?}",
+        t.newton_fails
+    );
 }
