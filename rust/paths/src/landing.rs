@@ -18,7 +18,7 @@
 //! 3. a descent on the constraint manifold (`Discrete::descend`: Newton on the reduced
 //!    Hessian, shifted to be positive definite, with a line search and projection back
 //!    onto the constraints; the energy decreases at every step) runs to a local minimum;
-//! 4. the minimum is polished analytically: Newton ([`newton`]) from the parameters the
+//! 4. the minimum is polished analytically: Newton ([`newton()`]) from the parameters the
 //!    discrete minimum gives (its multipliers are the reaction `R = B gamma^2` at
 //!    inclination `beta`, eqn `eptSP`; the curvature signs give `m`, `p`; the first
 //!    integral, eqn `psiconstnoflex`, the modulus) or, where that fails, among the stable
@@ -56,7 +56,7 @@ pub struct LandingOptions {
     /// the stability scan that judges the candidates
     pub scan: ScanOptions,
     /// How the discrete minimum is polished. `false` (the default): Newton from the
-    /// parameters of the discrete minimum ([`newton`]: reaction from the multipliers,
+    /// parameters of the discrete minimum ([`newton()`]: reaction from the multipliers,
     /// family from the curvature signs, modulus from the first integral), falling back to
     /// the enumeration where that finds no stable equilibrium apart from the critical one
     /// or fails the checks. `true`: the stable equilibrium nearest to the minimum among
@@ -858,9 +858,15 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
         let near = if opts.enumerate {
             by_enumeration(&mut cands, critical, &d.theta, &nodes, opts)?
         } else {
-            match newton_near(&disc, &d.theta, critical, &nodes, opts)? {
-                Some(n) => Some(n),
-                None => by_enumeration(&mut cands, critical, &d.theta, &nodes, opts)?,
+            match newton_found(&disc, &d.theta, critical, &nodes, opts)? {
+                Near::Found(s, dist) => Some((*s, dist, true)),
+                // the minimum reached is the critical shape's (pushed further below),
+                // unless the descent went further than the push: then the enumeration
+                // decides
+                Near::Critical if back <= a => None,
+                Near::Critical | Near::Nothing => {
+                    by_enumeration(&mut cands, critical, &d.theta, &nodes, opts)?
+                }
             }
         };
         if near.is_some_and(|(_, dist, _)| dist < back) {
@@ -957,9 +963,19 @@ fn accept(
     Ok(d.converged && max_diff(theta, &d.theta) <= 1e-6)
 }
 
+/// What Newton from the discrete minimum found.
+enum Near {
+    /// a stable equilibrium apart from the critical shape, with its distance
+    Found(Box<Shape>, f64),
+    /// the critical shape itself (by [`SAME_AS_CRITICAL`]): the descent fell back
+    Critical,
+    /// nothing usable
+    Nothing,
+}
+
 /// The stable equilibrium Newton finds from the parameters of the discrete minimum
-/// ([`from_discrete`]), if it is not the critical shape (by [`SAME_AS_CRITICAL`]), with
-/// its distance from `theta`.
+/// ([`from_discrete`]), if it is not the critical shape, with its distance from `theta`:
+/// `(shape, distance, true)`.
 fn newton_near(
     disc: &Discrete,
     theta: &[f64],
@@ -967,8 +983,21 @@ fn newton_near(
     nodes: &[f64],
     opts: LandingOptions,
 ) -> Result<Option<(Shape, f64, bool)>, LandingError> {
+    Ok(match newton_found(disc, theta, critical, nodes, opts)? {
+        Near::Found(s, d) => Some((*s, d, true)),
+        Near::Critical | Near::Nothing => None,
+    })
+}
+
+fn newton_found(
+    disc: &Discrete,
+    theta: &[f64],
+    critical: &Shape,
+    nodes: &[f64],
+    opts: LandingOptions,
+) -> Result<Near, LandingError> {
     let Some(s) = from_discrete(disc, theta, opts.m_max) else {
-        return Ok(None);
+        return Ok(Near::Nothing);
     };
     let (k, k0) = (energy_and_moments(&s), energy_and_moments(critical));
     let scale = 1.0 + k0.iter().fold(0.0f64, |m, x| m.max(x.abs()));
@@ -977,14 +1006,17 @@ fn newton_near(
         .zip(k0)
         .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
         > SAME_AS_CRITICAL * scale;
-    if !apart || !judge(&s, opts.scan)?.stable {
-        return Ok(None);
+    if !apart {
+        return Ok(Near::Critical);
+    }
+    if !judge(&s, opts.scan)?.stable {
+        return Ok(Near::Nothing);
     }
     let dist = distance(theta, &s, nodes)?;
-    Ok(Some((s, dist, true)))
+    Ok(Near::Found(Box::new(s), dist))
 }
 
-/// Newton ([`newton`]) from the parameters of the discrete minimum `theta`: the
+/// Newton ([`newton()`]) from the parameters of the discrete minimum `theta`: the
 /// multipliers give the reaction (`beta`, `gamma`, eqn `eptSP`), the signs of the discrete
 /// curvature the family (`m`, `p`), and the first integral `theta'^2 / 2 = gamma^2 (cos psi
 /// - cos psi_1)` (eqn `psiconstnoflex`) the modulus. For when the enumeration misses.
