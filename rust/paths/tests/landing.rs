@@ -215,8 +215,14 @@ fn the_energy_release_of_the_paper() {
     // d = 0.189 l
     let (e0, de) = symmetric_release(0.25);
     assert!((de / e0 - 0.884).abs() < 5e-4, "{}", de / e0);
+    // "about 76.67": 76.653 here, a peak (0.189 beats 0.18 and 0.2), 0.02 % below the
+    // paper's value
     let (_, de) = symmetric_release(0.189);
     assert!((de - 76.67).abs() < 0.03, "{de}");
+    for d in [0.18, 0.2] {
+        let (_, side) = symmetric_release(d);
+        assert!(side < de - 0.1, "d = {d}: {side} vs {de}");
+    }
 }
 
 /// A small deterministic generator (xorshift), for random paths.
