@@ -120,8 +120,12 @@ pub enum LandingError {
     Constraints,
     /// The descent did not reach a minimum within its iteration cap.
     Descent,
-    /// Every push up to the largest amplitude fell back next to the critical state.
-    NoEscape,
+    /// Every push up to the largest amplitude fell back next to the critical state: no
+    /// snap from there in the discrete model. `lowest` is the lowest eigenvalue of the
+    /// discrete `delta^2 V` (eqn `varia2`, per unit `int phi^2 ds`, units `B/l`) at the
+    /// sampled critical shape: `O(h^2)` at a true critical point, clearly positive where
+    /// the "critical" shape is in fact stable.
+    NoEscape { lowest: f64 },
     /// No stable equilibrium of the critical ends matches the descended minimum: the
     /// nearest (in `max |delta theta|` at the nodes) is `distance` away, against the
     /// accepted `bound` (or its discrete minimum is another one).
@@ -144,9 +148,10 @@ impl fmt::Display for LandingError {
                 write!(f, "the discrete end constraints could not be met")
             }
             LandingError::Descent => write!(f, "the energy descent did not converge"),
-            LandingError::NoEscape => write!(
+            LandingError::NoEscape { lowest } => write!(
                 f,
-                "every push fell back next to the critical state (no snap found)"
+                "every push fell back next to the critical state (no snap found; lowest \
+                 eigenvalue of the discrete second variation there {lowest:.3e} B/l)"
             ),
             LandingError::NoMatch { distance, bound } => write!(
                 f,
@@ -814,7 +819,7 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
         .project(&sampled_at_ends(critical, &nodes)?)
         .ok_or(LandingError::Constraints)?;
     let e0 = disc.energy(&x0);
-    let (_, v) = disc.unstable_mode(&x0).ok_or(LandingError::Constraints)?;
+    let (mu, v) = disc.unstable_mode(&x0).ok_or(LandingError::Constraints)?;
 
     // the other equilibria of the critical ends, enumerated when first needed
     let mut cands: Option<Vec<Candidate>> = None;
@@ -829,7 +834,7 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
     let mut a = FIRST_PUSH;
     let (theta, side, tie, near) = loop {
         if a > MAX_PUSH {
-            return Err(LandingError::NoEscape);
+            return Err(LandingError::NoEscape { lowest: mu / h });
         }
         let (plus, minus) = (push(a), push(-a));
         let (ep, em) = (
