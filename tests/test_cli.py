@@ -97,7 +97,9 @@ def test_follow_prints_the_snap_and_writes_the_response(
     (snap,) = [e for e in doc["events"] if e["kind"] == "snap"]
     assert snap["theta_A"] == pytest.approx(0.16 * math.pi)
     assert abs(snap["tau_critical"] - snap["tau"]) < 1e-8
-    assert doc["end"] == "snap" and doc["final"]["m"] == 2
+    assert doc["end"] == "completed" and doc["final"]["p"] == 1
+    assert snap["snap_type"] == 1 and snap["energy_release"] > 0
+    assert (snap["critical"]["p"], snap["landing"]["p"]) == (0, 1)
     # the other buckled shape does not snap on this path
     assert main(["follow", "--d", "0.4", "--thetaA", "0.16pi", "--thetaS", "0:pi/2", "--p", "1",
                  "--json"]) == 0

@@ -24,20 +24,64 @@ def test_the_snap_at_a_fold_by_bisection_and_by_the_critical_condition():
     # d = 0.5, theta_A = 0.1: the p = 0 buckled shape snaps at theta_S ~ 1.2903467 (a fold)
     path = Path.AS([(0.5, 0.0, 0.0), (0.5, 0.1, 0.0), (0.5, 0.1, 1.5)])
     b = follow(path, "buckled", p=0)
-    assert b.end == "snap" and b.stable.all()
-    (ev,) = b.events
-    assert ev.kind == "snap" and ev.tau == b.tau[-1]
+    assert b.end == "completed" and b.stable.all()
+    (ev,) = [e for e in b.events if e.kind == "snap"]
+    first = b.segment == 0
+    assert ev.tau == b.tau[first][-1]
     assert ev.tau_upper - ev.tau <= 1e-10
     assert ev.tau_critical is not None and abs(ev.tau_critical - ev.tau) < 1e-8
     assert ev.theta_A == pytest.approx(0.1) and ev.theta_S == pytest.approx(1.2903467, abs=1e-6)
+    # type 1 (Sect. 4.1): m = 2 before and after, p flipped; the energy released
+    assert ev.snap_type == 1 and ev.landing is not None and ev.landing_error is None
+    assert (ev.critical.m, ev.critical.p, ev.landing.m, ev.landing.p) == (2, 0, 2, 1)
+    assert ev.energy_release == pytest.approx(ev.critical.energy - ev.landing.energy, abs=1e-9)
+    assert ev.energy_release > 1.0
+    # followed on from the landing, at the snap's tau, to the end of the path
+    assert set(b.segment.tolist()) == {0, 1}
+    on = b.segment == 1
+    assert b.tau[on][0] == pytest.approx(ev.tau_critical, abs=1e-15)
+    assert b.energy[on][0] == pytest.approx(ev.landing.energy, rel=1e-12)
+    assert (b.p[on] == 1).all() and b.tau[-1] == 1.0
+    # where the p = 1 shape crosses a grey line on the way (m 2 -> 1, p kept)
+    assert [(e.kind, e.before.m, e.after.m) for e in b.events if e.tau > ev.tau] == [
+        ("m_change", 2, 1)]
     # the arrays are the states'
     assert np.allclose(b.energy, [e.energy for e in b.states])
     assert np.allclose(b.M_0, [e.M_0 for e in b.states])
-    assert (b.m == 2).all() and (b.p == 0).all()
+    assert (b.m[first] == 2).all() and (b.p[first] == 0).all()
     # every state is an equilibrium of its end conditions, stable there
     for k in range(0, len(b.tau), 25):
         es = snaprs.stable_equilibria(b.d[k], b.theta_0[k], b.theta_l[k])
         assert any(abs(e.energy - b.energy[k]) < 1e-9 * (1 + b.energy[k]) for e in es)
+
+
+def test_the_reversed_path_does_not_snap_back_where_it_snapped():
+    # hysteresis: forward, the p = 0 shape snaps onto p = 1 at theta_S* = 1.29; back from
+    # there, the p = 1 shape stays stable down to theta_S = 0
+    fwd = follow(Path.AS([(0.5, 0.1, 0.0), (0.5, 0.1, 1.5)]), "buckled", p=0)
+    assert [e.kind for e in fwd.events] == ["snap", "m_change"]
+    back = follow(Path.AS([(0.5, 0.1, 1.5), (0.5, 0.1, 0.0)]), fwd.states[-1])
+    assert back.end == "completed" and back.stable.all()
+    assert [e.kind for e in back.events] == ["m_change"]
+    assert back.p[-1] == 1 and fwd.p[0] == 0
+
+
+@pytest.mark.parametrize(("d", "ratio"), [(0.25, 0.884), (0.5, 0.888)])
+def test_the_symmetric_snap_releases_the_papers_energy(d: float, ratio: float):
+    # Sect. 4.6: at theta_A = 0 the relative release is about 0.884 at d = l/4, and tends
+    # to 0.889 as d -> l
+    b = follow(Path.AS([(d, 0.0, 0.0), (d, 0.0, 2.2)]), "buckled", p=0)
+    (ev,) = [e for e in b.events if e.kind == "snap"]
+    assert ev.snap_type == 1 and ev.energy_release is not None
+    assert ev.energy_release / ev.critical.energy == pytest.approx(ratio, abs=1e-3)
+
+
+def test_the_symmetric_snap_can_land_on_either_side():
+    e1, e2 = (next(e for e in follow(Path.AS([(0.5, 0.0, 0.0), (0.5, 0.0, 1.6)]), "buckled",
+                                     p=0, direction=k).events if e.kind == "snap")
+              for k in (1, -1))
+    assert e1.landing is not None and e2.landing is not None
+    assert e1.landing.energy == pytest.approx(e2.landing.energy, rel=1e-9)
 
 
 def test_the_other_buckled_shape_does_not_snap_there():

@@ -197,6 +197,7 @@ def follow(
     tol: float = 1e-10,
     m_max: int = 2,
     branch: int = 0,
+    direction: int = 1,
 ) -> dict[str, Any]: ...
 def domain_map(
     d: float,

@@ -12,8 +12,12 @@ by solving the critical condition directly (the end conditions of eqn sistPOSnof
 a singular Jacobian in the shape's parameters); the two agree to 1e-8 in ``tau`` on 332
 snaps of random paths (``rust/paths/tests/follow.rs``).
 
-Not yet: the state the strip lands on after a snap, the snap type and the energy
-released, bifurcation and ``m``/``p`` change events, snap curves and domain maps.
+After a snap the strip lands on another stable state at the same end conditions (an energy
+descent of a discretised strip from the critical shape along its unstable mode, polished to
+the exact equilibrium; ``rust/paths/src/landing.rs``) and is followed on from there. The
+events along the way: snaps (with type, landing and energy released), pitchforks (every
+stable branch, the one followed chosen), grey lines crossed (``m`` or ``p`` changes) and
+``theta_S`` crossing ``+-pi``; see :data:`EVENT_KINDS`.
 """
 
 from __future__ import annotations
@@ -90,7 +94,13 @@ class Event:
 
     For a snap: ``tau`` is the last stable step of the bisection (``tau_upper`` the first
     ``tau`` past it, ``tol`` apart), ``tau_critical`` the direct solve of the critical
-    condition (None if it did not converge) and ``critical`` the equilibrium there."""
+    condition (None if it did not converge) and ``critical`` the equilibrium there;
+    ``landing`` (also ``after``) the stable equilibrium the strip snaps to, at the same end
+    conditions (energy descent from the critical shape along its unstable mode, polished
+    to the exact equilibrium), ``energy_release`` the critical energy minus the landing's
+    (``B/l``, Sect. 4.6), ``snap_type`` 1 or 2 (Sect. 4.1: the jump of the mean rotation
+    ``int theta ds``, above ``pi/2`` for type 2, where the strip turns over); where no
+    landing was found these are None and ``landing_error`` says why."""
 
     kind: str
     tau: float
@@ -103,6 +113,10 @@ class Event:
     tau_upper: float | None = None
     tau_critical: float | None = None
     critical: Equilibrium | None = None
+    landing: Equilibrium | None = None
+    energy_release: float | None = None
+    snap_type: int | None = None
+    landing_error: str | None = None
 
     @property
     def theta_A(self) -> float:
@@ -121,8 +135,10 @@ class Branch:
     ``tau``, ``d``, ``theta_0``, ``theta_l`` (and ``theta_A``, ``theta_S``), ``beta``,
     ``modulus`` (``eta`` or ``xi``), ``M_0``, ``M_l`` (``B/l``), ``R_x``, ``R_y``
     (``B/l^2``), ``energy`` (``B/l``), ``m``, ``p``, ``inflectional``, ``stable``,
-    ``critical``; ``states`` the equilibria themselves; ``end`` (``"completed"``,
-    ``"snap"`` or ``"lost"``: an unstable start that could not be continued),
+    ``critical``, ``segment`` (0 up to the first snap, then 1 from its landing, ...);
+    ``states`` the equilibria themselves; ``end`` (``"completed"``, ``"snap"``: a snap
+    without a landing, or at the path's end, ``"lost"``: an unstable start that could not
+    be continued),
     ``events`` and ``lead_in`` (the leg from the buckled shape to the path's start, if
     any)."""
 
@@ -142,6 +158,7 @@ class Branch:
     inflectional: np.ndarray
     stable: np.ndarray
     critical: np.ndarray
+    segment: np.ndarray
     states: list[Equilibrium]
     end: str
     events: tuple[Event, ...] = field(default=())
@@ -193,8 +210,10 @@ def follow(
     tol: float = 1e-10,
     m_max: int = 2,
     branch: int = 0,
+    direction: int = 1,
 ) -> Branch:
-    """Follows an equilibrium along ``path`` while it is stable (paper Sect. 4.1).
+    """Follows an equilibrium along ``path`` (paper Sect. 4.1): while it is stable, and at a
+    snap from the state it lands on, to the end of the path.
 
     Args:
         path: the loading path.
@@ -209,6 +228,9 @@ def follow(
         m_max: largest inflection number the state may pass into.
         branch: at a pitchfork, the index of the stable branch followed on (in the
             event's ``branches``, ordered by ``M_0`` then ``p``; clamped to the last).
+        direction: at a snap where both sides of the unstable mode descend alike (the
+            symmetric bifurcation at ``theta_A = 0``, whose landings are mirror images):
+            +1 pushes towards a larger mean rotation ``int theta ds``, -1 a smaller.
 
     Returns:
         A :class:`Branch`; its ``events`` by ``tau`` (kinds in :data:`EVENT_KINDS`).
@@ -227,29 +249,32 @@ def follow(
         if abs(t0) > 1e-12 or abs(tl) > 1e-12:
             # brought from theta_0 = theta_l = 0 to the path's start along a straight leg
             lead_in = follow(Path([(d, 0.0, 0.0), (d, t0, tl)]), start, ds=ds, tol=tol,
-                             m_max=m_max, branch=branch)
-            if lead_in.end != "completed":
-                e = lead_in.events[-1]
+                             m_max=m_max, branch=branch, direction=direction)
+            snaps = [e for e in lead_in.events if e.kind == "snap"]
+            if snaps or lead_in.end != "completed":
+                e = snaps[0] if snaps else lead_in.events[-1]
                 raise DomainError(
                     "follow: argument start: the buckled shape brought from theta_0 = "
                     f"theta_l = 0 to the path's start ({t0:.6g}, {tl:.6g}) snaps on the way, "
                     f"at theta_A = {e.theta_A:.6g}, theta_S = {e.theta_S:.6g}; start from "
                     "an Equilibrium instead")
             start = lead_in.states[-1]
-    r = _core.follow(path.vertices, start, False, float(ds), float(tol), int(m_max), int(branch))
+    r = _core.follow(path.vertices, start, False, float(ds), float(tol), int(m_max), int(branch),
+                     int(direction))
     events: list[Event] = []
     for e in r["events"]:
         d, t0, tl = path.at(e["tau"])
-        events.append(Event(kind=str(e["kind"]), tau=float(e["tau"]), d=d, theta_0=t0,
-                            theta_l=tl, before=e["before"], after=e["after"],
-                            branches=tuple(e["branches"]),
-                            tau_upper=float(e["beyond"]) if e["branches"] else None))
-    if r["end"] == "snap":
-        d, t0, tl = path.at(r["tau_snap"])
-        events.append(Event(kind="snap", tau=float(r["tau_snap"]), d=d, theta_0=t0,
-                            theta_l=tl, before=r["states"][-1], tau_upper=float(r["tau_upper"]),
-                            tau_critical=r["tau_critical"], critical=r["critical_state"]))
+        common = {"kind": str(e["kind"]), "tau": float(e["tau"]), "d": d, "theta_0": t0,
+                  "theta_l": tl, "before": e["before"], "after": e["after"]}
+        if e["kind"] == "snap":
+            events.append(Event(**common, tau_upper=float(e["tau_upper"]),
+                                tau_critical=e["tau_critical"], critical=e["critical"],
+                                landing=e["landing"], energy_release=e["energy_release"],
+                                snap_type=e["snap_type"], landing_error=e["landing_error"]))
+        else:
+            events.append(Event(**common, branches=tuple(e["branches"]),
+                                tau_upper=float(e["beyond"]) if e["branches"] else None))
     fields = ("tau", "d", "theta_0", "theta_l", "beta", "modulus", "M_0", "M_l", "R_x", "R_y",
-              "energy", "m", "p", "inflectional", "stable", "critical")
+              "energy", "m", "p", "inflectional", "stable", "critical", "segment")
     return Branch(**{f: np.asarray(r[f]) for f in fields}, states=list(r["states"]),
                   end=str(r["end"]), events=tuple(events), lead_in=lead_in)

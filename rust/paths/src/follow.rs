@@ -438,13 +438,21 @@ fn family_events(path: &Path, steps: &[Step], known: &[Event], opts: FollowOptio
             .find_map(|f| grey_point(path, f, lo_shape.beta, 0.5 * (lo + hi)))
             .filter(|(t, _)| *t >= a.tau - opts.tol && *t <= b.tau + opts.tol);
         if let Some((t, sh)) = line {
-            lo_shape = sh;
+            // the states either side, `tol` from the line (on it the curvature at an end
+            // vanishes, and with it the sign that defines `p` there)
+            // (continued from the steps before and after: on the followed branch)
             (lo, hi) = (t, t);
-            if let Some(after) = continued(&sh, path.at((t + opts.tol).min(1.0)), opts.m_max) {
-                if after.family != a.shape.family {
-                    hi_shape = after;
-                }
-            }
+            let near = |from: &Step, tau: f64| {
+                continued(&from.shape, path.at(tau.clamp(0.0, 1.0)), opts.m_max)
+            };
+            lo_shape = near(a, t - opts.tol)
+                .filter(|s| s.family == a.shape.family)
+                .unwrap_or(sh);
+            // (right at the line Newton may fail: nearer the step then, or the step itself)
+            hi_shape = [t + opts.tol, t + 1e-3 * (b.tau - t)]
+                .into_iter()
+                .find_map(|tau| near(b, tau).filter(|s| s.family == b.shape.family))
+                .unwrap_or(b.shape);
         }
         let same_p = a.shape.p().ok() == hi_shape.p().ok();
         if same_p && a.shape.inflections() == hi_shape.inflections() {

@@ -650,13 +650,16 @@ pub enum SnapType {
 }
 
 /// The snap type from the jump of the mean rotation `J = int (theta_landing -
-/// theta_critical) ds`: the `2 pi`-shifted map (type 2) moves the interior by about `2 pi`
-/// while the ends stay, so `|J| > pi` is type 2, otherwise type 1. Deliberately not "m = 2
-/// and p flipped", which is the paper's observation about type 1 (Sect. 4.1) and what this
-/// classification lets one test.
+/// theta_critical) ds`: the `2 pi`-shifted map (type 2) turns the interior over while the
+/// ends stay, the type 1 snap-through only flips the strip across its chord. `|J| > pi/2`
+/// is type 2, otherwise type 1: on 94 snaps of random paths (`tests/landing.rs`) type 1
+/// snaps have `|J| <= 0.85` and the others `|J| >= 1.88` (3.3 to 4.0, and two small snaps
+/// just past `|theta_A| = pi` at `d ~ 0.1` with 1.9 and 2.0), so the threshold sits in a
+/// wide gap. Deliberately not "m = 2 and p flipped", which is the paper's observation about
+/// type 1 (Sect. 4.1) and what this classification lets one test.
 pub fn snap_type(critical: &Shape, landing: &Shape) -> Result<SnapType, ShapeError> {
     let jump = mean_rotation(landing)? - mean_rotation(critical)?;
-    Ok(if jump.abs() > PI {
+    Ok(if jump.abs() > 0.5 * PI {
         SnapType::Two
     } else {
         SnapType::One

@@ -11,12 +11,14 @@
 //!   directly, the independent check of the bisection;
 //! - [`landing`](mod@landing): where the strip lands after a snap (energy descent of a
 //!   discrete strip from the critical shape, polished analytically), the energy released
-//!   (Sect. 4.6) and the snap type (Sect. 4.1).
+//!   (Sect. 4.6) and the snap type (Sect. 4.1);
+//! - [`run`](mod@run): a whole path through its snaps, followed on from each landing.
 
 pub mod critical;
 pub mod follow;
 pub mod landing;
 pub mod path;
+pub mod run;
 
 pub use critical::{critical_of, critical_point};
 pub use follow::{
@@ -26,3 +28,4 @@ pub use landing::{
     landing, mean_rotation, snap_type, Discrete, Landing, LandingError, LandingOptions, SnapType,
 };
 pub use path::{Path, PathError};
+pub use run::{run, Run, Snap, MAX_SNAPS};

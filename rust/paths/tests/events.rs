@@ -146,12 +146,21 @@ fn grey_lines_crossed_are_located_where_an_end_moment_vanishes() {
     for e in changes {
         assert!(e.beyond - e.tau <= 1e-10, "{} {}", e.tau, e.beyond);
         assert_ne!(e.before.inflections(), e.after.inflections());
-        // on the line (the moment grows like the square root of the distance from it
-        // where both ends cross at once)
-        let (m0, ml) = moments(&e.before);
-        assert!(m0.abs().min(ml.abs()) < 1e-9, "tau {}: {m0} {ml}", e.tau);
-        let (m0, ml) = moments(&e.after);
-        assert!(m0.abs().min(ml.abs()) < 1e-3, "tau {}: {m0} {ml}", e.tau);
+        // the states either side are 1e-10 in tau from the line, where an end moment
+        // changes sign (it grows like the square root of the distance from the line where
+        // both ends cross at once)
+        for s in [&e.before, &e.after] {
+            let (m0, ml) = moments(s);
+            assert!(m0.abs().min(ml.abs()) < 1e-3, "tau {}: {m0} {ml}", e.tau);
+        }
+        if e.before.inflections().abs_diff(e.after.inflections()) == 1 {
+            let (b0, bl) = moments(&e.before);
+            let (a0, al) = moments(&e.after);
+            let crossed = [(b0, a0), (bl, al)]
+                .into_iter()
+                .any(|(x, y)| x * y <= 0.0 && x.abs().max(y.abs()) < 1e-6);
+            assert!(crossed, "tau {}: {b0} {bl} -> {a0} {al}", e.tau);
+        }
         // p kept or flipped between the steps either side of the line (where one end
         // crosses: where both do, m +- 2, the curvatures at the ends start from zero and
         // their signs settle further on)

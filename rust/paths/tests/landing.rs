@@ -377,13 +377,12 @@ fn snap_types_on_random_paths() {
     let t = survey(&paths);
     assert!(t.landed >= 80, "{t:?}");
     assert!(t.type1 >= 50 && t.type2 >= 15, "{t:?}");
-    // the paper (Sect. 4.1): type 1 keeps m = 2 and flips p. Found so wherever the snap
-    // lies in |theta_A| <= pi; the exceptions (two, at d ~ 0.1, theta_A* ~ -3.23) are in
-    // the grey region, with a mean-rotation jump ~ -1.9 between the types' (< 0.85 and
-    // > 3.3)
+    // the paper (Sect. 4.1): type 1 keeps m = 2 and flips p, everywhere (the two small
+    // snaps at d ~ 0.1, theta_A* ~ -3.23, with a mean-rotation jump ~ -1.9, are type 2:
+    // they keep p)
     assert!(t.type1_exceptions.is_empty(), "{:?}", t.type1_exceptions);
     assert!(
-        t.type1_exceptions_grey.len() <= 2,
+        t.type1_exceptions_grey.is_empty(),
         "{:?}",
         t.type1_exceptions_grey
     );

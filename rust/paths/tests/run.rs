@@ -1,0 +1,86 @@
+//! Whole paths through their snaps: the landing followed on, and the hysteresis of a path
+//! reversed (paper Sect. 4.1).
+
+use snaprs_elastica::{equilibria, Ends, Family, Shape};
+use snaprs_paths::{run, snap_type, End, FollowOptions, LandingOptions, Path, SnapType, MAX_SNAPS};
+use snaprs_stability::{judge, ScanOptions};
+
+fn buckled(ends: Ends, p: u8) -> Shape {
+    equilibria(ends, 2)
+        .into_iter()
+        .filter(|s| s.family == Family::Inflectional { m: 2, p })
+        .find(|s| judge(s, ScanOptions::default()).is_ok_and(|j| j.stable))
+        .expect("a stable buckled shape")
+}
+
+#[test]
+fn a_snap_lands_and_the_strip_is_followed_on_and_back_without_snapping() {
+    // d = 0.5, theta_A = 0.1, theta_S from 0 to 1.5: the p = 0 shape snaps at the type 1
+    // curve (theta_S* = 1.2903467) onto the p = 1 shape, which is followed to the end
+    let (d, ta) = (0.5, 0.1);
+    let path = Path::from_as(&[(d, ta, 0.0), (d, ta, 1.5)]).unwrap();
+    let start = buckled(path.at(0.0), 0);
+    let r = run(
+        &path,
+        &start,
+        FollowOptions::default(),
+        LandingOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(r.snaps.len(), 1);
+    assert_eq!(r.branches.len(), 2);
+    let snap = &r.snaps[0];
+    let (tc, crit) = snap.critical.expect("the critical point");
+    assert!((crit.ends.theta_s() - 1.2903467).abs() < 1e-6);
+    let l = snap.landing.as_ref().expect("a landing");
+    assert_eq!(snap.snap_type, Some(SnapType::One));
+    assert_eq!((l.shape.inflections(), l.shape.p()), (2, Ok(1)));
+    assert!(l.energy_release > 1.0);
+    assert!((l.shape.energy() + l.energy_release - crit.energy()).abs() < 1e-9);
+    let on = &r.branches[1];
+    assert_eq!(on.end, End::Completed);
+    assert_eq!(on.steps[0].tau, tc);
+    assert!(on.steps.iter().all(|s| s.stable && s.shape.p() == Ok(1)));
+    // reversed from where it ended: the p = 1 shape stays stable back to theta_S = 0 (no
+    // snap where the forward path snapped: hysteresis), and ends as the other buckled shape
+    let back = Path::from_as(&[(d, ta, 1.5), (d, ta, 0.0)]).unwrap();
+    let end_state = on.steps.last().unwrap().shape;
+    let rb = run(
+        &back,
+        &end_state,
+        FollowOptions::default(),
+        LandingOptions::default(),
+    )
+    .unwrap();
+    assert!(rb.snaps.is_empty(), "{:?}", rb.snaps.len());
+    let last = rb.branches[0].steps.last().unwrap();
+    assert_eq!(last.tau, 1.0);
+    assert_eq!(last.shape.p(), Ok(1));
+    assert_ne!(last.shape.p(), start.p());
+}
+
+#[test]
+fn the_symmetric_snap_lands_on_the_other_buckled_shape_from_either_side() {
+    // theta_A = 0: the symmetric bifurcation; both push directions land, on shapes of the
+    // same energy (mirror images)
+    let d = 0.5;
+    let path = Path::from_as(&[(d, 0.0, 0.0), (d, 0.0, 1.6)]).unwrap();
+    let start = buckled(path.at(0.0), 0);
+    let mut energies = Vec::new();
+    for direction in [1, -1] {
+        let land = LandingOptions {
+            direction,
+            ..LandingOptions::default()
+        };
+        let r = run(&path, &start, FollowOptions::default(), land).unwrap();
+        assert_eq!(r.snaps.len(), 1);
+        let s = &r.snaps[0];
+        let (_, crit) = s.critical.unwrap();
+        assert!((crit.ends.theta_s() - 1.4774570739).abs() < 1e-7);
+        let l = s.landing.as_ref().unwrap();
+        assert_eq!(snap_type(&crit, &l.shape).unwrap(), SnapType::One);
+        energies.push(l.shape.energy());
+        assert_eq!(r.branches.last().unwrap().end, End::Completed);
+    }
+    assert!((energies[0] - energies[1]).abs() < 1e-9 * energies[0]);
+}
