@@ -2,7 +2,7 @@
 //! reversed (paper Sect. 4.1).
 
 use snaprs_elastica::{equilibria, Ends, Family, Shape};
-use snaprs_paths::{run, snap_type, End, FollowOptions, LandingOptions, Path, SnapType, MAX_SNAPS};
+use snaprs_paths::{run, snap_type, End, FollowOptions, LandingOptions, Path, SnapType};
 use snaprs_stability::{judge, ScanOptions};
 
 fn buckled(ends: Ends, p: u8) -> Shape {
