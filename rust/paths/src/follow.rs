@@ -144,13 +144,20 @@ impl From<StabilityError> for FollowError {
     }
 }
 
-/// A step that lands far from the straight extrapolation of the last two has jumped to
-/// another branch: its deviation may be at most this fraction of the last change (plus a
-/// floor for steps along which nothing changes).
+/// A step that lands far from the straight extrapolation of the last two may have jumped
+/// to another branch: its deviation may be at most this fraction of the largest change of
+/// the last step (plus a floor for steps along which nothing changes) ...
 const JUMP: f64 = 0.5;
 
-/// Whether `next` (at `tn`) continues the branch through `prev` (at `tp`) and `cur` (at `tc`).
-fn smooth(prev: Option<&Step>, cur: &Step, next: &Shape, tn: f64) -> bool {
+/// ... or else it must lead back: continued back to the last step's `tau` it must give the
+/// last state again (to this relative tolerance). A jump to another branch does not (it
+/// leads back to that branch), while a quantity growing from a stationary value (the
+/// energy at `theta_A = 0`, a moment at its extremum), which a straight extrapolation
+/// cannot follow, does.
+const BACK: f64 = 1e-8;
+
+/// Whether `next` (at `tn`) continues the branch through `prev` and `cur`.
+fn smooth(prev: Option<&Step>, cur: &Step, next: &Shape, tn: f64, m_max: u32) -> bool {
     let (kc, kn) = (energy_and_moments(&cur.shape), energy_and_moments(next));
     if !kn.iter().all(|x| x.is_finite()) {
         return false;
@@ -160,11 +167,18 @@ fn smooth(prev: Option<&Step>, cur: &Step, next: &Shape, tn: f64) -> bool {
     };
     let kp = energy_and_moments(&prev.shape);
     let r = (tn - cur.tau) / (cur.tau - prev.tau);
-    (0..3).all(|i| {
-        let last = kc[i] - kp[i];
-        let predicted = kc[i] + r * last;
-        (kn[i] - predicted).abs() <= JUMP * (r * last).abs() + 1e-9 * (1.0 + kc[i].abs())
-    })
+    // the scale of the change: the largest of the three (one may be stationary)
+    let change = (0..3).fold(0.0f64, |m, i| m.max((r * (kc[i] - kp[i])).abs()));
+    let straight = (0..3).all(|i| {
+        let predicted = kc[i] + r * (kc[i] - kp[i]);
+        (kn[i] - predicted).abs() <= JUMP * change + 1e-9 * (1.0 + kc[i].abs())
+    });
+    straight
+        || continued(next, cur.shape.ends, m_max).is_some_and(|back| {
+            let kb = energy_and_moments(&back);
+            let scale = 1.0 + kc.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            back.family == cur.shape.family && (0..3).all(|i| (kb[i] - kc[i]).abs() <= BACK * scale)
+        })
 }
 
 /// Follows `start` (an equilibrium at `path.at(0)`) along `path`.
@@ -205,8 +219,8 @@ pub fn follow_from(
         }
         let tn = (cur.tau + h).min(1.0);
         let prev = (steps.len() >= piece + 2).then(|| &steps[steps.len() - 2]);
-        let next =
-            continued(&cur.shape, path.at(tn), opts.m_max).filter(|sh| smooth(prev, &cur, sh, tn));
+        let next = continued(&cur.shape, path.at(tn), opts.m_max)
+            .filter(|sh| smooth(prev, &cur, sh, tn, opts.m_max));
         // where the stable branch stops: the last stable step and the first tau beyond it,
         // and the critical point solved directly
         let mut loss: Option<Loss> = None;
@@ -235,6 +249,18 @@ pub fn follow_from(
                         let c = crate::critical::critical_point(path, &lo.shape, lo.tau);
                         loss = Some((lo, upper, c));
                     } else {
+                        if cur.stable && step.stable && step.shape.family != cur.shape.family {
+                            // a grey line crossed: where both end moments vanish at once
+                            // (a red spot crossed from outside the snap curve) the state
+                            // splits into two stable branches
+                            if let Some((ev, after)) = branch_point(path, &cur, &step, opts)? {
+                                events.push(ev);
+                                steps.extend(after);
+                                piece = steps.len() - 1;
+                                h = AFTER_KINK.min(opts.max_step);
+                                continue;
+                            }
+                        }
                         steps.push(step);
                         h = (1.5 * h).min(opts.max_step);
                         continue;
@@ -350,6 +376,48 @@ fn leave(path: &Path, crit: &Shape, tc: f64, t1: f64, state: &Shape) -> Vec<(f64
 
 /// How far (in `tau`) [`leave`] leads a pitchfork's branch.
 const LEAVE_TO: f64 = 1e-3;
+
+/// Where the step from `cur` to `next` changed family (a grey line crossed): if more than
+/// one stable state goes on from the state on the line, a pitchfork ([`EventKind::
+/// Bifurcation`]) and the chosen branch's first steps (led away from the line); None where
+/// the line is not found or only one branch goes on (a plain `m` / `p` change).
+fn branch_point(
+    path: &Path,
+    cur: &Step,
+    next: &Step,
+    opts: FollowOptions,
+) -> Result<Option<(Event, Vec<Step>)>, FollowError> {
+    let mid = 0.5 * (cur.tau + next.tau);
+    let Some((t, line)) = [cur.shape.family, next.shape.family]
+        .into_iter()
+        .find_map(|f| grey_point(path, f, cur.shape.beta, mid))
+        .filter(|(t, _)| *t >= cur.tau && *t <= next.tau)
+    else {
+        return Ok(None);
+    };
+    let (beyond, branches) = stable_beyond(path, &line, t, opts)?;
+    if branches.len() < 2 {
+        return Ok(None);
+    }
+    let chosen = branches[opts.branch.min(branches.len() - 1)];
+    let mut after = vec![step_at(beyond, chosen, opts)?];
+    for (tau, sh) in leave(path, &line, t, beyond, &chosen) {
+        let step = step_at(tau, sh, opts)?;
+        if !step.stable {
+            break;
+        }
+        after.push(step);
+    }
+    let ev = Event {
+        kind: EventKind::Bifurcation,
+        tau: t,
+        before: line,
+        after: chosen,
+        branches,
+        beyond,
+    };
+    Ok(Some((ev, after)))
+}
 
 /// The first step after a bifurcation.
 const AFTER_KINK: f64 = 1e-4;
@@ -641,7 +709,7 @@ fn bisect(
             break;
         }
         let ok = match continued(&lo.shape, path.at(mid), opts.m_max) {
-            Some(sh) if smooth(None, &lo, &sh, mid) => {
+            Some(sh) if smooth(None, &lo, &sh, mid, opts.m_max) => {
                 let j = judge(&sh, opts.scan)?;
                 j.stable.then_some(Step {
                     tau: mid,

@@ -156,9 +156,9 @@ fn grey_lines_crossed_are_located_where_an_end_moment_vanishes() {
         if e.before.inflections().abs_diff(e.after.inflections()) == 1 {
             let (b0, bl) = moments(&e.before);
             let (a0, al) = moments(&e.after);
-            let crossed = [(b0, a0), (bl, al)]
-                .into_iter()
-                .any(|(x, y)| x * y <= 0.0 && x.abs().max(y.abs()) < 1e-6);
+            let crossed = [(b0, a0), (bl, al)].into_iter().any(|(x, y)| {
+                (x * y <= 0.0 || x.abs().max(y.abs()) < 1e-12) && x.abs().max(y.abs()) < 1e-6
+            });
             assert!(crossed, "tau {}: {b0} {bl} -> {a0} {al}", e.tau);
         }
         // p kept or flipped between the steps either side of the line (where one end
