@@ -8,12 +8,19 @@
 //! - [`path`]: a piecewise-linear evolution `tau -> (d, theta_0, theta_l)`;
 //! - [`follow`]: continuation with step control, stability judged at every step;
 //! - [`critical`]: the critical condition (`det J = 0` with the end conditions) solved
-//!   directly, the independent check of the bisection.
+//!   directly, the independent check of the bisection;
+//! - [`curves`]: the snap curves at fixed `d` (Sect. 4.1) traced by continuing the fold in
+//!   the second parameter, and their red and yellow spots (Sect. 4.3).
 
 pub mod critical;
+pub mod curves;
 pub mod follow;
 pub mod path;
 
 pub use critical::{critical_of, critical_point};
+pub use curves::{
+    buckled_start, snap_curves, CurveError, CurveOptions, CurvePoint, CurveType, SnapCurve,
+    SnapCurves, Spot,
+};
 pub use follow::{follow, Branch, End, FollowError, FollowOptions, Step};
 pub use path::{Path, PathError};

@@ -1,0 +1,765 @@
+//! Snap curves at a fixed distance `d` (paper Sect. 4.1, Figs. `fig_incremdxp06`,
+//! `fig_collectiond1`-`fig_collectiond2`; bifurcations Sect. 4.3): the curves in the
+//! `theta_A - theta_S` plane where the state followed from the buckled start (`m = 2`,
+//! `p = 0` or `1`, at `theta_A = theta_S = 0`) loses its stability, traced by continuing
+//! the fold (`det J = 0` with the end conditions, [`crate::critical`]) in the second
+//! parameter rather than by bisecting many rays.
+//!
+//! # Algorithm
+//! 1. **Seeds**: rays from the origin are followed ([`follow`]) from the buckled start of
+//!    each `p` to their snap, and the critical state is solved there ([`critical_of`]).
+//! 2. **Trace**: secant predictor in the plane (step `h`, from [`CurveOptions::spacing`],
+//!    halved on failure, regrown on success), corrector [`critical_point`] on a short
+//!    straight path through the predicted point along the normal (a natural arclength
+//!    condition: the correction is orthogonal to the tangent). Where the fold Newton in the
+//!    critical state's family fails (an inflection point crossed an end: a grey line) the
+//!    previous critical state is first [`continued`] to the predicted ends, which may move it
+//!    into a neighbouring family. At every traced point the state just inside the curve
+//!    (a small step along the normal, towards the side the seed came from) is checked stable
+//!    with [`judge`]: the traced state is the marginally stable one.
+//! 3. **Ends** (the spots of Sect. 4.3): the trace stops where it crosses `theta_S = 0`
+//!    (type 1: a red spot, the pitchfork with null end moments), `theta_A = 0` (type 1: its
+//!    cusp, the symmetric bifurcation, a yellow spot, solved on the line `theta_A = 0`
+//!    where the fold Newton falls back to the `beta`-held solve), `|theta_A| = pi` (type 2:
+//!    a red spot; the configuration there is symmetric under the mirror `b` combined with
+//!    the shift `theta_A -> theta_A - 2 pi`, eqns `mirrorconds`, `shifting`), or where the
+//!    critical state stops being resolvable. Each crossing is solved exactly on the line
+//!    itself (a [`Path`] along it). A type 2 curve crossing `theta_S = 0` is recorded and
+//!    continued through; if there the trace cannot go on (the tangent turns back: a cusp)
+//!    the crossing is a yellow spot (the paper: only for `d <= 0.369`).
+//! 4. **Resampling**: each curve is re-placed at [`CurveOptions::points`] points equally
+//!    spaced in arclength, each corrected independently (in parallel) from the nearest
+//!    traced state.
+//!
+//! # Curve types (the rule)
+//! Classified by geometry, in the plane where `theta_A` is continued from the origin (not
+//! shifted by eqn `shiftingrule`): a traced curve lying in `|theta_A| < pi` (it ends at
+//! `theta_S = 0` and at its cusp on `theta_A = 0`) is **type 1** (orange); one lying in
+//! `|theta_A| >= pi` (it ends on `|theta_A| = pi`) is **type 2** (brown). Shifted back into
+//! `[-pi, pi]` (eqn `shiftingrule`) a type 2 curve lies next to `theta_A = +-pi`, as in the
+//! paper's figures. The landing state of the snap is not used.
+//!
+//! # Mirrors
+//! Each `p` is traced from its own seeds; the mirror symmetries (eqn `mirrorconds`) are
+//! checked by the tests, not imposed: for a critical state with `m` inflections,
+//! `theta_A -> -theta_A` maps `p` to `p` for even `m` and to `1 - p` for odd `m` (the
+//! curvature at `s = 0` of the mirrored strip is the one at `s = l`), `theta_S -> -theta_S`
+//! (both signs changed, mirror `c` composed with `b`) swaps `p` for even `m`, and the double
+//! change swaps `p` always.
+
+use crate::critical::{critical_of, critical_point};
+use crate::follow::{follow, End, FollowError, FollowOptions};
+use crate::path::Path;
+use snaprs_elastica::{continued, equilibria, newton, Ends, Family, Shape};
+use snaprs_parallel::rayon_prelude::*;
+use snaprs_parallel::{resolve_threads, with_pool};
+use snaprs_stability::{judge, ScanOptions};
+use std::f64::consts::PI;
+use std::fmt;
+
+/// How the curves are traced.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CurveOptions {
+    /// target step of the trace in the `theta_A - theta_S` plane (radians)
+    pub spacing: f64,
+    /// points per curve after resampling (equally spaced in arclength); 0 keeps the traced
+    /// points
+    pub points: usize,
+    /// largest number of inflection points considered
+    pub m_max: u32,
+    /// threads (0: all cores)
+    pub threads: usize,
+    /// the stability scan
+    pub scan: ScanOptions,
+    /// check the state just inside every traced point stable (one [`judge`] a point)
+    pub check_stable: bool,
+    /// trace the type 2 curves too (the type 1 curves are always traced)
+    pub type2: bool,
+}
+
+impl Default for CurveOptions {
+    fn default() -> Self {
+        CurveOptions {
+            spacing: 0.05,
+            points: 0,
+            m_max: 2,
+            threads: 0,
+            scan: ScanOptions::default(),
+            check_stable: true,
+            type2: true,
+        }
+    }
+}
+
+/// Snap-back type (paper Sect. 4.1): orange (type 1) or brown (type 2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum CurveType {
+    One,
+    Two,
+}
+
+/// One point of a snap curve: the end rotations and the critical (marginally stable)
+/// state there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CurvePoint {
+    pub theta_a: f64,
+    pub theta_s: f64,
+    pub shape: Shape,
+}
+
+impl CurvePoint {
+    /// `theta_A` shifted into `[-pi, pi]` (eqn `shiftingrule`).
+    pub fn theta_a_shifted(&self) -> f64 {
+        self.theta_a - 2.0 * PI * (0.5 + self.theta_a / (2.0 * PI)).floor()
+    }
+}
+
+/// A traced snap curve: its type, the `p` of the buckled start whose state snaps on it,
+/// and its points in order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SnapCurve {
+    pub kind: CurveType,
+    pub p: u8,
+    pub points: Vec<CurvePoint>,
+}
+
+/// Red (pitchfork, no snap) or yellow (unstable-symmetric bifurcation at snap) spot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Spot {
+    pub kind: CurveType,
+    pub p: u8,
+    pub point: CurvePoint,
+}
+
+/// Both snap curves of each `p` at one `d`, and their spots.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SnapCurves {
+    pub d: f64,
+    pub curves: Vec<SnapCurve>,
+    pub red: Vec<Spot>,
+    pub yellow: Vec<Spot>,
+}
+
+/// Why the curves could not be traced.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CurveError {
+    /// `d` outside `(0, 1)`.
+    Distance(f64),
+    /// No buckled stable start of this `p`.
+    Start(u8),
+    /// Following a seed ray failed.
+    Follow(FollowError),
+    /// No seed ray gave a resolvable critical state for this curve.
+    Seed { kind: CurveType, p: u8 },
+}
+
+impl fmt::Display for CurveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CurveError::Distance(d) => write!(f, "d = {d} outside (0, 1)"),
+            CurveError::Start(p) => write!(f, "no stable buckled start with p = {p}"),
+            CurveError::Follow(e) => write!(f, "{e}"),
+            CurveError::Seed { kind, p } => {
+                write!(f, "no seed found for the {kind:?} curve of p = {p}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for CurveError {}
+
+impl From<FollowError> for CurveError {
+    fn from(e: FollowError) -> Self {
+        CurveError::Follow(e)
+    }
+}
+
+/// How one direction of a trace ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Stop {
+    /// crossed `theta_S = 0` (the point solved on it)
+    ThetaSZero(CurvePoint),
+    /// reached the cusp on `theta_A = 0`
+    Cusp(CurvePoint),
+    /// reached `|theta_A| = pi`
+    ThetaAPi(CurvePoint),
+    /// the critical state could not be resolved further
+    Lost,
+}
+
+/// The buckled stable start (`m = 2`, curvature sign `p` at `s = 0`) at
+/// `theta_A = theta_S = 0` (paper Sect. 4.1).
+pub fn buckled_start(d: f64, p: u8) -> Option<Shape> {
+    let ends = Ends::from_as(d, 0.0, 0.0).ok()?;
+    equilibria(ends, 2)
+        .into_iter()
+        .filter(|s| s.family == Family::Inflectional { m: 2, p })
+        .find(|s| judge(s, ScanOptions::default()).is_ok_and(|j| j.stable))
+}
+
+/// The critical state on the straight path `a -> b` (in `(theta_A, theta_S)`) next to
+/// `near`, starting the Newton at `tau0`.
+fn solve_on(d: f64, a: [f64; 2], b: [f64; 2], near: &Shape, tau0: f64) -> Option<CurvePoint> {
+    let path = Path::from_as(&[(d, a[0], a[1]), (d, b[0], b[1])]).ok()?;
+    let (tau, shape) = critical_point(&path, near, tau0)?;
+    let e = path.at(tau);
+    Some(CurvePoint {
+        theta_a: e.theta_a(),
+        theta_s: e.theta_s(),
+        shape,
+    })
+}
+
+/// The critical state on the normal through `x` (half-width `w`), from `near`, or
+/// from `near` first continued to the ends at `x` (possibly into another family).
+fn correct(
+    d: f64,
+    x: [f64; 2],
+    n: [f64; 2],
+    w: f64,
+    near: &Shape,
+    m_max: u32,
+) -> Option<CurvePoint> {
+    let a = [x[0] - w * n[0], x[1] - w * n[1]];
+    let b = [x[0] + w * n[0], x[1] + w * n[1]];
+    solve_on(d, a, b, near, 0.5).or_else(|| {
+        let ends = Ends::from_as(d, x[0], x[1]).ok()?;
+        let moved = continued(near, ends, m_max)?;
+        if moved.family == near.family {
+            return None;
+        }
+        solve_on(d, a, b, &moved, 0.5)
+    })
+}
+
+/// Whether a state of the branch just inside `pt` (a step `eps` along `inner`) is stable:
+/// next to a fold the stable and the unstable state lie `~ sqrt(eps)` apart along the null
+/// vector of `J`, so both are sought (Newton from the critical state moved either way along
+/// it) and one of them must be stable.
+fn stable_inside(d: f64, pt: &CurvePoint, inner: [f64; 2], opts: &CurveOptions) -> bool {
+    let eps = 1e-6;
+    let Ok(ends) = Ends::from_as(d, pt.theta_a + eps * inner[0], pt.theta_s + eps * inner[1])
+    else {
+        return false;
+    };
+    let j = pt.shape.jacobian_v();
+    // null vector of J: the row of larger norm, rotated
+    let (r0, r1) = (j[0][0].hypot(j[0][1]), j[1][0].hypot(j[1][1]));
+    let row = if r0 >= r1 { j[0] } else { j[1] };
+    let nv = unit([-row[1], row[0]]);
+    [1.0, -1.0].into_iter().any(|sg| {
+        let delta = sg * 3e-3;
+        let (b, v) = (pt.shape.beta + delta * nv[0], pt.shape.v + delta * nv[1]);
+        newton(pt.shape.family, ends, b, v)
+            .ok()
+            .filter(|sh| (sh.beta - pt.shape.beta).hypot(sh.v - pt.shape.v) < 0.05)
+            .is_some_and(|sh| judge(&sh, opts.scan).is_ok_and(|j| j.stable))
+    })
+}
+
+fn unit(v: [f64; 2]) -> [f64; 2] {
+    let n = v[0].hypot(v[1]);
+    [v[0] / n, v[1] / n]
+}
+
+/// Traces from `seed` in the direction `t0` (unit) until a stop. `inner` is the unit vector
+/// towards the stable side at the seed. Returns the points after the seed and the stop.
+fn trace_dir(
+    d: f64,
+    kind: CurveType,
+    seed: CurvePoint,
+    t0: [f64; 2],
+    inner: [f64; 2],
+    opts: &CurveOptions,
+) -> (Vec<CurvePoint>, Stop) {
+    let h_max = opts.spacing;
+    let h_min = 1e-7;
+    let mut h = h_max;
+    let mut pts: Vec<CurvePoint> = Vec::new();
+    let mut cur = seed;
+    let mut t = t0;
+    // orientation of the inner side relative to the tangent: inner = sgn * (-t_y, t_x)
+    let sgn = if -t0[1] * inner[0] + t0[0] * inner[1] >= 0.0 {
+        1.0
+    } else {
+        -1.0
+    };
+    // total length guard: no curve in the plane of interest is longer than this
+    let mut length = 0.0;
+    let max_length = 40.0;
+    loop {
+        if length > max_length {
+            return (pts, Stop::Lost);
+        }
+        let x = [cur.theta_a + h * t[0], cur.theta_s + h * t[1]];
+        let n = [-t[1], t[0]];
+        let next = correct(d, x, n, h, &cur.shape, opts.m_max).filter(|q| {
+            // the step should advance along the tangent, not jump to another branch
+            let dx = [q.theta_a - cur.theta_a, q.theta_s - cur.theta_s];
+            let along = dx[0] * t[0] + dx[1] * t[1];
+            let dist = dx[0].hypot(dx[1]);
+            along > 0.5 * h && dist < 2.0 * h
+        });
+        let Some(q) = next else {
+            h *= 0.5;
+            if h < h_min {
+                dbg_stop("h_min", &cur, h);
+                return (pts, stop_at(d, kind, &cur, t, opts));
+            }
+            continue;
+        };
+        // the line crossings that end a trace
+        if let Some(stop) = crossing(d, kind, &cur, &q, opts) {
+            dbg_stop(&format!("crossing {stop:?}"), &q, h);
+            return (pts, stop);
+        }
+        let nt = unit([q.theta_a - cur.theta_a, q.theta_s - cur.theta_s]);
+        // too sharp a turn: refine
+        if nt[0] * t[0] + nt[1] * t[1] < 0.95 && h > h_min * 8.0 {
+            h *= 0.5;
+            continue;
+        }
+        if opts.check_stable {
+            let inner = [-sgn * nt[1], sgn * nt[0]];
+            if !stable_inside(d, &q, inner, opts) {
+                // a fold of another branch (next to a cusp the unstable fold meets the
+                // stable one): refine, and end where even a tiny step lands there
+                h *= 0.5;
+                if h < h_min {
+                    dbg_stop("unstable inside", &q, h);
+                    return (pts, stop_at(d, kind, &cur, t, opts));
+                }
+                continue;
+            }
+        }
+        length += h;
+        t = nt;
+        cur = q;
+        pts.push(q);
+        h = (1.5 * h).min(h_max);
+    }
+}
+
+/// The line crossed between `a` and `b` that ends the trace, solved on the line.
+fn crossing(
+    d: f64,
+    kind: CurveType,
+    a: &CurvePoint,
+    b: &CurvePoint,
+    opts: &CurveOptions,
+) -> Option<Stop> {
+    let _ = opts;
+    let on_line = |axis: usize, value: f64| -> Option<CurvePoint> {
+        // a path along the line, over the span of the step (and a margin)
+        let other = 1 - axis;
+        let (xa, xb) = ([a.theta_a, a.theta_s][other], [b.theta_a, b.theta_s][other]);
+        let (lo, hi) = (xa.min(xb), xa.max(xb));
+        let m = (hi - lo).max(1e-3);
+        let mk = |o: f64| {
+            let mut p = [0.0; 2];
+            p[axis] = value;
+            p[other] = o;
+            p
+        };
+        let va = [a.theta_a, a.theta_s][axis];
+        let vb = [b.theta_a, b.theta_s][axis];
+        let f = (value - va) / (vb - va);
+        let guess = xa + f * (xb - xa);
+        let (p0, p1) = (mk(lo - m), mk(hi + m));
+        let tau0 = ((guess - (lo - m)) / (hi - lo + 2.0 * m)).clamp(0.0, 1.0);
+        let near = if f < 0.5 { &a.shape } else { &b.shape };
+        solve_on(d, p0, p1, near, tau0)
+            .or_else(|| solve_on(d, p0, p1, if f < 0.5 { &b.shape } else { &a.shape }, tau0))
+            .map(|mut q| {
+                if axis == 0 {
+                    q.theta_a = value;
+                } else {
+                    q.theta_s = value;
+                }
+                q
+            })
+    };
+    match kind {
+        CurveType::One => {
+            if a.theta_s * b.theta_s <= 0.0 && a.theta_s != 0.0 {
+                return on_line(1, 0.0).map(Stop::ThetaSZero).or(Some(Stop::Lost));
+            }
+            if a.theta_a * b.theta_a <= 0.0 && a.theta_a != 0.0 {
+                return on_line(0, 0.0).map(Stop::Cusp).or(Some(Stop::Lost));
+            }
+            None
+        }
+        CurveType::Two => {
+            if a.theta_s * b.theta_s <= 0.0 && a.theta_s != 0.0 {
+                return on_line(1, 0.0).map(Stop::ThetaSZero).or(Some(Stop::Lost));
+            }
+            for v in [PI, -PI] {
+                if (a.theta_a - v) * (b.theta_a - v) <= 0.0 && a.theta_a != v {
+                    return on_line(0, v).map(Stop::ThetaAPi).or(Some(Stop::Lost));
+                }
+            }
+            None
+        }
+    }
+}
+
+/// Why a trace could not go on from `cur` (the fold Newton is singular there, or the
+/// state just inside stopped being stable):
+/// - next to `theta_A = 0` (type 1) or `|theta_A| = pi` (type 2) the symmetric
+///   bifurcation, solved on that line from the symmetric guess `beta = theta_A` (the
+///   `beta`-held fallback of [`critical_point`]): a cusp (type 1) or a red spot (type 2);
+/// - next to `theta_S = 0`: the critical state has (nearly) null curvature at both ends,
+///   where the `(beta, v)` parametrisation of its family is singular; the crossing is
+///   extrapolated along the last tangent where that is transversal (error `~ theta_S^2`),
+///   else (a cusp, tangent along `theta_A`) `cur` is projected on the line (error
+///   `~ |theta_S|^(2/3)`);
+/// - otherwise the state is lost.
+fn stop_at(d: f64, kind: CurveType, cur: &CurvePoint, t: [f64; 2], opts: &CurveOptions) -> Stop {
+    let _ = opts;
+    let w = 0.05;
+    let symmetric = |ta: f64, ts: f64| -> Option<CurvePoint> {
+        let ends = Ends::from_as(d, ta, ts).ok()?;
+        let guess = Shape::at(cur.shape.family, ends, ta, cur.shape.v).ok()?;
+        solve_on(d, [ta, ts - w], [ta, ts + w], &guess, 0.5).filter(|q| (q.theta_s - ts).abs() < w)
+    };
+    match kind {
+        CurveType::One if cur.theta_a.abs() < 0.05 => {
+            if let Some(q) = symmetric(0.0, cur.theta_s) {
+                return Stop::Cusp(q);
+            }
+        }
+        CurveType::Two if (cur.theta_a.abs() - PI).abs() < 0.05 => {
+            if let Some(q) = symmetric(PI.copysign(cur.theta_a), cur.theta_s) {
+                return Stop::ThetaAPi(q);
+            }
+        }
+        _ => {}
+    }
+    if cur.theta_s.abs() < 1e-2 {
+        let f = if t[1].abs() > 0.1 {
+            -cur.theta_s / t[1]
+        } else {
+            0.0
+        };
+        return Stop::ThetaSZero(CurvePoint {
+            theta_a: cur.theta_a + f * t[0],
+            theta_s: 0.0,
+            shape: cur.shape,
+        });
+    }
+    Stop::Lost
+}
+
+/// A seed: the critical state where the ray from the origin to `target` snaps.
+fn seed_on_ray(d: f64, start: &Shape, target: [f64; 2], opts: &CurveOptions) -> Option<CurvePoint> {
+    let path = Path::from_as(&[(d, 0.0, 0.0), (d, target[0], target[1])]).ok()?;
+    let fo = FollowOptions {
+        m_max: opts.m_max,
+        scan: opts.scan,
+        ..FollowOptions::default()
+    };
+    let b = follow(&path, start, fo).ok()?;
+    let End::Snap { .. } = b.end else {
+        return None;
+    };
+    let (tau, shape) = critical_of(&path, &b)?;
+    let e = path.at(tau);
+    Some(CurvePoint {
+        theta_a: e.theta_a(),
+        theta_s: e.theta_s(),
+        shape,
+    })
+}
+
+/// Whether a seed belongs to a curve of `kind`: type 1 lies in `|theta_A| < pi`, type 2 in
+/// `|theta_A| > pi` (the rule of the module docs); states next to the separatrix
+/// (`v > 10`, where `det J / |J|^2` vanishes because `J` blows up, not at a fold) are no
+/// seeds.
+fn seed_fits(kind: CurveType, q: &CurvePoint) -> bool {
+    q.shape.v < 10.0
+        && match kind {
+            CurveType::One => q.theta_a.abs() < PI,
+            CurveType::Two => q.theta_a.abs() > PI,
+        }
+}
+
+/// One traced arc: from a seed both ways, in order, with its two stops.
+#[derive(Debug, Clone)]
+struct Arc {
+    kind: CurveType,
+    p: u8,
+    points: Vec<CurvePoint>,
+    stops: [Stop; 2],
+}
+
+/// The ray targets for the seeds of (kind, side): type 1 of `p = 0` lies in `theta_S > 0`,
+/// type 2 of `p = 0` in `theta_S < 0` (rays of the other sign of `theta_S` for `p = 1`);
+/// `side` is the sign of `theta_A`. Several rays, the first that fits is used.
+fn ray_targets(kind: CurveType, p: u8, side: f64) -> Vec<[f64; 2]> {
+    let s = if p == 0 { 1.0 } else { -1.0 };
+    match kind {
+        CurveType::One => [(1.0, 1.5), (0.5, 2.0), (2.0, 0.5)]
+            .iter()
+            .map(|&(a, b)| [side * a, s * b])
+            .collect(),
+        CurveType::Two => [
+            (6.0, -2.5),
+            (6.0, -1.2),
+            (6.0, -0.6),
+            (6.0, -0.25),
+            (5.0, -3.5),
+        ]
+        .iter()
+        .map(|&(a, b)| [side * a, s * b])
+        .collect(),
+    }
+}
+
+fn trace_arc(
+    d: f64,
+    kind: CurveType,
+    p: u8,
+    side: f64,
+    start: &Shape,
+    opts: &CurveOptions,
+) -> Result<Arc, CurveError> {
+    let seed = ray_targets(kind, p, side)
+        .into_iter()
+        .find_map(|tg| seed_on_ray(d, start, tg, opts).filter(|q| seed_fits(kind, q)))
+        .ok_or(CurveError::Seed { kind, p })?;
+    // inner side: towards the origin; first tangent: normal to the ray
+    let inner = unit([-seed.theta_a, -seed.theta_s]);
+    let t = [-inner[1], inner[0]];
+    let (fw, s1) = trace_dir(d, kind, seed, t, inner, opts);
+    let (bw, s0) = trace_dir(d, kind, seed, [-t[0], -t[1]], inner, opts);
+    let mut points: Vec<CurvePoint> = Vec::with_capacity(fw.len() + bw.len() + 3);
+    let point_of = |s: &Stop| match s {
+        Stop::ThetaSZero(q) | Stop::Cusp(q) | Stop::ThetaAPi(q) => Some(*q),
+        Stop::Lost => None,
+    };
+    points.extend(point_of(&s0));
+    points.extend(bw.into_iter().rev());
+    points.push(seed);
+    points.extend(fw);
+    points.extend(point_of(&s1));
+    Ok(Arc {
+        kind,
+        p,
+        points,
+        stops: [s0, s1],
+    })
+}
+
+/// Re-places the points of a curve at `n` points equally spaced in arclength, each
+/// corrected on the normal to the traced polyline (the ends are kept).
+fn resample(d: f64, pts: &[CurvePoint], n: usize, m_max: u32) -> Vec<CurvePoint> {
+    if n < 2 || pts.len() < 2 {
+        return pts.to_vec();
+    }
+    let mut cum = vec![0.0];
+    for w in pts.windows(2) {
+        let l = (w[1].theta_a - w[0].theta_a).hypot(w[1].theta_s - w[0].theta_s);
+        cum.push(cum.last().unwrap() + l);
+    }
+    let total = *cum.last().unwrap();
+    (0..n)
+        .into_par_iter()
+        .map(|i| {
+            if i == 0 {
+                return pts[0];
+            }
+            if i == n - 1 {
+                return pts[pts.len() - 1];
+            }
+            let s = total * i as f64 / (n - 1) as f64;
+            let k = cum.partition_point(|&c| c <= s).clamp(1, pts.len() - 1) - 1;
+            let (a, b) = (&pts[k], &pts[k + 1]);
+            let seg = cum[k + 1] - cum[k];
+            let f = if seg > 0.0 { (s - cum[k]) / seg } else { 0.0 };
+            let x = [
+                a.theta_a + f * (b.theta_a - a.theta_a),
+                a.theta_s + f * (b.theta_s - a.theta_s),
+            ];
+            let t = unit([b.theta_a - a.theta_a, b.theta_s - a.theta_s]);
+            let near = if f < 0.5 { &a.shape } else { &b.shape };
+            let w = (2.0 * seg).max(1e-6);
+            correct(d, x, [-t[1], t[0]], w, near, m_max)
+                .filter(|q| (q.theta_a - x[0]).hypot(q.theta_s - x[1]) <= w)
+                .unwrap_or(if f < 0.5 { *a } else { *b })
+        })
+        .collect()
+}
+
+/// [`resample`] on each side of an exact cusp (a point on `theta_A = 0`, kept), the
+/// points shared in proportion to the lengths.
+fn resample_keeping_cusp(d: f64, pts: &[CurvePoint], n: usize, m_max: u32) -> Vec<CurvePoint> {
+    let Some(k) = pts
+        .iter()
+        .position(|q| q.theta_a == 0.0)
+        .filter(|&k| k > 0 && k + 1 < pts.len() && n >= 5)
+    else {
+        return resample(d, pts, n, m_max);
+    };
+    let len = |v: &[CurvePoint]| -> f64 {
+        v.windows(2)
+            .map(|w| (w[1].theta_a - w[0].theta_a).hypot(w[1].theta_s - w[0].theta_s))
+            .sum()
+    };
+    let (l0, l1) = (len(&pts[..=k]), len(&pts[k..]));
+    let n0 = ((n as f64 * l0 / (l0 + l1)).round() as usize).clamp(2, n - 2);
+    let mut out = resample(d, &pts[..=k], n0, m_max);
+    out.pop();
+    out.extend(resample(d, &pts[k..], n - n0 + 1, m_max));
+    out
+}
+
+/// The snap curves of both types for both buckled starts at distance `d` (paper Sect. 4.1
+/// and 4.3; see the module docs for the algorithm and the type rule).
+///
+/// Curves: type 1 of each `p` (one curve, from its red spot at `theta_S = 0`, `theta_A < 0`,
+/// through the cusp on `theta_A = 0` to its red spot at `theta_A > 0`), type 2 of each `p`
+/// (two curves, at `theta_A > pi` and `theta_A < -pi` in the continued plane, each from its
+/// red spot on `|theta_A| = pi`).
+pub fn snap_curves(d: f64, opts: CurveOptions) -> Result<SnapCurves, CurveError> {
+    if !(d > 0.0 && d < 1.0) {
+        return Err(CurveError::Distance(d));
+    }
+    let starts = [
+        buckled_start(d, 0).ok_or(CurveError::Start(0))?,
+        buckled_start(d, 1).ok_or(CurveError::Start(1))?,
+    ];
+    let mut jobs = Vec::new();
+    for kind in [CurveType::One, CurveType::Two] {
+        if kind == CurveType::Two && !opts.type2 {
+            continue;
+        }
+        for p in [0u8, 1] {
+            for side in [1.0, -1.0] {
+                jobs.push((kind, p, side));
+            }
+        }
+    }
+    let threads = resolve_threads(Some(opts.threads));
+    with_pool(threads, || {
+        let arcs: Vec<Result<Arc, CurveError>> = jobs
+            .par_iter()
+            .map(|&(kind, p, side)| trace_arc(d, kind, p, side, &starts[p as usize], &opts))
+            .collect();
+        // a type 2 curve without a seed (none of its rays snaps at a resolvable fold,
+        // e.g. next to d = 0 or d = 1) is left out; a type 1 curve is required
+        let arcs = arcs
+            .into_iter()
+            .filter(|a| {
+                !matches!(
+                    a,
+                    Err(CurveError::Seed {
+                        kind: CurveType::Two,
+                        ..
+                    })
+                )
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        assemble(d, arcs, &opts)
+    })
+}
+
+/// Both end moments below [`NULL_MOMENT`] (in `B/l`).
+pub fn null_moments(sh: &Shape) -> bool {
+    sh.end_moments()
+        .is_ok_and(|(a, b)| a.abs() < NULL_MOMENT && b.abs() < NULL_MOMENT)
+}
+
+/// End moments below this are null (the type 2 crossings of `theta_S = 0`).
+pub const NULL_MOMENT: f64 = 0.05;
+
+fn assemble(d: f64, arcs: Vec<Arc>, opts: &CurveOptions) -> Result<SnapCurves, CurveError> {
+    let mut red = Vec::new();
+    let mut yellow = Vec::new();
+    let mut raw: Vec<(CurveType, u8, Vec<CurvePoint>)> = Vec::new();
+    for arc in &arcs {
+        for s in &arc.stops {
+            match (arc.kind, s) {
+                (CurveType::One, Stop::ThetaSZero(q)) | (CurveType::Two, Stop::ThetaAPi(q)) => red
+                    .push(Spot {
+                        kind: arc.kind,
+                        p: arc.p,
+                        point: *q,
+                    }),
+                // a bifurcation only where the state there has null curvature at both ends
+                // (Sect. 4.3, footnote: m = 1, only for d <= 0.369)
+                (CurveType::Two, Stop::ThetaSZero(q)) if null_moments(&q.shape) => {
+                    yellow.push(Spot {
+                        kind: arc.kind,
+                        p: arc.p,
+                        point: *q,
+                    })
+                }
+                (_, Stop::Cusp(q)) => {
+                    // the two halves of type 1 share their cusp: recorded once
+                    let dup = yellow.iter().any(|y: &Spot| {
+                        y.kind == arc.kind
+                            && y.p == arc.p
+                            && (y.point.theta_a - q.theta_a).abs() < 1e-6
+                            && (y.point.theta_s - q.theta_s).abs() < 1e-6
+                    });
+                    if !dup {
+                        yellow.push(Spot {
+                            kind: arc.kind,
+                            p: arc.p,
+                            point: *q,
+                        })
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    // type 1: the two halves of each p joined at the cusp, ordered by theta_A
+    for p in [0u8, 1] {
+        let halves: Vec<&Arc> = arcs
+            .iter()
+            .filter(|a| a.kind == CurveType::One && a.p == p)
+            .collect();
+        let mut pts: Vec<CurvePoint> = Vec::new();
+        for h in halves {
+            let mut v = h.points.clone();
+            v.sort_by(|a, b| a.theta_a.total_cmp(&b.theta_a));
+            pts.extend(v);
+        }
+        pts.sort_by(|a, b| a.theta_a.total_cmp(&b.theta_a));
+        pts.dedup_by(|a, b| {
+            (a.theta_a - b.theta_a).abs() < 1e-9 && (a.theta_s - b.theta_s).abs() < 1e-9
+        });
+        raw.push((CurveType::One, p, pts));
+    }
+    for a in arcs.iter().filter(|a| a.kind == CurveType::Two) {
+        raw.push((a.kind, a.p, a.points.clone()));
+    }
+    let curves = raw
+        .into_iter()
+        .map(|(kind, p, pts)| SnapCurve {
+            kind,
+            p,
+            points: if opts.points > 0 {
+                resample_keeping_cusp(d, &pts, opts.points, opts.m_max)
+            } else {
+                pts
+            },
+        })
+        .collect();
+    Ok(SnapCurves {
+        d,
+        curves,
+        red,
+        yellow,
+    })
+}
+
+fn dbg_stop(why: &str, q: &CurvePoint, h: f64) {
+    if std::env::var_os("CURVES_DEBUG").is_some() {
+        eprintln!(
+            "stop {why}: ({}, {}) {:?} v={} h={h:e}",
+            q.theta_a, q.theta_s, q.shape.family, q.shape.v
+        );
+    }
+}
