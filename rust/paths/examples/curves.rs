@@ -47,6 +47,18 @@ fn main() {
             cu.kind, cu.p, cu.points.len(), f.theta_a, f.theta_s, l.theta_a, l.theta_s, amax, amax / std::f64::consts::PI, smax
         );
     }
+    if let Ok(which) = std::env::var("CURVES_DUMP") {
+        for cu in &c.curves {
+            if format!("{:?}{}", cu.kind, cu.p) == which {
+                for q in &cu.points {
+                    eprintln!(
+                        "{:.9} {:.9} {:?} v={:.4}",
+                        q.theta_a, q.theta_s, q.shape.family, q.shape.v
+                    );
+                }
+            }
+        }
+    }
     for (name, spots) in [("red", &c.red), ("yellow", &c.yellow)] {
         for s in spots.iter() {
             let m = s.point.shape.end_moments().unwrap_or((f64::NAN, f64::NAN));

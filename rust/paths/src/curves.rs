@@ -13,8 +13,8 @@
 //!    straight path through the predicted point along the normal (a natural arclength
 //!    condition: the correction is orthogonal to the tangent). Where the fold Newton in the
 //!    critical state's family fails (an inflection point crossed an end: a grey line) the
-//!    previous critical state is first [`continued`] to the predicted ends, which may move it
-//!    into a neighbouring family. At every traced point the state just inside the curve
+//!    previous critical state is first moved into the neighbouring families (`m +- 1`,
+//!    `m +- 2`, either `p`; the offset from the window edge kept). At every traced point the state just inside the curve
 //!    (a small step along the normal, towards the side the seed came from) is checked stable
 //!    with [`judge`]: the traced state is the marginally stable one.
 //! 3. **Ends** (the spots of Sect. 4.3): the trace stops where it crosses `theta_S = 0`
@@ -50,7 +50,8 @@
 use crate::critical::{critical_of, critical_point};
 use crate::follow::{follow, End, FollowError, FollowOptions};
 use crate::path::Path;
-use snaprs_elastica::{continued, equilibria, newton, Ends, Family, Shape};
+use snaprs_elastica::scan::v_min;
+use snaprs_elastica::{equilibria, newton, Ends, Family, Shape};
 use snaprs_parallel::rayon_prelude::*;
 use snaprs_parallel::{resolve_threads, with_pool};
 use snaprs_stability::{judge, ScanOptions};
@@ -197,6 +198,65 @@ pub fn buckled_start(d: f64, p: u8) -> Option<Shape> {
         .find(|s| judge(s, ScanOptions::default()).is_ok_and(|j| j.stable))
 }
 
+/// The state with null curvature at both ends and one interior inflection at
+/// `theta_S = 0` (Sect. 4.3: the red spots of type 1, `upper = false`, and the yellow spots
+/// of type 2, `upper = true`): a full period of the inflectional elastica (eqn `rotasol`,
+/// `theta = beta + 2 arcsin(eta sn u)` from `u = K` to `5K`), so `theta_0 = theta_l =
+/// beta + 2 arcsin eta` and the chord `|2E/K - 1| = d` lies along the resultant, `beta = 0`
+/// (`2E/K - 1 = d`) or `beta = pi` (`1 - 2E/K = d`, `upper`). Solved for `theta_A` by
+/// bisection on the first end condition (the second vanishes by symmetry), with
+/// `eta = sin((theta_A - beta)/2)` on the window edge (`v = v_min`), in the family `m = 1`
+/// and the `p` given. `sign` is the sign of `theta_A` (for `upper`, `beta = sign pi`,
+/// the mirror `theta_A -> -theta_A`).
+pub fn null_moment_state(d: f64, upper: bool, sign: f64, p: u8) -> Option<CurvePoint> {
+    let beta = if upper { PI.copysign(sign) } else { 0.0 };
+    let fam = Family::Inflectional { m: 1, p };
+    let at = |half: f64| -> Option<Shape> {
+        // half = arcsin(eta) in (0, pi/2)
+        let ta = beta + sign * 2.0 * half;
+        let ends = Ends::from_as(d, ta, 0.0).ok()?;
+        Shape::at(fam, ends, beta, v_min(ends, beta)).ok()
+    };
+    let r = |half: f64| at(half).map(|sh| sh.residual()[0]);
+    // 2E/K - 1 runs from 1 (eta = 0) to -1 (eta = 1), through 0 at arcsin(0.9089)
+    let split = 0.908_9f64.asin();
+    let (mut lo, mut hi) = if upper {
+        (split, 0.5 * PI - 1e-7)
+    } else {
+        (1e-2, split)
+    };
+    let (mut flo, fhi) = (r(lo)?, r(hi)?);
+    if std::env::var_os("CURVES_DEBUG").is_some() {
+        eprintln!("null moment d={d} upper={upper} p={p}: r({lo})={flo} r({hi})={fhi}");
+    }
+    if flo * fhi > 0.0 {
+        return None;
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        let fm = r(mid)?;
+        if (fm > 0.0) == (flo > 0.0) {
+            lo = mid;
+            flo = fm;
+        } else {
+            hi = mid;
+        }
+    }
+    let sh = at(0.5 * (lo + hi))?;
+    let res = sh.residual();
+    if std::env::var_os("CURVES_DEBUG").is_some() {
+        eprintln!("null moment d={d}: residual {res:?} at {lo} {hi}");
+    }
+    (res[0].abs().max(res[1].abs()) < 1e-7).then_some(CurvePoint {
+        theta_a: sh.ends.theta_a(),
+        theta_s: 0.0,
+        shape: sh,
+    })
+}
+
 /// The critical state on the straight path `a -> b` (in `(theta_A, theta_S)`) next to
 /// `near`, starting the Newton at `tau0`.
 fn solve_on(d: f64, a: [f64; 2], b: [f64; 2], near: &Shape, tau0: f64) -> Option<CurvePoint> {
@@ -210,8 +270,10 @@ fn solve_on(d: f64, a: [f64; 2], b: [f64; 2], near: &Shape, tau0: f64) -> Option
     })
 }
 
-/// The critical state on the normal through `x` (half-width `w`), from `near`, or
-/// from `near` first continued to the ends at `x` (possibly into another family).
+/// The critical state on the normal through `x` (half-width `w`), from `near`; where that
+/// fails, from `near` moved into each neighbouring family (`m +- 1`, `m +- 2`, either `p`;
+/// the offset of `v` from the window edge `v_min` kept, as in [`continued`]): the critical
+/// state crosses a grey line there (an end of null curvature, on the window edge).
 fn correct(
     d: f64,
     x: [f64; 2],
@@ -222,14 +284,39 @@ fn correct(
 ) -> Option<CurvePoint> {
     let a = [x[0] - w * n[0], x[1] - w * n[1]];
     let b = [x[0] + w * n[0], x[1] + w * n[1]];
-    solve_on(d, a, b, near, 0.5).or_else(|| {
-        let ends = Ends::from_as(d, x[0], x[1]).ok()?;
-        let moved = continued(near, ends, m_max)?;
-        if moved.family == near.family {
-            return None;
+    if let Some(q) = solve_on(d, a, b, near, 0.5) {
+        return Some(q);
+    }
+    let ends = Ends::from_as(d, x[0], x[1]).ok()?;
+    let Family::Inflectional { m, p } = near.family else {
+        return None;
+    };
+    let y = (near.v - v_min(near.ends, near.beta)).max(0.0);
+    let mut fams = Vec::new();
+    for m2 in [m.wrapping_sub(1), m + 1, m.wrapping_sub(2), m + 2] {
+        if m2 > m_max {
+            continue;
         }
-        solve_on(d, a, b, &moved, 0.5)
-    })
+        for p2 in [p, 1 - p.min(1)] {
+            let f = Family::Inflectional {
+                m: m2,
+                p: if m2 == 0 { 0 } else { p2 },
+            };
+            if !fams.contains(&f) {
+                fams.push(f);
+            }
+        }
+    }
+    fams.into_iter()
+        .filter_map(|f| {
+            let guess = Shape::at(f, ends, near.beta, v_min(ends, near.beta) + y).ok()?;
+            solve_on(d, a, b, &guess, 0.5)
+        })
+        .min_by(|p, q| {
+            let dp = (p.theta_a - x[0]).hypot(p.theta_s - x[1]);
+            let dq = (q.theta_a - x[0]).hypot(q.theta_s - x[1]);
+            dp.total_cmp(&dq)
+        })
 }
 
 /// Whether a state of the branch just inside `pt` (a step `eps` along `inner`) is stable:
@@ -301,6 +388,7 @@ fn trace_dir(
             along > 0.5 * h && dist < 2.0 * h
         });
         let Some(q) = next else {
+            dbg_reject("corrector", &cur, h);
             h *= 0.5;
             if h < h_min {
                 dbg_stop("h_min", &cur, h);
@@ -308,6 +396,13 @@ fn trace_dir(
             }
             continue;
         };
+        // next to theta_S = 0: the spot there
+        if q.theta_s.abs() < NEAR_AXIS && q.theta_s.abs() < cur.theta_s.abs() {
+            let stop = near_axis(d, kind, &cur, &q);
+            dbg_stop(&format!("axis {stop:?}"), &q, h);
+            pts.push(q);
+            return (pts, stop);
+        }
         // the line crossings that end a trace
         if let Some(stop) = crossing(d, kind, &cur, &q, opts) {
             dbg_stop(&format!("crossing {stop:?}"), &q, h);
@@ -315,7 +410,8 @@ fn trace_dir(
         }
         let nt = unit([q.theta_a - cur.theta_a, q.theta_s - cur.theta_s]);
         // too sharp a turn: refine
-        if nt[0] * t[0] + nt[1] * t[1] < 0.95 && h > h_min * 8.0 {
+        if !pts.is_empty() && nt[0] * t[0] + nt[1] * t[1] < 0.95 && h > h_min * 8.0 {
+            dbg_reject("turn", &cur, h);
             h *= 0.5;
             continue;
         }
@@ -324,6 +420,7 @@ fn trace_dir(
             if !stable_inside(d, &q, inner, opts) {
                 // a fold of another branch (next to a cusp the unstable fold meets the
                 // stable one): refine, and end where even a tiny step lands there
+                dbg_reject("inside", &cur, h);
                 h *= 0.5;
                 if h < h_min {
                     dbg_stop("unstable inside", &q, h);
@@ -340,6 +437,70 @@ fn trace_dir(
     }
 }
 
+/// Where the trace comes this close to `theta_S = 0` it ends there ([`near_axis`]).
+const NEAR_AXIS: f64 = 2e-3;
+
+/// The spot on `theta_S = 0` that the trace approaches through `a`, `b` (`|theta_S(b)| <
+/// NEAR_AXIS`). There the critical state tends to one with null curvature at both ends
+/// (where its family's `(beta, v)` parametrisation is singular, so the fold Newton cannot
+/// reach it), which is solved exactly ([`null_moment_state`]) and taken if it lies next to
+/// the extrapolated crossing:
+/// - type 1 (a red spot) touches the axis tangentially, `|theta_A - a| ~ theta_S^(2/3)`
+///   (observed: the distance to the exact state falls by `10^(2/3)` a decade of
+///   `theta_S`), so `theta_S^(2/3)` is extrapolated linearly to its zero;
+/// - type 2: the state on the reversed resultant (`beta = +-pi`), a yellow spot if it is
+///   stable (only for small `d`); else the crossing is transversal and solved on the axis.
+fn near_axis(d: f64, kind: CurveType, a: &CurvePoint, b: &CurvePoint) -> Stop {
+    let sign = 1f64.copysign(b.theta_a);
+    let exact = |upper: bool| {
+        [0u8, 1]
+            .into_iter()
+            .find_map(|p| null_moment_state(d, upper, sign, p))
+    };
+    let (ua, ub) = (
+        a.theta_s.abs().powf(2.0 / 3.0),
+        b.theta_s.abs().powf(2.0 / 3.0),
+    );
+    let extrap = if a.theta_s * b.theta_s > 0.0 && ua != ub {
+        b.theta_a - ub * (b.theta_a - a.theta_a) / (ub - ua)
+    } else {
+        b.theta_a
+    };
+    match kind {
+        CurveType::One => {
+            if let Some(q) = exact(false).filter(|q| (q.theta_a - extrap).abs() < 1e-2) {
+                return Stop::ThetaSZero(q);
+            }
+            Stop::ThetaSZero(CurvePoint {
+                theta_a: extrap,
+                theta_s: 0.0,
+                shape: b.shape,
+            })
+        }
+        CurveType::Two => {
+            if let Some(q) = exact(true).filter(|q| {
+                (q.theta_a - b.theta_a).abs() < 2e-2
+                    && judge(&q.shape, ScanOptions::default()).is_ok_and(|j| j.stable)
+            }) {
+                return Stop::ThetaSZero(q);
+            }
+            // transversal: solved on the axis
+            let w = 0.05;
+            solve_on(d, [b.theta_a - w, 0.0], [b.theta_a + w, 0.0], &b.shape, 0.5).map_or(
+                Stop::ThetaSZero(CurvePoint {
+                    theta_a: b.theta_a,
+                    theta_s: 0.0,
+                    shape: b.shape,
+                }),
+                |mut q| {
+                    q.theta_s = 0.0;
+                    Stop::ThetaSZero(q)
+                },
+            )
+        }
+    }
+}
+
 /// The line crossed between `a` and `b` that ends the trace, solved on the line.
 fn crossing(
     d: f64,
@@ -348,7 +509,6 @@ fn crossing(
     b: &CurvePoint,
     opts: &CurveOptions,
 ) -> Option<Stop> {
-    let _ = opts;
     let on_line = |axis: usize, value: f64| -> Option<CurvePoint> {
         // a path along the line, over the span of the step (and a margin)
         let other = 1 - axis;
@@ -385,7 +545,11 @@ fn crossing(
                 return on_line(1, 0.0).map(Stop::ThetaSZero).or(Some(Stop::Lost));
             }
             if a.theta_a * b.theta_a <= 0.0 && a.theta_a != 0.0 {
-                return on_line(0, 0.0).map(Stop::Cusp).or(Some(Stop::Lost));
+                // the cusp: solved on the line from the symmetric guess
+                return Some(match stop_at(d, kind, a, [0.0, 0.0], opts) {
+                    Stop::Cusp(q) => Stop::Cusp(q),
+                    _ => on_line(0, 0.0).map_or(Stop::Lost, Stop::Cusp),
+                });
             }
             None
         }
@@ -416,11 +580,15 @@ fn crossing(
 /// - otherwise the state is lost.
 fn stop_at(d: f64, kind: CurveType, cur: &CurvePoint, t: [f64; 2], opts: &CurveOptions) -> Stop {
     let _ = opts;
-    let w = 0.05;
+    // the window on the line: next to a cusp, theta_S differs from the cusp's by
+    // ~ |theta_A|^(2/3); a wider window may hold another root of the symmetric branch
     let symmetric = |ta: f64, ts: f64| -> Option<CurvePoint> {
         let ends = Ends::from_as(d, ta, ts).ok()?;
         let guess = Shape::at(cur.shape.family, ends, ta, cur.shape.v).ok()?;
-        solve_on(d, [ta, ts - w], [ta, ts + w], &guess, 0.5).filter(|q| (q.theta_s - ts).abs() < w)
+        [0.02, 0.05].into_iter().find_map(|w| {
+            solve_on(d, [ta, ts - w], [ta, ts + w], &guess, 0.5)
+                .filter(|q| (q.theta_s - ts).abs() < w)
+        })
     };
     match kind {
         CurveType::One if cur.theta_a.abs() < 0.05 => {
@@ -529,7 +697,22 @@ fn trace_arc(
         .ok_or(CurveError::Seed { kind, p })?;
     // inner side: towards the origin; first tangent: normal to the ray
     let inner = unit([-seed.theta_a, -seed.theta_s]);
-    let t = [-inner[1], inner[0]];
+    let mut t = [-inner[1], inner[0]];
+    // the tangent at the seed, from a tiny step (the curve need not be normal to the ray)
+    let eps = 1e-3;
+    if let Some(q) = correct(
+        d,
+        [seed.theta_a + eps * t[0], seed.theta_s + eps * t[1]],
+        [-t[1], t[0]],
+        20.0 * eps,
+        &seed.shape,
+        opts.m_max,
+    ) {
+        let dt = [q.theta_a - seed.theta_a, q.theta_s - seed.theta_s];
+        if dt[0] * t[0] + dt[1] * t[1] > 0.0 {
+            t = unit(dt);
+        }
+    }
     let (fw, s1) = trace_dir(d, kind, seed, t, inner, opts);
     let (bw, s0) = trace_dir(d, kind, seed, [-t[0], -t[1]], inner, opts);
     let mut points: Vec<CurvePoint> = Vec::with_capacity(fw.len() + bw.len() + 3);
@@ -759,6 +942,15 @@ fn dbg_stop(why: &str, q: &CurvePoint, h: f64) {
     if std::env::var_os("CURVES_DEBUG").is_some() {
         eprintln!(
             "stop {why}: ({}, {}) {:?} v={} h={h:e}",
+            q.theta_a, q.theta_s, q.shape.family, q.shape.v
+        );
+    }
+}
+
+fn dbg_reject(why: &str, q: &CurvePoint, h: f64) {
+    if std::env::var_os("CURVES_DEBUG2").is_some() {
+        eprintln!(
+            "reject {why}: ({}, {}) {:?} v={} h={h:e}",
             q.theta_a, q.theta_s, q.shape.family, q.shape.v
         );
     }

@@ -6,6 +6,7 @@ use snaprs_paths::{
     buckled_start, critical_point, follow, snap_curves, CurveOptions, CurvePoint, CurveType, End,
     FollowOptions, Path, SnapCurves,
 };
+use snaprs_stability::{judge, ScanOptions};
 use std::f64::consts::PI;
 
 /// Type 1 only, coarse: fast enough for debug builds.
@@ -202,14 +203,33 @@ fn red_spots_of_type_1_are_the_null_moment_states() {
         for s in reds {
             assert_eq!(s.point.theta_s, 0.0);
             assert!(
-                (s.point.theta_a.abs() - want).abs() < 2e-3,
+                (s.point.theta_a.abs() - want).abs() < 1e-9,
                 "d = {d}: {} vs {want}",
                 s.point.theta_a
             );
-            // the end moments tend to zero there (the traced state stops at theta_S ~ 1e-5)
+            // the state there: one interior inflection, null end moments, an equilibrium,
+            // stable (Sect. 4.3: the configurations c and g of Fig. bifurcation1)
+            assert_eq!(s.point.shape.inflections(), 1);
             let (m0, ml) = s.point.shape.end_moments().unwrap();
-            assert!(m0.abs() < 0.3 && ml.abs() < 0.3, "d = {d}: {m0} {ml}");
+            assert!(m0.abs() < 1e-6 && ml.abs() < 1e-6, "d = {d}: {m0} {ml}");
+            let r = s.point.shape.residual();
+            assert!(r[0].abs().max(r[1].abs()) < 1e-7);
+            let j = judge(&s.point.shape, ScanOptions::default()).unwrap();
+            assert!(j.stable, "{j:?}");
         }
+        // the traced curve runs into it: its last points before the axis
+        let pts = curve(&c, CurveType::One, 0);
+        let last = pts
+            .iter()
+            .filter(|q| q.theta_s > 0.0 && q.theta_a > 0.0)
+            .min_by(|a, b| a.theta_s.total_cmp(&b.theta_s))
+            .unwrap();
+        assert!(last.theta_s < 2e-3, "{}", last.theta_s);
+        assert!(
+            (last.theta_a - want).abs() < 0.1,
+            "{} vs {want}",
+            last.theta_a
+        );
     }
 }
 
@@ -233,7 +253,8 @@ fn the_type_1_curves_have_the_mirror_symmetries() {
     for w in p0.windows(3) {
         let q = &w[1];
         assert!(q.theta_s >= 0.0 && q.theta_a.abs() < PI);
-        if q.theta_s < 1e-3 || q.theta_a == 0.0 {
+        // (next to the cusp the fold is ill-conditioned: its own test above)
+        if q.theta_s < 1e-3 || q.theta_a.abs() < 1e-3 {
             continue;
         }
         let t = [w[2].theta_a - w[0].theta_a, w[2].theta_s - w[0].theta_s];
@@ -253,11 +274,10 @@ fn the_type_1_curves_have_the_mirror_symmetries() {
             );
         }
     }
-    // the red spots, traced separately on each side, agree to the accuracy of their
-    // extrapolation
+    // the red spots, reached separately on each side, are mirror images
     let mut reds: Vec<f64> = c.red.iter().map(|s| s.point.theta_a.abs()).collect();
     reds.sort_by(f64::total_cmp);
-    assert!(reds[3] - reds[0] < 1e-3, "{reds:?}");
+    assert!(reds[3] - reds[0] < 1e-12, "{reds:?}");
 }
 
 #[test]
