@@ -282,9 +282,32 @@ fn correct(
     near: &Shape,
     m_max: u32,
 ) -> Option<CurvePoint> {
+    correct_if(d, x, n, w, near, m_max, |_| true)
+}
+
+/// [`correct`], the candidates restricted to those `ok` accepts.
+fn correct_if(
+    d: f64,
+    x: [f64; 2],
+    n: [f64; 2],
+    w: f64,
+    near: &Shape,
+    m_max: u32,
+    ok: impl Fn(&CurvePoint) -> bool,
+) -> Option<CurvePoint> {
     let a = [x[0] - w * n[0], x[1] - w * n[1]];
     let b = [x[0] + w * n[0], x[1] + w * n[1]];
-    if let Some(q) = solve_on(d, a, b, near, 0.5) {
+    let first = solve_on(d, a, b, near, 0.5);
+    if std::env::var_os("CURVES_DEBUG3").is_some() {
+        eprintln!(
+            "correct at ({}, {}) w={w}: {:?} ok {:?}",
+            x[0],
+            x[1],
+            first.map(|q| (q.theta_a, q.theta_s)),
+            first.as_ref().map(&ok)
+        );
+    }
+    if let Some(q) = first.filter(&ok) {
         return Some(q);
     }
     let ends = Ends::from_as(d, x[0], x[1]).ok()?;
@@ -292,7 +315,9 @@ fn correct(
         return None;
     };
     let y = (near.v - v_min(near.ends, near.beta)).max(0.0);
-    let mut fams = Vec::new();
+    // its own family first: the start moved with the window edge (next to an end of
+    // null curvature the previous (beta, v) may lie outside the window at the new ends)
+    let mut fams = vec![near.family];
     for m2 in [m.wrapping_sub(1), m + 1, m.wrapping_sub(2), m + 2] {
         if m2 > m_max {
             continue;
@@ -307,16 +332,18 @@ fn correct(
             }
         }
     }
-    fams.into_iter()
-        .filter_map(|f| {
-            let guess = Shape::at(f, ends, near.beta, v_min(ends, near.beta) + y).ok()?;
-            solve_on(d, a, b, &guess, 0.5)
-        })
-        .min_by(|p, q| {
-            let dp = (p.theta_a - x[0]).hypot(p.theta_s - x[1]);
-            let dq = (q.theta_a - x[0]).hypot(q.theta_s - x[1]);
-            dp.total_cmp(&dq)
-        })
+    let from = |f: Family| {
+        let guess = Shape::at(f, ends, near.beta, v_min(ends, near.beta) + y).ok()?;
+        solve_on(d, a, b, &guess, 0.5).filter(&ok)
+    };
+    if let Some(q) = from(near.family) {
+        return Some(q);
+    }
+    fams.into_iter().skip(1).filter_map(from).min_by(|p, q| {
+        let dp = (p.theta_a - x[0]).hypot(p.theta_s - x[1]);
+        let dq = (q.theta_a - x[0]).hypot(q.theta_s - x[1]);
+        dp.total_cmp(&dq)
+    })
 }
 
 /// Whether a state of the branch just inside `pt` (a step `eps` along `inner`) is stable:
@@ -374,13 +401,14 @@ fn trace_dir(
     // total length guard: no curve in the plane of interest is longer than this
     let mut length = 0.0;
     let max_length = 40.0;
+    let mut creep = 0usize;
     loop {
         if length > max_length {
             return (pts, Stop::Lost);
         }
         let x = [cur.theta_a + h * t[0], cur.theta_s + h * t[1]];
         let n = [-t[1], t[0]];
-        let next = correct(d, x, n, h, &cur.shape, opts.m_max).filter(|q| {
+        let next = correct_if(d, x, n, h, &cur.shape, opts.m_max, |q| {
             // the step should advance along the tangent, not jump to another branch
             let dx = [q.theta_a - cur.theta_a, q.theta_s - cur.theta_s];
             let along = dx[0] * t[0] + dx[1] * t[1];
@@ -430,6 +458,14 @@ fn trace_dir(
             }
         }
         length += h;
+        // creeping: many steps far below the target (stuck where the fold meets a grey
+        // line or another fold: a corner)
+        creep = if h < 1e-3 * h_max { creep + 1 } else { 0 };
+        if creep > 20 {
+            dbg_stop("creeping", &q, h);
+            pts.push(q);
+            return (pts, Stop::Lost);
+        }
         t = nt;
         cur = q;
         pts.push(q);
