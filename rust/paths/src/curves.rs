@@ -591,7 +591,11 @@ fn crossing(
         }
         CurveType::Two => {
             if a.theta_s * b.theta_s <= 0.0 && a.theta_s != 0.0 {
-                return on_line(1, 0.0).map(Stop::ThetaSZero).or(Some(Stop::Lost));
+                return Some(
+                    on_line(1, 0.0)
+                        .map(Stop::ThetaSZero)
+                        .unwrap_or_else(|| near_axis(d, kind, a, b)),
+                );
             }
             for v in [PI, -PI] {
                 if (a.theta_a - v) * (b.theta_a - v) <= 0.0 && a.theta_a != v {
@@ -663,10 +667,12 @@ fn seed_on_ray(d: f64, start: &Shape, target: [f64; 2], opts: &CurveOptions) -> 
         ..FollowOptions::default()
     };
     let b = follow(&path, start, fo).ok()?;
-    let End::Snap { .. } = b.end else {
+    let End::Snap { tau: snap, .. } = b.end else {
         return None;
     };
-    let (tau, shape) = critical_of(&path, &b)?;
+    // the critical state of this snap (critical_of may converge elsewhere from an
+    // earlier step)
+    let (tau, shape) = critical_of(&path, &b).filter(|(tc, _)| (tc - snap).abs() < 1e-6)?;
     let e = path.at(tau);
     Some(CurvePoint {
         theta_a: e.theta_a(),
@@ -692,6 +698,10 @@ fn seed_fits(kind: CurveType, q: &CurvePoint) -> bool {
 struct Arc {
     kind: CurveType,
     p: u8,
+    /// the sign of theta_A of its seed ray
+    side: f64,
+    /// index of the seed in `points`
+    seed: usize,
     points: Vec<CurvePoint>,
     stops: [Stop; 2],
 }
@@ -706,30 +716,46 @@ fn ray_targets(kind: CurveType, p: u8, side: f64) -> Vec<[f64; 2]> {
             .iter()
             .map(|&(a, b)| [side * a, s * b])
             .collect(),
-        CurveType::Two => [
-            (6.0, -2.5),
-            (6.0, -1.2),
-            (6.0, -0.6),
-            (6.0, -0.25),
-            (5.0, -3.5),
-        ]
-        .iter()
-        .map(|&(a, b)| [side * a, s * b])
-        .collect(),
+        // below the axis, at the angles of TYPE2_RAYS (radius 7)
+        CurveType::Two => TYPE2_RAYS
+            .iter()
+            .map(|&phi| [side * 7.0 * phi.cos(), s * 7.0 * phi.sin()])
+            .collect(),
     }
 }
 
+/// Directions of the rays seeding type 2 (angle below the `theta_A` axis): the first
+/// [`TYPE2_LOW`] next to the axis (the arc through `theta_S = 0`), the others steeper
+/// (the arc through `|theta_A| = pi`). The type 2 curve may have a corner, where the fold
+/// it follows meets a grey line (the state snapping beyond it is another one, found by
+/// the steeper rays, e.g. `d = 0.5`).
+const TYPE2_RAYS: [f64; 8] = [-0.1, -0.04, -0.2, -0.6, -0.5, -0.7, -0.45, -0.3];
+const TYPE2_LOW: usize = 3;
+
+/// The arc through the seed of the first fitting ray among `rays` (indices into
+/// [`ray_targets`]).
 fn trace_arc(
     d: f64,
     kind: CurveType,
     p: u8,
     side: f64,
+    rays: std::ops::Range<usize>,
     start: &Shape,
     opts: &CurveOptions,
 ) -> Result<Arc, CurveError> {
-    let seed = ray_targets(kind, p, side)
-        .into_iter()
-        .find_map(|tg| seed_on_ray(d, start, tg, opts).filter(|q| seed_fits(kind, q)))
+    let targets = ray_targets(kind, p, side);
+    let seed = targets[rays.start.min(targets.len())..rays.end.min(targets.len())]
+        .iter()
+        .find_map(|&tg| {
+            let q = seed_on_ray(d, start, tg, opts);
+            if std::env::var_os("CURVES_DEBUG").is_some() {
+                eprintln!(
+                    "seed {kind:?} p={p} ray {tg:?}: {:?}",
+                    q.map(|q| (q.theta_a, q.theta_s, q.shape.family, q.shape.v))
+                );
+            }
+            q.filter(|q| seed_fits(kind, q))
+        })
         .ok_or(CurveError::Seed { kind, p })?;
     // inner side: towards the origin; first tangent: normal to the ray
     let inner = unit([-seed.theta_a, -seed.theta_s]);
@@ -758,12 +784,15 @@ fn trace_arc(
     };
     points.extend(point_of(&s0));
     points.extend(bw.into_iter().rev());
+    let seed_index = points.len();
     points.push(seed);
     points.extend(fw);
     points.extend(point_of(&s1));
     Ok(Arc {
         kind,
         p,
+        side,
+        seed: seed_index,
         points,
         stops: [s0, s1],
     })
@@ -854,7 +883,13 @@ pub fn snap_curves(d: f64, opts: CurveOptions) -> Result<SnapCurves, CurveError>
         }
         for p in [0u8, 1] {
             for side in [1.0, -1.0] {
-                jobs.push((kind, p, side));
+                match kind {
+                    CurveType::One => jobs.push((kind, p, side, 0..3)),
+                    CurveType::Two => {
+                        jobs.push((kind, p, side, 0..TYPE2_LOW));
+                        jobs.push((kind, p, side, TYPE2_LOW..TYPE2_RAYS.len()));
+                    }
+                }
             }
         }
     }
@@ -862,7 +897,17 @@ pub fn snap_curves(d: f64, opts: CurveOptions) -> Result<SnapCurves, CurveError>
     with_pool(threads, || {
         let arcs: Vec<Result<Arc, CurveError>> = jobs
             .par_iter()
-            .map(|&(kind, p, side)| trace_arc(d, kind, p, side, &starts[p as usize], &opts))
+            .map(|(kind, p, side, rays)| {
+                trace_arc(
+                    d,
+                    *kind,
+                    *p,
+                    *side,
+                    rays.clone(),
+                    &starts[*p as usize],
+                    &opts,
+                )
+            })
             .collect();
         // a type 2 curve without a seed (none of its rays snaps at a resolvable fold,
         // e.g. next to d = 0 or d = 1) is left out; a type 1 curve is required
@@ -890,6 +935,117 @@ pub fn null_moments(sh: &Shape) -> bool {
 
 /// End moments below this are null (the type 2 crossings of `theta_S = 0`).
 pub const NULL_MOMENT: f64 = 0.05;
+
+/// Distance from `(x, y)` to the polyline `pts`.
+fn to_polyline(pts: &[CurvePoint], x: f64, y: f64) -> f64 {
+    pts.windows(2)
+        .map(|w| {
+            let (ax, ay) = (w[0].theta_a, w[0].theta_s);
+            let (bx, by) = (w[1].theta_a - ax, w[1].theta_s - ay);
+            let l2 = bx * bx + by * by;
+            let f = if l2 > 0.0 {
+                (((x - ax) * bx + (y - ay) * by) / l2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            (ax + f * bx - x).hypot(ay + f * by - y)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Where segment `a0 -> a1` crosses segment `b0 -> b1`: the fraction along `a`.
+fn segments_cross(a0: [f64; 2], a1: [f64; 2], b0: [f64; 2], b1: [f64; 2]) -> Option<f64> {
+    let r = [a1[0] - a0[0], a1[1] - a0[1]];
+    let q = [b1[0] - b0[0], b1[1] - b0[1]];
+    let den = r[0] * q[1] - r[1] * q[0];
+    if den == 0.0 {
+        return None;
+    }
+    let w = [b0[0] - a0[0], b0[1] - a0[1]];
+    let t = (w[0] * q[1] - w[1] * q[0]) / den;
+    let u = (w[0] * r[1] - w[1] * r[0]) / den;
+    ((0.0..=1.0).contains(&t) && (0.0..=1.0).contains(&u)).then_some(t)
+}
+
+/// The type 2 curve from its arc through `theta_S = 0` (`a`) and its arc through
+/// `|theta_A| = pi` (`b`): one arc if `b`'s seed lies on `a` (the same fold); else two
+/// folds meeting at a corner, each cut where it crosses the other (beyond the corner a
+/// fold is no longer where the followed state snaps), keeping the part through its own
+/// seed (a snap found by following its ray), and joined there.
+fn join_at_corner(a: &Arc, b: &Arc) -> Vec<CurvePoint> {
+    let sb = &b.points[b.seed];
+    if to_polyline(&a.points, sb.theta_a, sb.theta_s) < 2e-3 {
+        return a.points.clone();
+    }
+    let xy = |q: &CurvePoint| [q.theta_a, q.theta_s];
+    // the crossing nearest to the seeds
+    let mut best: Option<(usize, usize, f64)> = None;
+    for ka in 0..a.points.len().saturating_sub(1) {
+        for kb in 0..b.points.len().saturating_sub(1) {
+            if let Some(t) = segments_cross(
+                xy(&a.points[ka]),
+                xy(&a.points[ka + 1]),
+                xy(&b.points[kb]),
+                xy(&b.points[kb + 1]),
+            ) {
+                let cost = ka.abs_diff(a.seed) + kb.abs_diff(b.seed);
+                if best.is_none_or(|(ba, bb, _)| cost < ba.abs_diff(a.seed) + bb.abs_diff(b.seed)) {
+                    best = Some((ka, kb, t));
+                }
+            }
+        }
+    }
+    // a's part through its seed up to the corner, then b's from the corner through its
+    // seed: oriented so that the corner joins them
+    let (mut pa, mut pb): (Vec<CurvePoint>, Vec<CurvePoint>) = match best {
+        Some((ka, kb, t)) => {
+            let (p0, p1) = (&a.points[ka], &a.points[ka + 1]);
+            let corner = CurvePoint {
+                theta_a: p0.theta_a + t * (p1.theta_a - p0.theta_a),
+                theta_s: p0.theta_s + t * (p1.theta_s - p0.theta_s),
+                shape: if t < 0.5 { p0.shape } else { p1.shape },
+            };
+            let mut pa: Vec<CurvePoint> = if ka >= a.seed {
+                a.points[..=ka].to_vec()
+            } else {
+                a.points[ka + 1..].iter().rev().copied().collect()
+            };
+            pa.push(corner);
+            let pb: Vec<CurvePoint> = if kb >= b.seed {
+                b.points[..=kb].iter().rev().copied().collect()
+            } else {
+                b.points[kb + 1..].to_vec()
+            };
+            (pa, pb)
+        }
+        None => (a.points.clone(), b.points.clone()),
+    };
+    // orient: a's end next to b's start
+    let dist =
+        |p: &CurvePoint, q: &CurvePoint| (p.theta_a - q.theta_a).hypot(p.theta_s - q.theta_s);
+    if best.is_none() {
+        let (a0, a1) = (pa[0], pa[pa.len() - 1]);
+        let (b0, b1) = (pb[0], pb[pb.len() - 1]);
+        let options = [
+            (dist(&a1, &b0), false, false),
+            (dist(&a1, &b1), false, true),
+            (dist(&a0, &b0), true, false),
+            (dist(&a0, &b1), true, true),
+        ];
+        let (_, ra, rb) = options
+            .into_iter()
+            .min_by(|x, y| x.0.total_cmp(&y.0))
+            .expect("four options");
+        if ra {
+            pa.reverse();
+        }
+        if rb {
+            pb.reverse();
+        }
+    }
+    pa.extend(pb);
+    pa
+}
 
 fn assemble(d: f64, arcs: Vec<Arc>, opts: &CurveOptions) -> Result<SnapCurves, CurveError> {
     let mut red = Vec::new();
@@ -951,8 +1107,19 @@ fn assemble(d: f64, arcs: Vec<Arc>, opts: &CurveOptions) -> Result<SnapCurves, C
         });
         raw.push((CurveType::One, p, pts));
     }
-    for a in arcs.iter().filter(|a| a.kind == CurveType::Two) {
-        raw.push((a.kind, a.p, a.points.clone()));
+    for p in [0u8, 1] {
+        for side in [1.0, -1.0] {
+            let two: Vec<&Arc> = arcs
+                .iter()
+                .filter(|a| a.kind == CurveType::Two && a.p == p && a.side == side)
+                .collect();
+            let pts = match two[..] {
+                [a] => a.points.clone(),
+                [a, b] => join_at_corner(a, b),
+                _ => continue,
+            };
+            raw.push((CurveType::Two, p, pts));
+        }
     }
     let curves = raw
         .into_iter()
