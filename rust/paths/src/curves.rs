@@ -226,9 +226,6 @@ pub fn null_moment_state(d: f64, upper: bool, sign: f64, p: u8) -> Option<CurveP
         (1e-2, split)
     };
     let (mut flo, fhi) = (r(lo)?, r(hi)?);
-    if std::env::var_os("CURVES_DEBUG").is_some() {
-        eprintln!("null moment d={d} upper={upper} p={p}: r({lo})={flo} r({hi})={fhi}");
-    }
     if flo * fhi > 0.0 {
         return None;
     }
@@ -247,9 +244,6 @@ pub fn null_moment_state(d: f64, upper: bool, sign: f64, p: u8) -> Option<CurveP
     }
     let sh = at(0.5 * (lo + hi))?;
     let res = sh.residual();
-    if std::env::var_os("CURVES_DEBUG").is_some() {
-        eprintln!("null moment d={d}: residual {res:?} at {lo} {hi}");
-    }
     (res[0].abs().max(res[1].abs()) < 1e-7).then_some(CurvePoint {
         theta_a: sh.ends.theta_a(),
         theta_s: 0.0,
@@ -298,15 +292,6 @@ fn correct_if(
     let a = [x[0] - w * n[0], x[1] - w * n[1]];
     let b = [x[0] + w * n[0], x[1] + w * n[1]];
     let first = solve_on(d, a, b, near, 0.5);
-    if std::env::var_os("CURVES_DEBUG3").is_some() {
-        eprintln!(
-            "correct at ({}, {}) w={w}: {:?} ok {:?}",
-            x[0],
-            x[1],
-            first.map(|q| (q.theta_a, q.theta_s)),
-            first.as_ref().map(&ok)
-        );
-    }
     if let Some(q) = first.filter(&ok) {
         return Some(q);
     }
@@ -416,10 +401,8 @@ fn trace_dir(
             along > 0.5 * h && dist < 2.0 * h
         });
         let Some(q) = next else {
-            dbg_reject("corrector", &cur, h);
             h *= 0.5;
             if h < h_min {
-                dbg_stop("h_min", &cur, h);
                 return (pts, stop_at(d, kind, &cur, t, opts));
             }
             continue;
@@ -427,19 +410,16 @@ fn trace_dir(
         // next to theta_S = 0: the spot there
         if q.theta_s.abs() < NEAR_AXIS && q.theta_s.abs() < cur.theta_s.abs() {
             let stop = near_axis(d, kind, &cur, &q);
-            dbg_stop(&format!("axis {stop:?}"), &q, h);
             pts.push(q);
             return (pts, stop);
         }
         // the line crossings that end a trace
         if let Some(stop) = crossing(d, kind, &cur, &q, opts) {
-            dbg_stop(&format!("crossing {stop:?}"), &q, h);
             return (pts, stop);
         }
         let nt = unit([q.theta_a - cur.theta_a, q.theta_s - cur.theta_s]);
         // too sharp a turn: refine
         if !pts.is_empty() && nt[0] * t[0] + nt[1] * t[1] < 0.95 && h > h_min * 8.0 {
-            dbg_reject("turn", &cur, h);
             h *= 0.5;
             continue;
         }
@@ -448,10 +428,8 @@ fn trace_dir(
             if !stable_inside(d, &q, inner, opts) {
                 // a fold of another branch (next to a cusp the unstable fold meets the
                 // stable one): refine, and end where even a tiny step lands there
-                dbg_reject("inside", &cur, h);
                 h *= 0.5;
                 if h < h_min {
-                    dbg_stop("unstable inside", &q, h);
                     return (pts, stop_at(d, kind, &cur, t, opts));
                 }
                 continue;
@@ -462,7 +440,6 @@ fn trace_dir(
         // line or another fold: a corner)
         creep = if h < 1e-3 * h_max { creep + 1 } else { 0 };
         if creep > 20 {
-            dbg_stop("creeping", &q, h);
             pts.push(q);
             return (pts, Stop::Lost);
         }
@@ -748,12 +725,6 @@ fn trace_arc(
         .iter()
         .find_map(|&tg| {
             let q = seed_on_ray(d, start, tg, opts);
-            if std::env::var_os("CURVES_DEBUG").is_some() {
-                eprintln!(
-                    "seed {kind:?} p={p} ray {tg:?}: {:?}",
-                    q.map(|q| (q.theta_a, q.theta_s, q.shape.family, q.shape.v))
-                );
-            }
             q.filter(|q| seed_fits(kind, q))
         })
         .ok_or(CurveError::Seed { kind, p })?;
@@ -876,27 +847,26 @@ pub fn snap_curves(d: f64, opts: CurveOptions) -> Result<SnapCurves, CurveError>
         buckled_start(d, 0).ok_or(CurveError::Start(0))?,
         buckled_start(d, 1).ok_or(CurveError::Start(1))?,
     ];
-    let mut jobs = Vec::new();
+    // phase 1: type 1 (each p and side of theta_A) and the type 2 arcs through
+    // theta_S = 0; phase 2: the type 2 arcs through |theta_A| = pi where the first arc did
+    // not get there (a corner)
+    type Job = (CurveType, u8, f64, std::ops::Range<usize>);
+    let mut jobs: Vec<Job> = Vec::new();
     for kind in [CurveType::One, CurveType::Two] {
         if kind == CurveType::Two && !opts.type2 {
             continue;
         }
         for p in [0u8, 1] {
             for side in [1.0, -1.0] {
-                match kind {
-                    CurveType::One => jobs.push((kind, p, side, 0..3)),
-                    CurveType::Two => {
-                        jobs.push((kind, p, side, 0..TYPE2_LOW));
-                        jobs.push((kind, p, side, TYPE2_LOW..TYPE2_RAYS.len()));
-                    }
-                }
+                jobs.push(match kind {
+                    CurveType::One => (kind, p, side, 0..3),
+                    CurveType::Two => (kind, p, side, 0..TYPE2_LOW),
+                });
             }
         }
     }
-    let threads = resolve_threads(Some(opts.threads));
-    with_pool(threads, || {
-        let arcs: Vec<Result<Arc, CurveError>> = jobs
-            .par_iter()
+    let run = |jobs: &[Job]| -> Vec<Result<Arc, CurveError>> {
+        jobs.par_iter()
             .map(|(kind, p, side, rays)| {
                 trace_arc(
                     d,
@@ -908,9 +878,25 @@ pub fn snap_curves(d: f64, opts: CurveOptions) -> Result<SnapCurves, CurveError>
                     &opts,
                 )
             })
+            .collect()
+    };
+    let threads = resolve_threads(Some(opts.threads));
+    with_pool(threads, || {
+        let mut arcs = run(&jobs);
+        let second: Vec<Job> = jobs
+            .iter()
+            .zip(&arcs)
+            .filter(|((kind, ..), arc)| {
+                *kind == CurveType::Two
+                    && !arc
+                        .as_ref()
+                        .is_ok_and(|a| a.stops.iter().any(|s| matches!(s, Stop::ThetaAPi(_))))
+            })
+            .map(|((kind, p, side, _), _)| (*kind, *p, *side, TYPE2_LOW..TYPE2_RAYS.len()))
             .collect();
-        // a type 2 curve without a seed (none of its rays snaps at a resolvable fold,
-        // e.g. next to d = 0 or d = 1) is left out; a type 1 curve is required
+        arcs.extend(run(&second));
+        // a type 2 arc without a seed (none of its rays snaps at a resolvable fold, e.g.
+        // next to d = 1) is left out; a type 1 curve is required
         let arcs = arcs
             .into_iter()
             .filter(|a| {
@@ -1139,22 +1125,4 @@ fn assemble(d: f64, arcs: Vec<Arc>, opts: &CurveOptions) -> Result<SnapCurves, C
         red,
         yellow,
     })
-}
-
-fn dbg_stop(why: &str, q: &CurvePoint, h: f64) {
-    if std::env::var_os("CURVES_DEBUG").is_some() {
-        eprintln!(
-            "stop {why}: ({}, {}) {:?} v={} h={h:e}",
-            q.theta_a, q.theta_s, q.shape.family, q.shape.v
-        );
-    }
-}
-
-fn dbg_reject(why: &str, q: &CurvePoint, h: f64) {
-    if std::env::var_os("CURVES_DEBUG2").is_some() {
-        eprintln!(
-            "reject {why}: ({}, {}) {:?} v={} h={h:e}",
-            q.theta_a, q.theta_s, q.shape.family, q.shape.v
-        );
-    }
 }

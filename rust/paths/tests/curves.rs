@@ -285,6 +285,109 @@ fn the_result_does_not_depend_on_the_thread_count() {
     assert_eq!(type1(0.6, 1), type1(0.6, 2));
 }
 
+/// Both types, coarse.
+fn both(d: f64) -> SnapCurves {
+    snap_curves(
+        d,
+        CurveOptions {
+            spacing: 0.1,
+            threads: 2,
+            ..CurveOptions::default()
+        },
+    )
+    .unwrap()
+}
+
+#[test]
+fn the_type_2_curve_at_d_0_2_runs_from_its_red_to_its_yellow_spot() {
+    let d = 0.2;
+    let c = both(d);
+    for p in [0u8, 1] {
+        let arcs: Vec<_> = c
+            .curves
+            .iter()
+            .filter(|k| k.kind == CurveType::Two && k.p == p)
+            .collect();
+        assert_eq!(arcs.len(), 2, "p = {p}");
+        for arc in arcs {
+            let pts = &arc.points;
+            // in the continued plane: pi <= |theta_A| <= its theta_S = 0 crossing; p = 0
+            // below the axis, p = 1 above (the mirror theta_S -> -theta_S swaps p, m = 2)
+            for q in pts {
+                assert!(q.theta_a.abs() >= PI - 1e-9 && q.theta_a.abs() < 2.0 * PI);
+                assert!(if p == 0 {
+                    q.theta_s <= 0.0
+                } else {
+                    q.theta_s >= 0.0
+                });
+            }
+            // every interior point critical
+            for w in pts.windows(3) {
+                let q = &w[1];
+                if q.theta_s.abs() < 1e-3 {
+                    continue;
+                }
+                let t = [w[2].theta_a - w[0].theta_a, w[2].theta_s - w[0].theta_s];
+                let nt = t[0].hypot(t[1]);
+                let (ta, ts) = resolve(d, q.theta_a, q.theta_s, [-t[1] / nt, t[0] / nt], q)
+                    .unwrap_or_else(|| panic!("({}, {}) not re-solved", q.theta_a, q.theta_s));
+                assert!((ta - q.theta_a).hypot(ts - q.theta_s) < 1e-8);
+            }
+        }
+    }
+    // red spots on |theta_A| = pi: the symmetric state (mirror b with the shift), equal end
+    // moments
+    let reds: Vec<_> = c.red.iter().filter(|s| s.kind == CurveType::Two).collect();
+    assert_eq!(reds.len(), 4);
+    for s in &reds {
+        assert_eq!(s.point.theta_a.abs(), PI);
+        let (m0, ml) = s.point.shape.end_moments().unwrap();
+        assert!((m0 - ml).abs() < 1e-6 * m0.abs().max(1.0), "{m0} {ml}");
+        assert!((s.point.theta_s.abs() - reds[0].point.theta_s.abs()).abs() < 1e-9);
+    }
+    // yellow spots on theta_S = 0: the null-moment state on the reversed resultant
+    let want = null_moment_theta_a(d, true);
+    let ys: Vec<_> = c
+        .yellow
+        .iter()
+        .filter(|s| s.kind == CurveType::Two)
+        .collect();
+    assert_eq!(ys.len(), 4);
+    for s in ys {
+        assert!(
+            (s.point.theta_a.abs() - want).abs() < 1e-9,
+            "{} vs {want}",
+            s.point.theta_a
+        );
+        let (m0, ml) = s.point.shape.end_moments().unwrap();
+        assert!(m0.abs() < 1e-6 && ml.abs() < 1e-6);
+        assert!(
+            judge(&s.point.shape, ScanOptions::default())
+                .unwrap()
+                .stable
+        );
+    }
+    // the seed rays snap on it: follow the ray through a middle point
+    let arc = c
+        .curves
+        .iter()
+        .find(|k| k.kind == CurveType::Two && k.p == 0 && k.points[0].theta_a > 0.0)
+        .unwrap();
+    let q = arc.points[arc.points.len() / 2];
+    let path = Path::from_as(&[(d, 0.0, 0.0), (d, 1.05 * q.theta_a, 1.05 * q.theta_s)]).unwrap();
+    let b = follow(
+        &path,
+        &buckled_start(d, 0).unwrap(),
+        FollowOptions::default(),
+    )
+    .unwrap();
+    let End::Snap { tau, .. } = b.end else {
+        panic!("{:?}", b.end);
+    };
+    let e = path.at(tau);
+    assert!((e.theta_a() - q.theta_a).hypot(e.theta_s() - q.theta_s) < 1e-6);
+}
+
 /// Both types with 500 points each.
 fn full(d: f64) -> SnapCurves {
     snap_curves(
@@ -348,17 +451,33 @@ fn limits_d_to_one() {
 #[test]
 #[ignore]
 fn yellow_spots_on_type_2_only_for_small_d() {
-    // the type 2 crossing of theta_S = 0 is the null-moment state for d <= 0.369 only
-    for (d, yellow) in [(0.2, true), (0.3, true), (0.45, false), (0.6, false)] {
+    // the type 2 crossing of theta_S = 0 is the stable null-moment state (a yellow spot)
+    // for small d, and a crossing with non-null moments for larger d (the paper: the
+    // change at d = 0.369; here the null-moment state stops being stable at d = 0.3474)
+    for (d, yellow) in [
+        (0.1, true),
+        (0.2, true),
+        (0.3, true),
+        (0.4, false),
+        (0.45, false),
+    ] {
         let c = full(d);
-        let y2 = c.yellow.iter().filter(|s| s.kind == CurveType::Two).count();
-        eprintln!("d = {d}: {y2} type 2 yellow spots");
-        assert_eq!(y2 > 0, yellow, "d = {d}");
+        let y2: Vec<_> = c
+            .yellow
+            .iter()
+            .filter(|s| s.kind == CurveType::Two)
+            .collect();
+        eprintln!("d = {d}: {} type 2 yellow spots", y2.len());
+        assert_eq!(!y2.is_empty(), yellow, "d = {d}");
         if yellow {
             let want = null_moment_theta_a(d, true);
-            for s in c.yellow.iter().filter(|s| s.kind == CurveType::Two) {
-                assert!((s.point.theta_a.abs() - want).abs() < 1e-2);
+            for s in y2 {
+                assert!((s.point.theta_a.abs() - want).abs() < 1e-9);
             }
+        } else {
+            // it still crosses the axis
+            let two = curve(&c, CurveType::Two, 0);
+            assert!(two.iter().any(|q| q.theta_s == 0.0), "d = {d}");
         }
     }
 }
