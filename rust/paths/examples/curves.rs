@@ -1,5 +1,6 @@
 //! Both snap curves (type 1 and 2, both p) at one `d`, timed:
-//! `cargo run --release -p snaprs-paths --example curves -- D POINTS THREADS`.
+//! `cargo run --release -p snaprs-paths --example curves -- D POINTS THREADS [CHECK]`
+//! (`CHECK = 0`: no stability check at the traced points).
 use snaprs_paths::{snap_curves, CurveOptions};
 use std::time::Instant;
 
@@ -11,9 +12,11 @@ fn main() {
     let d = a.first().copied().unwrap_or(0.5);
     let points = a.get(1).copied().unwrap_or(500.0) as usize;
     let threads = a.get(2).copied().unwrap_or(2.0) as usize;
+    let check_stable = a.get(3).is_none_or(|&c| c != 0.0);
     let opts = CurveOptions {
         points,
         threads,
+        check_stable,
         ..CurveOptions::default()
     };
     let t = Instant::now();

@@ -7,29 +7,47 @@
 //!
 //! # Algorithm
 //! 1. **Seeds**: rays from the origin are followed ([`follow`]) from the buckled start of
-//!    each `p` to their snap, and the critical state is solved there ([`critical_of`]).
-//! 2. **Trace**: secant predictor in the plane (step `h`, from [`CurveOptions::spacing`],
-//!    halved on failure, regrown on success), corrector [`critical_point`] on a short
-//!    straight path through the predicted point along the normal (a natural arclength
-//!    condition: the correction is orthogonal to the tangent). Where the fold Newton in the
-//!    critical state's family fails (an inflection point crossed an end: a grey line) the
-//!    previous critical state is first moved into the neighbouring families (`m +- 1`,
-//!    `m +- 2`, either `p`; the offset from the window edge kept). At every traced point the state just inside the curve
-//!    (a small step along the normal, towards the side the seed came from) is checked stable
-//!    with [`judge`]: the traced state is the marginally stable one.
-//! 3. **Ends** (the spots of Sect. 4.3): the trace stops where it crosses `theta_S = 0`
-//!    (type 1: a red spot, the pitchfork with null end moments), `theta_A = 0` (type 1: its
-//!    cusp, the symmetric bifurcation, a yellow spot, solved on the line `theta_A = 0`
-//!    where the fold Newton falls back to the `beta`-held solve), `|theta_A| = pi` (type 2:
-//!    a red spot; the configuration there is symmetric under the mirror `b` combined with
-//!    the shift `theta_A -> theta_A - 2 pi`, eqns `mirrorconds`, `shifting`), or where the
-//!    critical state stops being resolvable. Each crossing is solved exactly on the line
-//!    itself (a [`Path`] along it). A type 2 curve crossing `theta_S = 0` is recorded and
-//!    continued through; if there the trace cannot go on (the tangent turns back: a cusp)
-//!    the crossing is a yellow spot (the paper: only for `d <= 0.369`).
+//!    each `p` to their snap, and the critical state of that snap is solved
+//!    ([`critical_of`], kept only at the snap's `tau`; states next to the separatrix, where
+//!    `det J / |J|^2` vanishes because `J` blows up, are no seeds). Type 1: one seed for
+//!    each `p` and sign of `theta_A`. Type 2: a seed next to the axis (the arc through
+//!    `theta_S = 0`) and, where that arc stops at a corner before `|theta_A| = pi`, a
+//!    second from steeper rays (the arc through `|theta_A| = pi`), the two joined at their crossing.
+//! 2. **Trace** (pseudo-arclength in the plane): secant predictor (step `h` from
+//!    [`CurveOptions::spacing`], halved on failure or on a turn of more than ~18 degrees,
+//!    regrown by 1.5 on success), corrector [`critical_point`] on a short straight path
+//!    through the predicted point along the normal (the arclength condition: the correction
+//!    is orthogonal to the tangent); a candidate must advance along the tangent. Where the
+//!    Newton fails from the previous critical state, it restarts from that state moved with
+//!    the window edge `v_min` (next to an end of null curvature the previous `(beta, v)`
+//!    lies outside the window at the new ends), first in its own family, then in the
+//!    neighbouring ones (`m +- 1`, `m +- 2`, either `p`: a grey line crossed). At every
+//!    point one of the two equilibria next to it on the inner side (the seed's side) must
+//!    be stable ([`judge`]): the traced state is the marginally stable one. A trace that
+//!    creeps (20 steps below `1e-3` of the target) has met a corner and stops.
+//! 3. **Ends** (the spots of Sect. 4.3):
+//!    - type 1 at `theta_A = 0`: the cusp (the symmetric bifurcation, a yellow spot),
+//!      solved on the line `theta_A = 0` from the symmetric guess `beta = 0` (the
+//!      `beta`-held fallback of [`critical_point`]);
+//!    - type 1 at `theta_S = 0`: the red spot, where the critical state tends to the state
+//!      with null curvature at both ends ([`null_moment_state`], solved exactly: a full
+//!      period of the inflectional elastica, chord `2E/K - 1 = d`); the fold Newton cannot
+//!      reach it (the `(beta, v)` parametrisation is singular there), so the trace stops
+//!      at `|theta_S| < 2e-3` and the exact state is taken where it lies next to the
+//!      extrapolated crossing (`theta_S^(2/3)` linear in `theta_A`);
+//!    - type 2 at `|theta_A| = pi`: the red spot (symmetric under the mirror `b` with the
+//!      shift `theta_A -> theta_A - 2 pi`, eqns `mirrorconds`, `shifting`), solved on the
+//!      line from the symmetric guess `beta = theta_A`;
+//!    - type 2 at `theta_S = 0`: a yellow spot where the crossing is the stable
+//!      null-moment state on the reversed resultant (`1 - 2E/K = d`, small `d`), else the
+//!      crossing solved on the axis (no spot).
 //! 4. **Resampling**: each curve is re-placed at [`CurveOptions::points`] points equally
-//!    spaced in arclength, each corrected independently (in parallel) from the nearest
-//!    traced state.
+//!    spaced in arclength (the cusp kept), each corrected independently (in parallel)
+//!    from the nearest traced state.
+//!
+//! Independent arcs are traced in parallel on a pool of [`CurveOptions::threads`]; each
+//! job's result depends on its inputs only, so the curves do not depend on the thread
+//! count.
 //!
 //! # Curve types (the rule)
 //! Classified by geometry, in the plane where `theta_A` is continued from the origin (not
@@ -887,10 +905,11 @@ pub fn snap_curves(d: f64, opts: CurveOptions) -> Result<SnapCurves, CurveError>
             .iter()
             .zip(&arcs)
             .filter(|((kind, ..), arc)| {
+                // (where no ray next to the axis gave a seed, none is sought further)
                 *kind == CurveType::Two
-                    && !arc
+                    && arc
                         .as_ref()
-                        .is_ok_and(|a| a.stops.iter().any(|s| matches!(s, Stop::ThetaAPi(_))))
+                        .is_ok_and(|a| !a.stops.iter().any(|s| matches!(s, Stop::ThetaAPi(_))))
             })
             .map(|((kind, p, side, _), _)| (*kind, *p, *side, TYPE2_LOW..TYPE2_RAYS.len()))
             .collect();

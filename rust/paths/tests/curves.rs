@@ -428,24 +428,29 @@ fn limits_d_to_zero() {
 #[test]
 #[ignore]
 fn limits_d_to_one() {
-    for d in [0.95, 0.98] {
+    // type 1 shrinks to the origin; its red spots (the null-moment states) close in on it
+    let mut last = f64::INFINITY;
+    for d in [0.9, 0.95, 0.98] {
         let c = full(d);
         let one = curve(&c, CurveType::One, 0);
         let rmax = one
             .iter()
             .map(|q| q.theta_a.hypot(q.theta_s))
             .fold(0.0, f64::max);
-        eprintln!("d = {d}: type 1 within radius {rmax}");
-        assert!(rmax < 0.5);
-        // type 2 next to |theta_S| = 2 pi - |theta_A|
-        let two = curve(&c, CurveType::Two, 0);
-        let dev = two
+        eprintln!(
+            "d = {d}: type 1 within radius {rmax}; {} type 2 curves",
+            c.curves.iter().filter(|k| k.kind == CurveType::Two).count()
+        );
+        assert!(rmax < last && rmax < 0.7, "d = {d}: {rmax}");
+        last = rmax;
+        let want = null_moment_theta_a(d, false);
+        assert!(c
+            .red
             .iter()
-            .map(|q| (q.theta_s.abs() - (2.0 * PI - q.theta_a.abs())).abs())
-            .fold(0.0, f64::max);
-        eprintln!("  type 2 max deviation from |theta_S| = 2 pi - |theta_A|: {dev}");
-        assert!(dev < 0.5);
+            .filter(|s| s.kind == CurveType::One)
+            .all(|s| (s.point.theta_a.abs() - want).abs() < 1e-8));
     }
+    // (type 2 is not traced there: no seed ray gives a resolvable fold next to d = 1)
 }
 
 #[test]
