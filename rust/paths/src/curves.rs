@@ -405,6 +405,7 @@ fn trace_dir(
     let mut length = 0.0;
     let max_length = 40.0;
     let mut creep = 0usize;
+    let mut scale = seed.theta_s.abs();
     loop {
         if length > max_length {
             return (pts, Stop::Lost);
@@ -426,7 +427,9 @@ fn trace_dir(
             continue;
         };
         // next to theta_S = 0: the spot there
-        if q.theta_s.abs() < NEAR_AXIS && q.theta_s.abs() < cur.theta_s.abs() {
+        // (relative to the curve's extent in theta_S: flat curves at small d)
+        scale = scale.max(q.theta_s.abs());
+        if q.theta_s.abs() < NEAR_AXIS * scale.min(1.0) && q.theta_s.abs() < cur.theta_s.abs() {
             let stop = near_axis(d, kind, &cur, &q);
             pts.push(q);
             return (pts, stop);
@@ -459,7 +462,7 @@ fn trace_dir(
         creep = if h < 1e-3 * h_max { creep + 1 } else { 0 };
         if creep > 20 {
             pts.push(q);
-            return (pts, Stop::Lost);
+            return (pts, stop_at(d, kind, &q, nt, opts));
         }
         t = nt;
         cur = q;
@@ -468,7 +471,8 @@ fn trace_dir(
     }
 }
 
-/// Where the trace comes this close to `theta_S = 0` it ends there ([`near_axis`]).
+/// Where the trace comes this close to `theta_S = 0` (relative to the largest `|theta_S|`
+/// on it, if below 1) it ends there ([`near_axis`]).
 const NEAR_AXIS: f64 = 2e-3;
 
 /// The spot on `theta_S = 0` that the trace approaches through `a`, `b` (`|theta_S(b)| <
@@ -619,11 +623,17 @@ fn stop_at(d: f64, kind: CurveType, cur: &CurvePoint, t: [f64; 2], opts: &CurveO
     // ~ |theta_A|^(2/3); a wider window may hold another root of the symmetric branch
     let symmetric = |ta: f64, ts: f64| -> Option<CurvePoint> {
         let ends = Ends::from_as(d, ta, ts).ok()?;
-        let guess = Shape::at(cur.shape.family, ends, ta, cur.shape.v).ok()?;
-        [0.02, 0.05].into_iter().find_map(|w| {
-            solve_on(d, [ta, ts - w], [ta, ts + w], &guess, 0.5)
-                .filter(|q| (q.theta_s - ts).abs() < w)
-        })
+        // v as it is, or kept at its offset from the window edge
+        let y = (cur.shape.v - v_min(cur.shape.ends, cur.shape.beta)).max(0.0);
+        [cur.shape.v, v_min(ends, ta) + y]
+            .into_iter()
+            .filter_map(|v| Shape::at(cur.shape.family, ends, ta, v).ok())
+            .find_map(|guess| {
+                [0.02, 0.05].into_iter().find_map(|w| {
+                    solve_on(d, [ta, ts - w], [ta, ts + w], &guess, 0.5)
+                        .filter(|q| (q.theta_s - ts).abs() < w)
+                })
+            })
     };
     match kind {
         CurveType::One if cur.theta_a.abs() < 0.05 => {
