@@ -364,13 +364,41 @@ fn stable_inside(d: f64, pt: &CurvePoint, inner: [f64; 2], opts: &CurveOptions) 
     let (r0, r1) = (j[0][0].hypot(j[0][1]), j[1][0].hypot(j[1][1]));
     let row = if r0 >= r1 { j[0] } else { j[1] };
     let nv = unit([-row[1], row[0]]);
-    [1.0, -1.0].into_iter().any(|sg| {
-        let delta = sg * 3e-3;
-        let (b, v) = (pt.shape.beta + delta * nv[0], pt.shape.v + delta * nv[1]);
-        newton(pt.shape.family, ends, b, v)
-            .ok()
-            .filter(|sh| (sh.beta - pt.shape.beta).hypot(sh.v - pt.shape.v) < 0.05)
-            .is_some_and(|sh| judge(&sh, opts.scan).is_ok_and(|j| j.stable))
+    // next to a grey line the state inside may lie in a neighbouring family, or the
+    // start outside the window: v also kept at its offset from the window edge
+    let mut fams = vec![pt.shape.family];
+    if let Family::Inflectional { m, p } = pt.shape.family {
+        for m2 in [m.wrapping_sub(1), m + 1] {
+            if m2 <= opts.m_max {
+                for p2 in [p, 1 - p.min(1)] {
+                    let f = Family::Inflectional {
+                        m: m2,
+                        p: if m2 == 0 { 0 } else { p2 },
+                    };
+                    if !fams.contains(&f) {
+                        fams.push(f);
+                    }
+                }
+            }
+        }
+    }
+    let y = (pt.shape.v - v_min(pt.shape.ends, pt.shape.beta)).max(0.0);
+    fams.into_iter().any(|fam| {
+        [1.0, -1.0].into_iter().any(|sg| {
+            let delta = sg * 3e-3;
+            let b = pt.shape.beta + delta * nv[0];
+            [
+                pt.shape.v + delta * nv[1],
+                v_min(ends, b) + y + delta * nv[1],
+            ]
+            .into_iter()
+            .any(|v| {
+                newton(fam, ends, b, v)
+                    .ok()
+                    .filter(|sh| (sh.beta - pt.shape.beta).hypot(sh.v - pt.shape.v) < 0.05)
+                    .is_some_and(|sh| judge(&sh, opts.scan).is_ok_and(|j| j.stable))
+            })
+        })
     })
 }
 
