@@ -12,15 +12,22 @@
 //! - [`landing`](mod@landing): where the strip lands after a snap (energy descent of a
 //!   discrete strip from the critical shape, polished analytically), the energy released
 //!   (Sect. 4.6) and the snap type (Sect. 4.1);
-//! - [`run`](mod@run): a whole path through its snaps, followed on from each landing.
+//! - [`run`](mod@run): a whole path through its snaps, followed on from each landing;
+//! - [`curves`]: the snap curves at fixed `d` (Sect. 4.1) traced by continuing the fold in
+//!   the second parameter, and their red and yellow spots (Sect. 4.3).
 
 pub mod critical;
+pub mod curves;
 pub mod follow;
 pub mod landing;
 pub mod path;
 pub mod run;
 
 pub use critical::{critical_of, critical_point};
+pub use curves::{
+    buckled_start, snap_curves, CurveError, CurveOptions, CurvePoint, CurveType, SnapCurve,
+    SnapCurves, Spot,
+};
 pub use follow::{
     follow, follow_from, Branch, End, Event, EventKind, FollowError, FollowOptions, Step,
 };
