@@ -105,3 +105,17 @@ def test_follow_prints_the_snap_and_writes_the_response(
                  "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["end"] == "completed" and "snap" not in [e["kind"] for e in doc["events"]]
+
+
+def test_curves_prints_the_spots_and_draws(tmp_path: Path,
+                                          capsys: pytest.CaptureFixture[str]) -> None:
+    png = tmp_path / "curves.png"
+    assert main(["curves", "--d", "0.6", "-o", str(png)]) == 0
+    out = capsys.readouterr().out
+    assert "type 1, p = 0" in out and "red" in out and "yellow" in out
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert main(["curves", "--d", "0.4", "--no-type2", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert {c["type"] for c in doc["curves"]} == {1}
+    yellow = [s for s in doc["spots"] if s["colour"] == "yellow"]
+    assert abs(yellow[0]["theta_S"]) == pytest.approx(1.6214, abs=1e-4)

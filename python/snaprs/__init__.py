@@ -14,6 +14,8 @@ Submodules:
   :func:`snaprs.grey_lines`, where their inflection number changes.
 - :func:`snaprs.follow` -- a stable state followed along a loading :class:`snaprs.Path`, and
   its events: where it snaps, bifurcates, changes ``m`` or ``p``.
+- :func:`snaprs.snap_curves` -- the snap curves (type 1 and 2) at a fixed ``d``, with the
+  red and yellow spots.
 - :func:`snaprs.domain_map` -- the domain maps per ``p``: the state reached from the buckled
   shape at each point of the ``theta_A - theta_S`` plane.
 - :mod:`snaprs.errors` -- the exceptions snaprs raises.
@@ -25,6 +27,7 @@ from __future__ import annotations
 
 from snaprs import special
 from snaprs._core import __version__
+from snaprs.curves import SnapCurve, SnapCurves, Spot, snap_curves
 from snaprs.domains import DomainMap, domain_map
 from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS, equilibria_batch
 from snaprs.errors import ConvergenceError, DomainError, ResolutionError, SnaprsError
@@ -47,7 +50,10 @@ __all__ = [
     "GreyLine",
     "Path",
     "ResolutionError",
+    "SnapCurve",
+    "SnapCurves",
     "SnaprsError",
+    "Spot",
     "Stability",
     "StableMap",
     "__version__",
@@ -57,6 +63,7 @@ __all__ = [
     "equilibria_batch",
     "follow",
     "grey_lines",
+    "snap_curves",
     "special",
     "stability_batch",
     "stable_equilibria",

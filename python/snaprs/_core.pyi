@@ -30,6 +30,7 @@ __all__ = [
     "jacobi_epsilon_into",
     "map_tiles",
     "map_tiling",
+    "snap_curves",
     "stability_batch",
     "stable_equilibria",
     "stable_equilibria_batch",
@@ -206,4 +207,12 @@ def domain_map(
     extent: tuple[float, float, float, float] | None = None,
     m_max: int = 2,
     threads: int | None = None,
+) -> dict[str, Any]: ...
+def snap_curves(
+    d: float,
+    spacing: float = 0.05,
+    points: int = 0,
+    m_max: int = 2,
+    threads: int | None = None,
+    type2: bool = True,
 ) -> dict[str, Any]: ...

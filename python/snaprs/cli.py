@@ -141,7 +141,69 @@ def _parser() -> argparse.ArgumentParser:
     fp.add_argument("-o", "--output", metavar="PNG", help="draw the response and the shapes")
     fp.add_argument("--json", action="store_true", help="print one JSON document")
     fp.set_defaults(handler=_cmd_follow)
+
+    cp = sub.add_parser(
+        "curves",
+        help="the snap curves (type 1 and 2) at a distance d, with red and yellow spots",
+        description=(
+            "Trace the snap curves at end distance d in the theta_A - theta_S plane (paper "
+            "Sect. 4.1: type 1, orange; type 2, brown) by continuing the fold from a few "
+            "seed rays, with the red (pitchfork) and yellow (unstable-symmetric) spots of "
+            "Sect. 4.3. theta_A is continued from the origin; --wrap shifts it into "
+            "[-pi, pi]."
+        ),
+    )
+    cp.add_argument("--d", type=float, required=True, help="end distance, 0 < d < 1")
+    cp.add_argument("--spacing", type=float, default=0.05,
+                    help="target step of the trace, radians (default: %(default)s)")
+    cp.add_argument("--points", type=int, default=0,
+                    help="points per curve, evenly spaced (default: as traced)")
+    cp.add_argument("--no-type2", action="store_true", help="trace type 1 only")
+    cp.add_argument("--wrap", action="store_true", help="draw theta_A shifted into [-pi, pi]")
+    cp.add_argument("--threads", type=int, default=None, help="Rust threads (default: all)")
+    cp.add_argument("-o", "--output", metavar="PNG", help="draw the curves")
+    cp.add_argument("--json", action="store_true", help="print one JSON document")
+    cp.set_defaults(handler=_cmd_curves)
     return p
+
+
+def _cmd_curves(args: argparse.Namespace) -> int:
+    from snaprs.curves import snap_curves
+
+    t = time.perf_counter()
+    c = snap_curves(args.d, spacing=args.spacing, points=args.points, threads=args.threads,
+                    type2=not args.no_type2)
+    seconds = time.perf_counter() - t
+    figure = None
+    if args.output:
+        ax = c.plot(wrap=args.wrap)
+        ax.get_figure(root=True).savefig(args.output, dpi=130)  # type: ignore[union-attr]
+        figure = args.output
+    spots = [{"colour": name, "type": s.type, "p": s.p, "theta_A": s.theta_A,
+              "theta_S": s.theta_S, "state": _state(s.state)}
+             for name in ("red", "yellow") for s in getattr(c, name)]
+    if args.json:
+        doc = {"command": "curves", "d": c.d, "seconds": seconds, "figure": figure,
+               "curves": [{"type": x.type, "p": x.p, "theta_A": x.theta_A.tolist(),
+                           "theta_S": x.theta_S.tolist(), "M_0": x.M_0.tolist(),
+                           "M_l": x.M_l.tolist(), "energy": x.energy.tolist(),
+                           "m": x.m.tolist()} for x in c.curves],
+               "spots": spots}
+        print(json.dumps(_jsonable(doc), allow_nan=False))
+        return 0
+    print(f"snap curves at d = {c.d:g}: {len(c.curves)} curves in {seconds:.2f} s")
+    for x in c.curves:
+        print(f"  type {x.type}, p = {x.p}: {len(x.theta_A)} points, theta_A in "
+              f"[{x.theta_A.min():.6f}, {x.theta_A.max():.6f}], theta_S in "
+              f"[{x.theta_S.min():.6f}, {x.theta_S.max():.6f}]")
+    for r in spots:
+        st = r["state"]
+        print(f"  {r['colour']:<6} spot, type {r['type']}, p = {r['p']}: theta_A = "
+              f"{r['theta_A']:.9f}, theta_S = {r['theta_S']:.9f}  (m = {st['m']}, M_0 = "
+              f"{st['M_0']:.3g}, M_l = {st['M_l']:.3g})")
+    if figure:
+        print(f"figure written to {figure}", file=sys.stderr)
+    return 0
 
 
 def _range(parse: Callable[[str], float]) -> Callable[[str], tuple[float, float]]:

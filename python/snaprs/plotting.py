@@ -16,12 +16,13 @@ if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
     from snaprs._core import Equilibrium
+    from snaprs.curves import SnapCurves
     from snaprs.domains import DomainMap
     from snaprs.maps import StableMap
     from snaprs.paths import Branch, Event
 
-__all__ = ["plot_branch", "plot_domain_map", "plot_shapes", "plot_special", "plot_stable_map",
-           "plot_stages", "save_branch", "save_stable_map"]
+__all__ = ["plot_branch", "plot_domain_map", "plot_shapes", "plot_snap_curves", "plot_special",
+           "plot_stable_map", "plot_stages", "save_branch", "save_stable_map"]
 
 
 def _figure(nrows: int, ncols: int, size: tuple[float, float]) -> Figure:
@@ -432,15 +433,7 @@ def plot_domain_map(dm: DomainMap, ax: Axes | None = None, *, curves: Any = None
         if ext[2] <= s <= ext[3]:
             ax.axhline(s, color="0.35", lw=0.9, ls="-.")
     if curves is not None:
-        for c in curves.curves:
-            if c.p != dm.p:
-                continue
-            ax.plot(c.theta_A, c.theta_S, color=SNAP_COLOURS.get(c.type, "k"), lw=2.2)
-        for spot, colour in (("red", "#d62728"), ("yellow", "#f1c40f")):
-            pts = getattr(curves, spot, None)
-            if pts is not None and len(pts):
-                pts = np.asarray(pts)
-                ax.plot(pts[:, 0], pts[:, 1], "o", color=colour, mec="k", ms=5, zorder=6)
+        _draw_curves(ax, curves, p=dm.p)
     ax.set_xlim(lo, hi)
     ax.set_ylim(ext[2], ext[3])
     ax.set_aspect("equal")
@@ -449,4 +442,57 @@ def plot_domain_map(dm: DomainMap, ax: Axes | None = None, *, curves: Any = None
     ax.set_xlabel("$\\theta_A$")
     ax.set_ylabel("$\\theta_S$")
     ax.set_title(title if title is not None else f"domains, d = {dm.d:g} l, p = {dm.p}")
+    return ax
+
+
+SPOT_COLOURS = {"red": "#d62728", "yellow": "#f1c40f"}
+
+
+def _draw_curves(ax: Axes, curves: SnapCurves, *, p: int | None = None,
+                 wrap: bool = False) -> None:
+    """The snap curves (of ``p``, or all: ``p = 1`` dashed) and their spots on ``ax``."""
+    from snaprs.curves import shifted
+
+    def a_of(x: Any) -> Any:
+        return shifted(x) if wrap else x
+
+    for c in curves.curves:
+        if p is not None and c.p != p:
+            continue
+        a = np.asarray(a_of(c.theta_A), dtype=float)
+        if wrap and len(a) > 1:
+            # break the line where the wrap jumps
+            a = np.where(np.abs(np.diff(a, prepend=a[0])) > math.pi, np.nan, a)
+        ax.plot(a, c.theta_S, color=SNAP_COLOURS.get(c.type, "k"), lw=2.2,
+                ls="-" if p is not None or c.p == 0 else "--")
+    for name in ("red", "yellow"):
+        pts = [s for s in getattr(curves, name) if p is None or s.p == p]
+        if pts:
+            ax.plot([a_of(s.theta_A) for s in pts], [s.theta_S for s in pts], "o",
+                    color=SPOT_COLOURS[name], mec="k", ms=5, zorder=6, ls="none")
+
+
+def plot_snap_curves(curves: SnapCurves, ax: Axes | None = None, *, wrap: bool = False,
+                     title: str | None = None) -> Axes:
+    """Draws :class:`snaprs.SnapCurves` in the ``theta_A - theta_S`` plane: type 1 orange,
+    type 2 brown (``p = 0`` solid, ``p = 1`` dashed), red and yellow spots; ``wrap``
+    shifts ``theta_A`` into ``[-pi, pi]``. Returns the axes."""
+    if ax is None:
+        fig = _figure(1, 1, (7.0, 5.0))
+        ax = fig.subplots()
+    _draw_curves(ax, curves, wrap=wrap)
+    for x in (-math.pi, math.pi):
+        ax.axvline(x, color="0.6", lw=0.8, ls=":")
+    ax.axhline(0.0, color="0.6", lw=0.8)
+    ax.axvline(0.0, color="0.6", lw=0.8)
+    lo, hi = ax.get_xlim()
+    _pi_ticks(ax, lo, hi, "x")
+    lo, hi = ax.get_ylim()
+    _pi_ticks(ax, lo, hi, "y")
+    ax.set_xlabel("$\\theta_A$")
+    ax.set_ylabel("$\\theta_S$")
+    ax.set_aspect("equal")
+    ax.grid(alpha=0.3)
+    ax.set_title(title if title is not None else
+                 f"snap curves, d = {curves.d:g} l (orange type 1, brown type 2)")
     return ax

@@ -5,6 +5,7 @@ use snaprs_elliptic::EllipticError;
 
 pyo3::import_exception!(snaprs.errors, DomainError);
 pyo3::import_exception!(snaprs.errors, ResolutionError);
+pyo3::import_exception!(snaprs.errors, ConvergenceError);
 
 /// `DomainError` (a `ValueError`) naming the function, the argument and the allowed range.
 pub fn domain_error(func: &str, e: EllipticError, index: Option<usize>) -> PyErr {

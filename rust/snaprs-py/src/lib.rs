@@ -8,6 +8,7 @@ use snaprs_elliptic as el;
 use snaprs_elliptic::batch::{self, BatchError};
 use snaprs_elliptic::EllipticError;
 
+mod curves;
 mod domain;
 mod equilibria;
 mod errors;
@@ -204,5 +205,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(maps::hinge_curves, m)?)?;
     m.add_function(wrap_pyfunction!(paths::follow, m)?)?;
     m.add_function(wrap_pyfunction!(domain::domain_map, m)?)?;
+    m.add_function(wrap_pyfunction!(curves::snap_curves, m)?)?;
     Ok(())
 }

@@ -1,0 +1,135 @@
+"""Snap curves at a fixed end distance (paper Sect. 4.1, 4.3): the end rotations where a
+stable state of the buckled start ``p`` loses stability, type 1 (orange: snap-through to
+the other buckled shape) and type 2 (brown: the strip turns over), with the red spots
+(pitchforks, no snap) and yellow spots (unstable-symmetric bifurcation at the snap).
+
+How (``rust/paths/src/curves.rs``): seeds from a few rays followed from the origin to
+their snaps, then the fold continued in the ``theta_A - theta_S`` plane (a secant
+predictor, the critical condition solved along the normal as corrector), stopping at
+``theta_S = 0`` and ``theta_A = 0, +-pi`` where the spots are solved exactly. ``theta_A``
+is continued from the origin (not wrapped): type 1 lies in ``|theta_A| < pi``, type 2 in
+``pi <= |theta_A| < 2 pi`` (shifted into ``[-pi, pi]`` by eqn shiftingrule it lies next to
+``theta_A = +-pi``, as in the paper's figures).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from snaprs import _core
+from snaprs._core import Equilibrium
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+__all__ = ["SnapCurve", "SnapCurves", "Spot", "snap_curves"]
+
+
+def shifted(theta_A: Any) -> Any:
+    """``theta_A - 2 pi floor(1/2 + theta_A / (2 pi))``, in ``[-pi, pi]`` (eqn shiftingrule)."""
+    a = np.asarray(theta_A, dtype=float)
+    return a - 2.0 * math.pi * np.floor(0.5 + a / (2.0 * math.pi))
+
+
+@dataclass(frozen=True, eq=False)
+class SnapCurve:
+    """One snap curve: ``type`` 1 or 2, the ``p`` of the buckled start whose state snaps on
+    it, and per point the end rotations ``theta_A``, ``theta_S`` (radians; ``theta_A``
+    continued from the origin) and the critical state's ``energy``, ``M_0``, ``M_l``
+    (``B/l``), ``m`` and the ``states`` themselves."""
+
+    type: int
+    p: int
+    theta_A: np.ndarray
+    theta_S: np.ndarray
+    energy: np.ndarray
+    M_0: np.ndarray
+    M_l: np.ndarray
+    m: np.ndarray
+    states: list[Equilibrium]
+
+
+@dataclass(frozen=True)
+class Spot:
+    """A red (pitchfork) or yellow (unstable-symmetric bifurcation) spot on a snap curve of
+    ``type`` and ``p``, at ``(theta_A, theta_S)``, with the critical ``state`` there."""
+
+    type: int
+    p: int
+    theta_A: float
+    theta_S: float
+    state: Equilibrium
+
+
+@dataclass(frozen=True, eq=False)
+class SnapCurves:
+    """Both snap curves of each ``p`` at end distance ``d`` and their spots."""
+
+    d: float
+    curves: tuple[SnapCurve, ...]
+    red: tuple[Spot, ...]
+    yellow: tuple[Spot, ...]
+
+    def of(self, type: int | None = None, p: int | None = None) -> list[SnapCurve]:
+        """The curves of a type and/or a ``p``."""
+        return [c for c in self.curves
+                if (type is None or c.type == type) and (p is None or c.p == p)]
+
+    def plot(self, ax: Axes | None = None, *, wrap: bool = False,
+             title: str | None = None) -> Axes:
+        """Draws the curves in the ``theta_A - theta_S`` plane (orange type 1, brown type
+        2; solid ``p = 0``, dashed ``p = 1``) with the red and yellow spots; ``wrap``
+        shifts ``theta_A`` into ``[-pi, pi]`` (eqn shiftingrule). Returns the axes."""
+        from snaprs.plotting import plot_snap_curves
+
+        return plot_snap_curves(self, ax=ax, wrap=wrap, title=title)
+
+
+def snap_curves(
+    d: float,
+    *,
+    spacing: float = 0.05,
+    points: int = 0,
+    m_max: int = 2,
+    threads: int | None = None,
+    type2: bool = True,
+) -> SnapCurves:
+    """The snap curves at end distance ``d`` (paper Sect. 4.1, Figs. fig_incremdxp06,
+    fig_collectiond1, fig_collectiond2) and their red and yellow spots (Sect. 4.3).
+
+    Args:
+        d: end distance, ``0 < d < 1`` (units of ``l``).
+        spacing: target step of the trace in the plane (radians).
+        points: points per curve, equally spaced in arclength and each solved again
+            (0: the traced points).
+        m_max: largest inflection number considered.
+        threads: Rust threads (default: all cores); the result does not depend on it.
+        type2: also trace the type 2 curves.
+
+    Returns:
+        :class:`SnapCurves`.
+
+    Raises:
+        DomainError: ``d`` or an option out of range. ConvergenceError: no seed ray gave a
+            resolvable critical state for a curve (type 2 for ``d >~ 0.8``, where the
+            snapping states are tight loops beyond the critical solve: pass
+            ``type2=False``).
+    """
+    r = _core.snap_curves(float(d), float(spacing), int(points), int(m_max), threads,
+                          bool(type2))
+    curves = tuple(
+        SnapCurve(type=int(c["type"]), p=int(c["p"]), theta_A=np.asarray(c["theta_A"]),
+                  theta_S=np.asarray(c["theta_S"]), energy=np.asarray(c["energy"]),
+                  M_0=np.asarray(c["M_0"]), M_l=np.asarray(c["M_l"]), m=np.asarray(c["m"]),
+                  states=list(c["states"]))
+        for c in r["curves"])
+
+    def spots(key: str) -> tuple[Spot, ...]:
+        return tuple(Spot(type=int(s["type"]), p=int(s["p"]), theta_A=float(s["theta_A"]),
+                          theta_S=float(s["theta_S"]), state=s["state"]) for s in r[key])
+
+    return SnapCurves(d=float(r["d"]), curves=curves, red=spots("red"), yellow=spots("yellow"))

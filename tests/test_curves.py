@@ -1,0 +1,115 @@
+"""Snap curves at fixed d and their red and yellow spots (paper Sects. 4.1 and 4.3)."""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+import pytest
+import snaprs
+from conftest import SLOW_EXAMPLES
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+
+@functools.lru_cache(maxsize=16)
+def curves(d: float) -> snaprs.SnapCurves:
+    return snaprs.snap_curves(d)
+
+
+def _distance_to(curve: snaprs.SnapCurve, a: float, s: float) -> float:
+    """Distance from (a, s) to the polyline of the curve."""
+    pa, ps = curve.theta_A, curve.theta_S
+    best = math.inf
+    for k in range(len(pa) - 1):
+        x0, y0, x1, y1 = pa[k], ps[k], pa[k + 1], ps[k + 1]
+        dx, dy = x1 - x0, y1 - y0
+        t = 0.0 if dx == dy == 0 else min(max(((a - x0) * dx + (s - y0) * dy)
+                                              / (dx * dx + dy * dy), 0.0), 1.0)
+        best = min(best, math.hypot(a - x0 - t * dx, s - y0 - t * dy))
+    return best
+
+
+@settings(max_examples=max(3, SLOW_EXAMPLES // 3))
+@given(d=st.sampled_from([0.15, 0.25, 0.35, 0.45, 0.55, 0.65, 0.75]),
+       k=st.integers(min_value=0, max_value=10_000))
+def test_the_curves_obey_the_mirror_symmetries(d: float, k: int) -> None:
+    # eqn mirrorconds, each p traced on its own: theta_A -> -theta_A keeps p for an even m
+    # of the critical state and flips it for an odd m; (theta_A, theta_S) -> (-theta_A,
+    # -theta_S) flips p; the curves of a type map onto each other
+    c = curves(d)
+    for curve in c.of(type=1):
+        i = k % len(curve.theta_A)
+        a, s, m = curve.theta_A[i], curve.theta_S[i], int(curve.m[i])
+        p_b = curve.p if m % 2 == 0 else 1 - curve.p
+        for (ma, ms, p) in ((-a, s, p_b), (-a, -s, 1 - curve.p)):
+            (target,) = c.of(type=1, p=p)
+            assert _distance_to(target, ma, ms) < 5e-3, (d, a, s, m)
+
+
+@pytest.mark.parametrize("d", [0.2, 0.4, 0.6])
+def test_red_spots_of_type_1_lie_on_theta_s_0_with_null_end_moments(d: float) -> None:
+    # Fig. bifurcation1: the pitchfork at the red spot, the m = 1 state with null
+    # curvature at both ends; the yellow spot is the cusp on theta_A = 0
+    c = curves(d)
+    red1 = [s for s in c.red if s.type == 1]
+    assert len(red1) == 4
+    for s in red1:
+        assert s.theta_S == 0.0 and abs(s.state.M_0) < 1e-6 and abs(s.state.M_l) < 1e-6
+        assert s.state.m == 1 and s.state.stability().stable
+    yellow1 = [s for s in c.yellow if s.type == 1]
+    assert len(yellow1) == 2 and all(s.theta_A == 0.0 for s in yellow1)
+    # the paper's response at d = 0.4 (Fig. fig_mom3D): the symmetric snap at 1.621
+    if d == 0.4:
+        assert abs(yellow1[0].theta_S) == pytest.approx(1.621, abs=5e-4)
+        assert abs(red1[0].theta_A) == pytest.approx(1.6637943, abs=1e-6)
+
+
+def test_red_spots_of_type_2_lie_on_theta_a_pi() -> None:
+    c = curves(0.4)
+    red2 = [s for s in c.red if s.type == 2]
+    assert len(red2) == 4
+    for s in red2:
+        assert abs(abs(s.theta_A) - math.pi) < 1e-9
+        # the symmetric loop of Fig. bifurcation2: M_0 = M_l
+        assert s.state.M_0 == pytest.approx(s.state.M_l, rel=1e-4)
+        assert abs(s.theta_S) == pytest.approx(2.5450125, abs=1e-5)
+
+
+def test_yellow_spots_on_type_2_only_at_small_d() -> None:
+    # Sect. 4.3: yellow spots on the type 2 curve (theta_S = 0) only for d <= 0.369 (the
+    # paper's value; snaprs finds the null-moment state there stable up to d = 0.3474)
+    assert [s for s in curves(0.2).yellow if s.type == 2]
+    assert not [s for s in curves(0.45).yellow if s.type == 2]
+
+
+def test_the_paper_limits() -> None:
+    # d -> 0: type 1 tends to theta_S = 0, |theta_A| <~ 0.726 pi; d -> 1: it shrinks to
+    # the origin
+    small = snaprs.snap_curves(0.02, type2=False)
+    red = max(abs(s.theta_A) for s in small.red if s.type == 1)
+    assert 0.70 * math.pi < red < 0.7276 * math.pi
+    assert max(np.max(np.abs(c.theta_S)) for c in small.of(type=1)) < 0.2
+    large = snaprs.snap_curves(0.98, type2=False)
+    radius = max(np.max(np.hypot(c.theta_A, c.theta_S)) for c in large.of(type=1))
+    assert radius < 0.3
+
+
+def test_threads_and_bad_input() -> None:
+    a = snaprs.snap_curves(0.3, threads=1, type2=False)
+    b = snaprs.snap_curves(0.3, threads=2, type2=False)
+    for x, y in zip(a.curves, b.curves, strict=True):
+        assert np.array_equal(x.theta_A, y.theta_A) and np.array_equal(x.theta_S, y.theta_S)
+    for kw, arg in (({"d": 0.0}, "d"), ({"d": math.nan}, "d"), ({"d": 0.5, "spacing": 0.0},
+                                                                 "spacing")):
+        with pytest.raises(snaprs.DomainError, match=f"argument {arg}"):
+            snaprs.snap_curves(**kw)  # type: ignore[arg-type]
+
+
+def test_resampled_curves_have_the_points_asked_for(tmp_path) -> None:
+    c = snaprs.snap_curves(0.5, points=200)
+    assert all(len(x.theta_A) == 200 for x in c.curves)
+    ax = c.plot(wrap=True)
+    ax.figure.savefig(tmp_path / "c.png")
+    assert (tmp_path / "c.png").read_bytes()[:4] == b"\x89PNG"
