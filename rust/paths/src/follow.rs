@@ -232,7 +232,7 @@ pub fn follow_from(
             if let Some((tc, crit)) = crate::critical::critical_point(path, &cur.shape, cur.tau) {
                 if tc > cur.tau && tc <= tn {
                     let hi = (tc + 10.0 * opts.tol).min(tn);
-                    let (lo, upper) = bisect(path, cur, hi, opts)?;
+                    let (lo, upper) = bisect(path, near_root(path, &cur, tc, opts)?, hi, opts)?;
                     if upper <= tc + 10.0 * opts.tol && tc - lo.tau <= 10.0 * opts.tol {
                         loss = Some((lo, upper, Some((tc, crit))));
                     }
@@ -244,9 +244,18 @@ pub fn follow_from(
                 Some(sh) => {
                     let step = step_at(tn, sh, opts)?;
                     if cur.stable && !step.stable {
-                        // stability lost in (cur.tau, tn)
-                        let (lo, upper) = bisect(path, cur, tn, opts)?;
-                        let c = crate::critical::critical_point(path, &lo.shape, lo.tau);
+                        // stability lost in (cur.tau, tn): the critical condition solved
+                        // from the stable side, and the bisection started next to its root
+                        // where it lies in the step
+                        let c = crate::critical::critical_point(path, &cur.shape, cur.tau)
+                            .filter(|(tc, _)| *tc > cur.tau && *tc <= tn);
+                        let from = match c {
+                            Some((tc, _)) => near_root(path, &cur, tc, opts)?,
+                            None => cur,
+                        };
+                        let (lo, upper) = bisect(path, from, tn, opts)?;
+                        let c =
+                            c.or_else(|| crate::critical::critical_point(path, &lo.shape, lo.tau));
                         loss = Some((lo, upper, c));
                     } else {
                         if cur.stable && step.stable && step.shape.family != cur.shape.family {
@@ -288,7 +297,17 @@ pub fn follow_from(
         // a pitchfork, or the branch's end where another stable branch takes over: stable
         // states next to the critical one just beyond it; otherwise the strip snaps
         let (tc, crit) = critical.unwrap_or((lo.tau, lo.shape));
-        let (beyond, branches) = stable_beyond(path, &crit, tc.max(lo.tau), opts)?;
+        // a regular fold (and the critical state marginally stable: not a singular point
+        // of the parameters, as next to the separatrix) has no branch through it
+        // (enumerating beyond it is the costliest part of a snap: skipped there)
+        let fold = critical.is_some()
+            && regular_fold(path, &crit, tc)
+            && judge(&crit, opts.scan).is_ok_and(|j| j.critical);
+        let (beyond, branches) = if fold {
+            (tc, Vec::new())
+        } else {
+            stable_beyond(path, &crit, tc.max(lo.tau), opts)?
+        };
         if branches.is_empty() {
             return Ok(finish(
                 steps,
@@ -418,6 +437,64 @@ fn branch_point(
     };
     Ok(Some((ev, after)))
 }
+
+/// The state at `tc - NEAR_ROOT` continued from `cur` (at `cur.tau < tc`) if it is
+/// stable: where the bisection towards a root `tc` of the critical condition starts (it
+/// still brackets the loss itself, to `tol`); `cur` otherwise.
+fn near_root(path: &Path, cur: &Step, tc: f64, opts: FollowOptions) -> Result<Step, FollowError> {
+    let t = tc - NEAR_ROOT;
+    if t <= cur.tau {
+        return Ok(*cur);
+    }
+    match continued(&cur.shape, path.at(t), opts.m_max)
+        .filter(|sh| smooth(None, cur, sh, t, opts.m_max))
+    {
+        Some(sh) => {
+            let step = step_at(t, sh, opts)?;
+            Ok(if step.stable { step } else { *cur })
+        }
+        None => Ok(*cur),
+    }
+}
+
+/// How far before the critical point's root the bisection starts.
+const NEAR_ROOT: f64 = 1e-6;
+
+/// Whether the critical point `crit` (at `tc`) is a regular fold of the path: the
+/// Jacobian `J` of the end conditions in `(beta, v)` is singular there but the path's
+/// direction `dr/dtau` is not in its range (the extended matrix `[J | dr/dtau]` has full
+/// rank), so no other branch passes through it. At a bifurcation (the symmetric one at
+/// `theta_A = 0`, the red spots) `dr/dtau` lies in the range of `J`.
+fn regular_fold(path: &Path, crit: &Shape, tc: f64) -> bool {
+    let h = 1e-7;
+    let r = |t: f64| {
+        Shape::at(crit.family, path.at(t.clamp(0.0, 1.0)), crit.beta, crit.v)
+            .ok()
+            .map(|s| s.residual())
+    };
+    let (Some(rp), Some(rm)) = (r(tc + h), r(tc - h)) else {
+        return false;
+    };
+    let rt = [(rp[0] - rm[0]) / (2.0 * h), (rp[1] - rm[1]) / (2.0 * h)];
+    let j = crit.jacobian_v();
+    // the larger column of J spans its range
+    let (c0, c1) = ([j[0][0], j[1][0]], [j[0][1], j[1][1]]);
+    let col = if c0[0].hypot(c0[1]) >= c1[0].hypot(c1[1]) {
+        c0
+    } else {
+        c1
+    };
+    let (nc, nt) = (col[0].hypot(col[1]), rt[0].hypot(rt[1]));
+    if !(nc > 0.0 && nt > 0.0 && nc.is_finite() && nt.is_finite()) {
+        return false;
+    }
+    // the sine of the angle between dr/dtau and the range of J
+    ((col[0] * rt[1] - col[1] * rt[0]) / (nc * nt)).abs() > REGULAR_FOLD
+}
+
+/// Sine of the angle between `dr/dtau` and the range of `J` above which a critical point
+/// is a regular fold.
+const REGULAR_FOLD: f64 = 1e-3;
 
 /// The first step after a bifurcation.
 const AFTER_KINK: f64 = 1e-4;
