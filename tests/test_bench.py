@@ -30,7 +30,9 @@ def test_bench_maps_smoke() -> None:
 
 
 def test_bench_paths_smoke() -> None:
-    r = bench.bench_paths(repeat=1)
-    assert len(r["rows"]) == 9
-    for row in r["rows"]:
-        assert row["ms"] > 0 and row["steps"] > 2 and row["tau_error"] < 1e-4
+    r = bench.bench_paths(repeat=1, curve_points=50, quick=True)
+    (row,) = r["rows"]
+    assert row["ms"] > 0 and row["steps"] > 2 and row["tau_error"] < 1e-8
+    assert row["energy_release"] > 1.0
+    (c,) = r["curves"]
+    assert c["seconds"] > 0 and c["curves"] >= 2 and c["points"] == 50 * c["curves"]

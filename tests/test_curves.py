@@ -91,6 +91,7 @@ def test_the_paper_limits() -> None:
     red = max(abs(s.theta_A) for s in small.red if s.type == 1)
     assert 0.70 * math.pi < red < 0.7276 * math.pi
     assert max(np.max(np.abs(c.theta_S)) for c in small.of(type=1)) < 0.2
+    assert small.missing == ()
     large = snaprs.snap_curves(0.98, type2=False)
     radius = max(np.max(np.hypot(c.theta_A, c.theta_S)) for c in large.of(type=1))
     assert radius < 0.3
@@ -109,7 +110,7 @@ def test_threads_and_bad_input() -> None:
 
 def test_resampled_curves_have_the_points_asked_for(tmp_path) -> None:
     c = snaprs.snap_curves(0.5, points=200)
-    assert all(len(x.theta_A) == 200 for x in c.curves)
+    assert all(len(x.theta_A) == 200 for x in c.curves) and c.missing == ()
     ax = c.plot(wrap=True)
     ax.figure.savefig(tmp_path / "c.png")
     assert (tmp_path / "c.png").read_bytes()[:4] == b"\x89PNG"

@@ -188,10 +188,12 @@ def _cmd_curves(args: argparse.Namespace) -> int:
                            "theta_S": x.theta_S.tolist(), "M_0": x.M_0.tolist(),
                            "M_l": x.M_l.tolist(), "energy": x.energy.tolist(),
                            "m": x.m.tolist()} for x in c.curves],
-               "spots": spots}
+               "spots": spots, "missing": [list(x) for x in c.missing]}
         print(json.dumps(_jsonable(doc), allow_nan=False))
         return 0
     print(f"snap curves at d = {c.d:g}: {len(c.curves)} curves in {seconds:.2f} s")
+    for t, p in c.missing:
+        print(f"  type {t}, p = {p}: not traced (no seed ray gave a resolvable critical state)")
     for x in c.curves:
         print(f"  type {x.type}, p = {x.p}: {len(x.theta_A)} points, theta_A in "
               f"[{x.theta_A.min():.6f}, {x.theta_A.max():.6f}], theta_S in "

@@ -73,6 +73,9 @@ class SnapCurves:
     curves: tuple[SnapCurve, ...]
     red: tuple[Spot, ...]
     yellow: tuple[Spot, ...]
+    #: ``(type, p)`` of the curves asked for that could not be traced (type 2 at
+    #: ``d >~ 0.8``, where no seed ray gives a critical state the solver resolves)
+    missing: tuple[tuple[int, int], ...] = ()
 
     def of(self, type: int | None = None, p: int | None = None) -> list[SnapCurve]:
         """The curves of a type and/or a ``p``."""
@@ -111,13 +114,13 @@ def snap_curves(
         type2: also trace the type 2 curves.
 
     Returns:
-        :class:`SnapCurves`.
+        :class:`SnapCurves`; its ``missing`` lists the curves that could not be traced
+        (type 2 for ``d >~ 0.8``, where the snapping states are tight loops, ``v`` of 16 to
+        185, beyond the critical solve).
 
     Raises:
-        DomainError: ``d`` or an option out of range. ConvergenceError: no seed ray gave a
-            resolvable critical state for a curve (type 2 for ``d >~ 0.8``, where the
-            snapping states are tight loops beyond the critical solve: pass
-            ``type2=False``).
+        DomainError: ``d`` or an option out of range. ConvergenceError: a seed ray could
+            not be followed.
     """
     r = _core.snap_curves(float(d), float(spacing), int(points), int(m_max), threads,
                           bool(type2))
@@ -132,4 +135,8 @@ def snap_curves(
         return tuple(Spot(type=int(s["type"]), p=int(s["p"]), theta_A=float(s["theta_A"]),
                           theta_S=float(s["theta_S"]), state=s["state"]) for s in r[key])
 
-    return SnapCurves(d=float(r["d"]), curves=curves, red=spots("red"), yellow=spots("yellow"))
+    found = {(c.type, c.p) for c in curves}
+    missing = tuple((t, p) for t in ((1, 2) if type2 else (1,)) for p in (0, 1)
+                    if (t, p) not in found)
+    return SnapCurves(d=float(r["d"]), curves=curves, red=spots("red"), yellow=spots("yellow"),
+                      missing=missing)
