@@ -417,18 +417,18 @@ def bench_paths(repeat: int = 5, curves_d: float = 0.5, curve_points: int = 500,
                      "energy_release": ev.energy_release})
     spacings = [0.05] if quick else [0.2, 0.1, 0.05, 0.025]
     traces = []
-    for sp in spacings + ([] if quick else [0.0125]):
+    for spacing in spacings + ([] if quick else [0.0125]):
         times = []
         c = None
         for _ in range(1 if quick else max(1, repeat // 2)):
             t = time.perf_counter()
-            c = snap_curves(curves_d, spacing=sp, points=curve_points, threads=threads)
+            c = snap_curves(curves_d, spacing=spacing, points=curve_points, threads=threads)
             times.append(time.perf_counter() - t)
         assert c is not None
-        traces.append((sp, statistics.median(times), c))
+        traces.append((spacing, statistics.median(times), c))
     ref = traces[-1][2]
     curves = []
-    for sp, secs, c in traces[: len(spacings)]:
+    for spacing, secs, c in traces[: len(spacings)]:
         worst = 0.0
         for x in c.curves:
             pts = np.stack([x.theta_A, x.theta_S], axis=1)
@@ -438,7 +438,7 @@ def bench_paths(repeat: int = 5, curves_d: float = 0.5, curve_points: int = 500,
                 dist = np.sqrt(((pts[:, None, :] - q[None, :, :]) ** 2).sum(axis=2)).min(axis=1)
                 best = np.minimum(best, dist)
             worst = max(worst, float(best.max()))
-        curves.append({"spacing": sp, "seconds": secs, "curves": len(c.curves),
+        curves.append({"spacing": spacing, "seconds": secs, "curves": len(c.curves),
                        "points": sum(len(x.theta_A) for x in c.curves),
                        "max_distance": worst if len(traces) > len(spacings) else math.nan})
     return {"rows": rows, "curves": curves, "curves_d": curves_d, "threads": threads,
