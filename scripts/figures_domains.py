@@ -2,7 +2,9 @@
 
 - Fig. fig_incremdxp06: d = 0.6, p = 0 (left) and p = 1 (right): ``domains_d0.6.png``;
 - Figs. fig_collectiond1 and fig_collectiond2: p = 0 at d = 0.05, 0.1, 0.2, 0.3, 0.4, 0.5,
-  0.6, 0.7, 0.8: ``domains_d{d}_p0.png`` each, and all nine in ``domains_collection.png``.
+  0.6, 0.7, 0.8: ``domains_d{d}_p0.png`` each, and all nine in ``domains_collection.png``;
+- the snap curves of both p at d = 0.2 and 0.6, theta_A wrapped into [-pi, pi]:
+  ``curves_d0.2.png``, ``curves_d0.6.png``.
 
 Each with the snap curves of its p (orange type 1, brown type 2) and the red and yellow
 spots where ``snaprs.snap_curves`` traces them.
@@ -62,6 +64,11 @@ def main() -> None:
         one.savefig(OUT / f"domains_d{d:g}_p0.png", dpi=110)
         print(f"d = {d}, p = 0: {time.perf_counter() - t:.1f} s, {dm.fractions()}")
     grid.savefig(OUT / "domains_collection.png", dpi=90)
+    for d in (0.2, 0.6):
+        c = curves[d]
+        if c is not None:
+            ax = c.plot(wrap=True)
+            ax.get_figure(root=True).savefig(OUT / f"curves_d{d:g}.png", dpi=120)
 
 
 if __name__ == "__main__":

@@ -33,6 +33,7 @@ def test_the_snap_at_a_fold_by_bisection_and_by_the_critical_condition():
     assert ev.theta_A == pytest.approx(0.1) and ev.theta_S == pytest.approx(1.2903467, abs=1e-6)
     # type 1 (Sect. 4.1): m = 2 before and after, p flipped; the energy released
     assert ev.snap_type == 1 and ev.landing is not None and ev.landing_error is None
+    assert ev.bifurcation is None  # a regular fold
     assert (ev.critical.m, ev.critical.p, ev.landing.m, ev.landing.p) == (2, 0, 2, 1)
     assert ev.energy_release == pytest.approx(ev.critical.energy - ev.landing.energy, abs=1e-9)
     assert ev.energy_release > 1.0
@@ -49,6 +50,7 @@ def test_the_snap_at_a_fold_by_bisection_and_by_the_critical_condition():
     assert np.allclose(b.energy, [e.energy for e in b.states])
     assert np.allclose(b.M_0, [e.M_0 for e in b.states])
     assert (b.m[first] == 2).all() and (b.p[first] == 0).all()
+    assert np.isnan(b.xi).all() and np.array_equal(b.eta, b.modulus)
     # every state is an equilibrium of its end conditions, stable there
     for k in range(0, len(b.tau), 25):
         es = snaprs.stable_equilibria(b.d[k], b.theta_0[k], b.theta_l[k])
@@ -81,6 +83,7 @@ def test_the_symmetric_snap_can_land_on_either_side():
                                      p=0, direction=k).events if e.kind == "snap")
               for k in (1, -1))
     assert e1.landing is not None and e2.landing is not None
+    assert e1.bifurcation == e2.bifurcation == "unstable-symmetric"
     assert e1.landing.energy == pytest.approx(e2.landing.energy, rel=1e-9)
 
 
@@ -140,3 +143,17 @@ def test_bad_input():
         follow(Path.AS([(0.5, 0.0, 0.0), (1.5, 0.0, 1.0)]), "buckled", p=0)
     with pytest.raises(snaprs.DomainError):
         follow(Path.AS([(0.5, 0.0, 0.0), (0.5, 0.0, 1.0)]), "buckled", p=0, ds=math.inf)
+
+
+@pytest.mark.parametrize("theta_A", [0.05, 0.2, 0.4])
+def test_long_steps_do_not_jump_over_a_fold(theta_A: float):
+    # d ~ 0.7: steps of a quarter of the path locate the same snap as steps of 1/256 (a
+    # step that would land beyond a pair of close folds does not lead back: it is refused)
+    path = Path.AS([(0.7, theta_A, 0.0), (0.7, theta_A, 1.6)])
+    start = snaprs.follow(Path.AS([(0.7, 0.0, 0.0), (0.7, theta_A, 0.0)]), "buckled", p=0)
+    snaps = []
+    for ds in (0.25, 1 / 256):
+        b = follow(path, start.states[-1], ds=ds)
+        snaps.append([e.tau_critical for e in b.events if e.kind == "snap"])
+    assert len(snaps[0]) == len(snaps[1]) >= 1
+    assert snaps[0] == pytest.approx(snaps[1], abs=1e-9)

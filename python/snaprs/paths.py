@@ -100,7 +100,9 @@ class Event:
     to the exact equilibrium), ``energy_release`` the critical energy minus the landing's
     (``B/l``, Sect. 4.6), ``snap_type`` 1 or 2 (Sect. 4.1: the jump of the mean rotation
     ``int theta ds``, above ``pi/2`` for type 2, where the strip turns over); where no
-    landing was found these are None and ``landing_error`` says why."""
+    landing was found these are None and ``landing_error`` says why. ``bifurcation`` is
+    ``"unstable-symmetric"`` where the snap is not at a regular fold but at a bifurcation
+    (the symmetric one at ``theta_A = 0``: a yellow spot crossed, Sect. 4.3), else None."""
 
     kind: str
     tau: float
@@ -117,6 +119,7 @@ class Event:
     energy_release: float | None = None
     snap_type: int | None = None
     landing_error: str | None = None
+    bifurcation: str | None = None
 
     @property
     def theta_A(self) -> float:
@@ -173,6 +176,16 @@ class Branch:
     def theta_S(self) -> np.ndarray:
         """``(theta_l - theta_0)/2`` at each step (radians)."""
         return np.asarray(0.5 * (self.theta_l - self.theta_0))
+
+    @property
+    def eta(self) -> np.ndarray:
+        """The modulus ``eta`` of the inflectional states (NaN at the others)."""
+        return np.where(self.inflectional == 1, self.modulus, np.nan)
+
+    @property
+    def xi(self) -> np.ndarray:
+        """The modulus ``xi`` of the non-inflectional states (NaN at the others)."""
+        return np.where(self.inflectional == 0, self.modulus, np.nan)
 
     def plot(self, output: str | None = None, *, x: str | None = None,
              y: str | Sequence[str] = ("M_0", "M_l"), stages: int = 5) -> Any:
@@ -270,7 +283,8 @@ def follow(
             events.append(Event(**common, tau_upper=float(e["tau_upper"]),
                                 tau_critical=e["tau_critical"], critical=e["critical"],
                                 landing=e["landing"], energy_release=e["energy_release"],
-                                snap_type=e["snap_type"], landing_error=e["landing_error"]))
+                                snap_type=e["snap_type"], landing_error=e["landing_error"],
+                                bifurcation=None if e["regular"] else "unstable-symmetric"))
         else:
             events.append(Event(**common, branches=tuple(e["branches"]),
                                 tau_upper=float(e["beyond"]) if e["branches"] else None))

@@ -465,7 +465,7 @@ const NEAR_ROOT: f64 = 1e-6;
 /// direction `dr/dtau` is not in its range (the extended matrix `[J | dr/dtau]` has full
 /// rank), so no other branch passes through it. At a bifurcation (the symmetric one at
 /// `theta_A = 0`, the red spots) `dr/dtau` lies in the range of `J`.
-fn regular_fold(path: &Path, crit: &Shape, tc: f64) -> bool {
+pub fn regular_fold(path: &Path, crit: &Shape, tc: f64) -> bool {
     let h = 1e-7;
     let r = |t: f64| {
         Shape::at(crit.family, path.at(t.clamp(0.0, 1.0)), crit.beta, crit.v)

@@ -29,7 +29,8 @@ pub use curves::{
     SnapCurves, Spot,
 };
 pub use follow::{
-    follow, follow_from, Branch, End, Event, EventKind, FollowError, FollowOptions, Step,
+    follow, follow_from, regular_fold, Branch, End, Event, EventKind, FollowError, FollowOptions,
+    Step,
 };
 pub use landing::{
     landing, mean_rotation, snap_type, Discrete, Landing, LandingError, LandingOptions, SnapType,

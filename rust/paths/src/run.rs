@@ -4,7 +4,7 @@
 //! landing, at the same `tau`, to the end of the path.
 
 use crate::critical::critical_of;
-use crate::follow::{follow_from, Branch, End, FollowError, FollowOptions};
+use crate::follow::{follow_from, regular_fold, Branch, End, FollowError, FollowOptions};
 use crate::landing::{landing, snap_type, Landing, LandingError, LandingOptions, SnapType};
 use crate::path::Path;
 use snaprs_elastica::Shape;
@@ -22,6 +22,10 @@ pub struct Snap {
     pub landing: Result<Landing, LandingError>,
     /// from the critical shape and the landing
     pub snap_type: Option<SnapType>,
+    /// the critical point is a regular fold of the path ([`regular_fold`]); false at a
+    /// bifurcation (the unstable-symmetric one at `theta_A = 0`, a yellow spot when the
+    /// path crosses the snap curve there)
+    pub regular: bool,
 }
 
 /// The branches followed (one more than the snaps landed) and the snaps.
@@ -61,6 +65,7 @@ pub fn run(
             .ok()
             .and_then(|l| snap_type(&crit, &l.shape).ok());
         let next = landed.as_ref().ok().map(|l| l.shape);
+        let regular = critical.is_some_and(|(tc, c)| regular_fold(path, &c, tc));
         let t_snap = critical.map_or(tau, |c| c.0).max(tau0);
         branches.push(b);
         snaps.push(Snap {
@@ -69,6 +74,7 @@ pub fn run(
             critical,
             landing: landed,
             snap_type: kind,
+            regular,
         });
         match next {
             // on from the landing, unless the path has ended or it would not advance

@@ -34,6 +34,7 @@ fn a_snap_lands_and_the_strip_is_followed_on_and_back_without_snapping() {
     assert!((crit.ends.theta_s() - 1.2903467).abs() < 1e-6);
     let l = snap.landing.as_ref().expect("a landing");
     assert_eq!(snap.snap_type, Some(SnapType::One));
+    assert!(snap.regular, "a fold");
     assert_eq!((l.shape.inflections(), l.shape.p()), (2, Ok(1)));
     assert!(l.energy_release > 1.0);
     assert!((l.shape.energy() + l.energy_release - crit.energy()).abs() < 1e-9);
@@ -75,6 +76,7 @@ fn the_symmetric_snap_lands_on_the_other_buckled_shape_from_either_side() {
         let r = run(&path, &start, FollowOptions::default(), land).unwrap();
         assert_eq!(r.snaps.len(), 1);
         let s = &r.snaps[0];
+        assert!(!s.regular, "the symmetric bifurcation");
         let (_, crit) = s.critical.unwrap();
         assert!((crit.ends.theta_s() - 1.4774570739).abs() < 1e-7);
         let l = s.landing.as_ref().unwrap();

@@ -153,6 +153,7 @@ pub fn follow<'py>(
         };
         let ev = PyDict::new(py);
         ev.set_item("kind", "snap")?;
+        ev.set_item("regular", snap.regular)?;
         ev.set_item("tau", snap.tau)?;
         ev.set_item("tau_upper", snap.upper)?;
         ev.set_item("before", eq(b.steps.last().expect("a step").shape))?;
