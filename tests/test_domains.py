@@ -71,3 +71,20 @@ def test_plot_and_bad_input(tmp_path) -> None:
                     ({"d": math.nan, "p": 0}, "d")):
         with pytest.raises(snaprs.DomainError, match=f"argument {arg}"):
             snaprs.domain_map(**kw)  # type: ignore[arg-type]
+
+
+def test_ctrl_c_stops_a_domain_map() -> None:
+    import os
+    import signal
+    import threading
+    import time
+
+    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            snaprs.domain_map(0.8, 0, shape=(1025, 1025))  # ~40 s uninterrupted
+    finally:
+        timer.cancel()
+    assert time.perf_counter() - start < 5.0

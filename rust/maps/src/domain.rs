@@ -17,6 +17,7 @@
 use snaprs_elastica::{continued, equilibria, Ends, Family, Shape};
 use snaprs_stability::{judge, ScanOptions};
 use std::fmt;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The grid and how each point is judged.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -55,6 +56,8 @@ pub enum DomainError {
     Grid(String),
     /// no stable buckled shape with this `p` at `d`
     Start,
+    /// stopped through the cancel flag ([`domain_map_cancellable`])
+    Interrupted,
 }
 
 impl fmt::Display for DomainError {
@@ -67,6 +70,7 @@ impl fmt::Display for DomainError {
             DomainError::P(p) => write!(f, "p={p} must be 0 or 1"),
             DomainError::Grid(why) => write!(f, "{why}"),
             DomainError::Start => write!(f, "no stable buckled shape with this p at this d"),
+            DomainError::Interrupted => write!(f, "interrupted"),
         }
     }
 }
@@ -120,6 +124,17 @@ fn no_jump(from: &Shape, next: &Shape) -> bool {
 
 /// The domain map of `p` at `d`.
 pub fn domain_map(d: f64, p: u8, opts: DomainOptions) -> Result<DomainMap, DomainError> {
+    domain_map_cancellable(d, p, opts, &AtomicBool::new(false))
+}
+
+/// [`domain_map`], stopped with [`DomainError::Interrupted`] once `cancel` is set (checked
+/// before each point).
+pub fn domain_map_cancellable(
+    d: f64,
+    p: u8,
+    opts: DomainOptions,
+    cancel: &AtomicBool,
+) -> Result<DomainMap, DomainError> {
     if !(d > 0.0 && d < 1.0) {
         return Err(DomainError::Distance(d));
     }
@@ -199,6 +214,9 @@ pub fn domain_map(d: f64, p: u8, opts: DomainOptions) -> Result<DomainMap, Domai
             let results: Vec<(usize, u8, Option<Shape>)> = jobs
                 .par_iter()
                 .map(|(q, parents)| {
+                    if cancel.load(Ordering::Relaxed) {
+                        return (*q, 0, None);
+                    }
                     let mut mask = 0u8;
                     let Some(ends) = ends_at(*q) else {
                         return (*q, 0xff, None);
@@ -219,6 +237,9 @@ pub fn domain_map(d: f64, p: u8, opts: DomainOptions) -> Result<DomainMap, Domai
                 })
                 .collect();
             frontier.clear();
+            if cancel.load(Ordering::Relaxed) {
+                return;
+            }
             for (q, mask, s) in results {
                 tried[q] |= mask;
                 if s.is_some() {
@@ -229,6 +250,9 @@ pub fn domain_map(d: f64, p: u8, opts: DomainOptions) -> Result<DomainMap, Domai
             }
         }
     });
+    if cancel.load(Ordering::Relaxed) {
+        return Err(DomainError::Interrupted);
+    }
     Ok(DomainMap {
         d,
         p,

@@ -18,6 +18,6 @@ pub mod grid;
 pub mod hinge;
 pub mod point;
 
-pub use domain::{domain_map, DomainError, DomainMap, DomainOptions};
+pub use domain::{domain_map, domain_map_cancellable, DomainError, DomainMap, DomainOptions};
 pub use grid::{run, run_tile, tiles, Grid, Plane, Spec, Tile, TileResult};
 pub use point::{flags, Options, Point, StableState};

@@ -6,7 +6,7 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use snaprs_elastica::Family;
-use snaprs_maps::{domain_map as build, DomainOptions};
+use snaprs_maps::{domain_map_cancellable as build, DomainOptions};
 
 /// The domain map of `p` at `d` over a `shape` grid of `extent` (`[a0, a1, b0, b1]` in
 /// `theta_A`, `theta_S`): a dict of the axes and per-point arrays (`reached`, `m`, `p`,
@@ -37,11 +37,14 @@ pub fn domain_map<'py>(
     if let Some(e) = extent {
         opts.extent = e;
     }
-    let map = py.detach(|| build(d, p, opts)).map_err(|e| {
+    let map = crate::pool::interruptible(py, |cancel| build(d, p, opts, cancel))?.map_err(|e| {
         let arg = match e {
             snaprs_maps::DomainError::Distance(_) => "d",
             snaprs_maps::DomainError::P(_) | snaprs_maps::DomainError::Start => "p",
             snaprs_maps::DomainError::Grid(_) => "extent",
+            snaprs_maps::DomainError::Interrupted => {
+                return pyo3::exceptions::PyKeyboardInterrupt::new_err("interrupted");
+            }
         };
         DomainError::new_err(format!("domain_map: argument {arg}: {e}"))
     })?;

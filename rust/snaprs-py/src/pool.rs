@@ -80,3 +80,34 @@ pub(crate) fn par_interruptible<T: Sync, R: Send>(
         .map(|r| r.ok_or_else(|| pyo3::exceptions::PyKeyboardInterrupt::new_err("interrupted")))
         .collect()
 }
+
+/// `f(cancel)` on a Rust thread with the GIL released, while the calling thread checks for
+/// Ctrl-C every [`POLL`]: on a signal it sets `cancel` (which `f` checks as it goes), waits
+/// for `f` to return and raises `KeyboardInterrupt`.
+pub(crate) fn interruptible<R: Send>(
+    py: Python<'_>,
+    f: impl FnOnce(&AtomicBool) -> R + Send,
+) -> PyResult<R> {
+    let cancel = AtomicBool::new(false);
+    let (result, err) = py.detach(|| {
+        std::thread::scope(|scope| {
+            let worker = scope.spawn(|| f(&cancel));
+            let mut err: Option<PyErr> = None;
+            while !worker.is_finished() {
+                if let Err(e) = Python::attach(|py| py.check_signals()) {
+                    cancel.store(true, Ordering::Relaxed);
+                    err = Some(e);
+                    break;
+                }
+                std::thread::sleep(POLL);
+            }
+            (worker.join(), err)
+        })
+    });
+    if let Some(e) = err {
+        return Err(e);
+    }
+    result.map_err(|_| {
+        pyo3::exceptions::PyRuntimeError::new_err("a worker thread panicked (a bug in snaprs)")
+    })
+}
