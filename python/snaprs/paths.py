@@ -140,8 +140,8 @@ class Branch:
     (``B/l^2``), ``energy`` (``B/l``), ``m``, ``p``, ``inflectional``, ``stable``,
     ``critical``, ``segment`` (0 up to the first snap, then 1 from its landing, ...);
     ``states`` the equilibria themselves; ``end`` (``"completed"``, ``"snap"``: a snap
-    without a landing, or at the path's end, ``"lost"``: an unstable start that could not
-    be continued),
+    without a landing, or at the path's end, ``"lost"``: the branch could not be continued
+    and no snap is claimed, an unstable start or a continuation that kept failing),
     ``events`` and ``lead_in`` (the leg from the buckled shape to the path's start, if
     any)."""
 

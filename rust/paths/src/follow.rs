@@ -66,7 +66,9 @@ pub enum End {
     /// The stable branch stopped being stable (or ended at a fold) between `tau` (the last
     /// step, stable) and `upper`, `upper - tau <= tol`: the strip snaps there.
     Snap { tau: f64, upper: f64 },
-    /// An unstable start could not be continued beyond `tau` (no snap: it was not stable).
+    /// The branch could not be continued beyond `tau`, and no snap is claimed: an unstable
+    /// start, or a stable branch whose continuation kept failing where only it goes on
+    /// (more than 64 times).
     Lost { tau: f64 },
 }
 
@@ -201,6 +203,7 @@ pub fn follow_from(
     // index of the first step of the current smooth piece (a bifurcation is a kink: the
     // jump filter does not extrapolate across it)
     let mut piece = 0usize;
+    let mut recoveries = 0usize;
     let finish = |steps: Vec<Step>, mut events: Vec<Event>, end: End, critical| {
         events.extend(family_events(path, &steps, &events, opts));
         events.extend(shift_events(path, &steps, opts));
@@ -323,6 +326,11 @@ pub fn follow_from(
             // where its family ends the one it passes into (a red spot crossed from inside
             // the snap curve, or the separatrix between the families): no bifurcation (a
             // change of family is an m / p change event)
+            recoveries += 1;
+            if recoveries > MAX_RECOVERIES {
+                let tau = steps.last().expect("at least the start").tau;
+                return Ok(finish(steps, events, End::Lost { tau }, None));
+            }
             steps.push(step_at(beyond, chosen, opts)?);
             piece = steps.len() - 1;
             h = AFTER_KINK.min(opts.max_step);
@@ -414,6 +422,13 @@ fn branch_point(
     else {
         return Ok(None);
     };
+    // a single grey line crossed (one end moment null) is a plain change of family; a
+    // pitchfork needs both null (a red spot: the m = 1 state hinged at both ends)
+    let (m0, ml) = line.end_moments().unwrap_or((f64::NAN, f64::NAN));
+    let scale = 1.0 + line.energy().abs();
+    if !(m0.abs() <= NULL_MOMENTS * scale && ml.abs() <= NULL_MOMENTS * scale) {
+        return Ok(None);
+    }
     let (beyond, branches) = stable_beyond(path, &line, t, opts)?;
     if branches.len() < 2 {
         return Ok(None);
@@ -495,6 +510,13 @@ pub fn regular_fold(path: &Path, crit: &Shape, tc: f64) -> bool {
 /// Sine of the angle between `dr/dtau` and the range of `J` above which a critical point
 /// is a regular fold.
 const REGULAR_FOLD: f64 = 1e-3;
+
+/// Both end moments below this (relative to `1 + |E|`): a state hinged at both ends.
+const NULL_MOMENTS: f64 = 1e-6;
+
+/// Most times a branch may be taken up again after its continuation failed where only it
+/// goes on (see [`follow_from`]); beyond, it is reported [`End::Lost`].
+const MAX_RECOVERIES: usize = 64;
 
 /// The first step after a bifurcation.
 const AFTER_KINK: f64 = 1e-4;
