@@ -20,6 +20,22 @@ def test_a_path_is_piecewise_linear_in_both_parametrisations():
         Path([(0.5, 0.0, 0.0)])
 
 
+def test_a_path_from_a_user_function():
+    # a quarter circle in (theta_A, theta_S) sampled as a polyline; and a straight line
+    # sampled the same way is followed like the straight path itself
+    p = Path.sampled(lambda t: (0.5, 1.45 * math.sin(t * math.pi / 2),
+                                1.45 * math.cos(t * math.pi / 2)), n=65, AS=True)
+    assert len(p.vertices) == 65
+    d, t0, tl = p.at(0.5)
+    assert (t0 + tl) / 2 == pytest.approx(1.45 * math.sin(math.pi / 4))
+    line = Path.sampled(lambda t: (0.5, 0.1, 1.5 * t), n=9, AS=True)
+    a = follow(line, snaprs.stable_equilibria(0.5, 0.1, 0.1)[0])
+    b = follow(Path.AS([(0.5, 0.1, 0.0), (0.5, 0.1, 1.5)]), a.states[0])
+    assert [e.kind for e in a.events] == [e.kind for e in b.events]
+    with pytest.raises(snaprs.DomainError, match="argument f"):
+        Path.sampled(lambda t: (0.5, math.nan, 0.0))
+
+
 def test_the_snap_at_a_fold_by_bisection_and_by_the_critical_condition():
     # d = 0.5, theta_A = 0.1: the p = 0 buckled shape snaps at theta_S ~ 1.2903467 (a fold)
     path = Path.AS([(0.5, 0.0, 0.0), (0.5, 0.1, 0.0), (0.5, 0.1, 1.5)])

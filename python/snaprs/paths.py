@@ -22,7 +22,8 @@ stable branch, the one followed chosen), grey lines crossed (``m`` or ``p`` chan
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -40,7 +41,8 @@ class Path:
     vertices (vertex ``k`` of ``n`` at ``tau = k / (n - 1)``); lengths in ``l``, radians.
 
     ``Path([(d, theta_0, theta_l), ...])``, or ``Path.AS([(d, theta_A, theta_S), ...])`` in
-    the parametrisation of eqn thetasymeasym (linear in one is linear in the other).
+    the parametrisation of eqn thetasymeasym (linear in one is linear in the other), or
+    ``Path.sampled(f)`` for a user function of ``tau``.
     """
 
     def __init__(self, vertices: Sequence[tuple[float, float, float]]) -> None:
@@ -54,6 +56,21 @@ class Path:
         """Through the vertices ``(d, theta_A, theta_S)``: ``theta_0 = theta_A - theta_S``,
         ``theta_l = theta_A + theta_S``."""
         return cls([(d, a - s, a + s) for d, a, s in vertices])
+
+    @classmethod
+    def sampled(cls, f: Callable[[float], tuple[float, float, float]], n: int = 257, *,
+                AS: bool = False) -> Path:
+        """A user function ``tau in [0, 1] -> (d, theta_0, theta_l)`` (or ``(d, theta_A,
+        theta_S)`` with ``AS=True``) sampled at ``n`` evenly spaced ``tau``: the path is
+        the polyline through the samples (within ``O(1/n^2)`` of a smooth curve; the
+        events are located on the polyline)."""
+        if not (isinstance(n, int) and n >= 2):
+            raise DomainError(f"Path.sampled: argument n: {n!r} must be an integer >= 2")
+        pts = [tuple(float(x) for x in f(k / (n - 1))) for k in range(n)]
+        if any(len(v) != 3 or not all(math.isfinite(x) for x in v) for v in pts):
+            raise DomainError("Path.sampled: argument f: must return three finite numbers")
+        vs = [(v[0], v[1], v[2]) for v in pts]
+        return cls.AS(vs) if AS else cls(vs)
 
     @property
     def vertices(self) -> list[tuple[float, float, float]]:
