@@ -27,6 +27,7 @@ def test_a_path_from_a_user_function():
                                 1.45 * math.cos(t * math.pi / 2)), n=65, AS=True)
     assert len(p.vertices) == 65
     d, t0, tl = p.at(0.5)
+    assert d == 0.5
     assert (t0 + tl) / 2 == pytest.approx(1.45 * math.sin(math.pi / 4))
     line = Path.sampled(lambda t: (0.5, 0.1, 1.5 * t), n=9, AS=True)
     a = follow(line, snaprs.stable_equilibria(0.5, 0.1, 0.1)[0])
