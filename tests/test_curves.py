@@ -114,3 +114,22 @@ def test_resampled_curves_have_the_points_asked_for(tmp_path) -> None:
     ax = c.plot(wrap=True)
     ax.figure.savefig(tmp_path / "c.png")
     assert (tmp_path / "c.png").read_bytes()[:4] == b"\x89PNG"
+
+
+@pytest.mark.parametrize("d", [0.3, 0.6])
+def test_every_snap_lies_on_the_snap_curve_of_its_type(d: float) -> None:
+    # rays from the origin, both buckled starts: each snap's type (from the landing) is
+    # the type of the traced curve it lies on (two independent computations)
+    c = snaprs.snap_curves(d, points=2000)
+    seen = set()
+    for p in (0, 1):
+        for ang in np.linspace(-math.pi, math.pi, 7)[:-1] + 0.5:
+            path = snaprs.Path.AS([(d, 0.0, 0.0), (d, 6 * math.cos(ang), 6 * math.sin(ang))])
+            for e in snaprs.follow(path, "buckled", p=p).events:
+                if e.kind != "snap":
+                    continue
+                assert e.snap_type in (1, 2), e.landing_error
+                dist = min(_distance_to(x, e.theta_A, e.theta_S) for x in c.of(type=e.snap_type))
+                assert dist < 2e-3, (d, e.theta_A, e.theta_S, e.snap_type)
+                seen.add(e.snap_type)
+    assert seen == {1, 2}

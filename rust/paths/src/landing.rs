@@ -107,6 +107,11 @@ pub struct Landing {
     /// the analytic landing came from Newton on parameters estimated from the discrete
     /// minimum (else from the enumeration)
     pub from_newton: bool,
+    /// how far along the loading path past the critical point the descent ran (`tau`):
+    /// 0, or where it fell back at the critical ends (the discrete strip's fold lies
+    /// beyond the exact one), the small step past it at which the descent escaped, the
+    /// landing then continued back to the critical ends ([`crate::run`])
+    pub beyond: f64,
 }
 
 /// Why no landing was found.
@@ -939,6 +944,7 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
         discrete: theta,
         from_newton,
         shape,
+        beyond: 0.0,
     })
 }
 

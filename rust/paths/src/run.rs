@@ -8,6 +8,8 @@ use crate::follow::{follow_from, regular_fold, Branch, End, FollowError, FollowO
 use crate::landing::{landing, snap_type, Landing, LandingError, LandingOptions, SnapType};
 use crate::path::Path;
 use snaprs_elastica::Shape;
+use snaprs_elastica::{continued, energy_and_moments};
+use snaprs_stability::judge;
 
 /// A snap along the path.
 #[derive(Debug, Clone, PartialEq)]
@@ -20,7 +22,8 @@ pub struct Snap {
     pub critical: Option<(f64, Shape)>,
     /// where the strip lands, or why no landing was found
     pub landing: Result<Landing, LandingError>,
-    /// from the critical shape and the landing
+    /// from the critical shape and the landing ([`snap_type`]), and where it lies: type 2
+    /// wherever `|theta_A| >= pi` along the path
     pub snap_type: Option<SnapType>,
     /// the critical point is a regular fold of the path ([`regular_fold`]); false at a
     /// bifurcation (the unstable-symmetric one at `theta_A = 0`, a yellow spot when the
@@ -34,6 +37,55 @@ pub struct Run {
     pub branches: Vec<Branch>,
     pub snaps: Vec<Snap>,
 }
+
+/// The snap type with the location of the critical point: the type 2 curves lie at
+/// `|theta_A| >= pi` (with `theta_A` continued along the path from the buckled start, the
+/// plane the snap curves are traced in, [`crate::curves`]), the type 1 curves inside.
+/// Next to the red spots of type 2 (on `|theta_A| = pi`) the snaps become small and the
+/// jump of the mean rotation ([`snap_type`]) cannot tell the types apart: there the
+/// location decides.
+fn located(kind: SnapType, crit: &Shape) -> SnapType {
+    if crit.ends.theta_a().abs() >= std::f64::consts::PI {
+        SnapType::Two
+    } else {
+        kind
+    }
+}
+
+/// Where the descent falls back at the critical ends (the discrete strip's fold lies a
+/// little beyond the exact one, so the discrete strip still has a minimum next to the
+/// critical shape there): the descent run at the ends a small step further along the path
+/// (`BEYOND` in `tau`), from the critical shape, and its landing continued back to the
+/// critical ends, where it must be stable and below the critical energy.
+fn landing_beyond(path: &Path, crit: &Shape, tc: f64, land: LandingOptions) -> Option<Landing> {
+    BEYOND.into_iter().find_map(|eps| {
+        let t = tc + eps;
+        if t > 1.0 {
+            return None;
+        }
+        // the critical shape's rotation field, clamped at those ends (the descent starts
+        // from it projected onto their constraints)
+        let mut pushed = *crit;
+        pushed.ends = path.at(t);
+        let l = landing(&pushed, land).ok()?;
+        let back = continued(&l.shape, path.at(tc), land.m_max)?;
+        let stable = judge(&back, land.scan).is_ok_and(|j| j.stable);
+        let release = crit.energy() - back.energy();
+        let k = energy_and_moments(&back);
+        let kc = energy_and_moments(crit);
+        let scale = 1.0 + kc.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let distinct = (0..3).any(|i| (k[i] - kc[i]).abs() > 1e-6 * scale);
+        (stable && distinct && release > 0.0).then_some(Landing {
+            shape: back,
+            energy_release: release,
+            beyond: eps,
+            ..l
+        })
+    })
+}
+
+/// The steps past the critical point (in `tau`) at which [`landing_beyond`] tries.
+const BEYOND: [f64; 3] = [1e-4, 1e-3, 1e-2];
 
 /// Most snaps followed through on one path.
 pub const MAX_SNAPS: usize = 32;
@@ -59,11 +111,18 @@ pub fn run(
         let critical = critical_of(path, &b);
         let last = b.steps.last().expect("a branch has its start").shape;
         let crit = critical.map_or(last, |c| c.1);
-        let landed = landing(&crit, land);
+        let t_crit = critical.map_or(tau, |c| c.0);
+        let landed = landing(&crit, land).or_else(|e| match e {
+            LandingError::NoEscape { .. }
+            | LandingError::NoMatch { .. }
+            | LandingError::Descent => landing_beyond(path, &crit, t_crit, land).ok_or(e),
+            _ => Err(e),
+        });
         let kind = landed
             .as_ref()
             .ok()
-            .and_then(|l| snap_type(&crit, &l.shape).ok());
+            .and_then(|l| snap_type(&crit, &l.shape).ok())
+            .map(|k| located(k, &crit));
         let next = landed.as_ref().ok().map(|l| l.shape);
         let regular = critical.is_some_and(|(tc, c)| regular_fold(path, &c, tc));
         let t_snap = critical.map_or(tau, |c| c.0).max(tau0);

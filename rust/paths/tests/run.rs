@@ -86,3 +86,33 @@ fn the_symmetric_snap_lands_on_the_other_buckled_shape_from_either_side() {
     }
     assert!((energies[0] - energies[1]).abs() < 1e-9 * energies[0]);
 }
+
+#[test]
+fn a_type_2_snap_lands_where_the_descent_falls_back_at_the_critical_ends() {
+    // d = 0.6, the ray from the origin towards theta_A = 6 cos(-2.62), theta_S = 6 sin(-2.62)
+    // (p = 0): after a type 1 snap the strip snaps again, at a tight loop (m = 1) whose
+    // discrete fold lies beyond the exact one; the descent escapes a step further along
+    // the path and its landing is continued back to the critical ends
+    let (d, ang) = (0.6f64, -2.62f64);
+    let path = Path::from_as(&[(d, 0.0, 0.0), (d, 6.0 * ang.cos(), 6.0 * ang.sin())]).unwrap();
+    let start = buckled(path.at(0.0), 0);
+    let r = run(
+        &path,
+        &start,
+        FollowOptions::default(),
+        LandingOptions::default(),
+    )
+    .unwrap();
+    let last = r.snaps.last().unwrap();
+    let (tc, crit) = last.critical.unwrap();
+    let l = last.landing.as_ref().expect("a landing");
+    assert_eq!(crit.inflections(), 1);
+    assert!(l.beyond > 0.0);
+    assert_eq!(l.shape.ends, path.at(tc));
+    assert_eq!(last.snap_type, Some(SnapType::Two));
+    assert!(judge(&l.shape, ScanOptions::default()).unwrap().stable);
+    let r0 = l.shape.residual();
+    assert!(r0[0].abs().max(r0[1].abs()) < 1e-10);
+    assert!(l.energy_release > 1.0);
+    assert!((crit.energy() - l.shape.energy() - l.energy_release).abs() < 1e-9);
+}
