@@ -336,24 +336,9 @@ pub fn follow_from(
             h = AFTER_KINK.min(opts.max_step);
             continue;
         }
-        events.push(Event {
-            kind: EventKind::Bifurcation,
-            tau: tc,
-            before: crit,
-            after: chosen,
-            branches,
-            beyond,
-        });
-        steps.push(step_at(beyond, chosen, opts)?);
-        // next to the pitchfork the other branches are within Newton's reach: the chosen
-        // one is led away first
-        for (tau, sh) in leave(path, &crit, tc, beyond, &chosen) {
-            let step = step_at(tau, sh, opts)?;
-            if !step.stable {
-                break;
-            }
-            steps.push(step);
-        }
+        let (ev, after) = pitchfork(path, crit, tc, beyond, branches, opts)?;
+        events.push(ev);
+        steps.extend(after);
         piece = steps.len() - 1;
         // a fresh piece, from a point where the response has a kink: the jump filter's
         // slope is estimated over the first steps, which therefore start short
@@ -433,9 +418,24 @@ fn branch_point(
     if branches.len() < 2 {
         return Ok(None);
     }
+    pitchfork(path, line, t, beyond, branches, opts).map(Some)
+}
+
+/// The pitchfork at `tc` from the critical state `crit`, with the stable `branches` found
+/// at `beyond`: its event, and the first steps of the branch chosen by
+/// [`FollowOptions::branch`] (next to the pitchfork the other branches are within
+/// Newton's reach: the chosen one is led away first, [`leave`]).
+fn pitchfork(
+    path: &Path,
+    crit: Shape,
+    tc: f64,
+    beyond: f64,
+    branches: Vec<Shape>,
+    opts: FollowOptions,
+) -> Result<(Event, Vec<Step>), FollowError> {
     let chosen = branches[opts.branch.min(branches.len() - 1)];
     let mut after = vec![step_at(beyond, chosen, opts)?];
-    for (tau, sh) in leave(path, &line, t, beyond, &chosen) {
+    for (tau, sh) in leave(path, &crit, tc, beyond, &chosen) {
         let step = step_at(tau, sh, opts)?;
         if !step.stable {
             break;
@@ -444,13 +444,13 @@ fn branch_point(
     }
     let ev = Event {
         kind: EventKind::Bifurcation,
-        tau: t,
-        before: line,
+        tau: tc,
+        before: crit,
         after: chosen,
         branches,
         beyond,
     };
-    Ok(Some((ev, after)))
+    Ok((ev, after))
 }
 
 /// The state at `tc - NEAR_ROOT` continued from `cur` (at `cur.tau < tc`) if it is
