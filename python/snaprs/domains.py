@@ -4,7 +4,7 @@ fig_collectiond2): at a fixed ``d``, the stable state the strip reaches at each 
 ``theta_A = theta_S = 0``, starting from the buckled shape of curvature sign ``p`` at
 ``s = 0``, without snapping.
 
-How (``rust/maps/src/domain.rs``): a flood fill from the origin over the grid, each point
+How (``rust/paths/src/domain.rs``): a flood fill from the origin over the grid, each point
 continued from a neighbour already reached, kept where it is stable, keeps ``p`` (crossing
 a continuous grey line flips ``p``: the state belongs to the other map and the point is
 white here) and does not jump. Layers of the fill run in parallel; the map does not depend

@@ -9,15 +9,11 @@
 //!   neighbour;
 //! - [`grid`]: a map over a grid, in independent tiles of cells, enumerating only on a
 //!   lattice and along the region boundaries;
-//! - [`hinge`]: the grey lines, traced from the clamped-hinged condition directly;
-//! - [`domain`]: the domain maps per `p`: the state reached from the buckled shape at each
-//!   point, by a flood fill of continuations from the origin.
+//! - [`hinge`]: the grey lines, traced from the clamped-hinged condition directly.
 
-pub mod domain;
 pub mod grid;
 pub mod hinge;
 pub mod point;
 
-pub use domain::{domain_map, domain_map_cancellable, DomainError, DomainMap, DomainOptions};
 pub use grid::{run, run_tile, tiles, Grid, Plane, Spec, Tile, TileResult};
 pub use point::{flags, Options, Point, StableState};

@@ -68,8 +68,9 @@
 use crate::critical::{critical_of, critical_point};
 use crate::follow::{follow, End, FollowError, FollowOptions};
 use crate::path::Path;
+use crate::start::buckled_start;
 use snaprs_elastica::scan::v_min;
-use snaprs_elastica::{equilibria, newton, Ends, Family, Shape};
+use snaprs_elastica::{newton, Ends, Family, Shape};
 use snaprs_parallel::rayon_prelude::*;
 use snaprs_parallel::{resolve_threads, with_pool};
 use snaprs_stability::{judge, ScanOptions};
@@ -204,16 +205,6 @@ enum Stop {
     ThetaAPi(CurvePoint),
     /// the critical state could not be resolved further
     Lost,
-}
-
-/// The buckled stable start (`m = 2`, curvature sign `p` at `s = 0`) at
-/// `theta_A = theta_S = 0` (paper Sect. 4.1).
-pub fn buckled_start(d: f64, p: u8) -> Option<Shape> {
-    let ends = Ends::from_as(d, 0.0, 0.0).ok()?;
-    equilibria(ends, 2)
-        .into_iter()
-        .filter(|s| s.family == Family::Inflectional { m: 2, p })
-        .find(|s| judge(s, ScanOptions::default()).is_ok_and(|j| j.stable))
 }
 
 /// The state with null curvature at both ends and one interior inflection at
@@ -900,8 +891,8 @@ pub fn snap_curves(d: f64, opts: CurveOptions) -> Result<SnapCurves, CurveError>
         return Err(CurveError::Distance(d));
     }
     let starts = [
-        buckled_start(d, 0).ok_or(CurveError::Start(0))?,
-        buckled_start(d, 1).ok_or(CurveError::Start(1))?,
+        buckled_start(d, 0, opts.scan).ok_or(CurveError::Start(0))?,
+        buckled_start(d, 1, opts.scan).ok_or(CurveError::Start(1))?,
     ];
     // phase 1: type 1 (each p and side of theta_A) and the type 2 arcs through
     // theta_S = 0; phase 2: the type 2 arcs through |theta_A| = pi where the first arc did

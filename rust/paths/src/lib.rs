@@ -14,20 +14,25 @@
 //!   (Sect. 4.6) and the snap type (Sect. 4.1);
 //! - [`run`](mod@run): a whole path through its snaps, followed on from each landing;
 //! - [`curves`]: the snap curves at fixed `d` (Sect. 4.1) traced by continuing the fold in
-//!   the second parameter, and their red and yellow spots (Sect. 4.3).
+//!   the second parameter, and their red and yellow spots (Sect. 4.3);
+//! - [`domain`]: the domain maps per `p` (Sect. 4.1): the state reached from the buckled
+//!   start at each point of the plane, by a flood fill of continuations;
+//! - [`start`]: the buckled start.
 
 pub mod critical;
 pub mod curves;
+pub mod domain;
 pub mod follow;
 pub mod landing;
 pub mod path;
 pub mod run;
+pub mod start;
 
 pub use critical::{critical_of, critical_point};
 pub use curves::{
-    buckled_start, snap_curves, CurveError, CurveOptions, CurvePoint, CurveType, SnapCurve,
-    SnapCurves, Spot,
+    snap_curves, CurveError, CurveOptions, CurvePoint, CurveType, SnapCurve, SnapCurves, Spot,
 };
+pub use domain::{domain_map, domain_map_cancellable, DomainError, DomainMap, DomainOptions};
 pub use follow::{
     follow, follow_from, regular_fold, Branch, End, Event, EventKind, FollowError, FollowOptions,
     Step,
@@ -37,3 +42,4 @@ pub use landing::{
 };
 pub use path::{Path, PathError};
 pub use run::{run, Run, Snap, MAX_SNAPS};
+pub use start::buckled_start;

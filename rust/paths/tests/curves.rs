@@ -146,7 +146,7 @@ fn the_known_snaps_lie_on_the_type_1_curve() {
 fn every_point_is_critical_and_stable_on_the_inner_side() {
     let d = 0.4;
     let c = type1(d, 2);
-    let start = buckled_start(d, 0).unwrap();
+    let start = buckled_start(d, 0, ScanOptions::default()).unwrap();
     let pts = curve(&c, CurveType::One, 0);
     assert!(pts.len() > 20);
     for (i, w) in pts.windows(3).enumerate() {
@@ -377,7 +377,7 @@ fn the_type_2_curve_at_d_0_2_runs_from_its_red_to_its_yellow_spot() {
     let path = Path::from_as(&[(d, 0.0, 0.0), (d, 1.05 * q.theta_a, 1.05 * q.theta_s)]).unwrap();
     let b = follow(
         &path,
-        &buckled_start(d, 0).unwrap(),
+        &buckled_start(d, 0, ScanOptions::default()).unwrap(),
         FollowOptions::default(),
     )
     .unwrap();

@@ -7,13 +7,11 @@ use snaprs_paths::{critical_of, critical_point, follow, End, FollowOptions, Path
 use snaprs_stability::{judge, ScanOptions};
 use std::f64::consts::PI;
 
-/// The buckled strip with curvature sign `p` at `s = 0` (m = 2) that is stable at `ends`.
+mod common;
+
+/// The stable buckled strip with curvature sign `p` at `s = 0` at `ends`.
 fn buckled(ends: Ends, p: u8) -> Shape {
-    equilibria(ends, 2)
-        .into_iter()
-        .filter(|s| s.family == Family::Inflectional { m: 2, p })
-        .find(|s| judge(s, ScanOptions::default()).is_ok_and(|j| j.stable))
-        .expect("a stable buckled shape")
+    common::buckled(ends, p).expect("a stable buckled shape")
 }
 
 /// The stable states at `ends` of the followed family, by energy.
@@ -122,17 +120,7 @@ fn the_symmetric_strip_loses_stability_at_its_bifurcation() {
     assert!(!judge(&beyond, ScanOptions::default()).unwrap().stable);
 }
 
-/// A small deterministic generator (xorshift), for random paths.
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        lo + (hi - lo) * (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+use common::Rng;
 
 /// Bisection and the direct solve of the critical condition on random straight paths
 /// `theta_S: 0 -> 2` at fixed `d`, `theta_A`, from both buckled shapes; returns (snaps,

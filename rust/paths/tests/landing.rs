@@ -2,7 +2,7 @@
 //! from the critical shape reaches, polished analytically; the energy released; the snap
 //! type.
 
-use snaprs_elastica::{equilibria, Family, Shape};
+use snaprs_elastica::{Family, Shape};
 use snaprs_paths::{
     critical_of, follow, landing, mean_rotation, snap_type, End, FollowOptions, Landing,
     LandingError, LandingOptions, Path, SnapType,
@@ -10,17 +10,12 @@ use snaprs_paths::{
 use snaprs_stability::{judge, ScanOptions};
 use std::f64::consts::PI;
 
-/// The buckled strip with curvature sign `p` at `s = 0` (m = 2) that is stable at `ends`.
-fn buckled(path: &Path, p: u8) -> Option<Shape> {
-    equilibria(path.at(0.0), 2)
-        .into_iter()
-        .filter(|s| s.family == Family::Inflectional { m: 2, p })
-        .find(|s| judge(s, ScanOptions::default()).is_ok_and(|j| j.stable))
-}
+mod common;
+use common::Rng;
 
 /// The critical shape where the buckled strip `p` snaps along `path`.
 fn critical(path: &Path, p: u8) -> Option<Shape> {
-    let start = buckled(path, p)?;
+    let start = common::buckled(path.at(0.0), p)?;
     let b = follow(path, &start, FollowOptions::default()).ok()?;
     matches!(b.end, End::Snap { .. }).then_some(())?;
     critical_of(path, &b).map(|(_, s)| s)
@@ -222,18 +217,6 @@ fn the_energy_release_of_the_paper() {
     for d in [0.18, 0.2] {
         let (_, side) = symmetric_release(d);
         assert!(side < de - 0.1, "d = {d}: {side} vs {de}");
-    }
-}
-
-/// A small deterministic generator (xorshift), for random paths.
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        lo + (hi - lo) * (self.0 >> 11) as f64 / (1u64 << 53) as f64
     }
 }
 

@@ -1,16 +1,14 @@
 //! Whole paths through their snaps: the landing followed on, and the hysteresis of a path
 //! reversed (paper Sect. 4.1).
 
-use snaprs_elastica::{equilibria, Ends, Family, Shape};
+use snaprs_elastica::{Ends, Shape};
 use snaprs_paths::{run, snap_type, End, FollowOptions, LandingOptions, Path, SnapType};
 use snaprs_stability::{judge, ScanOptions};
 
+mod common;
+
 fn buckled(ends: Ends, p: u8) -> Shape {
-    equilibria(ends, 2)
-        .into_iter()
-        .filter(|s| s.family == Family::Inflectional { m: 2, p })
-        .find(|s| judge(s, ScanOptions::default()).is_ok_and(|j| j.stable))
-        .expect("a stable buckled shape")
+    common::buckled(ends, p).expect("a stable buckled shape")
 }
 
 #[test]

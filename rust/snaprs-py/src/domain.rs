@@ -1,4 +1,4 @@
-//! Domain maps per `p`: thin wrapper of `snaprs_maps::domain`.
+//! Domain maps per `p`: thin wrapper of `snaprs_paths::domain`.
 
 use crate::errors::DomainError;
 use numpy::ndarray::Array2;
@@ -6,7 +6,7 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use snaprs_elastica::Family;
-use snaprs_maps::{domain_map_cancellable as build, DomainOptions};
+use snaprs_paths::{domain_map_cancellable as build, DomainOptions};
 
 /// The domain map of `p` at `d` over a `shape` grid of `extent` (`[a0, a1, b0, b1]` in
 /// `theta_A`, `theta_S`): a dict of the axes and per-point arrays (`reached`, `m`, `p`,
@@ -39,10 +39,10 @@ pub fn domain_map<'py>(
     }
     let map = crate::pool::interruptible(py, |cancel| build(d, p, opts, cancel))?.map_err(|e| {
         let arg = match e {
-            snaprs_maps::DomainError::Distance(_) => "d",
-            snaprs_maps::DomainError::P(_) | snaprs_maps::DomainError::Start => "p",
-            snaprs_maps::DomainError::Grid(_) => "extent",
-            snaprs_maps::DomainError::Interrupted => {
+            snaprs_paths::DomainError::Distance(_) => "d",
+            snaprs_paths::DomainError::P(_) | snaprs_paths::DomainError::Start => "p",
+            snaprs_paths::DomainError::Grid(_) => "extent",
+            snaprs_paths::DomainError::Interrupted => {
                 return pyo3::exceptions::PyKeyboardInterrupt::new_err("interrupted");
             }
         };

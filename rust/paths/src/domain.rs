@@ -14,7 +14,8 @@
 //! there without a snap (blue, green and red in the paper are the reached points with
 //! `m = 0, 1, 2`).
 
-use snaprs_elastica::{continued, equilibria, Ends, Family, Shape};
+use crate::start::buckled_start;
+use snaprs_elastica::{continued, Ends, Shape};
 use snaprs_stability::{judge, ScanOptions};
 use std::fmt;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -89,16 +90,6 @@ pub struct DomainMap {
     pub layer: Vec<u32>,
 }
 
-/// The buckled shape with curvature sign `p` at `s = 0` (`m = 2`) that is stable at `d`,
-/// `theta_0 = theta_l = 0`.
-pub fn buckled(d: f64, p: u8, scan: ScanOptions) -> Option<Shape> {
-    let ends = Ends::new(d, 0.0, 0.0).ok()?;
-    equilibria(ends, 2)
-        .into_iter()
-        .filter(|s| matches!(s.family, Family::Inflectional { m: 2, .. }) && s.p() == Ok(p))
-        .find(|s| judge(s, scan).is_ok_and(|j| j.stable))
-}
-
 fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     if n == 1 {
         return vec![0.5 * (lo + hi)];
@@ -157,7 +148,7 @@ pub fn domain_map_cancellable(
     }
     let (a, b) = (linspace(a0, a1, na), linspace(b0, b1, nb));
     let ends_at = |k: usize| Ends::from_as(d, a[k / nb], b[k % nb]).ok();
-    let start = buckled(d, p, opts.scan).ok_or(DomainError::Start)?;
+    let start = buckled_start(d, p, opts.scan).ok_or(DomainError::Start)?;
     // the grid point nearest the origin, reached from the buckled shape
     let near = |v: &[f64]| {
         (0..v.len())

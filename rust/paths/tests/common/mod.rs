@@ -1,0 +1,28 @@
+//! What the integration tests share (each test file compiles its own copy, and uses part of
+//! it: hence the `allow(dead_code)`).
+
+use snaprs_elastica::{equilibria, Ends, Family, Shape};
+use snaprs_stability::{judge, ScanOptions};
+
+/// The buckled strip (`m = 2`) with curvature sign `p` at `s = 0` that is stable at `ends`.
+#[allow(dead_code)]
+pub fn buckled(ends: Ends, p: u8) -> Option<Shape> {
+    equilibria(ends, 2)
+        .into_iter()
+        .filter(|s| s.family == Family::Inflectional { m: 2, p })
+        .find(|s| judge(s, ScanOptions::default()).is_ok_and(|j| j.stable))
+}
+
+/// A small deterministic generator (xorshift), for random paths.
+#[allow(dead_code)]
+pub struct Rng(pub u64);
+
+#[allow(dead_code)]
+impl Rng {
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        lo + (hi - lo) * (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
