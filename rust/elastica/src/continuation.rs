@@ -11,7 +11,7 @@ use crate::shape::{Family, Shape};
 /// end (a grey line): `m +- 1`, with `p` kept (crossing at `s = l`) or flipped (at `s = 0`);
 /// and `m +- 2` where two cross at once (a symmetric shape through the point where the grey
 /// lines of both ends meet).
-fn neighbours(family: Family, m_max: u32) -> Vec<Family> {
+pub fn neighbours(family: Family, m_max: u32) -> Vec<Family> {
     let Family::Inflectional { m, p } = family else {
         return Vec::new();
     };

@@ -14,7 +14,7 @@ pub mod scan;
 pub mod separatrix;
 pub mod shape;
 
-pub use continuation::{continued, energy_and_moments};
+pub use continuation::{continued, energy_and_moments, neighbours};
 pub use ends::{Ends, EndsError};
 pub use enumerate::{equilibria, equilibria_framed, equilibria_with, families, seeded};
 pub use newton::{newton, shape_at, NewtonError};

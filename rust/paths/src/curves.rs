@@ -70,7 +70,7 @@ use crate::follow::{follow, End, FollowError, FollowOptions};
 use crate::path::Path;
 use crate::start::buckled_start;
 use snaprs_elastica::scan::v_min;
-use snaprs_elastica::{newton, Ends, Family, Shape};
+use snaprs_elastica::{neighbours, newton, Ends, Family, Shape};
 use snaprs_parallel::rayon_prelude::*;
 use snaprs_parallel::{resolve_threads, with_pool};
 use snaprs_stability::{judge, ScanOptions};
@@ -305,27 +305,14 @@ fn correct_if(
         return Some(q);
     }
     let ends = Ends::from_as(d, x[0], x[1]).ok()?;
-    let Family::Inflectional { m, p } = near.family else {
+    if !matches!(near.family, Family::Inflectional { .. }) {
         return None;
-    };
+    }
     let y = (near.v - v_min(near.ends, near.beta)).max(0.0);
     // its own family first: the start moved with the window edge (next to an end of
     // null curvature the previous (beta, v) may lie outside the window at the new ends)
     let mut fams = vec![near.family];
-    for m2 in [m.wrapping_sub(1), m + 1, m.wrapping_sub(2), m + 2] {
-        if m2 > m_max {
-            continue;
-        }
-        for p2 in [p, 1 - p.min(1)] {
-            let f = Family::Inflectional {
-                m: m2,
-                p: if m2 == 0 { 0 } else { p2 },
-            };
-            if !fams.contains(&f) {
-                fams.push(f);
-            }
-        }
-    }
+    fams.extend(neighbours(near.family, m_max));
     let from = |f: Family| {
         let guess = Shape::at(f, ends, near.beta, v_min(ends, near.beta) + y).ok()?;
         solve_on(d, a, b, &guess, 0.5).filter(&ok)
@@ -358,21 +345,12 @@ fn stable_inside(d: f64, pt: &CurvePoint, inner: [f64; 2], opts: &CurveOptions) 
     // next to a grey line the state inside may lie in a neighbouring family, or the
     // start outside the window: v also kept at its offset from the window edge
     let mut fams = vec![pt.shape.family];
-    if let Family::Inflectional { m, p } = pt.shape.family {
-        for m2 in [m.wrapping_sub(1), m + 1] {
-            if m2 <= opts.m_max {
-                for p2 in [p, 1 - p.min(1)] {
-                    let f = Family::Inflectional {
-                        m: m2,
-                        p: if m2 == 0 { 0 } else { p2 },
-                    };
-                    if !fams.contains(&f) {
-                        fams.push(f);
-                    }
-                }
-            }
-        }
-    }
+    let m = pt.shape.inflections();
+    fams.extend(
+        neighbours(pt.shape.family, opts.m_max)
+            .into_iter()
+            .filter(|f| matches!(f, Family::Inflectional { m: m2, .. } if m2.abs_diff(m) == 1)),
+    );
     let y = (pt.shape.v - v_min(pt.shape.ends, pt.shape.beta)).max(0.0);
     fams.into_iter().any(|fam| {
         [1.0, -1.0].into_iter().any(|sg| {
