@@ -720,6 +720,20 @@ pub const MAX_PUSH: f64 = 1.6;
 /// judged either way.
 pub const SAME_AS_CRITICAL: f64 = 1e-6;
 
+/// Whether the energies and end moments `k`, `k2` ([`energy_and_moments`]) of two
+/// equilibria of the same ends differ by more than [`SAME_AS_CRITICAL`] times `scale`.
+pub(crate) fn apart(k: [f64; 3], k2: [f64; 3], scale: f64) -> bool {
+    k.iter()
+        .zip(k2)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+        > SAME_AS_CRITICAL * scale
+}
+
+/// The scale of [`apart`] for a state of energy and end moments `k`: `1 + max |k_i|`.
+pub(crate) fn key_scale(k: [f64; 3]) -> f64 {
+    1.0 + k.iter().fold(0.0f64, |m, x| m.max(x.abs()))
+}
+
 /// One enumerated equilibrium of the critical ends, sampled and judged when first needed.
 struct Candidate {
     shape: Shape,
@@ -731,19 +745,15 @@ struct Candidate {
 /// by [`SAME_AS_CRITICAL`]), deduplicated the same way.
 fn enumerated(critical: &Shape, m_max: u32) -> Vec<Candidate> {
     let key0 = energy_and_moments(critical);
-    let scale = 1.0 + key0.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let scale = key_scale(key0);
     let mut cands: Vec<Candidate> = Vec::new();
     for s in equilibria(critical.ends, m_max) {
         let k = energy_and_moments(&s);
-        let apart = |k2: [f64; 3]| {
-            k.iter()
-                .zip(k2)
-                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
-                > SAME_AS_CRITICAL * scale
-        };
         if k.iter().all(|x| x.is_finite())
-            && apart(key0)
-            && cands.iter().all(|c| apart(energy_and_moments(&c.shape)))
+            && apart(k, key0, scale)
+            && cands
+                .iter()
+                .all(|c| apart(k, energy_and_moments(&c.shape), scale))
         {
             cands.push(Candidate {
                 shape: s,
@@ -1014,13 +1024,7 @@ fn newton_found(
         return Ok(Near::Nothing);
     };
     let (k, k0) = (energy_and_moments(&s), energy_and_moments(critical));
-    let scale = 1.0 + k0.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    let apart = k
-        .iter()
-        .zip(k0)
-        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
-        > SAME_AS_CRITICAL * scale;
-    if !apart {
+    if !apart(k, k0, key_scale(k0)) {
         return Ok(Near::Critical);
     }
     if !judge(&s, opts.scan)?.stable {

@@ -5,7 +5,9 @@
 
 use crate::critical::critical_of;
 use crate::follow::{follow_from, regular_fold, Branch, End, FollowError, FollowOptions};
-use crate::landing::{landing, snap_type, Landing, LandingError, LandingOptions, SnapType};
+use crate::landing::{
+    apart, key_scale, landing, snap_type, Landing, LandingError, LandingOptions, SnapType,
+};
 use crate::path::Path;
 use snaprs_elastica::Shape;
 use snaprs_elastica::{continued, energy_and_moments};
@@ -71,10 +73,8 @@ fn landing_beyond(path: &Path, crit: &Shape, tc: f64, land: LandingOptions) -> O
         let back = continued(&l.shape, path.at(tc), land.m_max)?;
         let stable = judge(&back, land.scan).is_ok_and(|j| j.stable);
         let release = crit.energy() - back.energy();
-        let k = energy_and_moments(&back);
         let kc = energy_and_moments(crit);
-        let scale = 1.0 + kc.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let distinct = (0..3).any(|i| (k[i] - kc[i]).abs() > 1e-6 * scale);
+        let distinct = apart(energy_and_moments(&back), kc, key_scale(kc));
         (stable && distinct && release > 0.0).then_some(Landing {
             shape: back,
             energy_release: release,
