@@ -235,11 +235,14 @@ _QUANTITY = {
 }
 
 
+#: the symmetric and antisymmetric parts of the end moments (Fig. fig_mom3D), of an
+#: equilibrium or of a branch's arrays
+_MOMENT_PARTS = {"M_S": lambda m0, ml: 0.5 * (m0 + ml), "M_A": lambda m0, ml: 0.5 * (m0 - ml)}
+
+
 def _quantity(branch: Branch, name: str) -> np.ndarray:
-    if name == "M_S":
-        return np.asarray(0.5 * (branch.M_0 + branch.M_l))
-    if name == "M_A":
-        return np.asarray(0.5 * (branch.M_0 - branch.M_l))
+    if name in _MOMENT_PARTS:
+        return np.asarray(_MOMENT_PARTS[name](branch.M_0, branch.M_l))
     if name not in _QUANTITY:
         from snaprs.errors import DomainError
 
@@ -252,10 +255,8 @@ _ENDS = ("tau", "d", "theta_0", "theta_l", "theta_A", "theta_S")
 
 def _state_value(s: Equilibrium, name: str) -> float:
     """A state quantity of one equilibrium (``M_S``, ``M_A`` or an attribute)."""
-    if name == "M_S":
-        return 0.5 * (s.M_0 + s.M_l)
-    if name == "M_A":
-        return 0.5 * (s.M_0 - s.M_l)
+    if name in _MOMENT_PARTS:
+        return float(_MOMENT_PARTS[name](s.M_0, s.M_l))
     return float(getattr(s, name))
 
 
