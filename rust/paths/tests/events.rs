@@ -16,6 +16,17 @@ fn stable(ends: Ends, m: u32, p: u8) -> Shape {
         .expect("a stable state")
 }
 
+/// The stable non-inflectional shape (a loop, m = 0) at `ends`.
+fn stable_loop(ends: Ends) -> Shape {
+    equilibria(ends, 2)
+        .into_iter()
+        .find(|s| {
+            s.family == Family::NonInflectional
+                && judge(s, ScanOptions::default()).is_ok_and(|j| j.stable)
+        })
+        .expect("the stable m = 0 shape")
+}
+
 fn moments(s: &Shape) -> (f64, f64) {
     s.end_moments().unwrap()
 }
@@ -86,13 +97,7 @@ fn the_symmetric_loop_breaks_symmetry_at_the_red_spot_of_type_2() {
     // moments swap)
     let d = 0.4;
     let path = Path::from_as(&[(d, -PI, 3.0), (d, -PI, 1.0)]).unwrap();
-    let start = equilibria(path.at(0.0), 2)
-        .into_iter()
-        .find(|s| {
-            s.family == Family::NonInflectional
-                && judge(s, ScanOptions::default()).is_ok_and(|j| j.stable)
-        })
-        .expect("the stable m = 0 shape");
+    let start = stable_loop(path.at(0.0));
     let b = follow(&path, &start, FollowOptions::default()).unwrap();
     assert_eq!(b.end, End::Completed);
     let bif: Vec<_> = b
@@ -129,13 +134,7 @@ fn grey_lines_crossed_are_located_where_an_end_moment_vanishes() {
     // the same path: the m = 2 branch passes into m = 1 as the curvature at s = l vanishes
     let d = 0.4;
     let path = Path::from_as(&[(d, -PI, 3.0), (d, -PI, 1.0)]).unwrap();
-    let start = equilibria(path.at(0.0), 2)
-        .into_iter()
-        .find(|s| {
-            s.family == Family::NonInflectional
-                && judge(s, ScanOptions::default()).is_ok_and(|j| j.stable)
-        })
-        .unwrap();
+    let start = stable_loop(path.at(0.0));
     let b = follow(&path, &start, FollowOptions::default()).unwrap();
     let changes: Vec<_> = b
         .events
@@ -180,13 +179,7 @@ fn theta_s_crossing_pi_is_an_event_at_the_exact_tau() {
     // through theta_S = pi
     let d = 0.4;
     let path = Path::from_as(&[(d, -PI, 3.0), (d, -PI, 3.3)]).unwrap();
-    let start = equilibria(path.at(0.0), 2)
-        .into_iter()
-        .find(|s| {
-            s.family == Family::NonInflectional
-                && judge(s, ScanOptions::default()).is_ok_and(|j| j.stable)
-        })
-        .unwrap();
+    let start = stable_loop(path.at(0.0));
     let b = follow(&path, &start, FollowOptions::default()).unwrap();
     assert_eq!(b.end, End::Completed);
     let shifts: Vec<_> = b
