@@ -1,13 +1,13 @@
 //! Lists the bracketing cells, their leaves and the Newton result from each, for one
 //! point: `cargo run --release -p snaprs-elastica --example cells -- d theta_0 theta_l`.
-use snaprs_elastica::{newton, scan, Ends};
+use snaprs_elastica::{newton, bracket, Ends};
 fn main() {
     let a: Vec<f64> = std::env::args()
         .skip(1)
         .filter_map(|s| s.parse().ok())
         .collect();
     let ends = Ends::new(a[0], a[1], a[2]).unwrap();
-    for c in scan::cells(ends, 2, scan::RESOLUTION) {
+    for c in bracket::cells(ends, 2, bracket::RESOLUTION) {
         let (b, v) = c.centre(ends);
         let r = newton(c.family, ends, b, v);
         println!(

@@ -1,6 +1,6 @@
 //! Compares the fast enumerator with the seed-grid one on random end conditions:
 //! `cargo run --release -p snaprs-elastica --example compare -- [points] [seed] [d_max]`.
-use snaprs_elastica::{equilibria_with, scan, seeded, Ends, Resolution, Shape};
+use snaprs_elastica::{equilibria_with, bracket, seeded, Ends, Resolution, Shape};
 use std::time::Instant;
 
 fn main() {
@@ -16,7 +16,7 @@ fn main() {
             beta: b as usize,
             v: v as usize,
         },
-        _ => scan::RESOLUTION,
+        _ => bracket::RESOLUTION,
     };
     let mut rnd = move || {
         state ^= state << 13;
@@ -33,7 +33,7 @@ fn main() {
         let tl = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
         let ends = Ends::new(d, t0, tl).unwrap();
         let t = Instant::now();
-        let cells = scan::cells(ends, 2, res);
+        let cells = bracket::cells(ends, 2, res);
         t_scan += t.elapsed().as_secs_f64();
         let t = Instant::now();
         let leaves: usize = cells.iter().map(|c| c.leaves(ends).len()).sum();
@@ -80,7 +80,7 @@ fn main() {
     let mut ncells = 0;
     for i in 0..n {
         let ends = Ends::new(0.9 * i as f64 / n as f64, 0.3, -0.5).unwrap();
-        ncells += scan::cells(ends, 2, res).len();
+        ncells += bracket::cells(ends, 2, res).len();
     }
     println!(
         "scan alone: {:.1} us/pt, {:.1} cells/pt",

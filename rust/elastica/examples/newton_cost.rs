@@ -1,5 +1,5 @@
 //! Times Newton from every leaf of random points and prints the slowest cases.
-use snaprs_elastica::{newton, scan, Ends};
+use snaprs_elastica::{newton, bracket, Ends};
 use std::time::Instant;
 fn main() {
     let mut state = 99u64;
@@ -15,7 +15,7 @@ fn main() {
         let t0 = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
         let tl = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
         let ends = Ends::new(d, t0, tl).unwrap();
-        for c in scan::cells(ends, 2, scan::RESOLUTION) {
+        for c in bracket::cells(ends, 2, bracket::RESOLUTION) {
             for leaf in c.leaves(ends) {
                 let (b, v) = leaf.centre(ends);
                 let t = Instant::now();

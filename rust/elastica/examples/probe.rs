@@ -1,6 +1,6 @@
 //! Prints the residual of one family on a small (beta, y) grid around a point, with
 //! `v = v_min(beta) + y^2`: `probe d theta_0 theta_l m p beta0 beta1 y1`.
-use snaprs_elastica::{scan, Ends, Family, Shape};
+use snaprs_elastica::{bracket, Ends, Family, Shape};
 fn main() {
     let a: Vec<f64> = std::env::args()
         .skip(1)
@@ -17,7 +17,7 @@ fn main() {
         let row: Vec<String> = (0..=8)
             .map(|i| {
                 let b = b0 + (b1 - b0) * i as f64 / 8.0;
-                let v = scan::v_min(ends, b) + y * y;
+                let v = bracket::v_min(ends, b) + y * y;
                 match Shape::at(family, ends, b, v) {
                     Ok(s) => {
                         let r = s.residual();

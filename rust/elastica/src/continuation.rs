@@ -4,7 +4,7 @@
 
 use crate::ends::Ends;
 use crate::newton::newton;
-use crate::scan::v_min;
+use crate::bracket::v_min;
 use crate::shape::{Family, Shape};
 
 /// The families an equilibrium of `family` can pass into as an inflection point crosses an

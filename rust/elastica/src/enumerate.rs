@@ -1,5 +1,5 @@
 //! All equilibria of given end conditions: every family with `m <= m_max`, Newton from
-//! each cell of the sampled residual that brackets a root ([`crate::scan`]), deduplicated.
+//! each cell of the sampled residual that brackets a root ([`crate::bracket`]), deduplicated.
 //!
 //! [`seeded`] is the first, brute-force enumerator (Newton from every point of a seed
 //! grid, ~1000 times slower); it stays as the independent reference the tests compare
@@ -7,7 +7,7 @@
 
 use crate::ends::Ends;
 use crate::newton::newton;
-use crate::scan::{self, Frame, Resolution};
+use crate::bracket::{self, Frame, Resolution};
 use crate::shape::{Family, Shape};
 use std::f64::consts::PI;
 
@@ -40,7 +40,7 @@ pub fn families(m_max: u32) -> Vec<Family> {
 ///   representative per `(m, p)`, clamped at the point of largest curvature
 ///   (`beta = theta_0`), is returned with [`Shape::continuum`] set.
 pub fn equilibria(ends: Ends, m_max: u32) -> Vec<Shape> {
-    equilibria_with(ends, m_max, scan::RESOLUTION)
+    equilibria_with(ends, m_max, bracket::RESOLUTION)
 }
 
 /// [`equilibria`] with the sampling resolution of the windows given.
@@ -70,7 +70,7 @@ pub fn equilibria_framed(ends: Ends, frame: &Frame) -> Vec<Shape> {
                     beta: res.beta * f,
                     v: res.v * f,
                 };
-                from_cells(b, scan::cells(b, m_max, finer), &mut found);
+                from_cells(b, bracket::cells(b, m_max, finer), &mut found);
             }
             found
         })
@@ -225,7 +225,7 @@ impl Found {
     }
 
     /// Whether a root of `family` is known inside `leaf`.
-    fn holds(&self, ends: Ends, leaf: &scan::Cell) -> bool {
+    fn holds(&self, ends: Ends, leaf: &bracket::Cell) -> bool {
         self.shapes
             .iter()
             .any(|(o, _)| o.family == leaf.family && leaf.holds(ends, o.beta, o.v, 0.0))
@@ -254,7 +254,7 @@ fn same_signature(a: &[f64; 5], b: &[f64; 5]) -> bool {
     (0..5).all(|k| (a[k] - b[k]).abs() <= 1e-9 * scales[k])
 }
 
-fn from_cells(ends: Ends, cells: Vec<scan::Cell>, found: &mut Found) {
+fn from_cells(ends: Ends, cells: Vec<bracket::Cell>, found: &mut Found) {
     for cell in cells {
         let mut explained = false;
         for leaf in cell.leaves(ends) {

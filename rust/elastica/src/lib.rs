@@ -6,17 +6,17 @@
 //! residual of eqn `sistPOSnoflex`, the load, energy, reactions, end moments and fields.
 //! Units: `l = 1`, `B = 1`.
 
+pub mod bracket;
 pub mod continuation;
 pub mod ends;
 pub mod enumerate;
 pub mod newton;
-pub mod scan;
 pub mod separatrix;
 pub mod shape;
 
+pub use bracket::{Frame, Resolution};
 pub use continuation::{continued, energy_and_moments, neighbours};
 pub use ends::{Ends, EndsError};
 pub use enumerate::{equilibria, equilibria_framed, equilibria_with, families, seeded};
 pub use newton::{newton, shape_at, NewtonError};
-pub use scan::{Frame, Resolution};
 pub use shape::{Family, Shape, ShapeError};

@@ -1,7 +1,7 @@
 //! Damped Newton on the end-condition system of one family, with the analytic Jacobian.
 
 use crate::ends::Ends;
-use crate::scan;
+use crate::bracket;
 use crate::shape::{Family, Shape};
 
 /// Tolerance on the residual `|r|_inf` of eqn `sistPOSnoflex` (units of `l`).
@@ -43,7 +43,7 @@ pub fn shape_at(family: Family, ends: Ends, beta: f64, v: f64) -> Option<Shape> 
 /// like `1/k'^2` while those in `v` (`dk/dv = k'^2`) stay of order one.
 ///
 /// For the inflectional family the iteration runs in `y = sqrt(v - v_min(beta))`, the
-/// height above the window's lower edge ([`crate::scan::window_edge`], where one end has
+/// height above the window's lower edge ([`crate::bracket::window_edge`], where one end has
 /// zero curvature): the residual grows like `sqrt(v - v_min)` from that edge, and is
 /// smooth in `y`, so the roots next to it (the shapes where `m` changes) converge
 /// quadratically instead of stalling against it.
@@ -51,14 +51,14 @@ pub fn newton(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, Ne
     let inflectional = matches!(family, Family::Inflectional { .. });
     let to_v = |beta: f64, y: f64| {
         if inflectional {
-            scan::v_min(ends, beta) + y * y
+            bracket::v_min(ends, beta) + y * y
         } else {
             y
         }
     };
     let mut sh = shape_at(family, ends, beta, v).ok_or(NewtonError::BadSeed)?;
     let mut y = if inflectional {
-        (v - scan::v_min(ends, beta)).max(0.0).sqrt()
+        (v - bracket::v_min(ends, beta)).max(0.0).sqrt()
     } else {
         v
     };
@@ -96,7 +96,7 @@ pub fn newton(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, Ne
         let j = sh.jacobian_v();
         let (j00, j01, j10, j11) = if inflectional {
             // v = v_min(beta) + y^2
-            let (_, slope) = scan::window_edge(ends, sh.beta);
+            let (_, slope) = bracket::window_edge(ends, sh.beta);
             let two_y = 2.0 * y;
             (
                 j[0][0] + slope * j[0][1],

@@ -72,7 +72,7 @@ fn main() {
         }
     }
     println!(
-        "scan::cells {:.1} us/point ({:.1} cells), leaves {:.1} us/point ({:.1} leaves)",
+        "bracket::cells {:.1} us/point ({:.1} cells), leaves {:.1} us/point ({:.1} leaves)",
         tcells / 200.0 * 1e6,
         ncells as f64 / 200.0,
         tleaves / 200.0 * 1e6,

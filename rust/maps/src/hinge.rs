@@ -25,7 +25,7 @@
 //! `theta_l = beta + 2 asin(eta sin omega)`.
 //!
 //! - `f` is sampled on a grid in `(v, omega)` (`v` from [`V_LOW`] to
-//!   `min(scan::v_top(d), V_CAP)` spaced as [`snaprs_elastica::scan::v_offsets`], `omega`
+//!   `min(bracket::v_top(d), V_CAP)` spaced as [`snaprs_elastica::bracket::v_offsets`], `omega`
 //!   in `[-pi/2, pi/2]` with both edges). One evaluation of the incomplete integrals
 //!   `F(omega)`, `E(omega)` per sample serves every `(m, sigma)`:
 //!   `F(omega_l) = (-1)^m F(omega) + (-1)^p 2 m K`, the same for `E`.
@@ -89,7 +89,7 @@
 //! cores, `m_max = 2`).
 
 use snaprs_elastica::separatrix::{self, V_SEPARATRIX};
-use snaprs_elastica::{scan, Ends, Family, Shape};
+use snaprs_elastica::{bracket, Ends, Family, Shape};
 use snaprs_parallel::rayon_prelude::*;
 use snaprs_parallel::{resolve_threads, with_pool};
 use snaprs_stability::verdict::judge;
@@ -334,8 +334,8 @@ impl Grid {
 }
 
 fn grid(d: f64, opts: HingeOptions, threads: usize) -> Grid {
-    let top = scan::v_top(d).min(V_CAP);
-    let vs: Vec<f64> = scan::v_offsets(top - V_LOW, opts.n_v)
+    let top = bracket::v_top(d).min(V_CAP);
+    let vs: Vec<f64> = bracket::v_offsets(top - V_LOW, opts.n_v)
         .into_iter()
         .map(|o| V_LOW + o)
         .collect();

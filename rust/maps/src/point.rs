@@ -78,7 +78,7 @@ impl Default for Options {
     fn default() -> Self {
         Options {
             m_max: 2,
-            resolution: snaprs_elastica::scan::RESOLUTION,
+            resolution: snaprs_elastica::bracket::RESOLUTION,
             scan: ScanOptions::default(),
         }
     }

@@ -69,7 +69,7 @@ use crate::critical::{critical_of, critical_point};
 use crate::follow::{follow, End, FollowError, FollowOptions};
 use crate::path::Path;
 use crate::start::buckled_start;
-use snaprs_elastica::scan::v_min;
+use snaprs_elastica::bracket::v_min;
 use snaprs_elastica::{neighbours, newton, Ends, Family, Shape};
 use snaprs_parallel::rayon_prelude::*;
 use snaprs_parallel::{resolve_threads, with_pool};

@@ -11,7 +11,7 @@
 //! also rides over steps rejected as jumps to another branch.
 
 use crate::path::Path;
-use snaprs_elastica::scan::v_min;
+use snaprs_elastica::bracket::v_min;
 use snaprs_elastica::{continued, energy_and_moments, equilibria, newton, Family, Shape};
 use snaprs_stability::{judge, ScanOptions, StabilityError};
 use std::f64::consts::PI;

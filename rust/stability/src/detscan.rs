@@ -14,7 +14,7 @@
 //! misses: the determinant is evaluated there, and the pair bracketed or the tangency
 //! located by a golden-section search of `|det A|`.
 
-use crate::inertia::count_below;
+use crate::counting::count_below;
 use crate::profile::{Profile, StabilityError};
 use snaprs_elastica::Shape;
 

@@ -15,14 +15,14 @@
 //! - [`verdict`]: stable / unstable / critical, with higher-order variations at
 //!   `zeta = 1`.
 
+pub mod counting;
 pub mod detscan;
 pub mod galerkin;
-pub mod inertia;
 pub mod profile;
 pub mod verdict;
 
+pub use counting::count_below;
 pub use detscan::{det_a, scan, DetScan, ScanOptions};
 pub use galerkin::{galerkin, Galerkin, GalerkinOptions};
-pub use inertia::count_below;
 pub use profile::{Profile, StabilityError};
 pub use verdict::{judge, stability, Judgement, Stability, Verdict};
