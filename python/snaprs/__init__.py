@@ -20,25 +20,34 @@ Submodules:
   shape at each point of the ``theta_A - theta_S`` plane.
 - :mod:`snaprs.errors` -- the exceptions snaprs raises.
 
-``import snaprs`` loads neither matplotlib nor scipy: plotting is imported on demand.
+``import snaprs`` is cheap: it loads neither numpy nor the native module. Each name above
+is imported from its submodule on first use (PEP 562), so ``snaprs --help`` starts in the
+time of a bare interpreter; matplotlib and scipy are imported only by what draws or needs
+them.
 """
 
 from __future__ import annotations
 
-from snaprs import special
-from snaprs._core import __version__
-from snaprs.curves import SnapCurve, SnapCurves, Spot, snap_curves
-from snaprs.domains import DomainMap, domain_map
-from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS, equilibria_batch
-from snaprs.errors import ConvergenceError, DomainError, ResolutionError, SnaprsError
-from snaprs.maps import GreyLine, StableMap, grey_lines, stable_map
-from snaprs.paths import Branch, Event, Path, follow
-from snaprs.stability import (
-    Stability,
-    stability_batch,
-    stable_equilibria,
-    stable_equilibria_batch,
-)
+import importlib
+import sys
+import types
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from snaprs import special as special
+    from snaprs._core import __version__ as __version__
+    from snaprs.curves import SnapCurve, SnapCurves, Spot, snap_curves
+    from snaprs.domains import DomainMap, domain_map
+    from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS, equilibria_batch
+    from snaprs.errors import ConvergenceError, DomainError, ResolutionError, SnaprsError
+    from snaprs.maps import GreyLine, StableMap, grey_lines, stable_map
+    from snaprs.paths import Branch, Event, Path, follow
+    from snaprs.stability import (
+        Stability,
+        stability_batch,
+        stable_equilibria,
+        stable_equilibria_batch,
+    )
 
 __all__ = [
     "Branch",
@@ -70,3 +79,73 @@ __all__ = [
     "stable_equilibria_batch",
     "stable_map",
 ]
+
+#: where each public name lives (its submodule); imported on first use
+_HOME = {
+    "__version__": "snaprs._core",
+    "SnapCurve": "snaprs.curves",
+    "SnapCurves": "snaprs.curves",
+    "Spot": "snaprs.curves",
+    "snap_curves": "snaprs.curves",
+    "DomainMap": "snaprs.domains",
+    "domain_map": "snaprs.domains",
+    "Equilibrium": "snaprs.equilibria",
+    "equilibria": "snaprs.equilibria",
+    "equilibria_AS": "snaprs.equilibria",
+    "equilibria_batch": "snaprs.equilibria",
+    "ConvergenceError": "snaprs.errors",
+    "DomainError": "snaprs.errors",
+    "ResolutionError": "snaprs.errors",
+    "SnaprsError": "snaprs.errors",
+    "GreyLine": "snaprs.maps",
+    "StableMap": "snaprs.maps",
+    "grey_lines": "snaprs.maps",
+    "stable_map": "snaprs.maps",
+    "Branch": "snaprs.paths",
+    "Event": "snaprs.paths",
+    "Path": "snaprs.paths",
+    "follow": "snaprs.paths",
+    "Stability": "snaprs.stability",
+    "stability_batch": "snaprs.stability",
+    "stable_equilibria": "snaprs.stability",
+    "stable_equilibria_batch": "snaprs.stability",
+}
+
+#: submodules reachable as attributes of ``snaprs`` without their own import, as before
+#: the names became lazy (``snaprs.maps.WARM`` after a bare ``import snaprs``)
+_SUBMODULES = frozenset({"_core", "curves", "domains", "equilibria", "errors", "maps", "paths",
+                         "special", "stability"})
+
+
+def __getattr__(name: str) -> Any:
+    """Imports a public name (or a submodule) on first use (PEP 562) and caches it."""
+    home = _HOME.get(name)
+    if home is not None:
+        value = getattr(importlib.import_module(home), name)
+    elif name in _SUBMODULES:
+        value = importlib.import_module(f"snaprs.{name}")
+    else:
+        raise AttributeError(f"module 'snaprs' has no attribute {name!r}")
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    """The public names, loaded or not, the submodules and the module's own dunders."""
+    dunders = {n for n in globals() if n.startswith("__") and n.endswith("__")}
+    return sorted(dunders | set(__all__) | _SUBMODULES)
+
+
+class _Package(types.ModuleType):
+    """The module type of ``snaprs``: ``snaprs.equilibria`` stays the function, as in the
+    eager package, when the submodule of that name is imported (the import system binds a
+    submodule as an attribute of its package; that one binding is dropped here, and the
+    submodule stays ``sys.modules["snaprs.equilibria"]``)."""
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        if name == "equilibria" and isinstance(value, types.ModuleType):
+            return
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package
