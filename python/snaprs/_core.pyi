@@ -1,6 +1,6 @@
 """Type stub of the native module ``snaprs._core`` (pyo3; see rust/snaprs-py)."""
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any, final, overload
 
 import numpy as np
@@ -35,6 +35,10 @@ __all__ = [
     "stable_equilibria",
     "stable_equilibria_batch",
 ]
+
+#: what the fields of an Equilibrium take besides a number: any array-like, of any shape and
+#: numeric dtype (a 0-d array gives a float, like a number)
+_Array = NDArray[Any] | Sequence[Any]
 
 __version__: str
 
@@ -129,19 +133,19 @@ class Equilibrium:
     @overload
     def theta(self, s: float) -> float: ...
     @overload
-    def theta(self, s: NDArray[np.float64]) -> NDArray[np.float64]: ...
+    def theta(self, s: _Array) -> NDArray[np.float64]: ...
     @overload
     def curvature(self, s: float) -> float: ...
     @overload
-    def curvature(self, s: NDArray[np.float64]) -> NDArray[np.float64]: ...
+    def curvature(self, s: _Array) -> NDArray[np.float64]: ...
     @overload
     def x(self, s: float) -> float: ...
     @overload
-    def x(self, s: NDArray[np.float64]) -> NDArray[np.float64]: ...
+    def x(self, s: _Array) -> NDArray[np.float64]: ...
     @overload
     def y(self, s: float) -> float: ...
     @overload
-    def y(self, s: NDArray[np.float64]) -> NDArray[np.float64]: ...
+    def y(self, s: _Array) -> NDArray[np.float64]: ...
 
 def equilibria(
     d: float,

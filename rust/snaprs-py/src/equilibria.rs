@@ -2,7 +2,7 @@
 
 use crate::errors::DomainError;
 use numpy::ndarray::ArrayD;
-use numpy::{PyArrayDyn, PyReadonlyArray1, PyReadonlyArrayDyn};
+use numpy::{AllowTypeChange, PyArrayDyn, PyArrayLikeDyn, PyReadonlyArray1, PyUntypedArray};
 use pyo3::prelude::*;
 use snaprs_elastica::{equilibria_with, Ends, Family, Resolution, Shape, ShapeError};
 
@@ -17,20 +17,36 @@ pub struct PyEquilibrium {
 }
 
 impl PyEquilibrium {
+    /// `f` at every arc length in `s`, like a numpy ufunc: a number (or a 0-d array) gives
+    /// a float, any other array-like (a list, a tuple, an integer or non-contiguous array
+    /// of any shape) a float64 array of its shape.
     fn map_s<'py>(
         &self,
         py: Python<'py>,
         s: &Bound<'py, PyAny>,
         f: impl Fn(&Shape, f64) -> Result<f64, ShapeError> + Sync,
     ) -> PyResult<Bound<'py, PyAny>> {
-        if let Ok(x) = s.extract::<f64>() {
-            return Ok(f(&self.shape, x)
+        let scalar = |x: f64| -> PyResult<Bound<'py, PyAny>> {
+            Ok(f(&self.shape, x)
                 .map_err(shape_err)?
                 .into_pyobject(py)?
-                .into_any());
+                .into_any())
+        };
+        if s.is_none() {
+            return Err(pyo3::exceptions::PyTypeError::new_err(
+                "s must be a number or an array-like of numbers, not None",
+            ));
         }
-        let arr: PyReadonlyArrayDyn<'py, f64> = s.extract()?;
+        if s.cast::<PyUntypedArray>().is_err() {
+            if let Ok(x) = s.extract::<f64>() {
+                return scalar(x);
+            }
+        }
+        let arr: PyArrayLikeDyn<'py, f64, AllowTypeChange> = s.extract()?;
         let input = arr.as_array();
+        if input.ndim() == 0 {
+            return scalar(input.iter().copied().next().unwrap_or(f64::NAN));
+        }
         let shape = self.shape;
         let out = py.detach(|| {
             let mut out = ArrayD::<f64>::zeros(input.raw_dim());
