@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from snaprs import bench
+from snaprs import _bench as bench
 
 
 def test_bench_equilibria_smoke() -> None:

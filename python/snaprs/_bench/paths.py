@@ -1,0 +1,99 @@
+"""``paths``: following a path through a snap, and tracing the snap curves."""
+
+from __future__ import annotations
+
+import math
+import statistics
+import time
+from typing import Any
+
+import numpy as np
+
+from snaprs._bench.common import machine
+
+__all__ = ["bench_paths", "print_paths"]
+
+
+def bench_paths(repeat: int = 5, curves_d: float = 0.5, curve_points: int = 500,
+                threads: int = 2, quick: bool = False) -> dict[str, Any]:
+    """Loading paths and snap curves (issue 6).
+
+    ``rows``: the time to follow a path with one snap (d = 0.5: theta_A 0 -> 0.1, then
+    theta_S 0 -> 1.3 from the p = 0 buckled shape; the fold at theta_S ~ 1.2903467), through
+    the snap and its landing to the path's end, and the error of the snap's location
+    (bisection against the direct solve of the critical condition) as the largest step
+    ``ds`` and the bisection tolerance ``tol`` change.
+
+    ``curves``: the time to trace both snap curves of both ``p`` at ``curves_d`` with
+    ``curve_points`` points each on ``threads`` threads, as the trace's ``spacing``
+    changes, and the largest distance of the points of each trace from the finest one's
+    curves (radians). ``quick``: fewer cases (the smoke test)."""
+    from snaprs.curves import snap_curves
+    from snaprs.paths import Path, follow
+    from snaprs.stability import stable_equilibria
+
+    path = Path.AS([(0.5, 0.0, 0.0), (0.5, 0.1, 0.0), (0.5, 0.1, 1.3)])
+    # the p = 0 buckled shape (m = 2) at the path's start, the state follow(path, "buckled",
+    # p=0) starts from, found once so that the timings are of the following alone
+    start = next(e for e in stable_equilibria(0.5, 0.0, 0.0) if e.m == 2 and e.p == 0)
+    rows = []
+    cases = [(1 / 64, 1e-10)] if quick else [
+        (ds, tol) for ds in (1 / 16, 1 / 64, 1 / 256) for tol in (1e-6, 1e-8, 1e-10)]
+    for ds, tol in cases:
+        times = []
+        b = None
+        for _ in range(repeat):
+            t = time.perf_counter()
+            b = follow(path, start, ds=ds, tol=tol)
+            times.append(time.perf_counter() - t)
+        assert b is not None
+        ev = next(e for e in b.events if e.kind == "snap")
+        err = abs(ev.tau - ev.tau_critical) if ev.tau_critical is not None else math.nan
+        rows.append({"ds": ds, "tol": tol, "ms": 1e3 * statistics.median(times),
+                     "steps": len(b.tau), "tau_error": err,
+                     "energy_release": ev.energy_release})
+    spacings = [0.05] if quick else [0.2, 0.1, 0.05, 0.025]
+    traces = []
+    for spacing in spacings + ([] if quick else [0.0125]):
+        times = []
+        c = None
+        for _ in range(1 if quick else max(1, repeat // 2)):
+            t = time.perf_counter()
+            c = snap_curves(curves_d, spacing=spacing, points=curve_points, threads=threads)
+            times.append(time.perf_counter() - t)
+        assert c is not None
+        traces.append((spacing, statistics.median(times), c))
+    ref = traces[-1][2]
+    curves = []
+    for spacing, secs, c in traces[: len(spacings)]:
+        worst = 0.0
+        for x in c.curves:
+            pts = np.stack([x.theta_A, x.theta_S], axis=1)
+            best = np.full(len(pts), np.inf)
+            for y in ref.of(type=x.type, p=x.p):
+                q = np.stack([y.theta_A, y.theta_S], axis=1)
+                dist = np.sqrt(((pts[:, None, :] - q[None, :, :]) ** 2).sum(axis=2)).min(axis=1)
+                best = np.minimum(best, dist)
+            worst = max(worst, float(best.max()))
+        curves.append({"spacing": spacing, "seconds": secs, "curves": len(c.curves),
+                       "points": sum(len(x.theta_A) for x in c.curves),
+                       "max_distance": worst if len(traces) > len(spacings) else math.nan})
+    return {"rows": rows, "curves": curves, "curves_d": curves_d, "threads": threads,
+            "curve_points": curve_points}
+
+
+def print_paths(r: dict[str, Any]) -> None:
+    print(f"snaprs.follow, d = 0.5, theta_A 0 -> 0.1, theta_S 0 -> 1.3 (one snap, its "
+          f"landing, to the end); {machine()}")
+    print(f"{'ds':>8} {'tol':>8} {'ms':>8} {'steps':>6} {'|tau bisection - direct|':>26}"
+          f" {'energy released':>16}")
+    for w in r["rows"]:
+        print(f"{w['ds']:>8.4f} {w['tol']:>8.0e} {w['ms']:>8.2f} {w['steps']:>6} "
+              f"{w['tau_error']:>26.2e} {w['energy_release']:>16.10f}")
+    print(f"snaprs.snap_curves, d = {r['curves_d']}, both types and p, "
+          f"{r['curve_points']} points a curve, {r['threads']} threads; max distance "
+          "from the finest trace (spacing 0.0125), radians")
+    print(f"{'spacing':>8} {'s':>8} {'curves':>7} {'points':>7} {'max distance':>13}")
+    for w in r["curves"]:
+        print(f"{w['spacing']:>8.4f} {w['seconds']:>8.3f} {w['curves']:>7} "
+              f"{w['points']:>7} {w['max_distance']:>13.2e}")
