@@ -4,24 +4,23 @@ finds, matched by energy and by shape."""
 
 from __future__ import annotations
 
-import os
-
 import numpy as np
 import oracle
 import pytest
 import snaprs
 
-# CI samples fewer points (oracle and enumerator take ~1 s a point); locally all 200
-N_POINTS = 12 if os.environ.get("CI") == "true" else 200
+# the first 12 points always; all 200 with --runslow (oracle and enumerator take ~1 s a point)
+N_FAST = 12
 RNG = np.random.default_rng(20261214)
 POINTS = [
-    (
+    pytest.param(
         float(RNG.uniform(0.1, 0.85)),
         float(RNG.uniform(-np.pi, np.pi)),
         float(RNG.uniform(-2.5, 2.5)),
+        marks=() if i < N_FAST else pytest.mark.slow,
     )
-    for _ in range(200)
-][:N_POINTS]
+    for i in range(200)
+]
 
 
 @pytest.mark.parametrize(("d", "theta_a", "theta_s"), POINTS)
