@@ -61,8 +61,8 @@ def test_fields_of_a_scalar_or_0d_array_are_floats(e: snaprs.Equilibrium, field:
     for s in (np.array(0.5), np.float64(0.5), np.array(0.5, dtype=np.float32)):
         got = f(s)
         assert type(got) is float and got == ref
-    for s in (1, np.int64(1), np.array(1)):
-        got = f(s)
+    for i in (1, np.int64(1), np.array(1)):
+        got = f(i)
         assert type(got) is float and got == f(1.0)
     # a one-element array stays an array (no deprecated array-to-scalar conversion)
     one = f(np.array([0.5]))
@@ -143,6 +143,6 @@ def test_batches_take_array_likes(f: Callable[..., list[list[snaprs.Equilibrium]
 def test_stability_batch_takes_any_sequence_of_equilibria() -> None:
     eqs = snaprs.equilibria(0.6, 0.3, -0.5)
     ref = [s.verdict for s in snaprs.stability_batch(eqs)]
-    assert [s.verdict for s in snaprs.stability_batch(tuple(eqs))] == ref
+    assert [s.verdict for s in snaprs.stability_batch(tuple(eqs))] == ref  # type: ignore[arg-type]
     assert [s.verdict for s in snaprs.stability_batch(np.array(eqs, dtype=object))] == ref  # type: ignore[arg-type]
     assert [s.verdict for s in snaprs.stability_batch(iter(eqs))] == ref  # type: ignore[arg-type]

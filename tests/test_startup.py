@@ -86,7 +86,7 @@ def test_the_lazy_names_are_the_submodules_objects() -> None:
     assert snaprs.__version__ == snaprs._core.__version__
     assert set(snaprs.__all__) <= set(dir(snaprs))
     with pytest.raises(AttributeError, match="no attribute 'nonsense'"):
-        snaprs.nonsense  # type: ignore[attr-defined]  # noqa: B018
+        snaprs.nonsense  # noqa: B018
 
 
 def test_snaprs_equilibria_stays_the_function_after_its_submodule_is_imported() -> None:

@@ -117,11 +117,11 @@ _SUBMODULES = frozenset({"_core", "curves", "domains", "equilibria", "errors", "
                          "special", "stability"})
 
 
-def __getattr__(name: str) -> Any:
+def __getattr__(name: str) -> object:
     """Imports a public name (or a submodule) on first use (PEP 562) and caches it."""
     home = _HOME.get(name)
     if home is not None:
-        value = getattr(importlib.import_module(home), name)
+        value: object = getattr(importlib.import_module(home), name)
     elif name in _SUBMODULES:
         value = importlib.import_module(f"snaprs.{name}")
     else:
