@@ -91,8 +91,7 @@ impl Ends {
     /// returns `(shifted ends, 2 j pi)`; every equilibrium of `self` is one of the shifted
     /// ends with its rotation field plus `2 j pi` (eqn `transfperiod`).
     pub fn shifted(&self) -> (Ends, f64) {
-        let ta = self.theta_a();
-        let shift = 2.0 * PI * (0.5 + ta / (2.0 * PI)).floor();
+        let shift = shift_of(self.theta_a());
         (
             Ends {
                 d: self.d,
@@ -102,6 +101,17 @@ impl Ends {
             shift,
         )
     }
+}
+
+/// The `2 j pi` of eqn `shiftingrule` for `theta_A`: `2 pi floor(1/2 + theta_A / (2 pi))`.
+fn shift_of(theta_a: f64) -> f64 {
+    2.0 * PI * (0.5 + theta_a / (2.0 * PI)).floor()
+}
+
+/// `theta_A` shifted into `[-pi, pi]` by eqn `shiftingrule`:
+/// `theta_A - 2 pi floor(1/2 + theta_A / (2 pi))` (the `theta_A` of [`Ends::shifted`]).
+pub fn shift_theta_a(theta_a: f64) -> f64 {
+    theta_a - shift_of(theta_a)
 }
 
 #[cfg(test)]
@@ -135,6 +145,16 @@ mod tests {
             );
             assert!((s.theta_s() - 0.7).abs() < 1e-12);
             assert!(((shift / (2.0 * PI)).round() * 2.0 * PI - shift).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn shift_theta_a_is_the_shift_rule() {
+        for ta in [-1000.0, -7.0, -PI, 0.0, PI, 3.2, 1000.0] {
+            let a = shift_theta_a(ta);
+            assert!((-PI..=PI).contains(&a), "{ta}");
+            let e = Ends::new(0.4, ta, ta).unwrap();
+            assert_eq!(a, ta - e.shifted().1);
         }
     }
 }

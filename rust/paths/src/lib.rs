@@ -17,7 +17,7 @@
 //!   the second parameter, and their red and yellow spots (Sect. 4.3);
 //! - [`domain`]: the domain maps per `p` (Sect. 4.1): the state reached from the buckled
 //!   start at each point of the plane, by a flood fill of continuations;
-//! - [`start`]: the buckled start.
+//! - [`start`]: the buckled start, and the lead-in that brings it to a path's start.
 
 pub mod critical;
 pub mod curves;
@@ -42,4 +42,4 @@ pub use landing::{
 };
 pub use path::{Path, PathError};
 pub use run::{run, Run, Snap, MAX_SNAPS};
-pub use start::buckled_start;
+pub use start::{buckled_at_start, buckled_start, lead_in_path, BuckledStart, StartError};
