@@ -174,3 +174,20 @@ def test_long_steps_do_not_jump_over_a_fold(theta_A: float):
         snaps.append([e.tau_critical for e in b.events if e.kind == "snap"])
     assert len(snaps[0]) == len(snaps[1]) >= 1
     assert snaps[0] == pytest.approx(snaps[1], abs=1e-9)
+
+
+def test_a_path_reaches_its_vertices_exactly():
+    # the path is Rust's: at a vertex, the vertex itself (no rounding of x + 1 (y - x))
+    p = Path.AS([(0.5, 0.1, 0.3), (0.7, -0.37, 1.9), (0.3, 2.2, -0.1)])
+    assert p.at(1.0) == p.vertices[-1] and p.at(0.5) == p.vertices[1]
+    assert p.at(0.0) == p.vertices[0] and p.at(2.0) == p.vertices[-1]
+    # here x + 1.0 * (y - x) is an ulp off y in theta_0
+    q = Path([(0.5, -2.4368424793545906, -2.8299151408679624),
+              (0.5, 2.0145906235192186, -0.40339759256967955)])
+    assert q.at(1.0) == (0.5, 2.0145906235192186, -0.40339759256967955)
+    # the events' end conditions are the path's at their tau
+    b = follow(Path.AS([(0.5, 0.1, 0.0), (0.5, 0.1, 1.5)]), "buckled", p=0)
+    for e in b.events:
+        d, t0, tl = Path.AS([(0.5, 0.1, 0.0), (0.5, 0.1, 1.5)]).at(e.tau)
+        assert (e.d, e.theta_0, e.theta_l) == (d, t0, tl)
+        assert e.theta_A == 0.5 * (t0 + tl) and e.theta_S == 0.5 * (tl - t0)

@@ -14,7 +14,6 @@ is continued from the origin (not wrapped): type 1 lies in ``|theta_A| < pi``, t
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -30,9 +29,10 @@ __all__ = ["SnapCurve", "SnapCurves", "Spot", "snap_curves"]
 
 
 def shifted(theta_A: Any) -> Any:
-    """``theta_A - 2 pi floor(1/2 + theta_A / (2 pi))``, in ``[-pi, pi]`` (eqn shiftingrule)."""
+    """``theta_A - 2 pi floor(1/2 + theta_A / (2 pi))``, in ``[-pi, pi]`` (eqn shiftingrule),
+    elementwise (``snaprs_elastica::ends::shift_theta_a``)."""
     a = np.asarray(theta_A, dtype=float)
-    return a - 2.0 * math.pi * np.floor(0.5 + a / (2.0 * math.pi))
+    return _core.shifted(np.ascontiguousarray(a.ravel())).reshape(a.shape)[()]
 
 
 @dataclass(frozen=True, eq=False)
@@ -125,18 +125,16 @@ def snap_curves(
     r = _core.snap_curves(float(d), float(spacing), int(points), int(m_max), threads,
                           bool(type2))
     curves = tuple(
-        SnapCurve(type=int(c["type"]), p=int(c["p"]), theta_A=np.asarray(c["theta_A"]),
-                  theta_S=np.asarray(c["theta_S"]), energy=np.asarray(c["energy"]),
-                  M_0=np.asarray(c["M_0"]), M_l=np.asarray(c["M_l"]), m=np.asarray(c["m"]),
-                  states=list(c["states"]))
-        for c in r["curves"])
+        SnapCurve(type=c.type, p=c.p, theta_A=c.theta_A, theta_S=c.theta_S, energy=c.energy,
+                  M_0=c.M_0, M_l=c.M_l, m=c.m, states=list(c.states))
+        for c in r.curves)
 
-    def spots(key: str) -> tuple[Spot, ...]:
-        return tuple(Spot(type=int(s["type"]), p=int(s["p"]), theta_A=float(s["theta_A"]),
-                          theta_S=float(s["theta_S"]), state=s["state"]) for s in r[key])
+    def spots(found: list[_core.SpotResult]) -> tuple[Spot, ...]:
+        return tuple(Spot(type=s.type, p=s.p, theta_A=s.theta_A, theta_S=s.theta_S,
+                          state=s.state) for s in found)
 
     found = {(c.type, c.p) for c in curves}
     missing = tuple((t, p) for t in ((1, 2) if type2 else (1,)) for p in (0, 1)
                     if (t, p) not in found)
-    return SnapCurves(d=float(r["d"]), curves=curves, red=spots("red"), yellow=spots("yellow"),
+    return SnapCurves(d=r.d, curves=curves, red=spots(r.red), yellow=spots(r.yellow),
                       missing=missing)

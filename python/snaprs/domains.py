@@ -128,9 +128,6 @@ def domain_map(
         raise DomainError(f"domain_map: argument d: {d!r} is not a finite number")
     r = _core.domain_map(float(d), int(p), (int(shape[0]), int(shape[1])), ext, int(m_max),
                          threads)
-    return DomainMap(d=float(r["d"]), p=int(r["p"]), theta_A=np.asarray(r["theta_A"]),
-                     theta_S=np.asarray(r["theta_S"]), m=np.asarray(r["m"]),
-                     inflectional=np.asarray(r["inflectional"]),
-                     energy=np.asarray(r["energy"]), beta=np.asarray(r["beta"]),
-                     modulus=np.asarray(r["modulus"]), M_0=np.asarray(r["M_0"]),
-                     M_l=np.asarray(r["M_l"]), layer=np.asarray(r["layer"]))
+    return DomainMap(d=r.d, p=r.p, theta_A=r.theta_A, theta_S=r.theta_S, m=r.m,
+                     inflectional=r.inflectional, energy=r.energy, beta=r.beta,
+                     modulus=r.modulus, M_0=r.M_0, M_l=r.M_l, layer=r.layer)

@@ -7,7 +7,7 @@ bad input the usual way.
 
 from __future__ import annotations
 
-__all__ = ["ConvergenceError", "DomainError", "ResolutionError", "SnaprsError"]
+__all__ = ["ConvergenceError", "DomainError", "NumericalError", "ResolutionError", "SnaprsError"]
 
 
 class SnaprsError(Exception):
@@ -29,3 +29,9 @@ class ResolutionError(SnaprsError, ArithmeticError):
     """A quantity is beyond what the discretisation resolves (for example the stability of
     an equilibrium under a tension ``gamma l`` above the resolved range); the message names
     the quantity and the limit."""
+
+
+# --- numerical failures of the paths binding ---
+class NumericalError(SnaprsError, ArithmeticError):
+    """A numerical evaluation failed (for example the rotation field of a state whose
+    stability is judged while a path is followed); the message says which."""

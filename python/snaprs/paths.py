@@ -33,7 +33,7 @@ from snaprs import _core
 from snaprs._core import Equilibrium
 from snaprs.errors import DomainError
 
-__all__ = ["EVENT_KINDS", "Branch", "Event", "Path", "follow"]
+__all__ = ["EVENT_KINDS", "Branch", "Event", "Path", "buckled_start", "follow"]
 
 
 class Path:
@@ -42,20 +42,22 @@ class Path:
 
     ``Path([(d, theta_0, theta_l), ...])``, or ``Path.AS([(d, theta_A, theta_S), ...])`` in
     the parametrisation of eqn thetasymeasym (linear in one is linear in the other), or
-    ``Path.sampled(f)`` for a user function of ``tau``.
+    ``Path.sampled(f)`` for a user function of ``tau``. The path itself is Rust's
+    (``rust/paths/src/path.rs``).
     """
 
+    _path: _core.Path
+
     def __init__(self, vertices: Sequence[tuple[float, float, float]]) -> None:
-        vs = [tuple(float(x) for x in v) for v in vertices]
-        if len(vs) < 2 or any(len(v) != 3 for v in vs):
-            raise DomainError("Path: argument vertices: at least two (d, theta_0, theta_l)")
-        self._vertices: list[tuple[float, float, float]] = [(v[0], v[1], v[2]) for v in vs]
+        self._path = _core.Path(_vertices(vertices))
 
     @classmethod
     def AS(cls, vertices: Sequence[tuple[float, float, float]]) -> Path:
         """Through the vertices ``(d, theta_A, theta_S)``: ``theta_0 = theta_A - theta_S``,
         ``theta_l = theta_A + theta_S``."""
-        return cls([(d, a - s, a + s) for d, a, s in vertices])
+        path = cls.__new__(cls)
+        path._path = _core.Path.from_as(_vertices(vertices))
+        return path
 
     @classmethod
     def sampled(cls, f: Callable[[float], tuple[float, float, float]], n: int = 257, *,
@@ -75,16 +77,19 @@ class Path:
     @property
     def vertices(self) -> list[tuple[float, float, float]]:
         """The vertices ``(d, theta_0, theta_l)``."""
-        return list(self._vertices)
+        return self._path.vertices
 
     def at(self, tau: float) -> tuple[float, float, float]:
-        """``(d, theta_0, theta_l)`` at ``tau`` (clamped to ``[0, 1]``)."""
-        n = len(self._vertices) - 1
-        t = min(max(float(tau), 0.0), 1.0) * n
-        k = min(int(np.floor(t)), n - 1)
-        f = t - k
-        a, b = self._vertices[k], self._vertices[k + 1]
-        return tuple(x + f * (y - x) for x, y in zip(a, b, strict=True))  # type: ignore[return-value]
+        """``(d, theta_0, theta_l)`` at ``tau`` (clamped to ``[0, 1]``; at a vertex, the
+        vertex exactly)."""
+        return self._path.at(float(tau))
+
+
+def _vertices(vertices: Sequence[tuple[float, float, float]]) -> list[tuple[float, float, float]]:
+    vs = [tuple(float(x) for x in v) for v in vertices]
+    if len(vs) < 2 or any(len(v) != 3 for v in vs):
+        raise DomainError("Path: argument vertices: at least two (d, theta_0, theta_l)")
+    return [(v[0], v[1], v[2]) for v in vs]
 
 
 EVENT_KINDS = ("snap", "bifurcation", "m_change", "p_change", "shift")
@@ -140,16 +145,10 @@ class Event:
     snap_type: int | None = None
     landing_error: str | None = None
     bifurcation: str | None = None
-
-    @property
-    def theta_A(self) -> float:
-        """``(theta_0 + theta_l)/2`` (radians)."""
-        return 0.5 * (self.theta_0 + self.theta_l)
-
-    @property
-    def theta_S(self) -> float:
-        """``(theta_l - theta_0)/2`` (radians)."""
-        return 0.5 * (self.theta_l - self.theta_0)
+    #: ``(theta_0 + theta_l)/2`` (radians)
+    theta_A: float = math.nan
+    #: ``(theta_l - theta_0)/2`` (radians)
+    theta_S: float = math.nan
 
 
 @dataclass(frozen=True, eq=False)
@@ -223,15 +222,46 @@ class Branch:
         return plotting.plot_branch(self, x=x, y=y)
 
 
-def _buckled(d: float, p: int) -> Equilibrium:
-    """The stable buckled shape (``m = 2``) with curvature sign ``p`` at ``s = 0`` at
-    ``theta_0 = theta_l = 0``."""
-    if p not in (0, 1):
-        raise DomainError(f"follow: argument p: {p!r} must be 0 or 1 with start='buckled'")
-    for e in _core.stable_equilibria(d, 0.0, 0.0, 2, (24, 24)):
-        if e.m == 2 and e.p == p:
-            return e
-    raise DomainError(f"follow: no stable buckled shape with p = {p} at d = {d}")
+def buckled_start(d: float, p: int) -> Equilibrium:
+    """The stable buckled shape (``m = 2``) with curvature sign ``p`` (0 or 1) at ``s = 0``
+    at ``theta_0 = theta_l = 0`` and end distance ``d`` (paper Sect. 4.1; the start of
+    ``follow(..., "buckled", p=p)``).
+
+    Raises:
+        DomainError: ``p`` not 0 or 1, or no such shape at ``d`` (outside ``(0, 1)``).
+    """
+    return _core.buckled_start(float(d), int(p))
+
+
+#: the former private name (``bench.py`` imports it)
+_buckled = buckled_start
+
+
+def _event(e: _core.FollowEvent | _core.FollowSnap) -> Event:
+    """The :class:`Event` of a Rust event or snap (its end conditions are Rust's, the path's
+    at its ``tau``)."""
+    common: dict[str, Any] = {
+        "kind": e.kind, "tau": e.tau, "d": e.d, "theta_0": e.theta_0, "theta_l": e.theta_l,
+        "theta_A": e.theta_A, "theta_S": e.theta_S, "before": e.before, "after": e.after,
+        "tau_upper": e.tau_upper}
+    if isinstance(e, _core.FollowEvent):
+        return Event(**common, branches=tuple(e.branches))
+    landing = e.landing
+    return Event(**common, tau_critical=e.tau_critical, critical=e.critical,
+                 landing=None if landing is None else landing.state,
+                 energy_release=None if landing is None else landing.energy_release,
+                 snap_type=e.snap_type, landing_error=e.landing_error,
+                 bifurcation=e.bifurcation)
+
+
+def _branch(r: _core.FollowResult) -> Branch:
+    lead_in = None if r.lead_in is None else _branch(r.lead_in)
+    return Branch(tau=r.tau, d=r.d, theta_0=r.theta_0, theta_l=r.theta_l, beta=r.beta,
+                  modulus=r.modulus, M_0=r.M_0, M_l=r.M_l, R_x=r.R_x, R_y=r.R_y,
+                  energy=r.energy, m=r.m, p=r.p, inflectional=r.inflectional,
+                  stable=r.stable, critical=r.critical, segment=r.segment,
+                  states=list(r.states), end=r.end,
+                  events=tuple(_event(e) for e in r.events), lead_in=lead_in)
 
 
 def follow(
@@ -272,43 +302,6 @@ def follow(
         DomainError: a bad path, start or option. ResolutionError: a state under a load
             beyond the resolved range (``gamma l > 1024``).
     """
-    lead_in = None
-    if isinstance(start, str):
-        if start != "buckled":
-            raise DomainError(f"follow: argument start: {start!r} is not 'buckled' or an "
-                              "Equilibrium")
-        d, t0, tl = path.at(0.0)
-        start = _buckled(d, -1 if p is None else int(p))
-        if abs(t0) > 1e-12 or abs(tl) > 1e-12:
-            # brought from theta_0 = theta_l = 0 to the path's start along a straight leg
-            lead_in = follow(Path([(d, 0.0, 0.0), (d, t0, tl)]), start, ds=ds, tol=tol,
-                             m_max=m_max, branch=branch, direction=direction)
-            snaps = [e for e in lead_in.events if e.kind == "snap"]
-            if snaps or lead_in.end != "completed":
-                e = snaps[0] if snaps else lead_in.events[-1]
-                raise DomainError(
-                    "follow: argument start: the buckled shape brought from theta_0 = "
-                    f"theta_l = 0 to the path's start ({t0:.6g}, {tl:.6g}) snaps on the way, "
-                    f"at theta_A = {e.theta_A:.6g}, theta_S = {e.theta_S:.6g}; start from "
-                    "an Equilibrium instead")
-            start = lead_in.states[-1]
-    r = _core.follow(path.vertices, start, False, float(ds), float(tol), int(m_max), int(branch),
-                     int(direction))
-    events: list[Event] = []
-    for e in r["events"]:
-        d, t0, tl = path.at(e["tau"])
-        common = {"kind": str(e["kind"]), "tau": float(e["tau"]), "d": d, "theta_0": t0,
-                  "theta_l": tl, "before": e["before"], "after": e["after"]}
-        if e["kind"] == "snap":
-            events.append(Event(**common, tau_upper=float(e["tau_upper"]),
-                                tau_critical=e["tau_critical"], critical=e["critical"],
-                                landing=e["landing"], energy_release=e["energy_release"],
-                                snap_type=e["snap_type"], landing_error=e["landing_error"],
-                                bifurcation=None if e["regular"] else "unstable-symmetric"))
-        else:
-            events.append(Event(**common, branches=tuple(e["branches"]),
-                                tau_upper=float(e["beyond"]) if e["branches"] else None))
-    fields = ("tau", "d", "theta_0", "theta_l", "beta", "modulus", "M_0", "M_l", "R_x", "R_y",
-              "energy", "m", "p", "inflectional", "stable", "critical", "segment")
-    return Branch(**{f: np.asarray(r[f]) for f in fields}, states=list(r["states"]),
-                  end=str(r["end"]), events=tuple(events), lead_in=lead_in)
+    r = _core.follow(path._path, start, None if p is None else int(p), float(ds), float(tol),
+                     int(m_max), int(branch), int(direction))
+    return _branch(r)

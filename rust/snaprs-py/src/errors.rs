@@ -14,3 +14,6 @@ pub fn domain_error(func: &str, e: EllipticError, index: Option<usize>) -> PyErr
         .unwrap_or_default();
     DomainError::new_err(format!("{func}: argument {}: {e}{at}", e.arg()))
 }
+
+// --- numerical failures of the paths binding (paths.rs) ---
+pyo3::import_exception!(snaprs.errors, NumericalError);

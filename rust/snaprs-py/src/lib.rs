@@ -12,6 +12,7 @@ mod curves;
 mod domain;
 mod equilibria;
 mod errors;
+mod follow_result;
 mod maps;
 mod paths;
 mod pool;
@@ -203,8 +204,19 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(maps::map_tiling, m)?)?;
     m.add_function(wrap_pyfunction!(maps::map_tiles, m)?)?;
     m.add_function(wrap_pyfunction!(maps::hinge_curves, m)?)?;
+    m.add_class::<paths::PyPath>()?;
+    m.add_class::<follow_result::PyFollowResult>()?;
+    m.add_class::<follow_result::PyFollowEvent>()?;
+    m.add_class::<follow_result::PyFollowSnap>()?;
+    m.add_class::<follow_result::PyLanding>()?;
+    m.add_function(wrap_pyfunction!(paths::buckled_start, m)?)?;
     m.add_function(wrap_pyfunction!(paths::follow, m)?)?;
+    m.add_class::<domain::PyDomainMap>()?;
     m.add_function(wrap_pyfunction!(domain::domain_map, m)?)?;
+    m.add_class::<curves::PySnapCurves>()?;
+    m.add_class::<curves::PySnapCurve>()?;
+    m.add_class::<curves::PySpot>()?;
     m.add_function(wrap_pyfunction!(curves::snap_curves, m)?)?;
+    m.add_function(wrap_pyfunction!(curves::shifted, m)?)?;
     Ok(())
 }

@@ -1,44 +1,96 @@
-//! Loading paths: thin wrapper of `snaprs_paths::run` (the path followed through its snaps).
+//! Loading paths (paper Sect. 4.1): thin wrappers of `snaprs_paths`: the path itself
+//! (`Path`: `snaprs_paths::Path`, eqn `thetasymeasym` for its `(d, theta_A, theta_S)`
+//! form), the buckled start and its lead-in (`snaprs_paths::buckled_at_start`), and
+//! `follow`: the path followed through its snaps (`snaprs_paths::run`), as a typed
+//! [`PyFollowResult`].
 
 use crate::equilibria::PyEquilibrium;
-use crate::errors::{DomainError, ResolutionError};
-use numpy::PyArray1;
+use crate::errors::{DomainError, NumericalError, ResolutionError};
+use crate::follow_result::PyFollowResult;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
-use snaprs_elastica::Family;
 use snaprs_paths::{
-    run, End, EventKind, FollowError, FollowOptions, LandingOptions, Path, SnapType, Step,
+    buckled_at_start, buckled_start as buckled, run, FollowError, FollowOptions, LandingOptions,
+    Path, StartError,
 };
-use snaprs_stability::StabilityError;
+use snaprs_stability::{ScanOptions, StabilityError};
 
-/// Follows `start` along the piecewise-linear path through `vertices` (`(d, theta_0,
-/// theta_l)`, or `(d, theta_A, theta_S)` with `as_`) through its snaps: a dict of per-step
-/// arrays over all branches (`segment`: the branch's index, which grows at each snap), the
-/// end of the last branch (`"completed"`, `"snap"`: a snap without landing, `"lost"`), and
-/// `events`, each a dict with `kind`, `tau` and its states; a snap's also has `tau_upper`,
-/// `tau_critical` and `critical` (None where the direct solve did not converge),
-/// `landing`, `energy_release` and `snap_type` (None, with `landing_error`, where no
-/// landing was found).
+/// A piecewise-linear evolution `tau in [0, 1] -> (d, theta_0, theta_l)` through the
+/// vertices (vertex `k` of `n` at `tau = k / (n - 1)`; lengths in `l`, radians).
+#[pyclass(frozen, name = "Path", module = "snaprs._core")]
+pub struct PyPath {
+    path: Path,
+}
+
+fn path_of(func: &str, r: Result<Path, snaprs_paths::PathError>) -> PyResult<PyPath> {
+    r.map(|path| PyPath { path })
+        .map_err(|e| DomainError::new_err(format!("{func}: argument vertices: {e}")))
+}
+
+#[pymethods]
+impl PyPath {
+    /// Through the vertices `(d, theta_0, theta_l)`.
+    #[new]
+    fn new(vertices: Vec<(f64, f64, f64)>) -> PyResult<PyPath> {
+        path_of("Path", Path::new(&vertices))
+    }
+    /// Through the vertices `(d, theta_A, theta_S)`: `theta_0 = theta_A - theta_S`,
+    /// `theta_l = theta_A + theta_S` (eqn `thetasymeasym`).
+    #[staticmethod]
+    fn from_as(vertices: Vec<(f64, f64, f64)>) -> PyResult<PyPath> {
+        path_of("Path.AS", Path::from_as(&vertices))
+    }
+    /// The vertices `(d, theta_0, theta_l)`.
+    #[getter]
+    fn vertices(&self) -> Vec<(f64, f64, f64)> {
+        self.path
+            .vertices()
+            .iter()
+            .map(|e| (e.d, e.theta_0, e.theta_l))
+            .collect()
+    }
+    /// `(d, theta_0, theta_l)` at `tau` (clamped to `[0, 1]`; the vertices exactly).
+    fn at(&self, tau: f64) -> PyResult<(f64, f64, f64)> {
+        if tau.is_nan() {
+            return Err(DomainError::new_err("Path.at: argument tau: NaN"));
+        }
+        let e = self.path.at(tau);
+        Ok((e.d, e.theta_0, e.theta_l))
+    }
+    fn __repr__(&self) -> String {
+        format!("Path({:?})", self.vertices())
+    }
+}
+
+/// The stable buckled shape (`m = 2`, curvature sign `p` at `s = 0`) at
+/// `theta_0 = theta_l = 0` and end distance `d` (paper Sect. 4.1).
 #[pyfunction]
-#[pyo3(signature = (vertices, start, as_=false, max_step=1.0 / 64.0, tol=1e-10, m_max=2, branch=0, direction=1))]
-#[allow(clippy::too_many_arguments)]
-pub fn follow<'py>(
-    py: Python<'py>,
-    vertices: Vec<(f64, f64, f64)>,
-    start: PyRef<'py, PyEquilibrium>,
-    as_: bool,
+pub fn buckled_start(py: Python<'_>, d: f64, p: i64) -> PyResult<PyEquilibrium> {
+    let p = u8::try_from(p).ok().filter(|&p| p <= 1).ok_or_else(|| {
+        DomainError::new_err(format!("buckled_start: argument p: {p} must be 0 or 1"))
+    })?;
+    py.detach(|| buckled(d, p, ScanOptions::default()))
+        .map(|shape| PyEquilibrium { shape })
+        .ok_or_else(|| {
+            DomainError::new_err(format!(
+                "buckled_start: no stable buckled shape with p = {p} at d = {d}"
+            ))
+        })
+}
+
+/// A start: an equilibrium at the path's first end conditions, or `"buckled"`.
+#[derive(FromPyObject)]
+pub enum Start<'py> {
+    State(PyRef<'py, PyEquilibrium>),
+    Named(String),
+}
+
+fn options(
     max_step: f64,
     tol: f64,
     m_max: u32,
     branch: usize,
     direction: i8,
-) -> PyResult<Bound<'py, PyDict>> {
-    let path = if as_ {
-        Path::from_as(&vertices)
-    } else {
-        Path::new(&vertices)
-    }
-    .map_err(|e| DomainError::new_err(format!("follow: argument path: {e}")))?;
+) -> PyResult<(FollowOptions, LandingOptions)> {
     if !(max_step.is_finite() && max_step > 0.0 && max_step <= 1.0) {
         return Err(DomainError::new_err(format!(
             "follow: argument ds: {max_step} outside the allowed range (0, 1]"
@@ -66,138 +118,90 @@ pub fn follow<'py>(
         m_max,
         ..LandingOptions::default()
     };
-    let shape = start.shape;
-    let r = py
-        .detach(|| run(&path, &shape, opts, land))
-        .map_err(|e| match e {
-            FollowError::Start => DomainError::new_err(format!("follow: argument start: {e}")),
-            FollowError::Stability(StabilityError::Unresolved { .. }) => {
-                ResolutionError::new_err(format!("follow: {e}"))
-            }
-            FollowError::Stability(_) => {
-                pyo3::exceptions::PyArithmeticError::new_err(format!("follow: {e}"))
-            }
-        })?;
-    let steps: Vec<(usize, &Step)> = r
-        .branches
-        .iter()
-        .enumerate()
-        .flat_map(|(k, b)| b.steps.iter().map(move |s| (k, s)))
-        .collect();
-    let dict = PyDict::new(py);
-    let col = |f: &dyn Fn(&Step) -> f64| -> Bound<'py, PyArray1<f64>> {
-        PyArray1::from_vec(py, steps.iter().map(|(_, s)| f(s)).collect())
-    };
-    let ints = |f: &dyn Fn(&Step) -> i64| -> Bound<'py, PyArray1<i64>> {
-        PyArray1::from_vec(py, steps.iter().map(|(_, s)| f(s)).collect())
-    };
-    dict.set_item("tau", col(&|s| s.tau))?;
-    dict.set_item("d", col(&|s| s.shape.ends.d))?;
-    dict.set_item("theta_0", col(&|s| s.shape.ends.theta_0))?;
-    dict.set_item("theta_l", col(&|s| s.shape.ends.theta_l))?;
-    dict.set_item("beta", col(&|s| s.shape.beta))?;
-    dict.set_item("modulus", col(&|s| s.shape.k))?;
-    dict.set_item("energy", col(&|s| s.shape.energy()))?;
-    let moment = |s: &Step| s.shape.end_moments().unwrap_or((f64::NAN, f64::NAN));
-    dict.set_item("M_0", col(&|s| moment(s).0))?;
-    dict.set_item("M_l", col(&|s| moment(s).1))?;
-    dict.set_item("R_x", col(&|s| s.shape.reactions().0))?;
-    dict.set_item("R_y", col(&|s| s.shape.reactions().1))?;
-    dict.set_item("m", ints(&|s| i64::from(s.shape.inflections())))?;
-    dict.set_item("p", ints(&|s| s.shape.p().map(i64::from).unwrap_or(-1)))?;
-    dict.set_item(
-        "inflectional",
-        ints(&|s| i64::from(matches!(s.shape.family, Family::Inflectional { .. }))),
-    )?;
-    dict.set_item(
-        "segment",
-        PyArray1::from_vec(py, steps.iter().map(|(k, _)| *k as i64).collect()),
-    )?;
-    dict.set_item(
-        "stable",
-        PyArray1::from_vec(py, steps.iter().map(|(_, s)| s.stable).collect()),
-    )?;
-    dict.set_item(
-        "critical",
-        PyArray1::from_vec(py, steps.iter().map(|(_, s)| s.critical).collect()),
-    )?;
-    let states: Vec<PyEquilibrium> = steps
-        .iter()
-        .map(|(_, s)| PyEquilibrium { shape: s.shape })
-        .collect();
-    dict.set_item("states", states)?;
-    let eq = |shape| PyEquilibrium { shape };
-    let events = PyList::empty(py);
-    for (k, b) in r.branches.iter().enumerate() {
-        for e in &b.events {
-            let ev = PyDict::new(py);
-            ev.set_item(
-                "kind",
-                match e.kind {
-                    EventKind::MChange => "m_change",
-                    EventKind::PChange => "p_change",
-                    EventKind::Shift => "shift",
-                    EventKind::Bifurcation => "bifurcation",
-                },
-            )?;
-            ev.set_item("tau", e.tau)?;
-            ev.set_item("before", eq(e.before))?;
-            ev.set_item("after", eq(e.after))?;
-            let branches: Vec<PyEquilibrium> = e.branches.iter().map(|&s| eq(s)).collect();
-            ev.set_item("branches", branches)?;
-            ev.set_item("beyond", e.beyond)?;
-            events.append(ev)?;
+    Ok((opts, land))
+}
+
+fn follow_err(e: FollowError) -> PyErr {
+    match e {
+        FollowError::Start => DomainError::new_err(format!("follow: argument start: {e}")),
+        FollowError::Stability(StabilityError::Unresolved { .. }) => {
+            ResolutionError::new_err(format!("follow: {e}"))
         }
-        let Some(snap) = r.snaps.get(k) else {
-            continue;
-        };
-        let ev = PyDict::new(py);
-        ev.set_item("kind", "snap")?;
-        ev.set_item("regular", snap.regular)?;
-        ev.set_item("tau", snap.tau)?;
-        ev.set_item("tau_upper", snap.upper)?;
-        ev.set_item("before", eq(b.steps.last().expect("a step").shape))?;
-        match snap.critical {
-            Some((tc, sh)) => {
-                ev.set_item("tau_critical", tc)?;
-                ev.set_item("critical", eq(sh))?;
-            }
-            None => {
-                ev.set_item("tau_critical", py.None())?;
-                ev.set_item("critical", py.None())?;
-            }
+        FollowError::Stability(StabilityError::Shape(_)) => {
+            NumericalError::new_err(format!("follow: {e}"))
         }
-        match &snap.landing {
-            Ok(l) => {
-                ev.set_item("landing", eq(l.shape))?;
-                ev.set_item("after", eq(l.shape))?;
-                ev.set_item("energy_release", l.energy_release)?;
-                ev.set_item("landing_error", py.None())?;
-            }
-            Err(e) => {
-                ev.set_item("landing", py.None())?;
-                ev.set_item("after", py.None())?;
-                ev.set_item("energy_release", py.None())?;
-                ev.set_item("landing_error", e.to_string())?;
-            }
-        }
-        ev.set_item(
-            "snap_type",
-            match snap.snap_type {
-                Some(SnapType::One) => Some(1),
-                Some(SnapType::Two) => Some(2),
-                None => None,
-            },
-        )?;
-        events.append(ev)?;
     }
-    dict.set_item("events", events)?;
-    let last = r.branches.last().expect("at least one branch");
-    let end = match last.end {
-        End::Completed => "completed",
-        End::Lost { .. } => "lost",
-        End::Snap { .. } => "snap",
+}
+
+fn start_err(e: StartError) -> PyErr {
+    match e {
+        StartError::NoBuckled { .. } => DomainError::new_err(format!("follow: {e}")),
+        StartError::Snaps { .. } => DomainError::new_err(format!(
+            "follow: argument start: {e}; start from an Equilibrium instead"
+        )),
+        StartError::Follow(e) => follow_err(e),
+    }
+}
+
+/// The state `start` names at the path's start, and the lead-in that brought it there.
+fn start_of(
+    py: Python<'_>,
+    path: &Path,
+    start: Start<'_>,
+    p: Option<i64>,
+    opts: (FollowOptions, LandingOptions),
+) -> PyResult<(snaprs_elastica::Shape, Option<Py<PyFollowResult>>)> {
+    let name = match start {
+        Start::State(e) => return Ok((e.shape, None)),
+        Start::Named(name) => name,
     };
-    dict.set_item("end", end)?;
-    Ok(dict)
+    if name != "buckled" {
+        return Err(DomainError::new_err(format!(
+            "follow: argument start: '{name}' is not 'buckled' or an Equilibrium"
+        )));
+    }
+    let p = match p {
+        Some(p @ (0 | 1)) => p as u8,
+        _ => {
+            let p = p.map_or("None".to_string(), |p| p.to_string());
+            return Err(DomainError::new_err(format!(
+                "follow: argument p: {p} must be 0 or 1 with start='buckled'"
+            )));
+        }
+    };
+    let s = py
+        .detach(|| buckled_at_start(path, p, opts.0, opts.1))
+        .map_err(start_err)?;
+    let lead_in = match &s.lead_in {
+        Some((leg, r)) => Some(Py::new(py, PyFollowResult::new(py, leg, r, None)?)?),
+        None => None,
+    };
+    Ok((s.shape, lead_in))
+}
+
+/// Follows `start` (an `Equilibrium` at the path's first end conditions, or `"buckled"`
+/// with `p`: the buckled shape at `theta_0 = theta_l = 0`, brought to the path's start
+/// along a straight lead-in that must not snap) along `path` through its snaps: a
+/// [`PyFollowResult`].
+#[pyfunction]
+#[pyo3(signature = (path, start, p=None, max_step=1.0 / 64.0, tol=1e-10, m_max=2, branch=0, direction=1))]
+#[allow(clippy::too_many_arguments)]
+pub fn follow(
+    py: Python<'_>,
+    path: PyRef<'_, PyPath>,
+    start: Start<'_>,
+    p: Option<i64>,
+    max_step: f64,
+    tol: f64,
+    m_max: u32,
+    branch: usize,
+    direction: i8,
+) -> PyResult<PyFollowResult> {
+    let (opts, land) = options(max_step, tol, m_max, branch, direction)?;
+    let path = &path.path;
+    let (from, lead_in) = start_of(py, path, start, p, (opts, land))?;
+    let r = py
+        .detach(|| run(path, &from, opts, land))
+        .map_err(follow_err)?;
+    PyFollowResult::new(py, path, &r, lead_in)
 }
