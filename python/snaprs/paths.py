@@ -79,6 +79,9 @@ class Path:
         """The vertices ``(d, theta_0, theta_l)``."""
         return self._path.vertices
 
+    def __reduce__(self) -> tuple[type[Path], tuple[list[tuple[float, float, float]]]]:
+        return (Path, (self.vertices,))
+
     def at(self, tau: float) -> tuple[float, float, float]:
         """``(d, theta_0, theta_l)`` at ``tau`` (clamped to ``[0, 1]``; at a vertex, the
         vertex exactly)."""

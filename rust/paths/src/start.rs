@@ -66,8 +66,8 @@ impl fmt::Display for StartError {
             }
             StartError::Snaps { at, to } => write!(
                 f,
-                "the buckled shape brought from theta_0 = theta_l = 0 to ({}, {}) snaps on \
-                 the way, at theta_A = {}, theta_S = {}",
+                "the buckled shape brought from theta_0 = theta_l = 0 to the path's start ({}, {}) \
+                 snaps on the way, at theta_A = {}, theta_S = {}",
                 to.theta_0,
                 to.theta_l,
                 at.theta_a(),
