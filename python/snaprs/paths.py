@@ -236,9 +236,6 @@ def buckled_start(d: float, p: int) -> Equilibrium:
     return _core.buckled_start(float(d), int(p))
 
 
-#: the former private name (``bench.py`` imports it)
-_buckled = buckled_start
-
 
 def _event(e: _core.FollowEvent | _core.FollowSnap) -> Event:
     """The :class:`Event` of a Rust event or snap (its end conditions are Rust's, the path's

@@ -29,13 +29,12 @@ def bench_paths(repeat: int = 5, curves_d: float = 0.5, curve_points: int = 500,
     changes, and the largest distance of the points of each trace from the finest one's
     curves (radians). ``quick``: fewer cases (the smoke test)."""
     from snaprs.curves import snap_curves
-    from snaprs.paths import Path, follow
-    from snaprs.stability import stable_equilibria
+    from snaprs.paths import Path, buckled_start, follow
 
     path = Path.AS([(0.5, 0.0, 0.0), (0.5, 0.1, 0.0), (0.5, 0.1, 1.3)])
     # the p = 0 buckled shape (m = 2) at the path's start, the state follow(path, "buckled",
     # p=0) starts from, found once so that the timings are of the following alone
-    start = next(e for e in stable_equilibria(0.5, 0.0, 0.0) if e.m == 2 and e.p == 0)
+    start = buckled_start(0.5, 0)
     rows = []
     cases = [(1 / 64, 1e-10)] if quick else [
         (ds, tol) for ds in (1 / 16, 1 / 64, 1 / 256) for tol in (1e-6, 1e-8, 1e-10)]
