@@ -1,6 +1,6 @@
 //! Lists the bracketing cells, their leaves and the Newton result from each, for one
 //! point: `cargo run --release -p snaprs-elastica --example cells -- d theta_0 theta_l`.
-use snaprs_elastica::{newton, bracket, Ends};
+use snaprs_elastica::{bracket, newton, Ends};
 fn main() {
     let a: Vec<f64> = std::env::args()
         .skip(1)

@@ -1,6 +1,6 @@
 //! Compares the fast enumerator with the seed-grid one on random end conditions:
 //! `cargo run --release -p snaprs-elastica --example compare -- [points] [seed] [d_max]`.
-use snaprs_elastica::{equilibria_with, bracket, seeded, Ends, Resolution, Shape};
+use snaprs_elastica::{bracket, equilibria_with, seeded, Ends, Resolution, Shape};
 use std::time::Instant;
 
 fn main() {

@@ -1,5 +1,5 @@
 //! Times Newton from every leaf of random points and prints the slowest cases.
-use snaprs_elastica::{newton, bracket, Ends};
+use snaprs_elastica::{bracket, newton, Ends};
 use std::time::Instant;
 fn main() {
     let mut state = 99u64;

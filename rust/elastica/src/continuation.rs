@@ -2,9 +2,9 @@
 //! own family or, where an inflection point has crossed an end (a grey line of the maps,
 //! where `m` changes), in the neighbouring families. What maps and loading paths step with.
 
+use crate::bracket::v_min;
 use crate::ends::Ends;
 use crate::newton::newton;
-use crate::bracket::v_min;
 use crate::shape::{Family, Shape};
 
 /// The families an equilibrium of `family` can pass into as an inflection point crosses an

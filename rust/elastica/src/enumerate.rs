@@ -5,9 +5,9 @@
 //! grid, ~1000 times slower); it stays as the independent reference the tests compare
 //! the fast one with.
 
+use crate::bracket::{self, Frame, Resolution};
 use crate::ends::Ends;
 use crate::newton::newton;
-use crate::bracket::{self, Frame, Resolution};
 use crate::shape::{Family, Shape};
 use std::f64::consts::PI;
 

@@ -1,7 +1,7 @@
 //! Damped Newton on the end-condition system of one family, with the analytic Jacobian.
 
-use crate::ends::Ends;
 use crate::bracket;
+use crate::ends::Ends;
 use crate::shape::{Family, Shape};
 
 /// Tolerance on the residual `|r|_inf` of eqn `sistPOSnoflex` (units of `l`).
