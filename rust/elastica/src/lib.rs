@@ -11,6 +11,7 @@ pub mod continuation;
 pub mod ends;
 pub mod enumerate;
 pub mod newton;
+pub mod roots;
 pub mod separatrix;
 pub mod shape;
 
@@ -19,4 +20,5 @@ pub use continuation::{continued, energy_and_moments, neighbours};
 pub use ends::{Ends, EndsError};
 pub use enumerate::{equilibria, equilibria_framed, equilibria_with, families, seeded};
 pub use newton::{newton, shape_at, NewtonError};
+pub use roots::brent;
 pub use shape::{Family, Shape, ShapeError};

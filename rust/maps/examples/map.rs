@@ -2,7 +2,7 @@
 //! enumerates every point: `cargo run --release -p snaprs-maps --example map -- N COARSE
 //! THREADS [D] [compare]` (tile size in cells: `TILE`, default 4).
 
-use snaprs_maps::{grid, Grid, Options, Plane, Spec};
+use snaprs_maps::{grid, MapGrid, MapSpec, Plane, PointOptions};
 use std::f64::consts::PI;
 use std::time::Instant;
 
@@ -18,18 +18,18 @@ fn main() {
         .and_then(|t| t.parse().ok())
         .unwrap_or(4);
     let axis: Vec<f64> = (0..n).map(|i| PI * i as f64 / (n - 1) as f64).collect();
-    let spec = |coarse| Spec {
-        grid: Grid {
+    let spec = |coarse| MapSpec {
+        grid: MapGrid {
             d,
             plane: Plane::ThetaAThetaS,
             a: axis.clone(),
             b: axis.clone(),
         },
-        opts: Options::default(),
+        opts: PointOptions::default(),
         coarse,
     };
     let t = Instant::now();
-    let map = grid::run(&spec(coarse), tile, threads);
+    let map = grid::run_map(&spec(coarse), tile, threads);
     let dt = t.elapsed().as_secs_f64();
     let mut hist = [0usize; 6];
     let mut warm = 0;
@@ -45,7 +45,7 @@ fn main() {
     );
     if args.iter().any(|a| a == "compare") {
         let t = Instant::now();
-        let exact = grid::run(&spec(1), 4, threads);
+        let exact = grid::run_map(&spec(1), 4, threads);
         let de = t.elapsed().as_secs_f64();
         let diff = map
             .iter()

@@ -1,11 +1,11 @@
 //! Where a continued point's time goes: `cargo run --release -p snaprs-maps --example warmcost`.
 use snaprs_elastica::{newton, Ends};
-use snaprs_maps::{point, Options};
+use snaprs_maps::{point, PointOptions};
 use snaprs_stability::{judge, Profile, ScanOptions};
 use std::time::Instant;
 
 fn main() {
-    let opts = Options::default();
+    let opts = PointOptions::default();
     let (mut tc, mut tn, mut tp, mut tj, mut n) = (0.0, 0.0, 0.0, 0.0, 0);
     let (mut te, mut tall, mut neq, mut slow) = (0.0, 0.0, 0, 0);
     let (mut tcells, mut tleaves, mut ncells, mut leaves) = (0.0, 0.0, 0, 0);

@@ -17,7 +17,7 @@
 //! (a region narrower than a cell with its boundary nowhere on the corners).
 //! `coarse = 1` never misses one.
 
-use crate::point::{self, Options, Point};
+use crate::point::{self, Point, PointOptions};
 use snaprs_elastica::{Ends, EndsError, Frame};
 use std::collections::HashMap;
 use std::ops::Range;
@@ -33,14 +33,14 @@ pub enum Plane {
 
 /// The points of a map: `d` and the two axes (radians).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Grid {
+pub struct MapGrid {
     pub d: f64,
     pub plane: Plane,
     pub a: Vec<f64>,
     pub b: Vec<f64>,
 }
 
-impl Grid {
+impl MapGrid {
     /// The end conditions at point `(i, j)`.
     pub fn ends(&self, i: usize, j: usize) -> Result<Ends, EndsError> {
         let (a, b) = (self.a[i], self.b[j]);
@@ -53,9 +53,9 @@ impl Grid {
 
 /// Everything that defines a map's values.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Spec {
-    pub grid: Grid,
-    pub opts: Options,
+pub struct MapSpec {
+    pub grid: MapGrid,
+    pub opts: PointOptions,
     /// cell size in points (`1`: every point enumerated)
     pub coarse: usize,
 }
@@ -89,7 +89,7 @@ pub struct Tile {
 }
 
 /// The tiles of `tile x tile` cells covering the grid, in row-major order.
-pub fn tiles(spec: &Spec, tile: usize) -> Vec<Tile> {
+pub fn tiles(spec: &MapSpec, tile: usize) -> Vec<Tile> {
     tiling(spec.grid.a.len(), spec.grid.b.len(), spec.coarse, tile)
 }
 
@@ -119,8 +119,8 @@ pub struct TileResult {
     pub points: Vec<Point>,
 }
 
-struct Run<'a> {
-    spec: &'a Spec,
+struct TileRun<'a> {
+    spec: &'a MapSpec,
     /// enumerated points (corners are shared by up to four cells)
     memo: HashMap<(usize, usize), Point>,
     out: HashMap<(usize, usize), Point>,
@@ -129,7 +129,7 @@ struct Run<'a> {
     frames: HashMap<u64, Frame>,
 }
 
-impl Run<'_> {
+impl TileRun<'_> {
     fn cold(&mut self, i: usize, j: usize) -> Point {
         if let Some(p) = self.memo.get(&(i, j)) {
             return p.clone();
@@ -248,9 +248,9 @@ impl Run<'_> {
 }
 
 /// Evaluates one tile.
-pub fn run_tile(spec: &Spec, tile: Tile) -> TileResult {
+pub fn run_tile(spec: &MapSpec, tile: Tile) -> TileResult {
     let (na, nb) = (spec.grid.a.len(), spec.grid.b.len());
-    let mut run = Run {
+    let mut run = TileRun {
         spec,
         memo: HashMap::new(),
         out: HashMap::new(),
@@ -294,7 +294,7 @@ pub fn run_tile(spec: &Spec, tile: Tile) -> TileResult {
 
 /// The whole map, row-major `a.len() x b.len()`, on `threads` threads (tiles of `tile x
 /// tile` cells in parallel); bitwise the same for any `tile` and `threads`.
-pub fn run(spec: &Spec, tile: usize, threads: usize) -> Vec<Point> {
+pub fn run_map(spec: &MapSpec, tile: usize, threads: usize) -> Vec<Point> {
     let ts = tiles(spec, tile);
     let results: Vec<TileResult> = snaprs_parallel::with_pool(threads, || {
         use snaprs_parallel::rayon_prelude::*;
@@ -304,7 +304,7 @@ pub fn run(spec: &Spec, tile: usize, threads: usize) -> Vec<Point> {
 }
 
 /// Tiles' values put in place, row-major.
-pub fn assemble(spec: &Spec, results: &[TileResult]) -> Vec<Point> {
+pub fn assemble(spec: &MapSpec, results: &[TileResult]) -> Vec<Point> {
     let nb = spec.grid.b.len();
     let mut out = vec![Point::unresolved(); spec.grid.a.len() * nb];
     for r in results {

@@ -9,11 +9,11 @@
 //!   neighbour;
 //! - [`grid`]: a map over a grid, in independent tiles of cells, enumerating only on a
 //!   lattice and along the region boundaries;
-//! - [`hinge`]: the grey lines, traced from the clamped-hinged condition directly.
+//! - [`grey_lines`]: the grey lines, traced from the clamped-hinged condition directly.
 
+pub mod grey_lines;
 pub mod grid;
-pub mod hinge;
 pub mod point;
 
-pub use grid::{run, run_tile, tiles, Grid, Plane, Spec, Tile, TileResult};
-pub use point::{flags, Options, Point, StableState};
+pub use grid::{run_map, run_tile, tiles, MapGrid, MapSpec, Plane, Tile, TileResult};
+pub use point::{flags, Point, PointOptions, StableState};

@@ -1,11 +1,14 @@
-//! The stable equilibria at one end condition: every equilibrium ([`equilibria_framed`]),
-//! each judged ([`judge`]); or, inside a cell of the map where the corners agree, the
-//! stable states of a neighbouring point continued by Newton and judged again.
+//! The stable equilibria at one end condition (Cazzolli & Dal Corso 2019, Sect. 4): every
+//! equilibrium ([`snaprs_elastica::equilibria_framed`]), each judged
+//! ([`snaprs_stability::judge`], through [`snaprs_stability::stable_equilibria_framed`]); or, inside a cell of the map where the
+//! corners agree, the stable states of a neighbouring point continued by Newton and judged
+//! again.
 
-use snaprs_elastica::{
-    continued, energy_and_moments, equilibria_framed, Ends, Family, Frame, Resolution, Shape,
+use snaprs_elastica::{continued, energy_and_moments, Ends, Family, Frame, Resolution, Shape};
+pub use snaprs_stability::StableState;
+use snaprs_stability::{
+    stable_among, stable_equilibria_framed, ScanOptions, StableStates, VerdictBy,
 };
-use snaprs_stability::{judge, ScanOptions, StabilityError};
 
 /// Flags of a map point ([`Point::flags`]).
 pub mod flags {
@@ -24,13 +27,6 @@ pub mod flags {
     /// the corner of its window), and at `d = 0.9`, `theta_A = theta_S = pi` (a loop on
     /// the separatrix between the two families).
     pub const MISSED: u8 = 8;
-}
-
-/// One stable equilibrium of a map point.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct StableState {
-    pub shape: Shape,
-    pub critical: bool,
 }
 
 /// The stable states at one end condition, sorted by family and energy.
@@ -65,7 +61,7 @@ impl Point {
 
 /// How a point is evaluated.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Options {
+pub struct PointOptions {
     /// largest number of inflection points enumerated (only `m <= 2` can be stable)
     pub m_max: u32,
     /// the enumerator's sampling of each family's window
@@ -74,9 +70,9 @@ pub struct Options {
     pub scan: ScanOptions,
 }
 
-impl Default for Options {
+impl Default for PointOptions {
     fn default() -> Self {
-        Options {
+        PointOptions {
             m_max: 2,
             resolution: snaprs_elastica::bracket::RESOLUTION,
             scan: ScanOptions::default(),
@@ -93,45 +89,38 @@ fn sort(states: &mut [StableState]) {
     });
 }
 
-/// Keeps the stable ones of `shapes`, judged by [`judge`].
-fn stable_of(shapes: impl IntoIterator<Item = Shape>, opts: &Options) -> Point {
-    let mut states = Vec::new();
+/// The maps judge by [`snaprs_stability::judge`] ([`VerdictBy::Judge`]).
+const VERDICT: VerdictBy = VerdictBy::Judge;
+
+/// The point of the stable states `found`: sorted, flagged [`flags::CRITICAL`] if one
+/// rests on the critical case, [`flags::UNRESOLVED`] if an equilibrium could not be judged.
+fn point_of(found: StableStates) -> Point {
+    let mut states = found.states;
     let mut fl = 0;
-    for shape in shapes {
-        match judge(&shape, opts.scan) {
-            Ok(j) if j.stable => {
-                if j.critical {
-                    fl |= flags::CRITICAL;
-                }
-                states.push(StableState {
-                    shape,
-                    critical: j.critical,
-                });
-            }
-            Ok(_) => {}
-            Err(StabilityError::Unresolved { .. }) | Err(StabilityError::Shape(_)) => {
-                fl |= flags::UNRESOLVED;
-            }
-        }
+    if states.iter().any(|s| s.critical) {
+        fl |= flags::CRITICAL;
+    }
+    if found.error.is_some() {
+        fl |= flags::UNRESOLVED;
     }
     sort(&mut states);
     Point { states, flags: fl }
 }
 
 /// Every stable equilibrium at `ends`: all equilibria with `m <= m_max`, each judged.
-pub fn cold(ends: Ends, opts: &Options) -> Point {
+pub fn cold(ends: Ends, opts: &PointOptions) -> Point {
     cold_framed(ends, &frame(ends.d, ends.theta_s(), opts), opts)
 }
 
 /// The enumerator's `theta_A`-independent samples for end distance `d` and `theta_S`.
-pub fn frame(d: f64, theta_s: f64, opts: &Options) -> Frame {
+pub fn frame(d: f64, theta_s: f64, opts: &PointOptions) -> Frame {
     Frame::new(d, theta_s, opts.m_max, opts.resolution)
 }
 
 /// [`cold`] on the samples of `frame` (built by [`frame`] for this `d` and, up to
 /// rounding, this `theta_S`).
-pub fn cold_framed(ends: Ends, frame: &Frame, opts: &Options) -> Point {
-    let mut p = stable_of(equilibria_framed(ends, frame), opts);
+pub fn cold_framed(ends: Ends, frame: &Frame, opts: &PointOptions) -> Point {
+    let mut p = point_of(stable_equilibria_framed(ends, frame, opts.scan, VERDICT));
     if p.states.is_empty() && ends.d > 0.0 && ends.d < 1.0 && opts.m_max >= 2 {
         p.flags |= flags::MISSED;
     }
@@ -152,7 +141,7 @@ fn same(a: &Shape, b: &Shape) -> bool {
 /// The stable states of `from` continued to `ends` ([`continued`]), each judged again;
 /// `None` unless every one converges, stays stable and distinct, and no flag is raised:
 /// then the caller enumerates afresh ([`cold`]).
-pub fn warm(ends: Ends, from: &Point, opts: &Options) -> Option<Point> {
+pub fn warm(ends: Ends, from: &Point, opts: &PointOptions) -> Option<Point> {
     let mut shapes: Vec<Shape> = Vec::with_capacity(from.states.len());
     for s in &from.states {
         let sh = continued(&s.shape, ends, opts.m_max)?;
@@ -161,7 +150,7 @@ pub fn warm(ends: Ends, from: &Point, opts: &Options) -> Option<Point> {
         }
         shapes.push(sh);
     }
-    let mut p = stable_of(shapes, opts);
+    let mut p = point_of(stable_among(shapes, opts.scan, VERDICT));
     if p.states.len() != from.states.len() || p.flags != 0 {
         return None;
     }

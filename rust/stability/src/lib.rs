@@ -13,16 +13,23 @@
 //! - [`galerkin`](mod@galerkin): the independent cross-check, `delta^2 V` on a sine basis with the two
 //!   constraints projected out, whose negative eigenvalues count the unstable modes;
 //! - [`verdict`]: stable / unstable / critical, with higher-order variations at
-//!   `zeta = 1`.
+//!   `zeta = 1`;
+//! - [`stable`]: the stable equilibria at one end condition (every equilibrium, each
+//!   judged), what the binding's `stable_equilibria` and the maps' points use.
 
 pub mod counting;
 pub mod detscan;
 pub mod galerkin;
 pub mod profile;
+pub mod stable;
 pub mod verdict;
 
 pub use counting::count_below;
 pub use detscan::{det_a, scan, DetScan, ScanOptions};
 pub use galerkin::{galerkin, Galerkin, GalerkinOptions};
 pub use profile::{Profile, StabilityError};
+pub use stable::{
+    judged, stable_among, stable_equilibria, stable_equilibria_framed, StableState, StableStates,
+    VerdictBy,
+};
 pub use verdict::{judge, stability, Judgement, Stability, Verdict};

@@ -1,14 +1,14 @@
-//! The grey lines of `snaprs_maps::hinge` checked against what they claim to be: every
+//! The grey lines of `snaprs_maps::grey_lines` checked against what they claim to be: every
 //! point a clamped-hinged equilibrium (rebuilt, and found again by the independent
 //! enumerator `snaprs_elastica::equilibria`), with the paper's labels; no stable crossing
 //! of a null end moment missed (an oracle following `equilibria` along lines of constant
 //! `theta_S`); the mirror symmetries of eqn `mirrorconds`; the seam at `theta_A = +-pi`.
 //!
 //! The heavy versions are ignored in debug builds:
-//! `cargo test --release -p snaprs-maps --test hinge -- --ignored`.
+//! `cargo test --release -p snaprs-maps --test grey_lines -- --ignored`.
 
 use snaprs_elastica::{equilibria, Ends, Family, Shape};
-use snaprs_maps::hinge::{hinge_curves, trace, HingeCurve, HingeOptions, Traced};
+use snaprs_maps::grey_lines::{grey_lines, trace, GreyLine, GreyLineOptions, Traced};
 use snaprs_stability::{stability, ScanOptions};
 use std::f64::consts::PI;
 use std::sync::OnceLock;
@@ -21,10 +21,10 @@ fn traced(d: f64) -> &'static [Traced] {
     static D06: OnceLock<Vec<Traced>> = OnceLock::new();
     let cell = if d == 0.3 { &D03 } else { &D06 };
     assert!(d == 0.3 || d == 0.6);
-    cell.get_or_init(|| trace(d, M_MAX, HingeOptions::default()))
+    cell.get_or_init(|| trace(d, M_MAX, GreyLineOptions::default()))
 }
 
-fn curves(d: f64) -> Vec<HingeCurve> {
+fn curves(d: f64) -> Vec<GreyLine> {
     traced(d).iter().map(|t| t.curve.clone()).collect()
 }
 
@@ -100,12 +100,12 @@ fn every_point_is_a_clamped_hinged_equilibrium() {
 
 #[test]
 fn the_public_entry_point_is_deterministic() {
-    let a = hinge_curves(0.3, M_MAX, HingeOptions::default());
+    let a = grey_lines(0.3, M_MAX, GreyLineOptions::default());
     assert_eq!(a, curves(0.3));
-    assert_eq!(a, hinge_curves(0.3, M_MAX, HingeOptions::default()));
+    assert_eq!(a, grey_lines(0.3, M_MAX, GreyLineOptions::default()));
     assert_eq!(
-        HingeOptions::default(),
-        HingeOptions {
+        GreyLineOptions::default(),
+        GreyLineOptions {
             n_v: 160,
             n_omega: 96
         }
@@ -248,7 +248,7 @@ fn the_enumerator_finds_the_hinged_equilibria() {
     }
 }
 
-/// A dozen points per line (`cargo test --release -p snaprs-maps --test hinge -- --ignored`).
+/// A dozen points per line (`cargo test --release -p snaprs-maps --test grey_lines -- --ignored`).
 #[test]
 #[ignore]
 fn the_enumerator_finds_the_hinged_equilibria_many() {
@@ -258,7 +258,7 @@ fn the_enumerator_finds_the_hinged_equilibria_many() {
 }
 
 /// The distance from `q` to the polyline of `c` over its segments with a stable end.
-fn distance_to_stable(c: &HingeCurve, q: (f64, f64)) -> f64 {
+fn distance_to_stable(c: &GreyLine, q: (f64, f64)) -> f64 {
     let mut best = f64::INFINITY;
     for i in 1..c.theta_a.len() {
         if !(c.stable[i - 1] || c.stable[i]) {
@@ -355,7 +355,7 @@ fn oracle(d: f64, ts: f64, n: usize) -> (Vec<(f64, u8)>, f64) {
 
 /// The oracle's crossings farther than two steps from every stable segment of `lines`
 /// hinged at the same end.
-fn misses(crossings: &[(f64, u8)], h: f64, ts: f64, lines: &[HingeCurve]) -> Vec<(f64, u8, f64)> {
+fn misses(crossings: &[(f64, u8)], h: f64, ts: f64, lines: &[GreyLine]) -> Vec<(f64, u8, f64)> {
     crossings
         .iter()
         .filter_map(|&(ta, end)| {
@@ -390,7 +390,7 @@ fn assert_oracle(d: f64, lines_s: &[f64], n: usize) {
                     .map(|c| c.family)
             })
             .collect();
-        let without: Vec<HingeCurve> = lines
+        let without: Vec<GreyLine> = lines
             .iter()
             .filter(|c| !crossed.contains(&c.family))
             .cloned()
@@ -442,7 +442,7 @@ fn mirror_family(f: Family, conf: char) -> Family {
 fn lines_at_s_l_mirror_those_at_s_0() {
     for d in [0.3, 0.6] {
         let cs = curves(d);
-        let (at0, at1): (Vec<&HingeCurve>, Vec<&HingeCurve>) = cs.iter().partition(|c| c.end == 0);
+        let (at0, at1): (Vec<&GreyLine>, Vec<&GreyLine>) = cs.iter().partition(|c| c.end == 0);
         assert_eq!(at0.len(), at1.len());
         for c1 in &at1 {
             let image = at0.iter().find(|c0| {
@@ -562,7 +562,7 @@ fn lines_end_only_at_double_hinges_and_at_the_seam() {
 
 #[test]
 fn bad_input_gives_nothing_and_no_panic() {
-    let small = HingeOptions { n_v: 8, n_omega: 8 };
+    let small = GreyLineOptions { n_v: 8, n_omega: 8 };
     for d in [
         0.0,
         1.0,
@@ -572,39 +572,39 @@ fn bad_input_gives_nothing_and_no_panic() {
         f64::INFINITY,
         f64::NEG_INFINITY,
     ] {
-        assert!(hinge_curves(d, 2, small).is_empty(), "d={d}");
+        assert!(grey_lines(d, 2, small).is_empty(), "d={d}");
     }
     for (n_v, n_omega) in [(0, 10), (1, 10), (10, 0), (10, 1), (usize::MAX, usize::MAX)] {
-        assert!(hinge_curves(0.5, 2, HingeOptions { n_v, n_omega }).is_empty());
+        assert!(grey_lines(0.5, 2, GreyLineOptions { n_v, n_omega }).is_empty());
     }
     // extremes that must merely not panic
     for d in [1e-12, 1e-3, 0.999, 1.0 - 1e-12] {
-        let _ = hinge_curves(d, 2, small);
+        let _ = grey_lines(d, 2, small);
     }
-    let _ = hinge_curves(0.5, u32::MAX, HingeOptions { n_v: 6, n_omega: 6 });
-    let _ = hinge_curves(0.5, 2, HingeOptions { n_v: 2, n_omega: 2 });
-    let _ = hinge_curves(0.5, 0, HingeOptions { n_v: 3, n_omega: 3 });
+    let _ = grey_lines(0.5, u32::MAX, GreyLineOptions { n_v: 6, n_omega: 6 });
+    let _ = grey_lines(0.5, 2, GreyLineOptions { n_v: 2, n_omega: 2 });
+    let _ = grey_lines(0.5, 0, GreyLineOptions { n_v: 3, n_omega: 3 });
 }
 
 /// Halving or doubling the grid changes neither the branches nor where they are stable:
 /// every stable point of one lies on a stable segment of the other (release:
-/// `cargo test --release -p snaprs-maps --test hinge -- --ignored`).
+/// `cargo test --release -p snaprs-maps --test grey_lines -- --ignored`).
 #[test]
 #[ignore]
 fn the_grid_resolves_every_branch() {
     for d in [0.3, 0.6] {
         let base = curves(d);
         for opts in [
-            HingeOptions {
+            GreyLineOptions {
                 n_v: 80,
                 n_omega: 48,
             },
-            HingeOptions {
+            GreyLineOptions {
                 n_v: 320,
                 n_omega: 192,
             },
         ] {
-            let other = hinge_curves(d, M_MAX, opts);
+            let other = grey_lines(d, M_MAX, opts);
             for (a, b) in [(&base, &other), (&other, &base)] {
                 for c in a.iter() {
                     for i in (0..c.theta_a.len()).filter(|&i| c.stable[i]) {
