@@ -266,3 +266,26 @@ def test_an_error_in_the_progress_callback_stops_the_map():
 
     with pytest.raises(RuntimeError, match="stop at"):
         _core.map_tiles(0.6, "thetaA-thetaS", a, a, tiles, 2, (24, 24), 1, 2, boom)
+
+
+def test_the_core_returns_typed_tiles_and_lines_that_pickle():
+    import pickle
+
+    from snaprs import _core
+
+    a = np.linspace(0, PI, 5)
+    (tile,) = _core.map_tiles(0.6, "thetaA-thetaS", a, a, _core.map_tiling(5, 5, 4, 4), 2,
+                              (24, 24), 4, 1)
+    assert isinstance(tile, _core.MapTile) and (tile.i0, tile.j0) == (0, 0)
+    assert tile.count.shape == (5, 5) and tile.count.dtype == np.uint8
+    assert tile.m.dtype == np.int8 and tile.M_0.dtype == np.float64
+    assert tile.energy.shape == tile.m.shape == (5, 5, tile.m.shape[2])
+    back = pickle.loads(pickle.dumps(tile))
+    for f in ("count", "flags", "m", "p", "inflectional", "energy", "beta", "modulus", "M_0",
+              "M_l"):
+        assert np.array_equal(getattr(back, f), getattr(tile, f), equal_nan=True), f
+    lines = _core.grey_lines(0.3)
+    assert lines and all(isinstance(c, _core.GreyLine) for c in lines)
+    for c in lines:
+        assert c.theta_A.shape == c.theta_S.shape == c.energy.shape == c.stable.shape
+        assert c.stable.dtype == np.bool_ and c.end in (0, 1)

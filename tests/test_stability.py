@@ -174,3 +174,10 @@ def test_symmetric_bifurcation_is_critical_with_odd_variations_null() -> None:
     d3, d4, d5, d6 = s.variations
     assert abs(d3) < 1e-6 * abs(d4) and abs(d5) < 1e-6 * abs(d6)
     assert s.critical_stable is (d4 > 0)
+
+
+def test_a_numerical_failure_is_a_snaprs_error_and_an_arithmetic_error():
+    from snaprs.errors import NumericalError, SnaprsError
+
+    assert issubclass(NumericalError, SnaprsError)
+    assert issubclass(NumericalError, ArithmeticError)

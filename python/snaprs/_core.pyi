@@ -8,6 +8,8 @@ from numpy.typing import NDArray
 
 __all__ = [
     "Equilibrium",
+    "GreyLine",
+    "MapTile",
     "Stability",
     "__version__",
     "default_threads",
@@ -25,15 +27,13 @@ __all__ = [
     "equilibria",
     "equilibria_batch",
     "follow",
-    "hinge_curves",
+    "grey_lines",
     "jacobi_epsilon",
     "jacobi_epsilon_into",
     "map_tiles",
     "map_tiling",
     "snap_curves",
     "stability_batch",
-    "stable_equilibria",
-    "stable_equilibria_batch",
 ]
 
 __version__: str
@@ -149,6 +149,7 @@ def equilibria(
     theta_l: float,
     m_max: int = 2,
     resolution: tuple[int, int] = ...,
+    stable: bool = False,
 ) -> list[Equilibrium]: ...
 def equilibria_batch(
     d: NDArray[np.float64],
@@ -157,25 +158,74 @@ def equilibria_batch(
     m_max: int = 2,
     threads: int | None = None,
     resolution: tuple[int, int] = ...,
-) -> list[list[Equilibrium]]: ...
-def stable_equilibria(
-    d: float,
-    theta_0: float,
-    theta_l: float,
-    m_max: int = 2,
-    resolution: tuple[int, int] = ...,
-) -> list[Equilibrium]: ...
-def stable_equilibria_batch(
-    d: NDArray[np.float64],
-    theta_0: NDArray[np.float64],
-    theta_l: NDArray[np.float64],
-    m_max: int = 2,
-    threads: int | None = None,
-    resolution: tuple[int, int] = ...,
+    stable: bool = False,
 ) -> list[list[Equilibrium]]: ...
 def stability_batch(
     equilibria: list[Equilibrium], cross_check: bool = False, threads: int | None = None
 ) -> list[Stability]: ...
+_I8 = NDArray[np.int8]
+_U8 = NDArray[np.uint8]
+
+@final
+class MapTile:
+    def __new__(
+        cls,
+        i0: int,
+        j0: int,
+        count: _U8,
+        flags: _U8,
+        m: _I8,
+        p: _I8,
+        inflectional: _I8,
+        energy: _F,
+        beta: _F,
+        modulus: _F,
+        M_0: _F,
+        M_l: _F,
+    ) -> MapTile: ...
+    def __reduce__(self) -> tuple[type[MapTile], tuple[Any, ...]]: ...
+    @property
+    def i0(self) -> int: ...
+    @property
+    def j0(self) -> int: ...
+    @property
+    def count(self) -> _U8: ...
+    @property
+    def flags(self) -> _U8: ...
+    @property
+    def m(self) -> _I8: ...
+    @property
+    def p(self) -> _I8: ...
+    @property
+    def inflectional(self) -> _I8: ...
+    @property
+    def energy(self) -> _F: ...
+    @property
+    def beta(self) -> _F: ...
+    @property
+    def modulus(self) -> _F: ...
+    @property
+    def M_0(self) -> _F: ...
+    @property
+    def M_l(self) -> _F: ...
+
+@final
+class GreyLine:
+    @property
+    def m(self) -> int: ...
+    @property
+    def p(self) -> int: ...
+    @property
+    def end(self) -> int: ...
+    @property
+    def theta_A(self) -> _F: ...
+    @property
+    def theta_S(self) -> _F: ...
+    @property
+    def energy(self) -> _F: ...
+    @property
+    def stable(self) -> NDArray[np.bool_]: ...
+
 def map_tiling(na: int, nb: int, coarse: int, tile: int) -> list[tuple[int, int, int, int]]: ...
 def map_tiles(
     d: float,
@@ -188,8 +238,8 @@ def map_tiles(
     coarse: int = 16,
     threads: int | None = None,
     progress: Callable[[int], None] | None = None,
-) -> list[dict[str, Any]]: ...
-def hinge_curves(d: float, m_max: int = 2) -> list[dict[str, Any]]: ...
+) -> list[MapTile]: ...
+def grey_lines(d: float, m_max: int = 2) -> list[GreyLine]: ...
 def follow(
     vertices: list[tuple[float, float, float]],
     start: Equilibrium,

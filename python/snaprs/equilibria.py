@@ -77,8 +77,15 @@ def equilibria(
         DomainError: NaN/inf input, ``d`` outside ``[0, 1]`` or ``resolution`` outside
             its range.
     """
+    return at_ends(d, theta_0, theta_l, m_max, resolution, stable=False)
+
+
+def at_ends(d: float, theta_0: float, theta_l: float, m_max: int,
+            resolution: tuple[int, int], *, stable: bool) -> list[Equilibrium]:
+    """:func:`equilibria`, or with ``stable`` :func:`snaprs.stable_equilibria`: one call of
+    the core with the arguments converted."""
     return _core.equilibria(float(d), float(theta_0), float(theta_l), int(m_max),
-                            (int(resolution[0]), int(resolution[1])))
+                            (int(resolution[0]), int(resolution[1])), bool(stable))
 
 
 def equilibria_AS(
@@ -138,6 +145,14 @@ def equilibria_batch(
     Raises:
         DomainError: a NaN/inf value or a ``d`` outside ``[0, 1]``, naming its index.
     """
+    return batch_at_ends(d, theta_0, theta_l, m_max, threads, resolution, stable=False)
+
+
+def batch_at_ends(d: ArrayLike, theta_0: ArrayLike, theta_l: ArrayLike, m_max: int,
+                  threads: int | None, resolution: tuple[int, int], *,
+                  stable: bool) -> list[list[Equilibrium]]:
+    """:func:`equilibria_batch`, or with ``stable`` :func:`snaprs.stable_equilibria_batch`:
+    one call of the core with the arguments broadcast, flattened and converted."""
     dd, t0, tl = flat_ends(d, theta_0, theta_l)
     return _core.equilibria_batch(dd, t0, tl, int(m_max), threads,
-                                  (int(resolution[0]), int(resolution[1])))
+                                  (int(resolution[0]), int(resolution[1])), bool(stable))

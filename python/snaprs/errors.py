@@ -7,7 +7,13 @@ bad input the usual way.
 
 from __future__ import annotations
 
-__all__ = ["ConvergenceError", "DomainError", "ResolutionError", "SnaprsError"]
+__all__ = [
+    "ConvergenceError",
+    "DomainError",
+    "NumericalError",
+    "ResolutionError",
+    "SnaprsError",
+]
 
 
 class SnaprsError(Exception):
@@ -29,3 +35,10 @@ class ResolutionError(SnaprsError, ArithmeticError):
     """A quantity is beyond what the discretisation resolves (for example the stability of
     an equilibrium under a tension ``gamma l`` above the resolved range); the message names
     the quantity and the limit."""
+
+
+class NumericalError(SnaprsError, ArithmeticError):
+    """A numerical evaluation failed on valid input (for example a field of an equilibrium
+    whose elliptic functions cannot be evaluated there, or the rotation profile a stability
+    judgement samples); the message names the quantity. Also an ``ArithmeticError``, as
+    these failures were before this class existed."""

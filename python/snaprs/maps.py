@@ -298,9 +298,9 @@ def _plane_extent(fname: str, plane: str,
 def _run_tiles(d: float, plane: str, a: np.ndarray, b: np.ndarray,
                tiles: list[tuple[int, int, int, int]], m_max: int,
                resolution: tuple[int, int], coarse: int, threads: int | None,
-               progress: Callable[[int], None] | None = None) -> list[dict[str, Any]]:
+               progress: Callable[[int], None] | None = None) -> list[_core.MapTile]:
     """One job of a map: the given tiles (a module-level function: picklable for any
-    executor)."""
+    executor, and so are the tiles it returns)."""
     return list(_core.map_tiles(d, plane, a, b, tiles, m_max, resolution, coarse, threads,
                                 progress))
 
@@ -377,7 +377,7 @@ def stable_map(
     start = time.perf_counter()
     tiles = _core.map_tiling(na, nb, int(coarse), int(tile))
     bar = _progress_bar(len(tiles), progress)
-    results: list[dict[str, Any]] = []
+    results: list[_core.MapTile] = []
     try:
         if executor is None:
             # one call: the tiles run on Rust threads without a barrier between them, and
@@ -406,19 +406,19 @@ def stable_map(
     finally:
         if bar is not None:
             bar.close()
-    k = max([r["m"].shape[2] for r in results] + [3])
+    k = max([r.m.shape[2] for r in results] + [3])
     count = np.zeros((na, nb), dtype=np.int64)
     status = np.zeros((na, nb), dtype=np.uint8)
     arrays = {f: np.full((na, nb, k), -1 if f in ("m", "p", "inflectional") else np.nan,
                          dtype=np.int8 if f in ("m", "p", "inflectional") else np.float64)
               for f in _STATE_FIELDS}
     for r in results:
-        i0, j0 = int(r["i0"]), int(r["j0"])
-        rows, cols = r["count"].shape
-        count[i0:i0 + rows, j0:j0 + cols] = r["count"]
-        status[i0:i0 + rows, j0:j0 + cols] = r["flags"]
+        rows, cols = r.count.shape
+        count[r.i0:r.i0 + rows, r.j0:r.j0 + cols] = r.count
+        status[r.i0:r.i0 + rows, r.j0:r.j0 + cols] = r.flags
         for f in _STATE_FIELDS:
-            arrays[f][i0:i0 + rows, j0:j0 + cols, : r[f].shape[2]] = r[f]
+            part = getattr(r, f)
+            arrays[f][r.i0:r.i0 + rows, r.j0:r.j0 + cols, : part.shape[2]] = part
     return StableMap(d=d, plane=plane, a=a, b=b, count=count, status=status, m_max=int(m_max),
                      coarse=int(coarse), resolution=res,
                      seconds=time.perf_counter() - start, **arrays)
@@ -442,7 +442,7 @@ def grey_lines(
     """The grey lines of the maps at end distance ``d`` (paper Sect. 4): the end conditions
     where an equilibrium has null moment at one end (``omega_0 = (-1)^p pi/2`` in eqn
     sistPOSnoflex for a hinge at ``s = 0``), so that its number of inflection points ``m``
-    changes. Traced from that condition (``rust/maps/src/hinge.rs``) in ``theta_A in
+    changes. Traced from that condition (``rust/maps/src/grey_lines``) in ``theta_A in
     [-pi, pi]`` and repeated with the period ``theta_A -> theta_A + 2 pi`` (eqn shifting)
     over ``extent`` (as in :func:`stable_map`; points outside it are dropped).
 
@@ -455,7 +455,7 @@ def grey_lines(
             paper draws); the others are NaN-separated gaps.
     """
     a0, a1, b0, b1 = _plane_extent("grey_lines", plane, extent)
-    curves = _core.hinge_curves(float(d), int(m_max))
+    curves = _core.grey_lines(float(d), int(m_max))
     if plane == "thetaA-thetaS":
         shifts = range(int(np.floor((a0 - np.pi) / (2 * np.pi))),
                        int(np.ceil((a1 + np.pi) / (2 * np.pi))) + 1)
@@ -468,17 +468,15 @@ def grey_lines(
     out = []
     for c in curves:
         for j in shifts:
-            ta = np.asarray(c["theta_A"]) + 2 * np.pi * j
-            ts = np.asarray(c["theta_S"])
-            x, y = _to_plane(plane, ta, ts)
+            ta = c.theta_A + 2 * np.pi * j
+            x, y = _to_plane(plane, ta, c.theta_S)
             keep = ((x >= a0 - pad) & (x <= a1 + pad) & (y >= b0 - pad) & (y <= b1 + pad))
-            stable = np.asarray(c["stable"], dtype=bool)
             if stable_only:
-                keep &= stable
+                keep &= c.stable
             if not keep.any():
                 continue
             x = np.where(keep, x, np.nan)
             y = np.where(keep, y, np.nan)
-            out.append(GreyLine(m=int(c["m"]), p=int(c["p"]), end=int(c["end"]), a=x, b=y,
-                                energy=np.asarray(c["energy"]), stable=stable))
+            out.append(GreyLine(m=c.m, p=c.p, end=c.end, a=x, b=y, energy=c.energy,
+                                stable=c.stable))
     return out

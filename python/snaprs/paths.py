@@ -228,7 +228,7 @@ def _buckled(d: float, p: int) -> Equilibrium:
     ``theta_0 = theta_l = 0``."""
     if p not in (0, 1):
         raise DomainError(f"follow: argument p: {p!r} must be 0 or 1 with start='buckled'")
-    for e in _core.stable_equilibria(d, 0.0, 0.0, 2, (24, 24)):
+    for e in _core.equilibria(d, 0.0, 0.0, 2, (24, 24), True):
         if e.m == 2 and e.p == p:
             return e
     raise DomainError(f"follow: no stable buckled shape with p = {p} at d = {d}")

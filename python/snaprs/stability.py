@@ -36,50 +36,31 @@ from numpy.typing import ArrayLike
 
 from snaprs import _core
 from snaprs._core import Equilibrium, Stability
-from snaprs.equilibria import flat_ends
+from snaprs.equilibria import at_ends, batch_at_ends
 
 __all__ = ["Stability", "stability_batch", "stable_equilibria", "stable_equilibria_batch"]
 
 
-def stable_equilibria(
-    d: float,
-    theta_0: float,
-    theta_l: float,
-    *,
-    m_max: int = 2,
-    resolution: tuple[int, int] = (24, 24),
-) -> list[Equilibrium]:
-    """The stable equilibria among :func:`snaprs.equilibria` (paper Sect. 3.1, eqn solveeq2).
-
-    Args:
-        d: distance between the ends, units of ``l``, ``0 <= d <= 1``.
-        theta_0, theta_l: end rotations (radians, unbounded).
-        m_max: largest number of inflection points (only ``m <= 2`` can be stable).
-        resolution: the enumerator's sampling, as in :func:`snaprs.equilibria`.
+def stable_equilibria(d: float, theta_0: float, theta_l: float, *, m_max: int = 2,
+                      resolution: tuple[int, int] = (24, 24)) -> list[Equilibrium]:
+    """The stable equilibria among :func:`snaprs.equilibria` with the same arguments, in its
+    order (paper Sect. 3.1, eqn solveeq2; only ``m <= 2`` can be stable), each judged as
+    ``Equilibrium.stability()`` judges it.
 
     Raises:
         DomainError: bad input. ResolutionError: an equilibrium under a load beyond the
             resolved range (``gamma l > 1024``).
     """
-    return _core.stable_equilibria(float(d), float(theta_0), float(theta_l), int(m_max),
-                                   (int(resolution[0]), int(resolution[1])))
+    return at_ends(d, theta_0, theta_l, m_max, resolution, stable=True)
 
 
-def stable_equilibria_batch(
-    d: ArrayLike,
-    theta_0: ArrayLike,
-    theta_l: ArrayLike,
-    *,
-    m_max: int = 2,
-    threads: int | None = None,
-    resolution: tuple[int, int] = (24, 24),
-) -> list[list[Equilibrium]]:
+def stable_equilibria_batch(d: ArrayLike, theta_0: ArrayLike, theta_l: ArrayLike, *,
+                            m_max: int = 2, threads: int | None = None,
+                            resolution: tuple[int, int] = (24, 24)) -> list[list[Equilibrium]]:
     """:func:`stable_equilibria` at many end conditions (arrays broadcast against each other,
     flattened in C order), in parallel Rust threads with the GIL released; the result does
     not depend on ``threads``. Interruptible (Ctrl-C) between blocks of 512 points."""
-    dd, t0, tl = flat_ends(d, theta_0, theta_l)
-    return _core.stable_equilibria_batch(dd, t0, tl, int(m_max), threads,
-                                         (int(resolution[0]), int(resolution[1])))
+    return batch_at_ends(d, theta_0, theta_l, m_max, threads, resolution, stable=True)
 
 
 def stability_batch(

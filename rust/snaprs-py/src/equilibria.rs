@@ -1,14 +1,16 @@
-//! `Equilibrium` and `equilibria`: thin wrappers of `snaprs_elastica`.
+//! `Equilibrium`, `equilibria` (all of them, or the stable ones) and the batch forms: thin
+//! wrappers of `snaprs_elastica` (paper Sect. 2-3, eqn `sistPOSnoflex`) and
+//! `snaprs_stability::stable_equilibria` (Sect. 3.1).
 
-use crate::errors::DomainError;
+use crate::convert;
+use crate::errors::{shape_error, stability_error};
+use crate::pool::par_blocks;
+use crate::stability::{stability_many, stability_of, PyStability};
 use numpy::ndarray::ArrayD;
 use numpy::{PyArrayDyn, PyReadonlyArray1, PyReadonlyArrayDyn};
 use pyo3::prelude::*;
 use snaprs_elastica::{equilibria_with, Ends, Family, Resolution, Shape, ShapeError};
-
-fn shape_err(e: ShapeError) -> PyErr {
-    pyo3::exceptions::PyArithmeticError::new_err(format!("elastica field: {e}"))
-}
+use snaprs_stability::{stable_equilibria, ScanOptions, StabilityError, VerdictBy};
 
 /// One equilibrium of the strip (see `snaprs.equilibria`).
 #[pyclass(frozen, name = "Equilibrium", module = "snaprs._core")]
@@ -25,7 +27,7 @@ impl PyEquilibrium {
     ) -> PyResult<Bound<'py, PyAny>> {
         if let Ok(x) = s.extract::<f64>() {
             return Ok(f(&self.shape, x)
-                .map_err(shape_err)?
+                .map_err(shape_error)?
                 .into_pyobject(py)?
                 .into_any());
         }
@@ -39,7 +41,7 @@ impl PyEquilibrium {
             }
             Ok::<_, ShapeError>(out)
         });
-        Ok(PyArrayDyn::from_owned_array(py, out.map_err(shape_err)?).into_any())
+        Ok(PyArrayDyn::from_owned_array(py, out.map_err(shape_error)?).into_any())
     }
 }
 
@@ -59,7 +61,7 @@ impl PyEquilibrium {
     }
     #[getter]
     fn p(&self) -> PyResult<u8> {
-        self.shape.p().map_err(shape_err)
+        self.shape.p().map_err(shape_error)
     }
     #[getter]
     fn beta(&self) -> f64 {
@@ -101,11 +103,11 @@ impl PyEquilibrium {
     }
     #[getter(M_0)]
     fn m_0(&self) -> PyResult<f64> {
-        self.shape.curvature(0.0).map_err(shape_err)
+        self.shape.curvature(0.0).map_err(shape_error)
     }
     #[getter(M_l)]
     fn m_l(&self) -> PyResult<f64> {
-        self.shape.curvature(1.0).map_err(shape_err)
+        self.shape.curvature(1.0).map_err(shape_error)
     }
     #[getter]
     fn d(&self) -> f64 {
@@ -132,8 +134,8 @@ impl PyEquilibrium {
         cross_check: bool,
         samples: usize,
         steps: Option<usize>,
-    ) -> PyResult<crate::stability::PyStability> {
-        crate::stability::judge(py, self.shape, cross_check, samples, steps)
+    ) -> PyResult<PyStability> {
+        stability_of(py, self.shape, cross_check, samples, steps)
     }
     /// rotation theta(s)
     fn theta<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
@@ -170,23 +172,52 @@ impl PyEquilibrium {
     }
 }
 
-/// The sampling resolution `(n_beta, n_v)` of each family's window, checked.
-pub(crate) fn resolution(fname: &str, res: (usize, usize)) -> PyResult<Resolution> {
-    const RANGE: std::ops::RangeInclusive<usize> = 4..=1024;
-    if !RANGE.contains(&res.0) || !RANGE.contains(&res.1) {
-        return Err(DomainError::new_err(format!(
-            "{fname}: argument resolution: {res:?} outside the allowed range [4, 1024] x [4, 1024]"
-        )));
+/// The equilibria at `ends`: all of them, or (`stable`) the stable ones by the full verdict
+/// (`snaprs_stability::stable_equilibria` with `VerdictBy::Stability`: what
+/// `Equilibrium.stability()` says), the first that cannot be judged an error.
+fn found(
+    ends: Ends,
+    m_max: u32,
+    res: Resolution,
+    stable: bool,
+) -> Result<Vec<Shape>, StabilityError> {
+    if !stable {
+        return Ok(equilibria_with(ends, m_max, res));
     }
-    Ok(Resolution {
-        beta: res.0,
-        v: res.1,
-    })
+    let st = stable_equilibria(
+        ends,
+        m_max,
+        res,
+        ScanOptions::default(),
+        VerdictBy::Stability,
+    );
+    match st.error {
+        Some(e) => Err(e),
+        None => Ok(st.states.into_iter().map(|s| s.shape).collect()),
+    }
 }
 
-/// Every equilibrium with `m <= m_max` of the end conditions `(d, theta_0, theta_l)`.
+fn wrap(shapes: Vec<Shape>) -> Vec<PyEquilibrium> {
+    shapes
+        .into_iter()
+        .map(|shape| PyEquilibrium { shape })
+        .collect()
+}
+
+/// The name errors give: `snaprs.equilibria` or `snaprs.stable_equilibria` (and `_batch`).
+fn name(stable: bool, batch: bool) -> &'static str {
+    match (stable, batch) {
+        (false, false) => "equilibria",
+        (true, false) => "stable_equilibria",
+        (false, true) => "equilibria_batch",
+        (true, true) => "stable_equilibria_batch",
+    }
+}
+
+/// Every equilibrium with `m <= m_max` of the end conditions `(d, theta_0, theta_l)`, or
+/// with `stable` every stable one.
 #[pyfunction]
-#[pyo3(signature = (d, theta_0, theta_l, m_max=2, resolution=(24, 24)))]
+#[pyo3(signature = (d, theta_0, theta_l, m_max=2, resolution=(24, 24), stable=false))]
 pub fn equilibria(
     py: Python<'_>,
     d: f64,
@@ -194,72 +225,24 @@ pub fn equilibria(
     theta_l: f64,
     m_max: u32,
     resolution: (usize, usize),
+    stable: bool,
 ) -> PyResult<Vec<PyEquilibrium>> {
-    let res = self::resolution("equilibria", resolution)?;
-    let ends = Ends::new(d, theta_0, theta_l)
-        .map_err(|e| DomainError::new_err(format!("equilibria: argument {}: {e}", e.arg())))?;
-    let found = py.detach(|| equilibria_with(ends, m_max, res));
-    Ok(found
-        .into_iter()
-        .map(|shape| PyEquilibrium { shape })
-        .collect())
+    let fname = name(stable, false);
+    let res = convert::resolution(fname, resolution)?;
+    let ends = convert::ends(fname, d, theta_0, theta_l)?;
+    let shapes = py
+        .detach(|| found(ends, m_max, res, stable))
+        .map_err(stability_error)?;
+    Ok(wrap(shapes))
 }
-
-/// Checked end conditions from three equal-length arrays; errors name the function, the
-/// argument and the index.
-pub(crate) fn ends_of(
-    fname: &str,
-    d: &PyReadonlyArray1<'_, f64>,
-    theta_0: &PyReadonlyArray1<'_, f64>,
-    theta_l: &PyReadonlyArray1<'_, f64>,
-) -> PyResult<Vec<Ends>> {
-    let (d, t0, tl) = (d.as_array(), theta_0.as_array(), theta_l.as_array());
-    if t0.len() != d.len() || tl.len() != d.len() {
-        return Err(pyo3::exceptions::PyValueError::new_err(format!(
-            "{fname}: d, theta_0 and theta_l must have the same length"
-        )));
-    }
-    (0..d.len())
-        .map(|i| {
-            Ends::new(d[i], t0[i], tl[i]).map_err(|e| {
-                DomainError::new_err(format!("{fname}: argument {} at index {i}: {e}", e.arg()))
-            })
-        })
-        .collect()
-}
-
-/// `f` over `items` on Rust threads with the GIL released, one item per task, in blocks of
-/// [`BLOCK`] with Ctrl-C checked between them; the results in order, independent of the
-/// number of threads.
-pub(crate) fn par_blocks<T: Sync, R: Send>(
-    py: Python<'_>,
-    items: &[T],
-    threads: Option<usize>,
-    f: impl Fn(&T) -> R + Sync,
-) -> PyResult<Vec<R>> {
-    let t = snaprs_parallel::resolve_threads(threads);
-    let mut out = Vec::with_capacity(items.len());
-    for block in items.chunks(BLOCK) {
-        let done: Vec<R> = py.detach(|| {
-            snaprs_parallel::with_pool(t, || {
-                use snaprs_parallel::rayon_prelude::*;
-                block.par_iter().map(&f).collect()
-            })
-        });
-        out.extend(done);
-        py.check_signals()?;
-    }
-    Ok(out)
-}
-
-/// Items handed to the thread pool at a time; Ctrl-C is checked between blocks.
-const BLOCK: usize = 512;
 
 /// [`equilibria`] at many end conditions (equal-length 1-D arrays), in parallel Rust
 /// threads with the GIL released; one list of equilibria per point, independent of the
-/// number of threads. Interruptible (Ctrl-C) between blocks of [`BLOCK`] points.
+/// number of threads. Interruptible (Ctrl-C) between blocks of points
+/// ([`crate::pool::par_blocks`]).
 #[pyfunction]
-#[pyo3(signature = (d, theta_0, theta_l, m_max=2, threads=None, resolution=(24, 24)))]
+#[pyo3(signature = (d, theta_0, theta_l, m_max=2, threads=None, resolution=(24, 24), stable=false))]
+#[allow(clippy::too_many_arguments)] // the binding's arguments, checked in one place
 pub fn equilibria_batch(
     py: Python<'_>,
     d: PyReadonlyArray1<'_, f64>,
@@ -268,13 +251,29 @@ pub fn equilibria_batch(
     m_max: u32,
     threads: Option<usize>,
     resolution: (usize, usize),
+    stable: bool,
 ) -> PyResult<Vec<Vec<PyEquilibrium>>> {
-    let res = self::resolution("equilibria_batch", resolution)?;
-    let ends = ends_of("equilibria_batch", &d, &theta_0, &theta_l)?;
+    let fname = name(stable, true);
+    let res = convert::resolution(fname, resolution)?;
+    let ends = convert::ends_of(fname, &d, &theta_0, &theta_l)?;
     // one point per task: an enumeration is long enough to be worth a thread on its own
-    let out = par_blocks(py, &ends, threads, |e| equilibria_with(*e, m_max, res))?;
-    Ok(out
-        .into_iter()
-        .map(|v| v.into_iter().map(|shape| PyEquilibrium { shape }).collect())
-        .collect())
+    let out = par_blocks(py, &ends, threads, |e| found(*e, m_max, res, stable))?;
+    out.into_iter()
+        .map(|r| r.map(wrap).map_err(stability_error))
+        .collect()
+}
+
+/// The stability of many equilibria (`Equilibrium.stability(cross_check)` with the default
+/// scan), in parallel Rust threads with the GIL released, independent of the number of
+/// threads.
+#[pyfunction]
+#[pyo3(signature = (equilibria, cross_check=false, threads=None))]
+pub fn stability_batch(
+    py: Python<'_>,
+    equilibria: Vec<PyRef<'_, PyEquilibrium>>,
+    cross_check: bool,
+    threads: Option<usize>,
+) -> PyResult<Vec<PyStability>> {
+    let shapes: Vec<Shape> = equilibria.iter().map(|e| e.shape).collect();
+    stability_many(py, &shapes, cross_check, threads)
 }

@@ -8,6 +8,7 @@ use snaprs_elliptic as el;
 use snaprs_elliptic::batch::{self, BatchError};
 use snaprs_elliptic::EllipticError;
 
+mod convert;
 mod curves;
 mod domain;
 mod equilibria;
@@ -196,13 +197,13 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<equilibria::PyEquilibrium>()?;
     m.add_function(wrap_pyfunction!(equilibria::equilibria, m)?)?;
     m.add_function(wrap_pyfunction!(equilibria::equilibria_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(equilibria::stability_batch, m)?)?;
     m.add_class::<stability::PyStability>()?;
-    m.add_function(wrap_pyfunction!(stability::stable_equilibria, m)?)?;
-    m.add_function(wrap_pyfunction!(stability::stable_equilibria_batch, m)?)?;
-    m.add_function(wrap_pyfunction!(stability::stability_batch, m)?)?;
+    m.add_class::<maps::PyMapTile>()?;
+    m.add_class::<maps::PyGreyLine>()?;
     m.add_function(wrap_pyfunction!(maps::map_tiling, m)?)?;
     m.add_function(wrap_pyfunction!(maps::map_tiles, m)?)?;
-    m.add_function(wrap_pyfunction!(maps::hinge_curves, m)?)?;
+    m.add_function(wrap_pyfunction!(maps::grey_lines, m)?)?;
     m.add_function(wrap_pyfunction!(paths::follow, m)?)?;
     m.add_function(wrap_pyfunction!(domain::domain_map, m)?)?;
     m.add_function(wrap_pyfunction!(curves::snap_curves, m)?)?;

@@ -1,14 +1,17 @@
-//! Maps of stable states and the grey lines: thin wrappers of `snaprs_maps`.
+//! Maps of stable states (paper Sect. 4, Figs. `fig_map06inclined`, `fig_map06abs`) and
+//! the grey lines: thin wrappers of `snaprs_maps`, their results as the typed classes
+//! `MapTile` and `GreyLine` with numpy arrays as attributes.
 
-use crate::equilibria::resolution;
+use crate::convert::resolution;
 use crate::errors::DomainError;
 use crate::pool::par_interruptible;
 use numpy::ndarray::{Array2, Array3};
-use numpy::{PyArray2, PyArray3, PyReadonlyArray1};
+use numpy::{PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyUntypedArrayMethods};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::PyTuple;
 use snaprs_elastica::Family;
-use snaprs_maps::{grid, hinge, Grid, Options, Plane, Spec, Tile, TileResult};
+use snaprs_maps::grey_lines::GreyLineOptions;
+use snaprs_maps::{grid, MapGrid, MapSpec, Plane, PointOptions, Tile, TileResult};
 
 fn plane_of(fname: &str, plane: &str) -> PyResult<Plane> {
     match plane {
@@ -33,7 +36,7 @@ fn spec_of(
     m_max: u32,
     res: (usize, usize),
     coarse: usize,
-) -> PyResult<Spec> {
+) -> PyResult<MapSpec> {
     if !(d.is_finite() && (0.0..=1.0).contains(&d)) {
         return Err(DomainError::new_err(format!(
             "{fname}: argument d: {d} outside the allowed range [0, 1] (units of l)"
@@ -60,17 +63,17 @@ fn spec_of(
             "{fname}: argument coarse: {coarse} outside the allowed range [1, {COARSE_MAX}]"
         )));
     }
-    Ok(Spec {
-        grid: Grid {
+    Ok(MapSpec {
+        grid: MapGrid {
             d,
             plane,
             a: axis("a", a)?,
             b: axis("b", b)?,
         },
-        opts: Options {
+        opts: PointOptions {
             m_max,
             resolution: resolution(fname, res)?,
-            ..Options::default()
+            ..PointOptions::default()
         },
         coarse,
     })
@@ -95,7 +98,105 @@ pub fn map_tiling(
 /// State slots per point in the arrays returned (more if a point has more stable states).
 const SLOTS: usize = 3;
 
-fn tile_dict<'py>(py: Python<'py>, r: &TileResult) -> PyResult<Bound<'py, PyDict>> {
+/// The stable states on the points one tile of a map owns, `rows x cols` from `(i0, j0)`
+/// (one result of `map_tiles`): per point `[i, j]` the number of stable states and the
+/// flags, per stable state `[i, j, k]` (sorted by family and energy; `-1` or NaN past the
+/// count) its `m`, `p`, family (1 inflectional), energy, `beta`, modulus and end moments.
+#[pyclass(frozen, name = "MapTile", module = "snaprs._core")]
+pub struct PyMapTile {
+    #[pyo3(get)]
+    i0: usize,
+    #[pyo3(get)]
+    j0: usize,
+    #[pyo3(get)]
+    count: Py<PyArray2<u8>>,
+    #[pyo3(get)]
+    flags: Py<PyArray2<u8>>,
+    #[pyo3(get)]
+    m: Py<PyArray3<i8>>,
+    #[pyo3(get)]
+    p: Py<PyArray3<i8>>,
+    #[pyo3(get)]
+    inflectional: Py<PyArray3<i8>>,
+    #[pyo3(get)]
+    energy: Py<PyArray3<f64>>,
+    #[pyo3(get)]
+    beta: Py<PyArray3<f64>>,
+    #[pyo3(get)]
+    modulus: Py<PyArray3<f64>>,
+    #[pyo3(get, name = "M_0")]
+    m_0: Py<PyArray3<f64>>,
+    #[pyo3(get, name = "M_l")]
+    m_l: Py<PyArray3<f64>>,
+}
+
+#[pymethods]
+impl PyMapTile {
+    /// A tile from its arrays (what unpickling calls: tiles computed in another process
+    /// come back through a `concurrent.futures` executor).
+    #[new]
+    #[pyo3(signature = (i0, j0, count, flags, m, p, inflectional, energy, beta, modulus, M_0, M_l))]
+    #[allow(non_snake_case, clippy::too_many_arguments)] // the attribute names
+    fn new(
+        i0: usize,
+        j0: usize,
+        count: Py<PyArray2<u8>>,
+        flags: Py<PyArray2<u8>>,
+        m: Py<PyArray3<i8>>,
+        p: Py<PyArray3<i8>>,
+        inflectional: Py<PyArray3<i8>>,
+        energy: Py<PyArray3<f64>>,
+        beta: Py<PyArray3<f64>>,
+        modulus: Py<PyArray3<f64>>,
+        M_0: Py<PyArray3<f64>>,
+        M_l: Py<PyArray3<f64>>,
+    ) -> Self {
+        PyMapTile {
+            i0,
+            j0,
+            count,
+            flags,
+            m,
+            p,
+            inflectional,
+            energy,
+            beta,
+            modulus,
+            m_0: M_0,
+            m_l: M_l,
+        }
+    }
+
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let py = slf.py();
+        let t = slf.get();
+        let args = (
+            t.i0,
+            t.j0,
+            t.count.clone_ref(py),
+            t.flags.clone_ref(py),
+            t.m.clone_ref(py),
+            t.p.clone_ref(py),
+            t.inflectional.clone_ref(py),
+            t.energy.clone_ref(py),
+            t.beta.clone_ref(py),
+            t.modulus.clone_ref(py),
+            t.m_0.clone_ref(py),
+            t.m_l.clone_ref(py),
+        )
+            .into_pyobject(py)?;
+        Ok((slf.get_type().into_any(), args))
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> String {
+        let shape = self.count.bind(py).shape().to_vec();
+        format!("MapTile(i0={}, j0={}, shape={shape:?})", self.i0, self.j0)
+    }
+}
+
+fn map_tile(py: Python<'_>, r: &TileResult) -> PyMapTile {
     let k = r
         .points
         .iter()
@@ -132,24 +233,24 @@ fn tile_dict<'py>(py: Python<'py>, r: &TileResult) -> PyResult<Bound<'py, PyDict
             ml[[i, j, s]] = b;
         }
     }
-    let dict = PyDict::new(py);
-    dict.set_item("i0", r.i0)?;
-    dict.set_item("j0", r.j0)?;
-    dict.set_item("count", PyArray2::from_owned_array(py, count))?;
-    dict.set_item("flags", PyArray2::from_owned_array(py, flags))?;
-    dict.set_item("m", PyArray3::from_owned_array(py, m))?;
-    dict.set_item("p", PyArray3::from_owned_array(py, p))?;
-    dict.set_item("inflectional", PyArray3::from_owned_array(py, inflectional))?;
-    dict.set_item("energy", PyArray3::from_owned_array(py, energy))?;
-    dict.set_item("beta", PyArray3::from_owned_array(py, beta))?;
-    dict.set_item("modulus", PyArray3::from_owned_array(py, modulus))?;
-    dict.set_item("M_0", PyArray3::from_owned_array(py, m0))?;
-    dict.set_item("M_l", PyArray3::from_owned_array(py, ml))?;
-    Ok(dict)
+    PyMapTile {
+        i0: r.i0,
+        j0: r.j0,
+        count: PyArray2::from_owned_array(py, count).unbind(),
+        flags: PyArray2::from_owned_array(py, flags).unbind(),
+        m: PyArray3::from_owned_array(py, m).unbind(),
+        p: PyArray3::from_owned_array(py, p).unbind(),
+        inflectional: PyArray3::from_owned_array(py, inflectional).unbind(),
+        energy: PyArray3::from_owned_array(py, energy).unbind(),
+        beta: PyArray3::from_owned_array(py, beta).unbind(),
+        modulus: PyArray3::from_owned_array(py, modulus).unbind(),
+        m_0: PyArray3::from_owned_array(py, m0).unbind(),
+        m_l: PyArray3::from_owned_array(py, ml).unbind(),
+    }
 }
 
 /// The stable states on the points owned by each of `tiles` (from [`map_tiling`]), one
-/// dict of arrays per tile, computed on Rust threads with the GIL released, Ctrl-C checked
+/// [`PyMapTile`] per tile, computed on Rust threads with the GIL released, Ctrl-C checked
 /// and `progress(tiles_done)` called every 25 ms; bitwise independent of the tiling and of
 /// `threads`.
 #[pyfunction]
@@ -167,7 +268,7 @@ pub fn map_tiles<'py>(
     coarse: usize,
     threads: Option<usize>,
     progress: Option<Py<PyAny>>,
-) -> PyResult<Vec<Bound<'py, PyDict>>> {
+) -> PyResult<Vec<PyMapTile>> {
     let spec = spec_of("stable_map", d, plane, &a, &b, m_max, resolution, coarse)?;
     let (ca, cb) = (
         grid::cells(spec.grid.a.len(), coarse),
@@ -191,37 +292,71 @@ pub fn map_tiles<'py>(
     let results = par_interruptible(py, &tiles, threads, progress, |&tile| {
         grid::run_tile(&spec, tile)
     })?;
-    results.iter().map(|r| tile_dict(py, r)).collect()
+    Ok(results.iter().map(|r| map_tile(py, r)).collect())
 }
 
-/// The grey lines at end distance `d` (null moment at one end, the clamped-hinged strip):
-/// one dict per curve with `m`, `p`, `end` (0: at `s = 0`, 1: at `s = l`) and the arrays
-/// `theta_A`, `theta_S`, `energy`, `stable`.
+/// One grey line (`snaprs_maps::grey_lines::GreyLine`): equilibria of the family
+/// `(m, p)` with null moment at the end `end` (0: `s = 0`, 1: `s = l`), at the points
+/// `(theta_A, theta_S)` in order (`theta_A` in `[-pi, pi]`), with each one's energy and
+/// whether it is stable.
+#[pyclass(frozen, name = "GreyLine", module = "snaprs._core")]
+pub struct PyGreyLine {
+    #[pyo3(get)]
+    m: u32,
+    #[pyo3(get)]
+    p: u8,
+    #[pyo3(get)]
+    end: u8,
+    #[pyo3(get, name = "theta_A")]
+    theta_a: Py<PyArray1<f64>>,
+    #[pyo3(get, name = "theta_S")]
+    theta_s: Py<PyArray1<f64>>,
+    #[pyo3(get)]
+    energy: Py<PyArray1<f64>>,
+    #[pyo3(get)]
+    stable: Py<PyArray1<bool>>,
+}
+
+#[pymethods]
+impl PyGreyLine {
+    fn __repr__(&self, py: Python<'_>) -> String {
+        format!(
+            "GreyLine(m={}, p={}, end={}, points={})",
+            self.m,
+            self.p,
+            self.end,
+            self.theta_a.bind(py).len()
+        )
+    }
+}
+
+/// The grey lines at end distance `d` (null moment at one end, the clamped-hinged strip).
 #[pyfunction]
 #[pyo3(signature = (d, m_max=2))]
-pub fn hinge_curves<'py>(py: Python<'py>, d: f64, m_max: u32) -> PyResult<Vec<Bound<'py, PyDict>>> {
+pub fn grey_lines(py: Python<'_>, d: f64, m_max: u32) -> PyResult<Vec<PyGreyLine>> {
     if !(d.is_finite() && (0.0..=1.0).contains(&d)) {
         return Err(DomainError::new_err(format!(
-            "hinge_curves: argument d: {d} outside the allowed range [0, 1] (units of l)"
+            "grey_lines: argument d: {d} outside the allowed range [0, 1] (units of l)"
         )));
     }
-    let curves = py.detach(|| hinge::hinge_curves(d, m_max, hinge::HingeOptions::default()));
-    curves
+    let lines =
+        py.detach(|| snaprs_maps::grey_lines::grey_lines(d, m_max, GreyLineOptions::default()));
+    Ok(lines
         .iter()
         .map(|c| {
-            let dict = PyDict::new(py);
             let (m, p) = match c.family {
                 Family::NonInflectional => (0, 0),
                 Family::Inflectional { m, p } => (m, p),
             };
-            dict.set_item("m", m)?;
-            dict.set_item("p", p)?;
-            dict.set_item("end", c.end)?;
-            dict.set_item("theta_A", numpy::PyArray1::from_slice(py, &c.theta_a))?;
-            dict.set_item("theta_S", numpy::PyArray1::from_slice(py, &c.theta_s))?;
-            dict.set_item("energy", numpy::PyArray1::from_slice(py, &c.energy))?;
-            dict.set_item("stable", numpy::PyArray1::from_slice(py, &c.stable))?;
-            Ok(dict)
+            PyGreyLine {
+                m,
+                p,
+                end: c.end,
+                theta_a: PyArray1::from_slice(py, &c.theta_a).unbind(),
+                theta_s: PyArray1::from_slice(py, &c.theta_s).unbind(),
+                energy: PyArray1::from_slice(py, &c.energy).unbind(),
+                stable: PyArray1::from_slice(py, &c.stable).unbind(),
+            }
         })
-        .collect()
+        .collect())
 }

@@ -1,6 +1,7 @@
 //! Long parallel work that stays interruptible and reports progress: the items run on
 //! Rust threads with the GIL released, all at once (no barrier between blocks), while the
-//! calling thread checks for Ctrl-C and reports progress every few milliseconds.
+//! calling thread checks for Ctrl-C and reports progress every few milliseconds; or in
+//! blocks with Ctrl-C checked between them ([`par_blocks`]).
 
 use pyo3::prelude::*;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -110,4 +111,32 @@ pub(crate) fn interruptible<R: Send>(
     result.map_err(|_| {
         pyo3::exceptions::PyRuntimeError::new_err("a worker thread panicked (a bug in snaprs)")
     })
+}
+
+/// Items handed to the thread pool at a time by [`par_blocks`]; Ctrl-C is checked between
+/// blocks.
+const BLOCK: usize = 512;
+
+/// `f` over `items` on Rust threads with the GIL released, one item per task, in blocks of
+/// [`BLOCK`] with Ctrl-C checked between them; the results in order, independent of the
+/// number of threads.
+pub(crate) fn par_blocks<T: Sync, R: Send>(
+    py: Python<'_>,
+    items: &[T],
+    threads: Option<usize>,
+    f: impl Fn(&T) -> R + Sync,
+) -> PyResult<Vec<R>> {
+    let t = snaprs_parallel::resolve_threads(threads);
+    let mut out = Vec::with_capacity(items.len());
+    for block in items.chunks(BLOCK) {
+        let done: Vec<R> = py.detach(|| {
+            snaprs_parallel::with_pool(t, || {
+                use snaprs_parallel::rayon_prelude::*;
+                block.par_iter().map(&f).collect()
+            })
+        });
+        out.extend(done);
+        py.check_signals()?;
+    }
+    Ok(out)
 }

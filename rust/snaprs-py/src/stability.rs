@@ -1,23 +1,11 @@
-//! `Stability`, `Equilibrium.stability()`, `stable_equilibria` and the batch forms: thin
-//! wrappers of `snaprs_stability`.
+//! `Stability`: the verdict on one equilibrium (`Equilibrium.stability()`, and each item of
+//! `stability_batch`), a thin wrapper of `snaprs_stability::stability` (paper Sect. 3.1,
+//! eqn `solveeq2`).
 
-use crate::equilibria::PyEquilibrium;
-use crate::errors::{DomainError, ResolutionError};
-use numpy::PyReadonlyArray1;
+use crate::errors::{stability_error, DomainError};
 use pyo3::prelude::*;
-use snaprs_elastica::{equilibria_with, Ends, Resolution, Shape};
-use snaprs_stability::{
-    stability, GalerkinOptions, ScanOptions, Stability, StabilityError, Verdict,
-};
-
-fn stability_err(e: StabilityError) -> PyErr {
-    match e {
-        StabilityError::Unresolved { .. } => ResolutionError::new_err(format!("stability: {e}")),
-        StabilityError::Shape(_) => {
-            pyo3::exceptions::PyArithmeticError::new_err(format!("stability: {e}"))
-        }
-    }
-}
+use snaprs_elastica::Shape;
+use snaprs_stability::{stability, GalerkinOptions, ScanOptions, Stability, Verdict};
 
 /// The verdict on one equilibrium (see `Equilibrium.stability`).
 #[pyclass(frozen, name = "Stability", module = "snaprs._core")]
@@ -123,7 +111,7 @@ fn options(samples: usize, steps: Option<usize>) -> PyResult<ScanOptions> {
 }
 
 /// `Equilibrium.stability`: the det A scan, and the Galerkin cross-check if `cross_check`.
-pub(crate) fn judge(
+pub(crate) fn stability_of(
     py: Python<'_>,
     shape: Shape,
     cross_check: bool,
@@ -134,84 +122,24 @@ pub(crate) fn judge(
     let cross = cross_check.then(GalerkinOptions::default);
     let st = py
         .detach(|| stability(&shape, opts, cross))
-        .map_err(stability_err)?;
+        .map_err(stability_error)?;
     Ok(PyStability { st })
 }
 
-fn stable_of(ends: Ends, m_max: u32, res: Resolution) -> Result<Vec<Shape>, StabilityError> {
-    let mut out = Vec::new();
-    for sh in equilibria_with(ends, m_max, res) {
-        if stability(&sh, ScanOptions::default(), None)?.is_stable() {
-            out.push(sh);
-        }
-    }
-    Ok(out)
-}
-
-/// Every stable equilibrium with `m <= m_max` of `(d, theta_0, theta_l)`.
-#[pyfunction]
-#[pyo3(signature = (d, theta_0, theta_l, m_max=2, resolution=(24, 24)))]
-pub fn stable_equilibria(
+/// [`stability_of`] without the scan options (the default scan) for many equilibria, in
+/// parallel Rust threads with the GIL released (independent of the number of threads), in
+/// blocks with Ctrl-C checks between them ([`crate::pool::par_blocks`]).
+pub(crate) fn stability_many(
     py: Python<'_>,
-    d: f64,
-    theta_0: f64,
-    theta_l: f64,
-    m_max: u32,
-    resolution: (usize, usize),
-) -> PyResult<Vec<PyEquilibrium>> {
-    let res = crate::equilibria::resolution("stable_equilibria", resolution)?;
-    let ends = Ends::new(d, theta_0, theta_l).map_err(|e| {
-        DomainError::new_err(format!("stable_equilibria: argument {}: {e}", e.arg()))
-    })?;
-    let found = py
-        .detach(|| stable_of(ends, m_max, res))
-        .map_err(stability_err)?;
-    Ok(found
-        .into_iter()
-        .map(|shape| PyEquilibrium { shape })
-        .collect())
-}
-
-/// The stability of many equilibria, in parallel Rust threads with the GIL released
-/// (independent of the number of threads), in blocks with Ctrl-C checks between them
-/// ([`crate::equilibria::par_blocks`]).
-#[pyfunction]
-#[pyo3(signature = (equilibria, cross_check=false, threads=None))]
-pub fn stability_batch(
-    py: Python<'_>,
-    equilibria: Vec<PyRef<'_, PyEquilibrium>>,
+    shapes: &[Shape],
     cross_check: bool,
     threads: Option<usize>,
 ) -> PyResult<Vec<PyStability>> {
-    let shapes: Vec<Shape> = equilibria.iter().map(|e| e.shape).collect();
     let cross = cross_check.then(GalerkinOptions::default);
-    let out = crate::equilibria::par_blocks(py, &shapes, threads, |sh| {
+    let out = crate::pool::par_blocks(py, shapes, threads, |sh| {
         stability(sh, ScanOptions::default(), cross)
     })?;
     out.into_iter()
-        .map(|r| r.map(|st| PyStability { st }).map_err(stability_err))
-        .collect()
-}
-
-/// `stable_equilibria` at many end conditions (equal-length 1-D arrays), in parallel.
-#[pyfunction]
-#[pyo3(signature = (d, theta_0, theta_l, m_max=2, threads=None, resolution=(24, 24)))]
-pub fn stable_equilibria_batch(
-    py: Python<'_>,
-    d: PyReadonlyArray1<'_, f64>,
-    theta_0: PyReadonlyArray1<'_, f64>,
-    theta_l: PyReadonlyArray1<'_, f64>,
-    m_max: u32,
-    threads: Option<usize>,
-    resolution: (usize, usize),
-) -> PyResult<Vec<Vec<PyEquilibrium>>> {
-    let res = crate::equilibria::resolution("stable_equilibria_batch", resolution)?;
-    let ends = crate::equilibria::ends_of("stable_equilibria_batch", &d, &theta_0, &theta_l)?;
-    let out = crate::equilibria::par_blocks(py, &ends, threads, |e| stable_of(*e, m_max, res))?;
-    out.into_iter()
-        .map(|r| {
-            r.map(|v| v.into_iter().map(|shape| PyEquilibrium { shape }).collect())
-                .map_err(stability_err)
-        })
+        .map(|r| r.map(|st| PyStability { st }).map_err(stability_error))
         .collect()
 }
