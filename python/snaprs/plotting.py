@@ -400,7 +400,7 @@ def plot_domain_map(dm: DomainMap, ax: Axes | None = None, *, curves: Any = None
     with the red and yellow spots. Returns the axes."""
     from matplotlib.colors import BoundaryNorm, ListedColormap
 
-    from snaprs.maps import grey_lines as hinge_lines
+    from snaprs import maps
 
     if ax is None:
         fig = _figure(1, 1, (6.4, 6.0))
@@ -418,7 +418,7 @@ def plot_domain_map(dm: DomainMap, ax: Axes | None = None, *, curves: Any = None
     if grey_lines:
         da = (hi - lo) / max(len(a) - 1, 1)
         db = (ext[3] - ext[2]) / max(len(b) - 1, 1)
-        for line in hinge_lines(dm.d, extent=ext):
+        for line in maps.grey_lines(dm.d, extent=ext):
             keep = np.zeros(len(line.a), dtype=bool)
             for k, (x, y, e) in enumerate(zip(line.a, line.b, line.energy, strict=True)):
                 if not (line.stable[k] and math.isfinite(x) and math.isfinite(y)):
