@@ -7,7 +7,13 @@ bad input the usual way.
 
 from __future__ import annotations
 
-__all__ = ["ConvergenceError", "DomainError", "NumericalError", "ResolutionError", "SnaprsError"]
+__all__ = [
+    "ConvergenceError",
+    "DomainError",
+    "NumericalError",
+    "ResolutionError",
+    "SnaprsError",
+]
 
 
 class SnaprsError(Exception):
@@ -31,7 +37,8 @@ class ResolutionError(SnaprsError, ArithmeticError):
     the quantity and the limit."""
 
 
-# --- numerical failures of the paths binding ---
 class NumericalError(SnaprsError, ArithmeticError):
-    """A numerical evaluation failed (for example the rotation field of a state whose
-    stability is judged while a path is followed); the message says which."""
+    """A numerical evaluation failed on valid input (for example a field of an equilibrium
+    whose elliptic functions cannot be evaluated there, or the rotation profile a stability
+    judgement samples); the message names the quantity. Also an ``ArithmeticError``, as
+    these failures were before this class existed."""
