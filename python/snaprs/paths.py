@@ -10,7 +10,7 @@ rejection of steps that jump to another branch; the stability of every step is j
 bisection on "continued and still stable" to ``tol`` in ``tau`` (the paper's method), and
 by solving the critical condition directly (the end conditions of eqn sistPOSnoflex with
 a singular Jacobian in the shape's parameters); the two agree to 1e-8 in ``tau`` on 332
-snaps of random paths (``rust/paths/tests/follow.rs``).
+snaps of random paths (``rust/paths/tests/follow_branch.rs``).
 
 After a snap the strip lands on another stable state at the same end conditions (an energy
 descent of a discretised strip from the critical shape along its unstable mode, polished to

@@ -4,7 +4,7 @@
 //! (the start: the stable state at the path's start with `m` inflection points and
 //! curvature sign `p` at `s = 0`; `M = 9`: the non-inflectional one).
 use snaprs_elastica::{equilibria, Ends, Family};
-use snaprs_paths::{critical_of, follow, FollowOptions, Path};
+use snaprs_paths::{critical_of, follow_branch, FollowOptions, Path};
 use snaprs_stability::judge;
 
 fn main() {
@@ -33,7 +33,7 @@ fn main() {
         branch,
         ..FollowOptions::default()
     };
-    let b = follow(&path, &start, opts).unwrap();
+    let b = follow_branch(&path, &start, opts).unwrap();
     if std::env::var("ALL").is_ok() {
         for s in &b.steps {
             let (m0, ml) = s.shape.end_moments().unwrap();

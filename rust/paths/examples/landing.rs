@@ -3,7 +3,9 @@
 //! `theta_S: 0 -> TS1` at `theta_A = TA`), or `... -- D TA0 TS0 TA1 TS1 P N DIR` (the path
 //! `(0, 0) -> (TA0, TS0) -> (TA1, TS1)` in `(theta_A, theta_S)`).
 use snaprs_elastica::{equilibria, Family};
-use snaprs_paths::{critical_of, follow, landing, snap_type, FollowOptions, LandingOptions, Path};
+use snaprs_paths::{
+    critical_of, follow_branch, landing, snap_type, FollowOptions, LandingOptions, Path,
+};
 use snaprs_stability::{judge, ScanOptions};
 use std::time::Instant;
 
@@ -38,7 +40,7 @@ fn main() {
         .filter(|s| s.family == Family::Inflectional { m: 2, p })
         .find(|s| judge(s, ScanOptions::default()).is_ok_and(|j| j.stable))
         .expect("a stable buckled shape");
-    let b = follow(&path, &start, FollowOptions::default()).unwrap();
+    let b = follow_branch(&path, &start, FollowOptions::default()).unwrap();
     println!("end {:?}", b.end);
     let Some((tc, crit)) = critical_of(&path, &b) else {
         println!("no critical point");

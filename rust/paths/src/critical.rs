@@ -4,9 +4,10 @@
 //! symmetric bifurcation at `theta_A = 0`: both are where `det A(1)` vanishes, a null
 //! perturbation keeping the ends). Newton on `(r_0, r_1, det J)` in `(beta, v, tau)` from
 //! a state next to it, the `tau`-column and the derivatives of `det J` by central
-//! differences. The independent check of the bisection of [`crate::follow`].
+//! differences. The independent check of the bisection of [`crate::follow_branch`]; and whether a
+//! critical point is a regular fold of the path or a bifurcation (Sect. 4.3,
+//! [`regular_fold`]).
 
-use crate::follow::{Branch, End};
 use crate::path::Path;
 use snaprs_elastica::Shape;
 
@@ -39,27 +40,6 @@ pub fn critical_point(path: &Path, near: &Shape, tau: f64) -> Option<(f64, Shape
         .filter(|(_, sh)| {
             let r = sh.residual();
             r[0].abs().max(r[1].abs()) <= 1e3 * CRITICAL_TOL
-        })
-}
-
-/// [`critical_point`] of a branch that ended in a snap (the one [`crate::follow()`] solved, or
-/// else), from its last step or, where
-/// Newton does not converge from there (next to a cusp, or under high tension, the extended
-/// system is ill-conditioned), from earlier ones.
-pub fn critical_of(path: &Path, branch: &Branch) -> Option<(f64, Shape)> {
-    let End::Snap { .. } = branch.end else {
-        return None;
-    };
-    if branch.critical.is_some() {
-        return branch.critical;
-    }
-    let n = branch.steps.len();
-    [0usize, 1, 2, 5, 10, 20]
-        .into_iter()
-        .filter(|&k| k < n)
-        .find_map(|k| {
-            let s = &branch.steps[n - 1 - k];
-            critical_point(path, &s.shape, s.tau)
         })
 }
 
@@ -138,6 +118,42 @@ fn solve(path: &Path, near: &Shape, x0: [f64; 3], hold_beta: bool) -> Option<(f6
     }
     None
 }
+
+/// Whether the critical point `crit` (at `tc`) is a regular fold of the path: the
+/// Jacobian `J` of the end conditions in `(beta, v)` is singular there but the path's
+/// direction `dr/dtau` is not in its range (the extended matrix `[J | dr/dtau]` has full
+/// rank), so no other branch passes through it. At a bifurcation (the symmetric one at
+/// `theta_A = 0`, the red spots) `dr/dtau` lies in the range of `J`.
+pub fn regular_fold(path: &Path, crit: &Shape, tc: f64) -> bool {
+    let h = 1e-7;
+    let r = |t: f64| {
+        Shape::at(crit.family, path.at(t.clamp(0.0, 1.0)), crit.beta, crit.v)
+            .ok()
+            .map(|s| s.residual())
+    };
+    let (Some(rp), Some(rm)) = (r(tc + h), r(tc - h)) else {
+        return false;
+    };
+    let rt = [(rp[0] - rm[0]) / (2.0 * h), (rp[1] - rm[1]) / (2.0 * h)];
+    let j = crit.jacobian_v();
+    // the larger column of J spans its range
+    let (c0, c1) = ([j[0][0], j[1][0]], [j[0][1], j[1][1]]);
+    let col = if c0[0].hypot(c0[1]) >= c1[0].hypot(c1[1]) {
+        c0
+    } else {
+        c1
+    };
+    let (nc, nt) = (col[0].hypot(col[1]), rt[0].hypot(rt[1]));
+    if !(nc > 0.0 && nt > 0.0 && nc.is_finite() && nt.is_finite()) {
+        return false;
+    }
+    // the sine of the angle between dr/dtau and the range of J
+    ((col[0] * rt[1] - col[1] * rt[0]) / (nc * nt)).abs() > REGULAR_FOLD
+}
+
+/// Sine of the angle between `dr/dtau` and the range of `J` above which a critical point
+/// is a regular fold.
+const REGULAR_FOLD: f64 = 1e-3;
 
 /// `a x = b` for a 2 x 2 system (Cramer).
 fn solve2(a: [[f64; 2]; 2], b: [f64; 2]) -> Option<[f64; 2]> {

@@ -65,8 +65,8 @@
 //! (both signs changed, mirror `c` composed with `b`) swaps `p` for even `m`, and the double
 //! change swaps `p` always.
 
-use crate::critical::{critical_of, critical_point};
-use crate::follow::{follow, End, FollowError, FollowOptions};
+use crate::critical::critical_point;
+use crate::follow::{critical_of, follow_branch, End, FollowError, FollowOptions};
 use crate::path::Path;
 use crate::start::buckled_start;
 use snaprs_elastica::bracket::v_min;
@@ -668,7 +668,7 @@ fn seed_on_ray(d: f64, start: &Shape, target: [f64; 2], opts: &CurveOptions) -> 
         scan: opts.scan,
         ..FollowOptions::default()
     };
-    let b = follow(&path, start, fo).ok()?;
+    let b = follow_branch(&path, start, fo).ok()?;
     let End::Snap { tau: snap, .. } = b.end else {
         return None;
     };

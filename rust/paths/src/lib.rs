@@ -6,13 +6,14 @@
 //! (a fold of the response: snap-back) the point is located by bisection, as the paper does.
 //!
 //! - [`path`]: a piecewise-linear evolution `tau -> (d, theta_0, theta_l)`;
-//! - [`follow`]: continuation with step control, stability judged at every step;
+//! - [`follow`](mod@follow): a whole path through its snaps ([`follow()`]), followed on from
+//!   each landing; one branch followed to its end ([`follow_branch`]: continuation with step
+//!   control, stability judged at every step), its events and pitchforks;
 //! - [`critical`]: the critical condition (`det J = 0` with the end conditions) solved
-//!   directly, the independent check of the bisection;
+//!   directly, the independent check of the bisection, and [`regular_fold`];
 //! - [`landing`](mod@landing): where the strip lands after a snap (energy descent of a
 //!   discrete strip from the critical shape, polished analytically), the energy released
 //!   (Sect. 4.6) and the snap type (Sect. 4.1);
-//! - [`run`](mod@run): a whole path through its snaps, followed on from each landing;
 //! - [`curves`]: the snap curves at fixed `d` (Sect. 4.1) traced by continuing the fold in
 //!   the second parameter, and their red and yellow spots (Sect. 4.3);
 //! - [`domain`]: the domain maps per `p` (Sect. 4.1): the state reached from the buckled
@@ -25,21 +26,19 @@ pub mod domain;
 pub mod follow;
 pub mod landing;
 pub mod path;
-pub mod run;
 pub mod start;
 
-pub use critical::{critical_of, critical_point};
+pub use critical::{critical_point, regular_fold};
 pub use curves::{
     snap_curves, CurveError, CurveOptions, CurvePoint, CurveType, SnapCurve, SnapCurves, Spot,
 };
 pub use domain::{domain_map, domain_map_cancellable, DomainError, DomainMap, DomainOptions};
 pub use follow::{
-    follow, follow_from, regular_fold, Branch, End, Event, EventKind, FollowError, FollowOptions,
-    Step,
+    critical_of, follow, follow_branch, follow_branch_from, Branch, End, Event, EventKind,
+    FollowError, FollowOptions, FollowedPath, Snap, Step, MAX_SNAPS,
 };
 pub use landing::{
     landing, mean_rotation, snap_type, Discrete, Landing, LandingError, LandingOptions, SnapType,
 };
 pub use path::{Path, PathError};
-pub use run::{run, Run, Snap, MAX_SNAPS};
 pub use start::{buckled_at_start, buckled_start, lead_in_path, BuckledStart, StartError};

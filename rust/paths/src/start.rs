@@ -3,10 +3,9 @@
 //! there (a straight leg in `(theta_0, theta_l)` at the path's first `d`, which must not
 //! snap).
 
-use crate::follow::{End, FollowError, FollowOptions};
+use crate::follow::{follow, End, FollowError, FollowOptions, FollowedPath};
 use crate::landing::LandingOptions;
 use crate::path::Path;
-use crate::run::{run, Run};
 use snaprs_elastica::{equilibria, Ends, Family, Shape};
 use snaprs_stability::{judge, ScanOptions};
 use std::fmt;
@@ -42,8 +41,8 @@ pub fn lead_in_path(path: &Path) -> Option<Path> {
 #[derive(Debug, Clone, PartialEq)]
 pub struct BuckledStart {
     pub shape: Shape,
-    /// the lead-in followed (a [`run`] along [`lead_in_path`], without snaps) and its leg
-    pub lead_in: Option<(Path, Run)>,
+    /// the lead-in followed (a [`follow()`] along [`lead_in_path`], without snaps) and its leg
+    pub lead_in: Option<(Path, FollowedPath)>,
 }
 
 /// Why a path could not start from the buckled shape.
@@ -82,7 +81,7 @@ impl std::error::Error for StartError {}
 
 /// The buckled shape of curvature sign `p` (judged with `opts.scan`) at the path's first
 /// `d`, brought to the path's start along [`lead_in_path`] where that is not the origin;
-/// the lead-in is followed like the path ([`run`] with `opts`, `land`) and must complete
+/// the lead-in is followed like the path ([`follow()`] with `opts`, `land`) and must complete
 /// without a snap.
 pub fn buckled_at_start(
     path: &Path,
@@ -98,8 +97,8 @@ pub fn buckled_at_start(
             lead_in: None,
         });
     };
-    let r = run(&leg, &shape, opts, land).map_err(StartError::Follow)?;
-    let last = r.branches.last().expect("a run has a branch");
+    let r = follow(&leg, &shape, opts, land).map_err(StartError::Follow)?;
+    let last = r.branches.last().expect("a followed path has a branch");
     if !r.snaps.is_empty() || last.end != End::Completed {
         let tau = match (r.snaps.first(), last.events.last()) {
             (Some(s), _) => s.tau,

@@ -3,8 +3,8 @@
 //! and (ignored, heavy) the paper's limits `d -> 0`, `d -> 1`.
 
 use snaprs_paths::{
-    buckled_start, critical_point, follow, snap_curves, CurveOptions, CurvePoint, CurveType, End,
-    FollowOptions, Path, SnapCurves,
+    buckled_start, critical_point, follow_branch, snap_curves, CurveOptions, CurvePoint, CurveType,
+    End, FollowOptions, Path, SnapCurves,
 };
 use snaprs_stability::{judge, ScanOptions};
 use std::f64::consts::PI;
@@ -173,7 +173,7 @@ fn every_point_is_critical_and_stable_on_the_inner_side() {
     for q in pts.iter().step_by(pts.len() / 4).skip(1) {
         let path =
             Path::from_as(&[(d, 0.0, 0.0), (d, 1.05 * q.theta_a, 1.05 * q.theta_s)]).unwrap();
-        let b = follow(&path, &start, FollowOptions::default()).unwrap();
+        let b = follow_branch(&path, &start, FollowOptions::default()).unwrap();
         let End::Snap { tau, .. } = b.end else {
             panic!(
                 "no snap through ({}, {}): {:?}",
@@ -375,7 +375,7 @@ fn the_type_2_curve_at_d_0_2_runs_from_its_red_to_its_yellow_spot() {
         .unwrap();
     let q = arc.points[arc.points.len() / 2];
     let path = Path::from_as(&[(d, 0.0, 0.0), (d, 1.05 * q.theta_a, 1.05 * q.theta_s)]).unwrap();
-    let b = follow(
+    let b = follow_branch(
         &path,
         &buckled_start(d, 0, ScanOptions::default()).unwrap(),
         FollowOptions::default(),

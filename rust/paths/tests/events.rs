@@ -3,7 +3,7 @@
 //! `theta_S = pi` crossings.
 
 use snaprs_elastica::{equilibria, Ends, Family, Shape};
-use snaprs_paths::{follow, End, EventKind, FollowOptions, Path};
+use snaprs_paths::{follow_branch, End, EventKind, FollowOptions, Path};
 use snaprs_stability::{judge, ScanOptions};
 use std::f64::consts::PI;
 
@@ -45,7 +45,7 @@ fn the_antisymmetric_path_bifurcates_at_the_red_spot_and_the_branches_rejoin() {
             branch,
             ..FollowOptions::default()
         };
-        let b = follow(&path, &start, opts).unwrap();
+        let b = follow_branch(&path, &start, opts).unwrap();
         assert_eq!(b.end, End::Completed, "branch {branch}");
         let bif: Vec<_> = b
             .events
@@ -98,7 +98,7 @@ fn the_symmetric_loop_breaks_symmetry_at_the_red_spot_of_type_2() {
     let d = 0.4;
     let path = Path::from_as(&[(d, -PI, 3.0), (d, -PI, 1.0)]).unwrap();
     let start = stable_loop(path.at(0.0));
-    let b = follow(&path, &start, FollowOptions::default()).unwrap();
+    let b = follow_branch(&path, &start, FollowOptions::default()).unwrap();
     assert_eq!(b.end, End::Completed);
     let bif: Vec<_> = b
         .events
@@ -135,7 +135,7 @@ fn grey_lines_crossed_are_located_where_an_end_moment_vanishes() {
     let d = 0.4;
     let path = Path::from_as(&[(d, -PI, 3.0), (d, -PI, 1.0)]).unwrap();
     let start = stable_loop(path.at(0.0));
-    let b = follow(&path, &start, FollowOptions::default()).unwrap();
+    let b = follow_branch(&path, &start, FollowOptions::default()).unwrap();
     let changes: Vec<_> = b
         .events
         .iter()
@@ -180,7 +180,7 @@ fn theta_s_crossing_pi_is_an_event_at_the_exact_tau() {
     let d = 0.4;
     let path = Path::from_as(&[(d, -PI, 3.0), (d, -PI, 3.3)]).unwrap();
     let start = stable_loop(path.at(0.0));
-    let b = follow(&path, &start, FollowOptions::default()).unwrap();
+    let b = follow_branch(&path, &start, FollowOptions::default()).unwrap();
     assert_eq!(b.end, End::Completed);
     let shifts: Vec<_> = b
         .events

@@ -1,179 +1,116 @@
-//! Following the buckled strip along loading paths: the states are equilibria and stable
-//! up to the snap, the snap is a fold (the stable state ceases to exist just beyond it) or
-//! the symmetric bifurcation, located to 1e-10 in `tau`.
+//! Whole paths through their snaps: the landing followed on, and the hysteresis of a path
+//! reversed (paper Sect. 4.1).
 
-use snaprs_elastica::{equilibria, Ends, Family, Shape};
-use snaprs_paths::{critical_of, critical_point, follow, End, FollowOptions, Path};
+use snaprs_elastica::{Ends, Shape};
+use snaprs_paths::{follow, snap_type, End, FollowOptions, LandingOptions, Path, SnapType};
 use snaprs_stability::{judge, ScanOptions};
-use std::f64::consts::PI;
 
 mod common;
 
-/// The stable buckled strip with curvature sign `p` at `s = 0` at `ends`.
 fn buckled(ends: Ends, p: u8) -> Shape {
     common::buckled(ends, p).expect("a stable buckled shape")
 }
 
-/// The stable states at `ends` of the followed family, by energy.
-fn stable_energies(ends: Ends, family: Family) -> Vec<f64> {
-    equilibria(ends, 2)
-        .into_iter()
-        .filter(|s| s.family == family)
-        .filter(|s| judge(s, ScanOptions::default()).is_ok_and(|j| j.stable))
-        .map(|s| s.energy())
-        .collect()
-}
-
 #[test]
-fn a_path_without_snap_stays_on_stable_equilibria() {
-    // d = 0.4, theta_A = 0.16 pi, theta_S from 0 to pi/2: the p = 1 shape does not snap
-    let (d, ta) = (0.4, 0.16 * PI);
-    let path = Path::from_as(&[(d, ta, 0.0), (d, ta, 0.5 * PI)]).unwrap();
-    let start = buckled(path.at(0.0), 1);
-    let b = follow(&path, &start, FollowOptions::default()).unwrap();
-    assert_eq!(b.end, End::Completed);
-    assert_eq!(b.steps.last().unwrap().tau, 1.0);
-    for w in b.steps.windows(2) {
-        assert!(w[1].tau > w[0].tau && w[1].tau - w[0].tau <= 1.0 / 64.0 + 1e-15);
-    }
-    for s in b.steps.iter().step_by(9) {
-        assert!(s.stable, "tau {}", s.tau);
-        let r = s.shape.residual();
-        assert!(r[0].abs().max(r[1].abs()) < 1e-10);
-        assert_eq!(s.shape.ends, path.at(s.tau));
-        // the followed state is one of the stable states there
-        let e = s.shape.energy();
-        let found = stable_energies(path.at(s.tau), s.shape.family);
-        assert!(
-            found.iter().any(|x| (x - e).abs() < 1e-9 * (1.0 + e)),
-            "tau {}: {e} not in {found:?}",
-            s.tau
-        );
-    }
-}
-
-#[test]
-fn the_snap_at_a_fold_is_located_to_1e_10() {
-    // d = 0.5, theta_A = 0.1: the p = 0 shape meets its unstable partner at a fold near
-    // theta_S = 1.2903467 (the near-fold pair of the stability tests lies just below it)
+fn a_snap_lands_and_the_strip_is_followed_on_and_back_without_snapping() {
+    // d = 0.5, theta_A = 0.1, theta_S from 0 to 1.5: the p = 0 shape snaps at the type 1
+    // curve (theta_S* = 1.2903467) onto the p = 1 shape, which is followed to the end
     let (d, ta) = (0.5, 0.1);
     let path = Path::from_as(&[(d, ta, 0.0), (d, ta, 1.5)]).unwrap();
     let start = buckled(path.at(0.0), 0);
-    let b = follow(&path, &start, FollowOptions::default()).unwrap();
-    let End::Snap { tau, upper } = b.end else {
-        panic!("no snap: {:?}", b.end);
-    };
-    assert!(upper > tau && upper - tau <= 1e-10, "{tau} {upper}");
-    let last = b.steps.last().unwrap();
-    assert_eq!(last.tau, tau);
-    assert!(last.stable);
-    let ts = path.at(tau).theta_s();
-    assert!(
-        (ts - 1.290_346_705).abs() < 1e-8,
-        "theta_S at the snap {ts}"
-    );
-    // just before: the followed state is stable; just after: no stable state of its
-    // family has its energy (it has met its partner and vanished)
-    let e = last.shape.energy();
-    let before = stable_energies(path.at(tau - 1e-6), last.shape.family);
-    assert!(
-        before.iter().any(|x| (x - e).abs() < 1e-3),
-        "{before:?} vs {e}"
-    );
-    let after = stable_energies(path.at(tau + 1e-6), last.shape.family);
-    assert!(
-        after.iter().all(|x| (x - e).abs() > 1e-3),
-        "{after:?} vs {e}"
-    );
-    // the critical condition solved directly puts it at the same tau
-    let (tc, crit) = critical_point(&path, &last.shape, tau).expect("the fold solved");
-    assert!((tc - tau).abs() < 1e-8, "direct {tc} vs bisection {tau}");
-    let r = crit.residual();
-    assert!(r[0].abs().max(r[1].abs()) < 1e-12);
+    let r = follow(
+        &path,
+        &start,
+        FollowOptions::default(),
+        LandingOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(r.snaps.len(), 1);
+    assert_eq!(r.branches.len(), 2);
+    let snap = &r.snaps[0];
+    let (tc, crit) = snap.critical.expect("the critical point");
+    assert!((crit.ends.theta_s() - 1.2903467).abs() < 1e-6);
+    let l = snap.landing.as_ref().expect("a landing");
+    assert_eq!(snap.snap_type, Some(SnapType::One));
+    assert!(snap.regular, "a fold");
+    assert_eq!((l.shape.inflections(), l.shape.p()), (2, Ok(1)));
+    assert!(l.energy_release > 1.0);
+    assert!((l.shape.energy() + l.energy_release - crit.energy()).abs() < 1e-9);
+    let on = &r.branches[1];
+    assert_eq!(on.end, End::Completed);
+    assert_eq!(on.steps[0].tau, tc);
+    assert!(on.steps.iter().all(|s| s.stable && s.shape.p() == Ok(1)));
+    // reversed from where it ended: the p = 1 shape stays stable back to theta_S = 0 (no
+    // snap where the forward path snapped: hysteresis), and ends as the other buckled shape
+    let back = Path::from_as(&[(d, ta, 1.5), (d, ta, 0.0)]).unwrap();
+    let end_state = on.steps.last().unwrap().shape;
+    let rb = follow(
+        &back,
+        &end_state,
+        FollowOptions::default(),
+        LandingOptions::default(),
+    )
+    .unwrap();
+    assert!(rb.snaps.is_empty(), "{:?}", rb.snaps.len());
+    let last = rb.branches[0].steps.last().unwrap();
+    assert_eq!(last.tau, 1.0);
+    assert_eq!(last.shape.p(), Ok(1));
+    assert_ne!(last.shape.p(), start.p());
 }
 
 #[test]
-fn the_symmetric_strip_loses_stability_at_its_bifurcation() {
-    // theta_A = 0: the branch goes on smoothly but unstable past the symmetric bifurcation
-    // theta_S* = 1.4774570739 (d = 0.5, found by the stability tests): detected by the
-    // stability judged at every step, not by a failure of Newton
+fn the_symmetric_snap_lands_on_the_other_buckled_shape_from_either_side() {
+    // theta_A = 0: the symmetric bifurcation; both push directions land, on shapes of the
+    // same energy (mirror images)
     let d = 0.5;
     let path = Path::from_as(&[(d, 0.0, 0.0), (d, 0.0, 1.6)]).unwrap();
     let start = buckled(path.at(0.0), 0);
-    let b = follow(&path, &start, FollowOptions::default()).unwrap();
-    let End::Snap { tau, upper } = b.end else {
-        panic!("no snap: {:?}", b.end);
-    };
-    assert!(upper - tau <= 1e-10);
-    let ts = path.at(tau).theta_s();
-    assert!(
-        (ts - 1.477_457_073_9).abs() < 1e-7,
-        "theta_S at the loss {ts}"
-    );
-    let (tc, _) = critical_point(&path, &b.steps.last().unwrap().shape, tau)
-        .expect("the symmetric bifurcation solved");
-    assert!((tc - tau).abs() < 1e-8, "direct {tc} vs bisection {tau}");
-    // the branch exists beyond it, unstable
-    let beyond =
-        snaprs_elastica::continued(&b.steps.last().unwrap().shape, path.at(upper + 1e-3), 2)
-            .expect("the symmetric branch continues");
-    assert!(!judge(&beyond, ScanOptions::default()).unwrap().stable);
-}
-
-use common::Rng;
-
-/// Bisection and the direct solve of the critical condition on random straight paths
-/// `theta_S: 0 -> 2` at fixed `d`, `theta_A`, from both buckled shapes; returns (snaps,
-/// agreeing).
-fn bisection_against_direct(seed: u64, paths: usize) -> (usize, usize) {
-    let mut rng = Rng(seed);
-    let (mut snaps, mut agree) = (0, 0);
-    for _ in 0..paths {
-        let d = rng.uniform(0.2, 0.8);
-        let ta = rng.uniform(-1.0, 1.0);
-        let path = Path::from_as(&[(d, ta, 0.0), (d, ta, 2.0)]).unwrap();
-        for p in [0, 1] {
-            let start = buckled(path.at(0.0), p);
-            let b = follow(&path, &start, FollowOptions::default()).unwrap();
-            if let End::Snap { tau, .. } = b.end {
-                snaps += 1;
-                if let Some((tc, _)) = critical_of(&path, &b) {
-                    assert!(
-                        (tc - tau).abs() < 1e-8,
-                        "d={d} theta_A={ta} p={p}: direct {tc} vs bisection {tau}"
-                    );
-                    agree += 1;
-                } else {
-                    eprintln!("d={d} theta_A={ta} p={p}: direct solve failed at {tau}");
-                }
-            }
-        }
+    let mut energies = Vec::new();
+    for direction in [1, -1] {
+        let land = LandingOptions {
+            direction,
+            ..LandingOptions::default()
+        };
+        let r = follow(&path, &start, FollowOptions::default(), land).unwrap();
+        assert_eq!(r.snaps.len(), 1);
+        let s = &r.snaps[0];
+        assert!(!s.regular, "the symmetric bifurcation");
+        let (_, crit) = s.critical.unwrap();
+        assert!((crit.ends.theta_s() - 1.4774570739).abs() < 1e-7);
+        let l = s.landing.as_ref().unwrap();
+        assert_eq!(snap_type(&crit, &l.shape).unwrap(), SnapType::One);
+        energies.push(l.shape.energy());
+        assert_eq!(r.branches.last().unwrap().end, End::Completed);
     }
-    (snaps, agree)
+    assert!((energies[0] - energies[1]).abs() < 1e-9 * energies[0]);
 }
 
 #[test]
-fn bisection_and_the_direct_solve_agree_on_random_paths() {
-    let (snaps, agree) = bisection_against_direct(0x5a9, 8);
-    assert!(snaps >= 6, "only {snaps} snaps");
-    assert_eq!(
-        agree,
-        snaps,
-        "the direct solve failed on {} of {snaps}",
-        snaps - agree
-    );
-}
-
-/// Many more: `cargo test --release -p snaprs-paths -- --ignored`.
-#[test]
-#[ignore]
-fn bisection_and_the_direct_solve_agree_on_many_random_paths() {
-    let (snaps, agree) = bisection_against_direct(0xb15ec7, 200);
-    assert!(snaps >= 150, "only {snaps} snaps");
-    assert_eq!(
-        agree,
-        snaps,
-        "the direct solve failed on {} of {snaps}",
-        snaps - agree
-    );
+fn a_type_2_snap_lands_where_the_descent_falls_back_at_the_critical_ends() {
+    // d = 0.6, the ray from the origin towards theta_A = 6 cos(-2.62), theta_S = 6 sin(-2.62)
+    // (p = 0): after a type 1 snap the strip snaps again, at a tight loop (m = 1) whose
+    // discrete fold lies beyond the exact one; the descent escapes a step further along
+    // the path and its landing is continued back to the critical ends
+    let (d, ang) = (0.6f64, -2.62f64);
+    let path = Path::from_as(&[(d, 0.0, 0.0), (d, 6.0 * ang.cos(), 6.0 * ang.sin())]).unwrap();
+    let start = buckled(path.at(0.0), 0);
+    let r = follow(
+        &path,
+        &start,
+        FollowOptions::default(),
+        LandingOptions::default(),
+    )
+    .unwrap();
+    let last = r.snaps.last().unwrap();
+    let (tc, crit) = last.critical.unwrap();
+    let l = last.landing.as_ref().expect("a landing");
+    assert_eq!(crit.inflections(), 1);
+    assert!(l.beyond > 0.0);
+    assert_eq!(l.shape.ends, path.at(tc));
+    assert_eq!(last.snap_type, Some(SnapType::Two));
+    assert!(judge(&l.shape, ScanOptions::default()).unwrap().stable);
+    let r0 = l.shape.residual();
+    assert!(r0[0].abs().max(r0[1].abs()) < 1e-10);
+    assert!(l.energy_release > 1.0);
+    assert!((crit.energy() - l.shape.energy() - l.energy_release).abs() < 1e-9);
 }

@@ -4,7 +4,7 @@
 
 use snaprs_elastica::{Family, Shape};
 use snaprs_paths::{
-    critical_of, follow, landing, mean_rotation, snap_type, End, FollowOptions, Landing,
+    critical_of, follow_branch, landing, mean_rotation, snap_type, End, FollowOptions, Landing,
     LandingError, LandingOptions, Path, SnapType,
 };
 use snaprs_stability::{judge, ScanOptions};
@@ -16,7 +16,7 @@ use common::Rng;
 /// The critical shape where the buckled strip `p` snaps along `path`.
 fn critical(path: &Path, p: u8) -> Option<Shape> {
     let start = common::buckled(path.at(0.0), p)?;
-    let b = follow(path, &start, FollowOptions::default()).ok()?;
+    let b = follow_branch(path, &start, FollowOptions::default()).ok()?;
     matches!(b.end, End::Snap { .. }).then_some(())?;
     critical_of(path, &b).map(|(_, s)| s)
 }

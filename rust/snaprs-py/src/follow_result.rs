@@ -1,12 +1,12 @@
 //! The typed results of `follow` (paper Sect. 4.1): per-step arrays over the branches of a
-//! `snaprs_paths::Run`, its events and snaps with their end conditions (from the path, at
+//! `snaprs_paths::FollowedPath`, its events and snaps with their end conditions (from the path, at
 //! the event's `tau`) and the landings. Conversion only: no numerics.
 
 use crate::equilibria::PyEquilibrium;
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use snaprs_elastica::{Family, Shape};
-use snaprs_paths::{Branch, End, Event, EventKind, Path, Run, Snap, SnapType, Step};
+use snaprs_paths::{Branch, End, Event, EventKind, FollowedPath, Path, Snap, SnapType, Step};
 
 type F64s = Py<PyArray1<f64>>;
 type I64s = Py<PyArray1<i64>>;
@@ -243,7 +243,7 @@ pub struct PyFollowResult {
     lead_in: Option<Py<PyFollowResult>>,
 }
 
-fn events(py: Python<'_>, path: &Path, r: &Run) -> PyResult<Vec<Py<PyAny>>> {
+fn events(py: Python<'_>, path: &Path, r: &FollowedPath) -> PyResult<Vec<Py<PyAny>>> {
     let mut out = Vec::new();
     for (k, b) in r.branches.iter().enumerate() {
         for e in &b.events {
@@ -257,11 +257,11 @@ fn events(py: Python<'_>, path: &Path, r: &Run) -> PyResult<Vec<Py<PyAny>>> {
 }
 
 impl PyFollowResult {
-    /// The result of `run` along `path`, with the lead-in that brought the start there.
+    /// The result of `snaprs_paths::follow` along `path`, with the lead-in that brought the start there.
     pub fn new(
         py: Python<'_>,
         path: &Path,
-        r: &Run,
+        r: &FollowedPath,
         lead_in: Option<Py<PyFollowResult>>,
     ) -> PyResult<PyFollowResult> {
         let steps: Vec<(usize, &Step)> = r

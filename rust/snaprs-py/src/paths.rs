@@ -1,7 +1,7 @@
 //! Loading paths (paper Sect. 4.1): thin wrappers of `snaprs_paths`: the path itself
 //! (`Path`: `snaprs_paths::Path`, eqn `thetasymeasym` for its `(d, theta_A, theta_S)`
 //! form), the buckled start and its lead-in (`snaprs_paths::buckled_at_start`), and
-//! `follow`: the path followed through its snaps (`snaprs_paths::run`), as a typed
+//! `follow`: the path followed through its snaps (`snaprs_paths::follow`), as a typed
 //! [`PyFollowResult`].
 
 use crate::equilibria::PyEquilibrium;
@@ -9,8 +9,8 @@ use crate::errors::{DomainError, NumericalError, ResolutionError};
 use crate::follow_result::PyFollowResult;
 use pyo3::prelude::*;
 use snaprs_paths::{
-    buckled_at_start, buckled_start as buckled, run, FollowError, FollowOptions, LandingOptions,
-    Path, StartError,
+    buckled_at_start, buckled_start as buckled, FollowError, FollowOptions, LandingOptions, Path,
+    StartError,
 };
 use snaprs_stability::{ScanOptions, StabilityError};
 
@@ -201,7 +201,7 @@ pub fn follow(
     let path = &path.path;
     let (from, lead_in) = start_of(py, path, start, p, (opts, land))?;
     let r = py
-        .detach(|| run(path, &from, opts, land))
+        .detach(|| snaprs_paths::follow(path, &from, opts, land))
         .map_err(follow_err)?;
     PyFollowResult::new(py, path, &r, lead_in)
 }

@@ -1,8 +1,10 @@
 //! Where the time of one path with a snap goes (the benchmark path of `python -m
 //! snaprs.bench paths`: d = 0.5, theta_A 0 -> 0.1, then theta_S 0 -> 1.3, p = 0):
-//! `cargo run --release -p snaprs-paths --example runcost [-- DS]`.
+//! `cargo run --release -p snaprs-paths --example followcost [-- DS]`.
 use snaprs_elastica::{equilibria, Ends, Family};
-use snaprs_paths::{critical_of, follow, landing, run, FollowOptions, LandingOptions, Path};
+use snaprs_paths::{
+    critical_of, follow, follow_branch, landing, FollowOptions, LandingOptions, Path,
+};
 use std::time::Instant;
 
 fn main() {
@@ -31,10 +33,10 @@ fn main() {
             t.elapsed().as_secs_f64() * 1e3 / n as f64
         );
     };
-    let b = follow(&path, &start, opts).unwrap();
+    let b = follow_branch(&path, &start, opts).unwrap();
     println!("{} steps, {:?}", b.steps.len(), b.end);
-    time("follow to the snap (bisection, direct)", &mut || {
-        follow(&path, &start, opts).unwrap();
+    time("follow_branch to the snap (bisection, direct)", &mut || {
+        follow_branch(&path, &start, opts).unwrap();
     });
     let (_, crit) = critical_of(&path, &b).unwrap();
     time("landing", &mut || {
@@ -43,7 +45,7 @@ fn main() {
     time("enumeration at one end condition", &mut || {
         equilibria(crit.ends, 2);
     });
-    time("run (the whole path, through the snap)", &mut || {
-        run(&path, &start, opts, LandingOptions::default()).unwrap();
+    time("follow (the whole path, through the snap)", &mut || {
+        follow(&path, &start, opts, LandingOptions::default()).unwrap();
     });
 }

@@ -1,7 +1,7 @@
 //! Follows the two buckled shapes along a path in `(d, theta_A, theta_S)` and prints where
-//! each snaps: `cargo run --release -p snaprs-paths --example follow -- D TA0 TS0 TA1 TS1`.
+//! each snaps: `cargo run --release -p snaprs-paths --example follow_branch -- D TA0 TS0 TA1 TS1`.
 use snaprs_elastica::{equilibria, Ends, Family};
-use snaprs_paths::{critical_point, follow, End, FollowOptions, Path};
+use snaprs_paths::{critical_point, follow_branch, End, FollowOptions, Path};
 use std::time::Instant;
 
 fn main() {
@@ -20,7 +20,7 @@ fn main() {
             continue;
         }
         let t = Instant::now();
-        let b = follow(&path, &sh, FollowOptions::default());
+        let b = follow_branch(&path, &sh, FollowOptions::default());
         let dt = t.elapsed().as_secs_f64() * 1e3;
         match b {
             Ok(b) => {

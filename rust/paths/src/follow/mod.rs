@@ -1,10 +1,30 @@
-//! A whole loading path, through its snaps (paper Sect. 4.1): the strip is followed
-//! ([`follow_from`]) while stable; at a snap it lands ([`landing`]: energy descent from the
-//! critical shape, polished to the exact stable equilibrium) and is followed on from the
-//! landing, at the same `tau`, to the end of the path.
+//! Loading paths followed (paper Sect. 4.1): the end conditions evolve with a time-like
+//! parameter `tau` along a [`Path`], the strip follows its equilibrium branch while that
+//! stays stable, and where it stops being stable (a fold of the response: snap-back) the
+//! point is located by bisection, as the paper does; there it lands ([`landing`]: energy
+//! descent from the critical shape, polished to the exact stable equilibrium) and is
+//! followed on from the landing, at the same `tau`, to the end of the path.
+//!
+//! - `mod.rs` (this file): a whole path through its snaps ([`follow()`]);
+//! - `branch.rs`: one branch followed to its end ([`follow_branch`], [`follow_branch_from`]),
+//!   the step control and the handling of a loss of stability ([`critical_of`]);
+//! - `step.rs`: one step ([`Step`], [`FollowOptions`]: the jump filter, the stability of
+//!   each state) and the bisection that locates a loss of stability;
+//! - `events.rs`: the grey lines crossed (`m` / `p` changes) and the
+//!   `theta_S = (2j + 1) pi` crossings (eqn `shiftingrule`) along a branch ([`Event`]);
+//! - `pitchfork.rs`: the pitchforks (red spots, Sect. 4.3) and the branch followed on
+//!   through them.
 
-use crate::critical::critical_of;
-use crate::follow::{follow_from, regular_fold, Branch, End, FollowError, FollowOptions};
+mod branch;
+mod events;
+mod pitchfork;
+mod step;
+
+pub use branch::{critical_of, follow_branch, follow_branch_from, Branch, End};
+pub use events::{Event, EventKind};
+pub use step::{FollowError, FollowOptions, Step};
+
+use crate::critical::regular_fold;
 use crate::landing::{
     apart, key_scale, landing, snap_type, Landing, LandingError, LandingOptions, SnapType,
 };
@@ -33,9 +53,10 @@ pub struct Snap {
     pub regular: bool,
 }
 
-/// The branches followed (one more than the snaps landed) and the snaps.
+/// A whole path followed: the branches followed (one more than the snaps landed) and the
+/// snaps.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Run {
+pub struct FollowedPath {
     pub branches: Vec<Branch>,
     pub snaps: Vec<Snap>,
 }
@@ -93,20 +114,20 @@ pub const MAX_SNAPS: usize = 32;
 /// Follows `start` along `path` from `tau = 0` through every snap (at most [`MAX_SNAPS`]):
 /// after a snap the landing is followed on from the snap's `tau`. Stops at the path's end,
 /// where an unstable start is lost, or where a snap has no landing.
-pub fn run(
+pub fn follow(
     path: &Path,
     start: &Shape,
     opts: FollowOptions,
     land: LandingOptions,
-) -> Result<Run, FollowError> {
+) -> Result<FollowedPath, FollowError> {
     let mut branches = Vec::new();
     let mut snaps: Vec<Snap> = Vec::new();
     let (mut from, mut tau0) = (*start, 0.0);
     loop {
-        let b = follow_from(path, &from, tau0, opts)?;
+        let b = follow_branch_from(path, &from, tau0, opts)?;
         let End::Snap { tau, upper } = b.end else {
             branches.push(b);
-            return Ok(Run { branches, snaps });
+            return Ok(FollowedPath { branches, snaps });
         };
         let critical = critical_of(path, &b);
         let last = b.steps.last().expect("a branch has its start").shape;
@@ -141,7 +162,7 @@ pub fn run(
                 from = shape;
                 tau0 = t_snap;
             }
-            _ => return Ok(Run { branches, snaps }),
+            _ => return Ok(FollowedPath { branches, snaps }),
         }
     }
 }

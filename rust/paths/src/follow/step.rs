@@ -1,0 +1,190 @@
+//! One step of the continuation along a loading path (paper Sect. 4.1): the options, the
+//! accepted state ([`Step`], its stability judged, [`judge`]), the jump filter that keeps a
+//! step on the followed branch ([`smooth`]), and the bisection in `tau` on "continued and
+//! still stable" that locates a loss of stability to [`FollowOptions::tol`] (the paper's
+//! bisection, [`bisect`]), started next to a root of the critical condition
+//! ([`near_root`]).
+
+use crate::path::Path;
+use snaprs_elastica::{continued, energy_and_moments, Shape};
+use snaprs_stability::{judge, ScanOptions, StabilityError};
+use std::fmt;
+
+/// How a path is followed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FollowOptions {
+    /// largest step in `tau`
+    pub max_step: f64,
+    /// smallest step in `tau` before the branch is declared ended
+    pub min_step: f64,
+    /// width in `tau` to which a loss of stability is located
+    pub tol: f64,
+    /// largest number of inflection points the state may pass into
+    pub m_max: u32,
+    /// the stability scan
+    pub scan: ScanOptions,
+    /// at a pitchfork (more than one stable branch beyond it), the index of the branch
+    /// followed in [`Event::branches`](super::Event::branches) (clamped to the last)
+    pub branch: usize,
+}
+
+impl Default for FollowOptions {
+    fn default() -> Self {
+        FollowOptions {
+            max_step: 1.0 / 64.0,
+            min_step: 1e-12,
+            tol: 1e-10,
+            m_max: 2,
+            scan: ScanOptions::default(),
+            branch: 0,
+        }
+    }
+}
+
+/// One accepted state along the path.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Step {
+    pub tau: f64,
+    pub shape: Shape,
+    pub stable: bool,
+    /// the verdict rests on the critical case (a root of `det A` at `zeta = 1`)
+    pub critical: bool,
+}
+
+/// Why a path could not be followed at all.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FollowError {
+    /// The start is not an equilibrium at the path's first end conditions (Newton from it
+    /// did not converge there).
+    Start,
+    /// The stability of a state could not be judged (a load beyond the resolved range).
+    Stability(StabilityError),
+}
+
+impl fmt::Display for FollowError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FollowError::Start => write!(
+                f,
+                "the start is not an equilibrium at the path's first end conditions"
+            ),
+            FollowError::Stability(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for FollowError {}
+
+impl From<StabilityError> for FollowError {
+    fn from(e: StabilityError) -> Self {
+        FollowError::Stability(e)
+    }
+}
+
+/// A step that lands far from the straight extrapolation of the last two may have jumped
+/// to another branch: its deviation may be at most this fraction of the largest change of
+/// the last step (plus a floor for steps along which nothing changes) ...
+const JUMP: f64 = 0.5;
+
+/// ... or else it must lead back: continued back to the last step's `tau` it must give the
+/// last state again (to this relative tolerance). A jump to another branch does not (it
+/// leads back to that branch), while a quantity growing from a stationary value (the
+/// energy at `theta_A = 0`, a moment at its extremum), which a straight extrapolation
+/// cannot follow, does.
+const BACK: f64 = 1e-8;
+
+/// Whether `next` (at `tn`) continues the branch through `prev` and `cur`.
+pub(super) fn smooth(prev: Option<&Step>, cur: &Step, next: &Shape, tn: f64, m_max: u32) -> bool {
+    let (kc, kn) = (energy_and_moments(&cur.shape), energy_and_moments(next));
+    if !kn.iter().all(|x| x.is_finite()) {
+        return false;
+    }
+    let Some(prev) = prev else {
+        return true;
+    };
+    let kp = energy_and_moments(&prev.shape);
+    let r = (tn - cur.tau) / (cur.tau - prev.tau);
+    // the scale of the change: the largest of the three (one may be stationary)
+    let change = (0..3).fold(0.0f64, |m, i| m.max((r * (kc[i] - kp[i])).abs()));
+    let straight = (0..3).all(|i| {
+        let predicted = kc[i] + r * (kc[i] - kp[i]);
+        (kn[i] - predicted).abs() <= JUMP * change + 1e-9 * (1.0 + kc[i].abs())
+    });
+    straight
+        || continued(next, cur.shape.ends, m_max).is_some_and(|back| {
+            let kb = energy_and_moments(&back);
+            let scale = 1.0 + kc.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            back.family == cur.shape.family && (0..3).all(|i| (kb[i] - kc[i]).abs() <= BACK * scale)
+        })
+}
+
+/// The stable state judged at `tau`.
+pub(super) fn step_at(tau: f64, shape: Shape, opts: FollowOptions) -> Result<Step, FollowError> {
+    let j = judge(&shape, opts.scan)?;
+    Ok(Step {
+        tau,
+        shape,
+        stable: j.stable,
+        critical: j.critical,
+    })
+}
+
+/// The state at `tc - NEAR_ROOT` continued from `cur` (at `cur.tau < tc`) if it is
+/// stable: where the bisection towards a root `tc` of the critical condition starts (it
+/// still brackets the loss itself, to `tol`); `cur` otherwise.
+pub(super) fn near_root(
+    path: &Path,
+    cur: &Step,
+    tc: f64,
+    opts: FollowOptions,
+) -> Result<Step, FollowError> {
+    let t = tc - NEAR_ROOT;
+    if t <= cur.tau {
+        return Ok(*cur);
+    }
+    match continued(&cur.shape, path.at(t), opts.m_max)
+        .filter(|sh| smooth(None, cur, sh, t, opts.m_max))
+    {
+        Some(sh) => {
+            let step = step_at(t, sh, opts)?;
+            Ok(if step.stable { step } else { *cur })
+        }
+        None => Ok(*cur),
+    }
+}
+
+/// How far before the critical point's root the bisection starts.
+const NEAR_ROOT: f64 = 1e-6;
+
+/// Bisection on "continued from the last stable state and still stable" between `lo`
+/// (stable) and `hi`: the last stable step and the first `tau` beyond, `tol` apart.
+pub(super) fn bisect(
+    path: &Path,
+    mut lo: Step,
+    mut hi: f64,
+    opts: FollowOptions,
+) -> Result<(Step, f64), FollowError> {
+    while hi - lo.tau > opts.tol {
+        let mid = 0.5 * (lo.tau + hi);
+        if mid <= lo.tau || mid >= hi {
+            break;
+        }
+        let ok = match continued(&lo.shape, path.at(mid), opts.m_max) {
+            Some(sh) if smooth(None, &lo, &sh, mid, opts.m_max) => {
+                let j = judge(&sh, opts.scan)?;
+                j.stable.then_some(Step {
+                    tau: mid,
+                    shape: sh,
+                    stable: true,
+                    critical: j.critical,
+                })
+            }
+            _ => None,
+        };
+        match ok {
+            Some(step) => lo = step,
+            None => hi = mid,
+        }
+    }
+    Ok((lo, hi))
+}
