@@ -1,0 +1,196 @@
+//! The traced arcs assembled into the snap curves and their spots (paper Sect. 4.1, 4.3;
+//! step 3 of the algorithm in the [module docs](super)): the two halves of type 1 joined at
+//! the cusp, the two arcs of type 2 joined at their corner, the red and yellow spots taken
+//! from the stops.
+
+use super::polyline::{segments_cross, to_polyline};
+use super::resample::resample_keeping_cusp;
+use super::spots::{null_moments, Stop};
+use super::trace::Arc;
+use super::types::{CurveError, CurveOptions, CurvePoint, CurveType, SnapCurve, SnapCurves, Spot};
+
+/// The type 2 curve from its arc through `theta_S = 0` (`a`) and its arc through
+/// `|theta_A| = pi` (`b`): one arc if `b`'s seed lies on `a` (the same fold); else two
+/// folds meeting at a corner, each cut where it crosses the other (beyond the corner a
+/// fold is no longer where the followed state snaps), keeping the part through its own
+/// seed (a snap found by following its ray), and joined there.
+fn join_at_corner(a: &Arc, b: &Arc) -> Vec<CurvePoint> {
+    let sb = &b.points[b.seed];
+    if to_polyline(&a.points, sb.theta_a, sb.theta_s) < 2e-3 {
+        return a.points.clone();
+    }
+    let xy = |q: &CurvePoint| [q.theta_a, q.theta_s];
+    // the crossing nearest to the seeds
+    let mut best: Option<(usize, usize, f64)> = None;
+    for ka in 0..a.points.len().saturating_sub(1) {
+        for kb in 0..b.points.len().saturating_sub(1) {
+            if let Some(t) = segments_cross(
+                xy(&a.points[ka]),
+                xy(&a.points[ka + 1]),
+                xy(&b.points[kb]),
+                xy(&b.points[kb + 1]),
+            ) {
+                let cost = ka.abs_diff(a.seed) + kb.abs_diff(b.seed);
+                if best.is_none_or(|(ba, bb, _)| cost < ba.abs_diff(a.seed) + bb.abs_diff(b.seed)) {
+                    best = Some((ka, kb, t));
+                }
+            }
+        }
+    }
+    // a's part through its seed up to the corner, then b's from the corner through its
+    // seed: oriented so that the corner joins them
+    let (mut pa, mut pb): (Vec<CurvePoint>, Vec<CurvePoint>) = match best {
+        Some((ka, kb, t)) => {
+            let (p0, p1) = (&a.points[ka], &a.points[ka + 1]);
+            let corner = CurvePoint {
+                theta_a: p0.theta_a + t * (p1.theta_a - p0.theta_a),
+                theta_s: p0.theta_s + t * (p1.theta_s - p0.theta_s),
+                shape: if t < 0.5 { p0.shape } else { p1.shape },
+            };
+            let mut pa: Vec<CurvePoint> = if ka >= a.seed {
+                a.points[..=ka].to_vec()
+            } else {
+                a.points[ka + 1..].iter().rev().copied().collect()
+            };
+            pa.push(corner);
+            let pb: Vec<CurvePoint> = if kb >= b.seed {
+                b.points[..=kb].iter().rev().copied().collect()
+            } else {
+                b.points[kb + 1..].to_vec()
+            };
+            (pa, pb)
+        }
+        None => (a.points.clone(), b.points.clone()),
+    };
+    // orient: a's end next to b's start
+    let dist =
+        |p: &CurvePoint, q: &CurvePoint| (p.theta_a - q.theta_a).hypot(p.theta_s - q.theta_s);
+    if best.is_none() {
+        let (a0, a1) = (pa[0], pa[pa.len() - 1]);
+        let (b0, b1) = (pb[0], pb[pb.len() - 1]);
+        let options = [
+            (dist(&a1, &b0), false, false),
+            (dist(&a1, &b1), false, true),
+            (dist(&a0, &b0), true, false),
+            (dist(&a0, &b1), true, true),
+        ];
+        let (_, ra, rb) = options
+            .into_iter()
+            .min_by(|x, y| x.0.total_cmp(&y.0))
+            .expect("four options");
+        if ra {
+            pa.reverse();
+        }
+        if rb {
+            pb.reverse();
+        }
+    }
+    pa.extend(pb);
+    pa
+}
+
+/// The snap curves and their spots from the traced arcs, each curve resampled where
+/// [`CurveOptions::points`] asks.
+pub(super) fn assemble(
+    d: f64,
+    arcs: Vec<Arc>,
+    opts: &CurveOptions,
+) -> Result<SnapCurves, CurveError> {
+    let (red, yellow) = spots_of(&arcs);
+    let mut raw: Vec<(CurveType, u8, Vec<CurvePoint>)> = Vec::new();
+    // type 1: the two halves of each p joined at the cusp, ordered by theta_A
+    for p in [0u8, 1] {
+        let halves: Vec<&Arc> = arcs
+            .iter()
+            .filter(|a| a.kind == CurveType::One && a.p == p)
+            .collect();
+        let mut pts: Vec<CurvePoint> = Vec::new();
+        for h in halves {
+            let mut v = h.points.clone();
+            v.sort_by(|a, b| a.theta_a.total_cmp(&b.theta_a));
+            pts.extend(v);
+        }
+        pts.sort_by(|a, b| a.theta_a.total_cmp(&b.theta_a));
+        pts.dedup_by(|a, b| {
+            (a.theta_a - b.theta_a).abs() < 1e-9 && (a.theta_s - b.theta_s).abs() < 1e-9
+        });
+        raw.push((CurveType::One, p, pts));
+    }
+    for p in [0u8, 1] {
+        for side in [1.0, -1.0] {
+            let two: Vec<&Arc> = arcs
+                .iter()
+                .filter(|a| a.kind == CurveType::Two && a.p == p && a.side == side)
+                .collect();
+            let pts = match two[..] {
+                [a] => a.points.clone(),
+                [a, b] => join_at_corner(a, b),
+                _ => continue,
+            };
+            raw.push((CurveType::Two, p, pts));
+        }
+    }
+    let curves = raw
+        .into_iter()
+        .map(|(kind, p, pts)| SnapCurve {
+            kind,
+            p,
+            points: if opts.points > 0 {
+                resample_keeping_cusp(d, &pts, opts.points, opts.m_max)
+            } else {
+                pts
+            },
+        })
+        .collect();
+    Ok(SnapCurves {
+        d,
+        curves,
+        red,
+        yellow,
+    })
+}
+
+/// The red and the yellow spots at the stops of the arcs (Sect. 4.3).
+fn spots_of(arcs: &[Arc]) -> (Vec<Spot>, Vec<Spot>) {
+    let mut red = Vec::new();
+    let mut yellow = Vec::new();
+    for arc in arcs {
+        for s in &arc.stops {
+            match (arc.kind, s) {
+                (CurveType::One, Stop::ThetaSZero(q)) | (CurveType::Two, Stop::ThetaAPi(q)) => red
+                    .push(Spot {
+                        kind: arc.kind,
+                        p: arc.p,
+                        point: *q,
+                    }),
+                // a bifurcation only where the state there has null curvature at both ends
+                // (Sect. 4.3, footnote: m = 1, only for d <= 0.369)
+                (CurveType::Two, Stop::ThetaSZero(q)) if null_moments(&q.shape) => {
+                    yellow.push(Spot {
+                        kind: arc.kind,
+                        p: arc.p,
+                        point: *q,
+                    })
+                }
+                (_, Stop::Cusp(q)) => {
+                    // the two halves of type 1 share their cusp: recorded once
+                    let dup = yellow.iter().any(|y: &Spot| {
+                        y.kind == arc.kind
+                            && y.p == arc.p
+                            && (y.point.theta_a - q.theta_a).abs() < 1e-6
+                            && (y.point.theta_s - q.theta_s).abs() < 1e-6
+                    });
+                    if !dup {
+                        yellow.push(Spot {
+                            kind: arc.kind,
+                            p: arc.p,
+                            point: *q,
+                        })
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    (red, yellow)
+}

@@ -1,0 +1,282 @@
+//! The ends of a traced snap curve: the red and yellow spots of Sect. 4.3 (eqns
+//! `mirrorconds`, `shifting`). Where a trace stops ([`Stop`]): on `theta_S = 0` (type 1:
+//! the red spot, the exact state with null curvature at both ends, [`null_moment_state`];
+//! type 2: a yellow spot where that state is stable, else the crossing), at the cusp on
+//! `theta_A = 0` (type 1: the symmetric bifurcation, a yellow spot), or on
+//! `|theta_A| = pi` (type 2: a red spot), each solved on its line.
+
+use super::correct::solve_on;
+use super::types::{CurveOptions, CurvePoint, CurveType};
+use snaprs_elastica::bracket::v_min;
+use snaprs_elastica::{Ends, Family, Shape};
+use snaprs_stability::{judge, ScanOptions};
+use std::f64::consts::PI;
+
+/// How one direction of a trace ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Stop {
+    /// crossed `theta_S = 0` (the point solved on it)
+    ThetaSZero(CurvePoint),
+    /// reached the cusp on `theta_A = 0`
+    Cusp(CurvePoint),
+    /// reached `|theta_A| = pi`
+    ThetaAPi(CurvePoint),
+    /// the critical state could not be resolved further
+    Lost,
+}
+
+/// The state with null curvature at both ends and one interior inflection at
+/// `theta_S = 0` (Sect. 4.3: the red spots of type 1, `upper = false`, and the yellow spots
+/// of type 2, `upper = true`): a full period of the inflectional elastica (eqn `rotasol`,
+/// `theta = beta + 2 arcsin(eta sn u)` from `u = K` to `5K`), so `theta_0 = theta_l =
+/// beta + 2 arcsin eta` and the chord `|2E/K - 1| = d` lies along the resultant, `beta = 0`
+/// (`2E/K - 1 = d`) or `beta = pi` (`1 - 2E/K = d`, `upper`). Solved for `theta_A` by
+/// bisection on the first end condition (the second vanishes by symmetry), with
+/// `eta = sin((theta_A - beta)/2)` on the window edge (`v = v_min`), in the family `m = 1`
+/// and the `p` given. `sign` is the sign of `theta_A` (for `upper`, `beta = sign pi`,
+/// the mirror `theta_A -> -theta_A`).
+pub fn null_moment_state(d: f64, upper: bool, sign: f64, p: u8) -> Option<CurvePoint> {
+    let beta = if upper { PI.copysign(sign) } else { 0.0 };
+    let fam = Family::Inflectional { m: 1, p };
+    let at = |half: f64| -> Option<Shape> {
+        // half = arcsin(eta) in (0, pi/2)
+        let ta = beta + sign * 2.0 * half;
+        let ends = Ends::from_as(d, ta, 0.0).ok()?;
+        Shape::at(fam, ends, beta, v_min(ends, beta)).ok()
+    };
+    let r = |half: f64| at(half).map(|sh| sh.residual()[0]);
+    // 2E/K - 1 runs from 1 (eta = 0) to -1 (eta = 1), through 0 at arcsin(0.9089)
+    let split = 0.908_9f64.asin();
+    let (mut lo, mut hi) = if upper {
+        (split, 0.5 * PI - 1e-7)
+    } else {
+        (1e-2, split)
+    };
+    let (mut flo, fhi) = (r(lo)?, r(hi)?);
+    if flo * fhi > 0.0 {
+        return None;
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        let fm = r(mid)?;
+        if (fm > 0.0) == (flo > 0.0) {
+            lo = mid;
+            flo = fm;
+        } else {
+            hi = mid;
+        }
+    }
+    let sh = at(0.5 * (lo + hi))?;
+    let res = sh.residual();
+    (res[0].abs().max(res[1].abs()) < 1e-7).then_some(CurvePoint {
+        theta_a: sh.ends.theta_a(),
+        theta_s: 0.0,
+        shape: sh,
+    })
+}
+
+/// The spot on `theta_S = 0` that the trace approaches through `a`, `b` (`|theta_S(b)| <
+/// NEAR_AXIS`). There the critical state tends to one with null curvature at both ends
+/// (where its family's `(beta, v)` parametrisation is singular, so the fold Newton cannot
+/// reach it), which is solved exactly ([`null_moment_state`]) and taken if it lies next to
+/// the extrapolated crossing:
+/// - type 1 (a red spot) touches the axis tangentially, `|theta_A - a| ~ theta_S^(2/3)`
+///   (observed: the distance to the exact state falls by `10^(2/3)` a decade of
+///   `theta_S`), so `theta_S^(2/3)` is extrapolated linearly to its zero;
+/// - type 2: the state on the reversed resultant (`beta = +-pi`), a yellow spot if it is
+///   stable (only for small `d`); else the crossing is transversal and solved on the axis.
+pub(super) fn near_axis(d: f64, kind: CurveType, a: &CurvePoint, b: &CurvePoint) -> Stop {
+    let sign = 1f64.copysign(b.theta_a);
+    let exact = |upper: bool| {
+        [0u8, 1]
+            .into_iter()
+            .find_map(|p| null_moment_state(d, upper, sign, p))
+    };
+    let (ua, ub) = (
+        a.theta_s.abs().powf(2.0 / 3.0),
+        b.theta_s.abs().powf(2.0 / 3.0),
+    );
+    let extrap = if a.theta_s * b.theta_s > 0.0 && ua != ub {
+        b.theta_a - ub * (b.theta_a - a.theta_a) / (ub - ua)
+    } else {
+        b.theta_a
+    };
+    match kind {
+        CurveType::One => {
+            if let Some(q) = exact(false).filter(|q| (q.theta_a - extrap).abs() < 1e-2) {
+                return Stop::ThetaSZero(q);
+            }
+            Stop::ThetaSZero(CurvePoint {
+                theta_a: extrap,
+                theta_s: 0.0,
+                shape: b.shape,
+            })
+        }
+        CurveType::Two => {
+            if let Some(q) = exact(true).filter(|q| {
+                (q.theta_a - b.theta_a).abs() < 2e-2
+                    && judge(&q.shape, ScanOptions::default()).is_ok_and(|j| j.stable)
+            }) {
+                return Stop::ThetaSZero(q);
+            }
+            // transversal: solved on the axis
+            let w = 0.05;
+            solve_on(d, [b.theta_a - w, 0.0], [b.theta_a + w, 0.0], &b.shape, 0.5).map_or(
+                Stop::ThetaSZero(CurvePoint {
+                    theta_a: b.theta_a,
+                    theta_s: 0.0,
+                    shape: b.shape,
+                }),
+                |mut q| {
+                    q.theta_s = 0.0;
+                    Stop::ThetaSZero(q)
+                },
+            )
+        }
+    }
+}
+
+/// The line crossed between `a` and `b` that ends the trace, solved on the line.
+pub(super) fn crossing(
+    d: f64,
+    kind: CurveType,
+    a: &CurvePoint,
+    b: &CurvePoint,
+    opts: &CurveOptions,
+) -> Option<Stop> {
+    let on_line = |axis: usize, value: f64| -> Option<CurvePoint> {
+        // a path along the line, over the span of the step (and a margin)
+        let other = 1 - axis;
+        let (xa, xb) = ([a.theta_a, a.theta_s][other], [b.theta_a, b.theta_s][other]);
+        let (lo, hi) = (xa.min(xb), xa.max(xb));
+        let m = (hi - lo).max(1e-3);
+        let mk = |o: f64| {
+            let mut p = [0.0; 2];
+            p[axis] = value;
+            p[other] = o;
+            p
+        };
+        let va = [a.theta_a, a.theta_s][axis];
+        let vb = [b.theta_a, b.theta_s][axis];
+        let f = (value - va) / (vb - va);
+        let guess = xa + f * (xb - xa);
+        let (p0, p1) = (mk(lo - m), mk(hi + m));
+        let tau0 = ((guess - (lo - m)) / (hi - lo + 2.0 * m)).clamp(0.0, 1.0);
+        let near = if f < 0.5 { &a.shape } else { &b.shape };
+        solve_on(d, p0, p1, near, tau0)
+            .or_else(|| solve_on(d, p0, p1, if f < 0.5 { &b.shape } else { &a.shape }, tau0))
+            .map(|mut q| {
+                if axis == 0 {
+                    q.theta_a = value;
+                } else {
+                    q.theta_s = value;
+                }
+                q
+            })
+    };
+    match kind {
+        CurveType::One => {
+            if a.theta_s * b.theta_s <= 0.0 && a.theta_s != 0.0 {
+                return on_line(1, 0.0).map(Stop::ThetaSZero).or(Some(Stop::Lost));
+            }
+            if a.theta_a * b.theta_a <= 0.0 && a.theta_a != 0.0 {
+                // the cusp: solved on the line from the symmetric guess
+                return Some(match stop_at(d, kind, a, [0.0, 0.0], opts) {
+                    Stop::Cusp(q) => Stop::Cusp(q),
+                    _ => on_line(0, 0.0).map_or(Stop::Lost, Stop::Cusp),
+                });
+            }
+            None
+        }
+        CurveType::Two => {
+            if a.theta_s * b.theta_s <= 0.0 && a.theta_s != 0.0 {
+                return Some(
+                    on_line(1, 0.0)
+                        .map(Stop::ThetaSZero)
+                        .unwrap_or_else(|| near_axis(d, kind, a, b)),
+                );
+            }
+            for v in [PI, -PI] {
+                if (a.theta_a - v) * (b.theta_a - v) <= 0.0 && a.theta_a != v {
+                    return on_line(0, v).map(Stop::ThetaAPi).or(Some(Stop::Lost));
+                }
+            }
+            None
+        }
+    }
+}
+
+/// Why a trace could not go on from `cur` (the fold Newton is singular there, or the
+/// state just inside stopped being stable):
+/// - next to `theta_A = 0` (type 1) or `|theta_A| = pi` (type 2) the symmetric
+///   bifurcation, solved on that line from the symmetric guess `beta = theta_A` (the
+///   `beta`-held fallback of [`critical_point`](crate::critical_point)): a cusp (type 1) or a red spot (type 2);
+/// - next to `theta_S = 0`: the critical state has (nearly) null curvature at both ends,
+///   where the `(beta, v)` parametrisation of its family is singular; the crossing is
+///   extrapolated along the last tangent where that is transversal (error `~ theta_S^2`),
+///   else (a cusp, tangent along `theta_A`) `cur` is projected on the line (error
+///   `~ |theta_S|^(2/3)`);
+/// - otherwise the state is lost.
+pub(super) fn stop_at(
+    d: f64,
+    kind: CurveType,
+    cur: &CurvePoint,
+    t: [f64; 2],
+    opts: &CurveOptions,
+) -> Stop {
+    let _ = opts;
+    // the window on the line: next to a cusp, theta_S differs from the cusp's by
+    // ~ |theta_A|^(2/3); a wider window may hold another root of the symmetric branch
+    let symmetric = |ta: f64, ts: f64| -> Option<CurvePoint> {
+        let ends = Ends::from_as(d, ta, ts).ok()?;
+        // v as it is, or kept at its offset from the window edge
+        let y = (cur.shape.v - v_min(cur.shape.ends, cur.shape.beta)).max(0.0);
+        [cur.shape.v, v_min(ends, ta) + y]
+            .into_iter()
+            .filter_map(|v| Shape::at(cur.shape.family, ends, ta, v).ok())
+            .find_map(|guess| {
+                [0.02, 0.05].into_iter().find_map(|w| {
+                    solve_on(d, [ta, ts - w], [ta, ts + w], &guess, 0.5)
+                        .filter(|q| (q.theta_s - ts).abs() < w)
+                })
+            })
+    };
+    match kind {
+        CurveType::One if cur.theta_a.abs() < 0.05 => {
+            if let Some(q) = symmetric(0.0, cur.theta_s) {
+                return Stop::Cusp(q);
+            }
+        }
+        CurveType::Two if (cur.theta_a.abs() - PI).abs() < 0.05 => {
+            if let Some(q) = symmetric(PI.copysign(cur.theta_a), cur.theta_s) {
+                return Stop::ThetaAPi(q);
+            }
+        }
+        _ => {}
+    }
+    if cur.theta_s.abs() < 1e-2 {
+        let f = if t[1].abs() > 0.1 {
+            -cur.theta_s / t[1]
+        } else {
+            0.0
+        };
+        return Stop::ThetaSZero(CurvePoint {
+            theta_a: cur.theta_a + f * t[0],
+            theta_s: 0.0,
+            shape: cur.shape,
+        });
+    }
+    Stop::Lost
+}
+
+/// Both end moments below [`NULL_MOMENT`] (in `B/l`).
+pub fn null_moments(sh: &Shape) -> bool {
+    sh.end_moments()
+        .is_ok_and(|(a, b)| a.abs() < NULL_MOMENT && b.abs() < NULL_MOMENT)
+}
+
+/// End moments below this are null (the type 2 crossings of `theta_S = 0`).
+pub const NULL_MOMENT: f64 = 0.05;

@@ -1,0 +1,181 @@
+//! The trace of a snap curve (paper Sect. 4.1, steps 1-2 of the algorithm in the
+//! [module docs](super)): from a seed both ways by pseudo-arclength continuation of the
+//! fold in the `theta_A - theta_S` plane (secant predictor, corrector on the normal,
+//! [`correct`]), each way until a stop ([`Stop`], the spots of Sect. 4.3).
+
+use super::correct::{correct, stable_inside};
+use super::polyline::unit;
+use super::seed::{ray_targets, seed_fits, seed_on_ray};
+use super::spots::{crossing, near_axis, stop_at, Stop};
+use super::types::{CurveError, CurveOptions, CurvePoint, CurveType};
+use snaprs_elastica::Shape;
+
+/// Traces from `seed` in the direction `t0` (unit) until a stop. `inner` is the unit vector
+/// towards the stable side at the seed. Returns the points after the seed and the stop.
+fn trace_dir(
+    d: f64,
+    kind: CurveType,
+    seed: CurvePoint,
+    t0: [f64; 2],
+    inner: [f64; 2],
+    opts: &CurveOptions,
+) -> (Vec<CurvePoint>, Stop) {
+    let h_max = opts.spacing;
+    let h_min = 1e-7;
+    let mut h = h_max;
+    let mut pts: Vec<CurvePoint> = Vec::new();
+    let mut cur = seed;
+    let mut t = t0;
+    // orientation of the inner side relative to the tangent: inner = sgn * (-t_y, t_x)
+    let sgn = if -t0[1] * inner[0] + t0[0] * inner[1] >= 0.0 {
+        1.0
+    } else {
+        -1.0
+    };
+    // total length guard: no curve in the plane of interest is longer than this
+    let mut length = 0.0;
+    let max_length = 40.0;
+    let mut creep = 0usize;
+    let mut scale = seed.theta_s.abs();
+    loop {
+        if length > max_length {
+            return (pts, Stop::Lost);
+        }
+        let x = [cur.theta_a + h * t[0], cur.theta_s + h * t[1]];
+        let n = [-t[1], t[0]];
+        let next = correct(d, x, n, h, &cur.shape, opts.m_max, |q| {
+            // the step should advance along the tangent, not jump to another branch
+            let dx = [q.theta_a - cur.theta_a, q.theta_s - cur.theta_s];
+            let along = dx[0] * t[0] + dx[1] * t[1];
+            let dist = dx[0].hypot(dx[1]);
+            along > 0.5 * h && dist < 2.0 * h
+        });
+        let Some(q) = next else {
+            h *= 0.5;
+            if h < h_min {
+                return (pts, stop_at(d, kind, &cur, t, opts));
+            }
+            continue;
+        };
+        // next to theta_S = 0: the spot there
+        // (relative to the curve's extent in theta_S: flat curves at small d)
+        scale = scale.max(q.theta_s.abs());
+        if q.theta_s.abs() < NEAR_AXIS * scale.min(1.0) && q.theta_s.abs() < cur.theta_s.abs() {
+            let stop = near_axis(d, kind, &cur, &q);
+            pts.push(q);
+            return (pts, stop);
+        }
+        // the line crossings that end a trace
+        if let Some(stop) = crossing(d, kind, &cur, &q, opts) {
+            return (pts, stop);
+        }
+        let nt = unit([q.theta_a - cur.theta_a, q.theta_s - cur.theta_s]);
+        // too sharp a turn: refine
+        if !pts.is_empty() && nt[0] * t[0] + nt[1] * t[1] < 0.95 && h > h_min * 8.0 {
+            h *= 0.5;
+            continue;
+        }
+        if opts.check_stable {
+            let inner = [-sgn * nt[1], sgn * nt[0]];
+            if !stable_inside(d, &q, inner, opts) {
+                // a fold of another branch (next to a cusp the unstable fold meets the
+                // stable one): refine, and end where even a tiny step lands there
+                h *= 0.5;
+                if h < h_min {
+                    return (pts, stop_at(d, kind, &cur, t, opts));
+                }
+                continue;
+            }
+        }
+        length += h;
+        // creeping: many steps far below the target (stuck where the fold meets a grey
+        // line or another fold: a corner)
+        creep = if h < 1e-3 * h_max { creep + 1 } else { 0 };
+        if creep > 20 {
+            pts.push(q);
+            return (pts, stop_at(d, kind, &q, nt, opts));
+        }
+        t = nt;
+        cur = q;
+        pts.push(q);
+        h = (1.5 * h).min(h_max);
+    }
+}
+
+/// Where the trace comes this close to `theta_S = 0` (relative to the largest `|theta_S|`
+/// on it, if below 1) it ends there ([`near_axis`]).
+const NEAR_AXIS: f64 = 2e-3;
+
+/// One traced arc: from a seed both ways, in order, with its two stops.
+#[derive(Debug, Clone)]
+pub(super) struct Arc {
+    pub(super) kind: CurveType,
+    pub(super) p: u8,
+    /// the sign of theta_A of its seed ray
+    pub(super) side: f64,
+    /// index of the seed in `points`
+    pub(super) seed: usize,
+    pub(super) points: Vec<CurvePoint>,
+    pub(super) stops: [Stop; 2],
+}
+
+/// The arc through the seed of the first fitting ray among `rays` (indices into
+/// [`ray_targets`]).
+pub(super) fn trace_arc(
+    d: f64,
+    kind: CurveType,
+    p: u8,
+    side: f64,
+    rays: std::ops::Range<usize>,
+    start: &Shape,
+    opts: &CurveOptions,
+) -> Result<Arc, CurveError> {
+    let targets = ray_targets(kind, p, side);
+    let seed = targets[rays.start.min(targets.len())..rays.end.min(targets.len())]
+        .iter()
+        .find_map(|&tg| {
+            let q = seed_on_ray(d, start, tg, opts);
+            q.filter(|q| seed_fits(kind, q))
+        })
+        .ok_or(CurveError::Seed { kind, p })?;
+    // inner side: towards the origin; first tangent: normal to the ray
+    let inner = unit([-seed.theta_a, -seed.theta_s]);
+    let mut t = [-inner[1], inner[0]];
+    // the tangent at the seed, from a tiny step (the curve need not be normal to the ray)
+    let eps = 1e-3;
+    if let Some(q) = correct(
+        d,
+        [seed.theta_a + eps * t[0], seed.theta_s + eps * t[1]],
+        [-t[1], t[0]],
+        20.0 * eps,
+        &seed.shape,
+        opts.m_max,
+        |_| true,
+    ) {
+        let dt = [q.theta_a - seed.theta_a, q.theta_s - seed.theta_s];
+        if dt[0] * t[0] + dt[1] * t[1] > 0.0 {
+            t = unit(dt);
+        }
+    }
+    let (fw, s1) = trace_dir(d, kind, seed, t, inner, opts);
+    let (bw, s0) = trace_dir(d, kind, seed, [-t[0], -t[1]], inner, opts);
+    let mut points: Vec<CurvePoint> = Vec::with_capacity(fw.len() + bw.len() + 3);
+    let point_of = |s: &Stop| match s {
+        Stop::ThetaSZero(q) | Stop::Cusp(q) | Stop::ThetaAPi(q) => Some(*q),
+        Stop::Lost => None,
+    };
+    points.extend(point_of(&s0));
+    points.extend(bw.into_iter().rev());
+    let seed_index = points.len();
+    points.push(seed);
+    points.extend(fw);
+    points.extend(point_of(&s1));
+    Ok(Arc {
+        kind,
+        p,
+        side,
+        seed: seed_index,
+        points,
+        stops: [s0, s1],
+    })
+}
