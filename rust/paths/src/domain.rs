@@ -48,7 +48,7 @@ impl Default for DomainOptions {
 
 /// Why a domain map could not be built.
 #[derive(Debug, Clone, PartialEq)]
-pub enum DomainError {
+pub enum DomainMapError {
     /// `d` outside `(0, 1)`: no buckled shape to start from
     Distance(f64),
     /// `p` is not 0 or 1
@@ -61,22 +61,22 @@ pub enum DomainError {
     Interrupted,
 }
 
-impl fmt::Display for DomainError {
+impl fmt::Display for DomainMapError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            DomainError::Distance(d) => write!(
+            DomainMapError::Distance(d) => write!(
                 f,
                 "d={d} is outside the allowed range (0, 1): the buckled start needs 0 < d < l"
             ),
-            DomainError::P(p) => write!(f, "p={p} must be 0 or 1"),
-            DomainError::Grid(why) => write!(f, "{why}"),
-            DomainError::Start => write!(f, "no stable buckled shape with this p at this d"),
-            DomainError::Interrupted => write!(f, "interrupted"),
+            DomainMapError::P(p) => write!(f, "p={p} must be 0 or 1"),
+            DomainMapError::Grid(why) => write!(f, "{why}"),
+            DomainMapError::Start => write!(f, "no stable buckled shape with this p at this d"),
+            DomainMapError::Interrupted => write!(f, "interrupted"),
         }
     }
 }
 
-impl std::error::Error for DomainError {}
+impl std::error::Error for DomainMapError {}
 
 /// The map: `states[i * nb + j]` at `(a[i], b[j])` = `(theta_A, theta_S)`, None where no
 /// stable state of this `p` is reached; `layer` the flood fill's layer that reached it.
@@ -114,41 +114,31 @@ fn no_jump(from: &Shape, next: &Shape) -> bool {
 }
 
 /// The domain map of `p` at `d`.
-pub fn domain_map(d: f64, p: u8, opts: DomainOptions) -> Result<DomainMap, DomainError> {
+pub fn domain_map(d: f64, p: u8, opts: DomainOptions) -> Result<DomainMap, DomainMapError> {
     domain_map_cancellable(d, p, opts, &AtomicBool::new(false))
 }
 
-/// [`domain_map`], stopped with [`DomainError::Interrupted`] once `cancel` is set (checked
-/// before each point).
+/// [`domain_map`], stopped with [`DomainMapError::Interrupted`] once `cancel` is set
+/// (checked before each point).
 pub fn domain_map_cancellable(
     d: f64,
     p: u8,
     opts: DomainOptions,
     cancel: &AtomicBool,
-) -> Result<DomainMap, DomainError> {
-    if !(d > 0.0 && d < 1.0) {
-        return Err(DomainError::Distance(d));
-    }
-    if p > 1 {
-        return Err(DomainError::P(p));
-    }
+) -> Result<DomainMap, DomainMapError> {
+    check(d, p, &opts)?;
     let (na, nb) = opts.shape;
     let [a0, a1, b0, b1] = opts.extent;
-    if na == 0 || nb == 0 {
-        return Err(DomainError::Grid(
-            "shape must have at least one point per axis".into(),
-        ));
-    }
-    let contains_origin = a0 <= 0.0 && 0.0 <= a1 && b0 <= 0.0 && 0.0 <= b1;
-    if !(opts.extent.iter().all(|x| x.is_finite()) && contains_origin) {
-        return Err(DomainError::Grid(format!(
-            "extent {:?} must be finite and contain theta_A = theta_S = 0",
-            opts.extent
-        )));
-    }
     let (a, b) = (linspace(a0, a1, na), linspace(b0, b1, nb));
-    let ends_at = |k: usize| Ends::from_as(d, a[k / nb], b[k % nb]).ok();
-    let start = buckled_start(d, p, opts.scan).ok_or(DomainError::Start)?;
+    let fill = Flood {
+        d,
+        p,
+        opts,
+        a: &a,
+        b: &b,
+        cancel,
+    };
+    let start = buckled_start(d, p, opts.scan).ok_or(DomainMapError::Start)?;
     // the grid point nearest the origin, reached from the buckled shape
     let near = |v: &[f64]| {
         (0..v.len())
@@ -158,74 +148,25 @@ pub fn domain_map_cancellable(
     let k0 = near(&a) * nb + near(&b);
     let mut states: Vec<Option<Shape>> = vec![None; na * nb];
     let mut layer = vec![u32::MAX; na * nb];
-    let first = ends_at(k0)
+    let first = fill
+        .ends_at(k0)
         .and_then(|e| continued(&start, e, opts.m_max))
         .filter(|s| s.p() == Ok(p) && judge(s, opts.scan).is_ok_and(|j| j.stable))
-        .ok_or(DomainError::Start)?;
+        .ok_or(DomainMapError::Start)?;
     states[k0] = Some(first);
     layer[k0] = 0;
     // which neighbour each point was already tried from (bit per direction)
     let mut tried = vec![0u8; na * nb];
-    let neighbours = |k: usize| -> [Option<usize>; 4] {
-        let (i, j) = (k / nb, k % nb);
-        [
-            (i > 0).then(|| k - nb),
-            (i + 1 < na).then(|| k + nb),
-            (j > 0).then(|| k - 1),
-            (j + 1 < nb).then(|| k + 1),
-        ]
-    };
     let mut frontier = vec![k0];
     let mut depth = 0u32;
     snaprs_parallel::with_pool(opts.threads, || {
         use snaprs_parallel::rayon_prelude::*;
         while !frontier.is_empty() {
             depth += 1;
-            let mut candidates: Vec<usize> = frontier
-                .iter()
-                .flat_map(|&k| neighbours(k))
-                .flatten()
-                .filter(|&q| states[q].is_none())
-                .collect();
-            candidates.sort_unstable();
-            candidates.dedup();
-            // each candidate from its reached neighbours not tried yet, in a fixed order
-            let jobs: Vec<(usize, Vec<(usize, usize)>)> = candidates
-                .into_iter()
-                .map(|q| {
-                    let parents = neighbours(q)
-                        .into_iter()
-                        .enumerate()
-                        .filter_map(|(dir, n)| n.map(|n| (dir, n)))
-                        .filter(|&(dir, n)| states[n].is_some() && tried[q] & (1 << dir) == 0)
-                        .collect();
-                    (q, parents)
-                })
-                .collect();
+            let jobs = fill.jobs(&frontier, &states, &tried);
             let results: Vec<(usize, u8, Option<Shape>)> = jobs
                 .par_iter()
-                .map(|(q, parents)| {
-                    if cancel.load(Ordering::Relaxed) {
-                        return (*q, 0, None);
-                    }
-                    let mut mask = 0u8;
-                    let Some(ends) = ends_at(*q) else {
-                        return (*q, 0xff, None);
-                    };
-                    for &(dir, n) in parents {
-                        mask |= 1 << dir;
-                        let from = states[n].as_ref().expect("reached");
-                        let next = continued(from, ends, opts.m_max).filter(|s| {
-                            s.p() == Ok(p)
-                                && no_jump(from, s)
-                                && judge(s, opts.scan).is_ok_and(|j| j.stable)
-                        });
-                        if next.is_some() {
-                            return (*q, mask, next);
-                        }
-                    }
-                    (*q, mask, None)
-                })
+                .map(|(q, parents)| fill.reach(*q, parents, &states))
                 .collect();
             frontier.clear();
             if cancel.load(Ordering::Relaxed) {
@@ -242,7 +183,7 @@ pub fn domain_map_cancellable(
         }
     });
     if cancel.load(Ordering::Relaxed) {
-        return Err(DomainError::Interrupted);
+        return Err(DomainMapError::Interrupted);
     }
     Ok(DomainMap {
         d,
@@ -252,4 +193,120 @@ pub fn domain_map_cancellable(
         states,
         layer,
     })
+}
+
+/// The arguments of [`domain_map`] checked.
+fn check(d: f64, p: u8, opts: &DomainOptions) -> Result<(), DomainMapError> {
+    if !(d > 0.0 && d < 1.0) {
+        return Err(DomainMapError::Distance(d));
+    }
+    if p > 1 {
+        return Err(DomainMapError::P(p));
+    }
+    let (na, nb) = opts.shape;
+    let [a0, a1, b0, b1] = opts.extent;
+    if na == 0 || nb == 0 {
+        return Err(DomainMapError::Grid(
+            "shape must have at least one point per axis".into(),
+        ));
+    }
+    let contains_origin = a0 <= 0.0 && 0.0 <= a1 && b0 <= 0.0 && 0.0 <= b1;
+    if !(opts.extent.iter().all(|x| x.is_finite()) && contains_origin) {
+        return Err(DomainMapError::Grid(format!(
+            "extent {:?} must be finite and contain theta_A = theta_S = 0",
+            opts.extent
+        )));
+    }
+    Ok(())
+}
+
+/// The flood fill of one map: the grid `(a[i], b[j])` (point `k = i * nb + j`) at `d`.
+struct Flood<'a> {
+    d: f64,
+    p: u8,
+    opts: DomainOptions,
+    a: &'a [f64],
+    b: &'a [f64],
+    cancel: &'a AtomicBool,
+}
+
+impl Flood<'_> {
+    /// The end conditions at point `k`.
+    fn ends_at(&self, k: usize) -> Option<Ends> {
+        let nb = self.b.len();
+        Ends::from_as(self.d, self.a[k / nb], self.b[k % nb]).ok()
+    }
+
+    /// The four neighbours of point `k` (by direction: `-a`, `+a`, `-b`, `+b`).
+    fn neighbours(&self, k: usize) -> [Option<usize>; 4] {
+        let (na, nb) = (self.a.len(), self.b.len());
+        let (i, j) = (k / nb, k % nb);
+        [
+            (i > 0).then(|| k - nb),
+            (i + 1 < na).then(|| k + nb),
+            (j > 0).then(|| k - 1),
+            (j + 1 < nb).then(|| k + 1),
+        ]
+    }
+
+    /// The next layer's points, each with its reached neighbours not tried yet (direction,
+    /// point), in a fixed order.
+    fn jobs(
+        &self,
+        frontier: &[usize],
+        states: &[Option<Shape>],
+        tried: &[u8],
+    ) -> Vec<(usize, Vec<(usize, usize)>)> {
+        let mut candidates: Vec<usize> = frontier
+            .iter()
+            .flat_map(|&k| self.neighbours(k))
+            .flatten()
+            .filter(|&q| states[q].is_none())
+            .collect();
+        candidates.sort_unstable();
+        candidates.dedup();
+        // each candidate from its reached neighbours not tried yet, in a fixed order
+        candidates
+            .into_iter()
+            .map(|q| {
+                let parents = self
+                    .neighbours(q)
+                    .into_iter()
+                    .enumerate()
+                    .filter_map(|(dir, n)| n.map(|n| (dir, n)))
+                    .filter(|&(dir, n)| states[n].is_some() && tried[q] & (1 << dir) == 0)
+                    .collect();
+                (q, parents)
+            })
+            .collect()
+    }
+
+    /// Point `q` continued from its `parents` in turn: `(q, the directions tried, the
+    /// first stable state of this p reached without a jump)`.
+    fn reach(
+        &self,
+        q: usize,
+        parents: &[(usize, usize)],
+        states: &[Option<Shape>],
+    ) -> (usize, u8, Option<Shape>) {
+        let (p, opts) = (self.p, self.opts);
+        if self.cancel.load(Ordering::Relaxed) {
+            return (q, 0, None);
+        }
+        let mut mask = 0u8;
+        let Some(ends) = self.ends_at(q) else {
+            return (q, 0xff, None);
+        };
+        for &(dir, n) in parents {
+            mask |= 1 << dir;
+            let from = states[n].as_ref().expect("reached");
+            let next = continued(from, ends, opts.m_max).filter(|s| {
+                s.p() == Ok(p) && no_jump(from, s) && judge(s, opts.scan).is_ok_and(|j| j.stable)
+            });
+            if next.is_some() {
+                return (q, mask, next);
+            }
+        }
+        (q, mask, None)
+    }
 }

@@ -32,7 +32,7 @@ pub use critical::{critical_point, regular_fold};
 pub use curves::{
     snap_curves, CurveError, CurveOptions, CurvePoint, CurveType, SnapCurve, SnapCurves, Spot,
 };
-pub use domain::{domain_map, domain_map_cancellable, DomainError, DomainMap, DomainOptions};
+pub use domain::{domain_map, domain_map_cancellable, DomainMap, DomainMapError, DomainOptions};
 pub use follow::{
     critical_of, follow, follow_branch, follow_branch_from, Branch, End, Event, EventKind,
     FollowError, FollowOptions, FollowedPath, Snap, Step, MAX_SNAPS,

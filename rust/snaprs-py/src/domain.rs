@@ -121,10 +121,10 @@ pub fn domain_map<'py>(
     }
     let map = crate::pool::interruptible(py, |cancel| build(d, p, opts, cancel))?.map_err(|e| {
         let arg = match e {
-            snaprs_paths::DomainError::Distance(_) => "d",
-            snaprs_paths::DomainError::P(_) | snaprs_paths::DomainError::Start => "p",
-            snaprs_paths::DomainError::Grid(_) => "extent",
-            snaprs_paths::DomainError::Interrupted => {
+            snaprs_paths::DomainMapError::Distance(_) => "d",
+            snaprs_paths::DomainMapError::P(_) | snaprs_paths::DomainMapError::Start => "p",
+            snaprs_paths::DomainMapError::Grid(_) => "extent",
+            snaprs_paths::DomainMapError::Interrupted => {
                 return pyo3::exceptions::PyKeyboardInterrupt::new_err("interrupted");
             }
         };
