@@ -3,7 +3,7 @@
 //! `theta_S = pi` crossings.
 
 use snaprs_elastica::{equilibria, Ends, Family, Shape};
-use snaprs_paths::{follow_branch, End, EventKind, FollowOptions, Path};
+use snaprs_paths::{follow_branch, Branch, End, Event, EventKind, FollowOptions, Path};
 use snaprs_stability::{judge, ScanOptions};
 use std::f64::consts::PI;
 
@@ -31,6 +31,20 @@ fn moments(s: &Shape) -> (f64, f64) {
     s.end_moments().unwrap()
 }
 
+/// The stable loop (`m = 0`) followed at `d = 0.4` along `theta_A = -pi`, `theta_S` from
+/// `ts0` to `ts1`.
+fn loop_followed(ts0: f64, ts1: f64) -> Branch {
+    let d = 0.4;
+    let path = Path::from_as(&[(d, -PI, ts0), (d, -PI, ts1)]).unwrap();
+    let start = stable_loop(path.at(0.0));
+    follow_branch(&path, &start, FollowOptions::default()).unwrap()
+}
+
+/// The events of `kind` along `b`.
+fn events_of(b: &Branch, kind: EventKind) -> Vec<&Event> {
+    b.events.iter().filter(|e| e.kind == kind).collect()
+}
+
 #[test]
 fn the_antisymmetric_path_bifurcates_at_the_red_spot_and_the_branches_rejoin() {
     // Fig. bifurcation1: d = 0.4, theta_S = 0, theta_A increasing from outside the type 1
@@ -47,11 +61,7 @@ fn the_antisymmetric_path_bifurcates_at_the_red_spot_and_the_branches_rejoin() {
         };
         let b = follow_branch(&path, &start, opts).unwrap();
         assert_eq!(b.end, End::Completed, "branch {branch}");
-        let bif: Vec<_> = b
-            .events
-            .iter()
-            .filter(|e| e.kind == EventKind::Bifurcation)
-            .collect();
+        let bif = events_of(&b, EventKind::Bifurcation);
         assert_eq!(bif.len(), 1, "{:?}", b.events);
         let e = bif[0];
         let (m0, ml) = moments(&e.before);
@@ -95,16 +105,9 @@ fn the_symmetric_loop_breaks_symmetry_at_the_red_spot_of_type_2() {
     // Fig. bifurcation2: d = 0.4, theta_A = -pi, theta_S decreasing: the symmetric state
     // (M_0 = M_l) loses stability at a pitchfork into two mirror images (Conf. b: the
     // moments swap)
-    let d = 0.4;
-    let path = Path::from_as(&[(d, -PI, 3.0), (d, -PI, 1.0)]).unwrap();
-    let start = stable_loop(path.at(0.0));
-    let b = follow_branch(&path, &start, FollowOptions::default()).unwrap();
+    let b = loop_followed(3.0, 1.0);
     assert_eq!(b.end, End::Completed);
-    let bif: Vec<_> = b
-        .events
-        .iter()
-        .filter(|e| e.kind == EventKind::Bifurcation)
-        .collect();
+    let bif = events_of(&b, EventKind::Bifurcation);
     assert_eq!(bif.len(), 1, "{:?}", b.events);
     let e = bif[0];
     let (m0, ml) = moments(&e.before);
@@ -132,10 +135,7 @@ fn the_symmetric_loop_breaks_symmetry_at_the_red_spot_of_type_2() {
 #[test]
 fn grey_lines_crossed_are_located_where_an_end_moment_vanishes() {
     // the same path: the m = 2 branch passes into m = 1 as the curvature at s = l vanishes
-    let d = 0.4;
-    let path = Path::from_as(&[(d, -PI, 3.0), (d, -PI, 1.0)]).unwrap();
-    let start = stable_loop(path.at(0.0));
-    let b = follow_branch(&path, &start, FollowOptions::default()).unwrap();
+    let b = loop_followed(3.0, 1.0);
     let changes: Vec<_> = b
         .events
         .iter()
@@ -177,16 +177,9 @@ fn grey_lines_crossed_are_located_where_an_end_moment_vanishes() {
 fn theta_s_crossing_pi_is_an_event_at_the_exact_tau() {
     // d = 0.4, theta_A = -pi, theta_S from 3 to 3.3: the stable m = 0 loop goes smoothly
     // through theta_S = pi
-    let d = 0.4;
-    let path = Path::from_as(&[(d, -PI, 3.0), (d, -PI, 3.3)]).unwrap();
-    let start = stable_loop(path.at(0.0));
-    let b = follow_branch(&path, &start, FollowOptions::default()).unwrap();
+    let b = loop_followed(3.0, 3.3);
     assert_eq!(b.end, End::Completed);
-    let shifts: Vec<_> = b
-        .events
-        .iter()
-        .filter(|e| e.kind == EventKind::Shift)
-        .collect();
+    let shifts = events_of(&b, EventKind::Shift);
     assert_eq!(shifts.len(), 1, "{:?}", b.events);
     let want = (PI - 3.0) / 0.3;
     assert!((shifts[0].tau - want).abs() < 1e-14);

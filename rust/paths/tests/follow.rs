@@ -2,13 +2,26 @@
 //! reversed (paper Sect. 4.1).
 
 use snaprs_elastica::{Ends, Shape};
-use snaprs_paths::{follow, snap_type, End, FollowOptions, LandingOptions, Path, SnapType};
+use snaprs_paths::{
+    follow, snap_type, End, FollowOptions, FollowedPath, LandingOptions, Path, SnapType,
+};
 use snaprs_stability::{judge, ScanOptions};
 
 mod common;
 
 fn buckled(ends: Ends, p: u8) -> Shape {
     common::buckled(ends, p).expect("a stable buckled shape")
+}
+
+/// `start` followed along `path` through its snaps, with the default options.
+fn followed(path: &Path, start: &Shape) -> FollowedPath {
+    follow(
+        path,
+        start,
+        FollowOptions::default(),
+        LandingOptions::default(),
+    )
+    .unwrap()
 }
 
 #[test]
@@ -18,13 +31,7 @@ fn a_snap_lands_and_the_strip_is_followed_on_and_back_without_snapping() {
     let (d, ta) = (0.5, 0.1);
     let path = Path::from_as(&[(d, ta, 0.0), (d, ta, 1.5)]).unwrap();
     let start = buckled(path.at(0.0), 0);
-    let r = follow(
-        &path,
-        &start,
-        FollowOptions::default(),
-        LandingOptions::default(),
-    )
-    .unwrap();
+    let r = followed(&path, &start);
     assert_eq!(r.snaps.len(), 1);
     assert_eq!(r.branches.len(), 2);
     let snap = &r.snaps[0];
@@ -44,13 +51,7 @@ fn a_snap_lands_and_the_strip_is_followed_on_and_back_without_snapping() {
     // snap where the forward path snapped: hysteresis), and ends as the other buckled shape
     let back = Path::from_as(&[(d, ta, 1.5), (d, ta, 0.0)]).unwrap();
     let end_state = on.steps.last().unwrap().shape;
-    let rb = follow(
-        &back,
-        &end_state,
-        FollowOptions::default(),
-        LandingOptions::default(),
-    )
-    .unwrap();
+    let rb = followed(&back, &end_state);
     assert!(rb.snaps.is_empty(), "{:?}", rb.snaps.len());
     let last = rb.branches[0].steps.last().unwrap();
     assert_eq!(last.tau, 1.0);
@@ -94,13 +95,7 @@ fn a_type_2_snap_lands_where_the_descent_falls_back_at_the_critical_ends() {
     let (d, ang) = (0.6f64, -2.62f64);
     let path = Path::from_as(&[(d, 0.0, 0.0), (d, 6.0 * ang.cos(), 6.0 * ang.sin())]).unwrap();
     let start = buckled(path.at(0.0), 0);
-    let r = follow(
-        &path,
-        &start,
-        FollowOptions::default(),
-        LandingOptions::default(),
-    )
-    .unwrap();
+    let r = followed(&path, &start);
     let last = r.snaps.last().unwrap();
     let (tc, crit) = last.critical.unwrap();
     let l = last.landing.as_ref().expect("a landing");

@@ -152,10 +152,10 @@ fn bisection_against_direct(seed: u64, paths: usize) -> (usize, usize) {
     (snaps, agree)
 }
 
-#[test]
-fn bisection_and_the_direct_solve_agree_on_random_paths() {
-    let (snaps, agree) = bisection_against_direct(0x5a9, 8);
-    assert!(snaps >= 6, "only {snaps} snaps");
+/// [`bisection_against_direct`]: at least `min_snaps` snaps, and the two agree on all.
+fn assert_bisection_agrees(seed: u64, paths: usize, min_snaps: usize) {
+    let (snaps, agree) = bisection_against_direct(seed, paths);
+    assert!(snaps >= min_snaps, "only {snaps} snaps");
     assert_eq!(
         agree,
         snaps,
@@ -164,16 +164,14 @@ fn bisection_and_the_direct_solve_agree_on_random_paths() {
     );
 }
 
+#[test]
+fn bisection_and_the_direct_solve_agree_on_random_paths() {
+    assert_bisection_agrees(0x5a9, 8, 6);
+}
+
 /// Many more: `cargo test --release -p snaprs-paths -- --ignored`.
 #[test]
 #[ignore]
 fn bisection_and_the_direct_solve_agree_on_many_random_paths() {
-    let (snaps, agree) = bisection_against_direct(0xb15ec7, 200);
-    assert!(snaps >= 150, "only {snaps} snaps");
-    assert_eq!(
-        agree,
-        snaps,
-        "the direct solve failed on {} of {snaps}",
-        snaps - agree
-    );
+    assert_bisection_agrees(0xb15ec7, 200, 150);
 }
