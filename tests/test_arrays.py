@@ -76,6 +76,20 @@ def test_fields_reject_what_is_not_numbers(e: snaprs.Equilibrium) -> None:
         e.theta(["a"])
 
 
+@pytest.mark.parametrize("field", FIELDS)
+@pytest.mark.parametrize("s", [float("nan"), float("inf"), -float("inf"), -0.1, 1.5, 1e300])
+def test_fields_reject_arc_lengths_off_the_strip(
+    e: snaprs.Equilibrium, field: str, s: float
+) -> None:
+    # NaN used to panic inside the Jacobi functions (an overflowing doubling count), and
+    # s outside [0, 1] returned the mother curve's values beyond the strip's ends
+    f = getattr(e, field)
+    for arg in (s, np.array(s), [0.5, s], np.array([[0.0], [s]])):
+        with pytest.raises(snaprs.DomainError, match=f"Equilibrium.{field}: argument s"):
+            f(arg)
+    assert np.isfinite(f(np.array([0.0, 1.0]))).all()
+
+
 BINARY: list[tuple[str, Callable[..., Any], float]] = [
     ("ellipf", sp.ellipf, 0.3),
     ("ellipeinc", sp.ellipeinc, 0.3),

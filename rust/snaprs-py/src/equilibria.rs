@@ -3,7 +3,7 @@
 //! `snaprs_stability::stable_equilibria` (Sect. 3.1).
 
 use crate::convert;
-use crate::errors::{shape_error, stability_error};
+use crate::errors::{shape_error, stability_error, DomainError};
 use crate::pool::par_blocks;
 use crate::stability::{stability_many, stability_of, PyStability};
 use numpy::ndarray::ArrayD;
@@ -21,14 +21,17 @@ pub struct PyEquilibrium {
 impl PyEquilibrium {
     /// `f` at every arc length in `s`, like a numpy ufunc: a number (or a 0-d array) gives
     /// a float, any other array-like (a list, a tuple, an integer or non-contiguous array
-    /// of any shape) a float64 array of its shape.
+    /// of any shape) a float64 array of its shape. Every `s` must lie in `[0, 1]` (arc
+    /// length in units of `l`): else a `DomainError` naming `field`'s argument `s`.
     fn map_s<'py>(
         &self,
         py: Python<'py>,
+        field: &str,
         s: &Bound<'py, PyAny>,
         f: impl Fn(&Shape, f64) -> Result<f64, ShapeError> + Sync,
     ) -> PyResult<Bound<'py, PyAny>> {
         let scalar = |x: f64| -> PyResult<Bound<'py, PyAny>> {
+            arc_length(field, x)?;
             Ok(f(&self.shape, x)
                 .map_err(shape_error)?
                 .into_pyobject(py)?
@@ -49,6 +52,9 @@ impl PyEquilibrium {
         if input.ndim() == 0 {
             return scalar(input.iter().copied().next().unwrap_or(f64::NAN));
         }
+        if let Some(&x) = input.iter().find(|x| !(0.0..=1.0).contains(*x)) {
+            arc_length(field, x)?;
+        }
         let shape = self.shape;
         let out = py.detach(|| {
             let mut out = ArrayD::<f64>::zeros(input.raw_dim());
@@ -59,6 +65,16 @@ impl PyEquilibrium {
         });
         Ok(PyArrayDyn::from_owned_array(py, out.map_err(shape_error)?).into_any())
     }
+}
+
+/// An arc length `s` outside `[0, 1]` (or NaN): the fields are defined on the strip only.
+fn arc_length(field: &str, s: f64) -> PyResult<()> {
+    if (0.0..=1.0).contains(&s) {
+        return Ok(());
+    }
+    Err(DomainError::new_err(format!(
+        "Equilibrium.{field}: argument s: {s} must lie in [0, 1] (arc length in units of l)"
+    )))
 }
 
 #[pymethods]
@@ -153,25 +169,25 @@ impl PyEquilibrium {
     ) -> PyResult<PyStability> {
         stability_of(py, self.shape, cross_check, samples, steps)
     }
-    /// rotation theta(s)
+    /// rotation theta(s) (rad), arc length s in [0, 1] (units of l); eqn rotasol
     fn theta<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        self.map_s(py, s, |sh, x| sh.theta(x))
+        self.map_s(py, "theta", s, |sh, x| sh.theta(x))
     }
-    /// curvature theta'(s)
+    /// curvature theta'(s) (units of 1/l), s in [0, 1]
     fn curvature<'py>(
         &self,
         py: Python<'py>,
         s: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        self.map_s(py, s, |sh, x| sh.curvature(x))
+        self.map_s(py, "curvature", s, |sh, x| sh.curvature(x))
     }
-    /// x(s)
+    /// x(s) (units of l), s in [0, 1]; eqn X1X2
     fn x<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        self.map_s(py, s, |sh, v| sh.xy(v).map(|p| p.0))
+        self.map_s(py, "x", s, |sh, v| sh.xy(v).map(|p| p.0))
     }
-    /// y(s)
+    /// y(s) (units of l), s in [0, 1]; eqn X1X2
     fn y<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        self.map_s(py, s, |sh, v| sh.xy(v).map(|p| p.1))
+        self.map_s(py, "y", s, |sh, v| sh.xy(v).map(|p| p.1))
     }
     fn __repr__(&self) -> String {
         let k = match self.shape.family {
