@@ -1,0 +1,187 @@
+//! The residual of eqn `sistPOSnoflex` sampled in batches: the complete integrals `K`,
+//! `E`, `D` of many moduli and the incomplete `(F, E, D)` of many amplitudes, four Carlson
+//! pairs at a time, and the inflectional end integrals at one `(beta, v)` shared by every
+//! family `(m, p)` (`F(omega_l) = +-F(.) + 2 m K`, the same for `E`), from which
+//! `(A_m(l), B_m(l))` follow.
+
+use crate::ends::Ends;
+use crate::separatrix::{self, V_SEPARATRIX};
+use snaprs_elliptic::{reduce_pi, rf_rd_lanes, Modulus};
+
+/// `K`, `E` and `D = (K - E)/k^2` of one modulus from one Carlson pair (DLMF 19.25.1);
+/// next to the separatrix `K = v + ln 2`, `E = 1`.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Complete {
+    pub(super) md: Modulus,
+    k: f64,
+    e: f64,
+    d: f64,
+}
+
+/// The complete integrals for each `v`, the Carlson pairs on parallel lanes (each lane
+/// bitwise the one-lane value).
+pub(super) fn complete_batch(vs: &[f64]) -> Vec<Option<Complete>> {
+    let mds: Vec<Option<Modulus>> = vs
+        .iter()
+        .map(|&v| {
+            if v >= V_SEPARATRIX {
+                Modulus::from_parts(1.0, 0.0).ok()
+            } else {
+                Modulus::from_parts(v.tanh(), 1.0 / v.cosh()).ok()
+            }
+        })
+        .collect();
+    let mut out = Vec::with_capacity(vs.len());
+    for (vc, mc) in vs.chunks(LANES).zip(mds.chunks(LANES)) {
+        let mut z = [1.0; LANES];
+        for (l, md) in mc.iter().enumerate() {
+            if let Some(md) = md {
+                z[l] = md.kc2.max(f64::MIN_POSITIVE);
+            }
+        }
+        let (rf, rd) = rf_rd_lanes([0.0; LANES], [1.0; LANES], z);
+        for (l, (&v, md)) in vc.iter().zip(mc).enumerate() {
+            out.push(md.map(|md| {
+                if v >= V_SEPARATRIX {
+                    let k = separatrix::complete_k(v);
+                    Complete {
+                        md,
+                        k,
+                        e: 1.0,
+                        d: k - 1.0,
+                    }
+                } else {
+                    let (k, b) = (rf[l], md.kc2 / 3.0 * rd[l]);
+                    Complete {
+                        md,
+                        k,
+                        e: md.kc2.mul_add(k, md.m * b),
+                        d: k - b,
+                    }
+                }
+            }));
+        }
+    }
+    out
+}
+
+/// Lanes of the batched Carlson evaluations.
+const LANES: usize = 4;
+
+/// `(F, E, D)` for many `(modulus, amplitude)` pairs, four Carlson pairs at a time:
+/// `F = s R_F`, `D = s^3 R_D / 3`, `E = F - k^2 D` with `x = cos^2 r`, `y = 1 - k^2 sin^2 r`,
+/// `z = 1` (DLMF 19.25.5), plus `2 n` complete integrals for `phi = n pi + r`.
+pub(super) fn fed_batch(items: &[(&Complete, f64)]) -> Vec<(f64, f64, f64)> {
+    let mut out = Vec::with_capacity(items.len());
+    for chunk in items.chunks(LANES) {
+        let mut x = [1.0; LANES];
+        let mut y = [1.0; LANES];
+        let mut red = [reduce_pi(0.0); LANES];
+        for (l, &(cp, phi)) in chunk.iter().enumerate() {
+            red[l] = reduce_pi(phi);
+            let (s, c2) = (red[l].s, red[l].c * red[l].c);
+            x[l] = c2;
+            y[l] = (cp.md.kc2 * s).mul_add(s, c2);
+        }
+        let (rf, rd) = rf_rd_lanes(x, y, [1.0; LANES]);
+        for (l, &(cp, _)) in chunk.iter().enumerate() {
+            let r = red[l];
+            let s = r.s;
+            let (f, d) = if s == 0.0 {
+                (0.0, 0.0)
+            } else {
+                (r.sign * s * rf[l], r.sign * s * s * s / 3.0 * rd[l])
+            };
+            let e = (-cp.md.m).mul_add(d, f);
+            let two_n = 2.0 * r.n;
+            out.push(if two_n == 0.0 {
+                (f, e, d)
+            } else {
+                (
+                    two_n.mul_add(cp.k, f),
+                    two_n.mul_add(cp.e, e),
+                    two_n.mul_add(cp.d, d),
+                )
+            });
+        }
+    }
+    out
+}
+
+/// The residual at one sample: `[r_0, r_1]` of eqn `sistPOSnoflex`, or `None` where the
+/// family has no shape (outside its window).
+pub(super) type Sample = Option<[f64; 2]>;
+
+/// The inflectional end integrals at one `(beta, v)`, shared by every `(m, p)`.
+pub(super) struct Inflectional {
+    k: f64,
+    cos_w0: f64,
+    cos_wl: f64,
+    f0: f64,
+    fl: f64,
+    e0: f64,
+    el: f64,
+    big_k: f64,
+    big_e: f64,
+}
+
+impl Inflectional {
+    /// One column of the window at `beta`: the samples at `vs`, `None` outside it.
+    pub(super) fn column(ends: Ends, beta: f64, vs: &[f64]) -> Vec<Option<Inflectional>> {
+        let sc0 = (0.5 * (ends.theta_0 - beta)).sin();
+        let scl = (0.5 * (ends.theta_l - beta)).sin();
+        let cps = complete_batch(vs);
+        let mut items = Vec::with_capacity(2 * vs.len());
+        let mut amps = Vec::with_capacity(vs.len());
+        for cp in cps.iter() {
+            let amp = cp.as_ref().and_then(|cp| {
+                let (s0, sl) = (sc0 / cp.md.k, scl / cp.md.k);
+                (s0.abs() <= 1.0 && sl.abs() <= 1.0).then(|| (s0.asin(), sl.asin()))
+            });
+            if let (Some(cp), Some((w0, wl))) = (cp, amp) {
+                items.push((cp, w0));
+                items.push((cp, wl));
+            }
+            amps.push(amp);
+        }
+        // |omega| <= pi/2: no complete integral enters
+        let fed = fed_batch(&items);
+        let mut next = fed.chunks(2);
+        cps.iter()
+            .zip(amps)
+            .map(|(cp, amp)| {
+                let (cp, (w0, wl)) = (cp.as_ref()?, amp?);
+                let pair = next.next()?;
+                Some(Inflectional {
+                    k: cp.md.k,
+                    cos_w0: w0.cos(),
+                    cos_wl: wl.cos(),
+                    f0: pair[0].0,
+                    fl: pair[1].0,
+                    e0: pair[0].1,
+                    el: pair[1].1,
+                    big_k: cp.k,
+                    big_e: cp.e,
+                })
+            })
+            .collect()
+    }
+
+    /// `(A_m(l), B_m(l))` of the family `(m, p)` (the same formulas as
+    /// [`Shape::with_modulus`](crate::shape::Shape::with_modulus)); the residual is
+    /// `[A - d cos beta, B - d sin beta]`.
+    pub(super) fn ab(&self, m: u32, p: u8) -> Option<[f64; 2]> {
+        let sign_m = if m.is_multiple_of(2) { 1.0 } else { -1.0 };
+        let sign_p = if m == 0 || p == 0 { 1.0 } else { -1.0 };
+        let two_m = 2.0 * m as f64 * sign_p;
+        let ul = two_m.mul_add(self.big_k, sign_m * self.fl);
+        let el = two_m.mul_add(self.big_e, sign_m * self.el);
+        let len = ul - self.f0;
+        if len == 0.0 || !len.is_finite() {
+            return None;
+        }
+        let a = 2.0 * (el - self.e0) / len - 1.0;
+        let b = 2.0 * self.k * (sign_m * self.cos_wl - self.cos_w0) / len;
+        (a.is_finite() && b.is_finite()).then_some([a, b])
+    }
+}
