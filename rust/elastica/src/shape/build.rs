@@ -1,0 +1,312 @@
+//! The elastica from its family and parameters `(beta, k)` (eqns `gammasol`-`sistPOSnoflex`):
+//! the end amplitudes (`chi` or `omega`), the incomplete integrals `F`, `E` at them (or
+//! their separatrix forms), `u_l - u_0`, and `A_m(l)`, `B_m(l)` of eqn `sistPOSnoflex` in
+//! forms free of cancellation; and the degenerate shapes (the straight strip, the
+//! force-free circular arc) and the copy rotated by a period (eqn `transfperiod`).
+
+use super::{Family, Sep, Shape, ShapeError};
+use crate::ends::Ends;
+use crate::separatrix::{self, V_SEPARATRIX};
+use snaprs_elliptic::{e_with, f_with, reduce_pi, rf_rd, Modulus, Series};
+use std::f64::consts::PI;
+
+/// `D(phi, k) = (F - E)/k^2 = int_0^phi sin^2 / Delta` (DLMF 19.2.6) without the
+/// cancellation of `F - E` at small `k`: `(s^3/3) R_D(c^2, Delta^2, 1) + 2 n D(K)` for
+/// `phi = n pi + r` (DLMF 19.25.2).
+pub(super) fn d_integral(phi: f64, md: &Modulus) -> f64 {
+    let red = reduce_pi(phi);
+    let (s, c2) = (red.s, red.c * red.c);
+    let part = if s == 0.0 {
+        0.0
+    } else {
+        s * s * s / 3.0 * rf_rd(c2, (md.kc2 * s).mul_add(s, c2), 1.0).1
+    };
+    if red.n == 0.0 {
+        red.sign * part
+    } else {
+        let full = rf_rd(0.0, md.kc2, 1.0).1 / 3.0;
+        (2.0 * red.n).mul_add(full, red.sign * part)
+    }
+}
+
+/// `atanh k` from a modulus whose complement is exact: `ln((1 + k)/k')`.
+fn v_of(md: &Modulus) -> f64 {
+    if md.kc2 > 0.25 {
+        md.k.atanh()
+    } else {
+        ((1.0 + md.k) / md.kc()).ln()
+    }
+}
+
+/// The end amplitudes: `(chi_0, chi_l)` (non-inflectional) or `(omega_0, omega_l)`
+/// (inflectional, eqn `sistPOSnoflex`), checked against the family's window.
+fn end_amplitudes(
+    family: Family,
+    ends: Ends,
+    beta: f64,
+    md: &Modulus,
+    sep_k: Option<f64>,
+    (chi0, chil): (f64, f64),
+) -> Result<(f64, f64), ShapeError> {
+    let k = md.k;
+    Ok(match family {
+        Family::NonInflectional => {
+            // k = 0: the force-free arc (Shape::force_free)
+            if !(0.0..=1.0).contains(&k) {
+                return Err(ShapeError::Modulus { value: k });
+            }
+            (chi0, chil)
+        }
+        Family::Inflectional { m, p } => {
+            if !(k > 0.0 && (md.kc2 > 0.0 || sep_k.is_some())) {
+                return Err(ShapeError::Modulus { value: k });
+            }
+            let (s0, sl) = (chi0.sin() / k, chil.sin() / k);
+            let lo = ends.theta_0.max(ends.theta_l) - PI;
+            let hi = ends.theta_0.min(ends.theta_l) + PI;
+            if s0.abs() > 1.0 || sl.abs() > 1.0 || beta < lo || beta > hi {
+                return Err(ShapeError::Window { beta, eta: k });
+            }
+            let sign_m = if m % 2 == 0 { 1.0 } else { -1.0 };
+            let sign_p = if m == 0 || p == 0 { 1.0 } else { -1.0 };
+            (s0.asin(), sign_m * sl.asin() + sign_p * (m as f64) * PI)
+        }
+    })
+}
+
+/// `(u_0, u_l, E(amp0), E(ampl))` and, next to the separatrix (`sep_k = Some(K)`), the
+/// end phases.
+fn end_integrals(
+    md: &Modulus,
+    sep_k: Option<f64>,
+    amp0: f64,
+    ampl: f64,
+) -> Result<(f64, f64, f64, f64, Option<Sep>), ShapeError> {
+    let f = |phi: f64| f_with(phi, md, || md.complete_k_dd());
+    let e = |phi: f64| e_with(phi, md, || md.complete_ke().1);
+    Ok(match sep_k {
+        None => (f(amp0)?, f(ampl)?, e(amp0)?, e(ampl)?, None),
+        Some(big_k) => {
+            let ((p0, e0), (pl, el)) = (separatrix::f_e(amp0), separatrix::f_e(ampl));
+            let sep = Sep {
+                big_k,
+                u0: p0,
+                ul: pl,
+            };
+            (p0.u(big_k), pl.u(big_k), e0, el, Some(sep))
+        }
+    })
+}
+
+/// `(A_m(l) + 1, A_m(l) - 1, B_m(l))` of eqn `sistPOSnoflex`.
+fn chord_forms(
+    family: Family,
+    md: &Modulus,
+    sep: Option<Sep>,
+    (chi0, chil): (f64, f64),
+    (amp0, ampl): (f64, f64),
+    (e0, el): (f64, f64),
+    len: f64,
+) -> (f64, f64, f64) {
+    let k = md.k;
+    // A_m(l) as A + 1 and A - 1, each free of cancellation where it is small (A -> -1:
+    // tension along the chord; A -> +1: compression), so that r_0 = A - d cos beta
+    // keeps its digits next to d = l (see Shape::residual)
+    let de = el - e0;
+    match family {
+        // k = 1 - 0: D = F - E
+        Family::NonInflectional if sep.is_some() => (
+            2.0 * de / len,
+            -2.0 * (len - de) / len,
+            2.0 * (chil.cos().abs() - chi0.cos().abs()) / len,
+        ),
+        // A = 1 - 2 (D(chi_l) - D(chi_0)) / len with D = (F - E)/k^2, and
+        // dn_l - dn_0 = k^2 (sin^2 chi_0 - sin^2 chi_l) / (dn_l + dn_0): free of the
+        // 1/k^2 cancellation of the paper's forms, so small-xi shapes (next to the
+        // force-free circular arc) keep full accuracy
+        Family::NonInflectional => {
+            let dn = |chi: f64| {
+                let (s, c) = chi.sin_cos();
+                (md.kc2 * s).mul_add(s, c * c).max(0.0).sqrt()
+            };
+            let dsin2 = (chi0 - chil).sin() * (chi0 + chil).sin();
+            let dd = d_integral(chil, md) - d_integral(chi0, md);
+            let minus = -2.0 * dd / len;
+            (
+                // (E - k'^2 F)/k^2 cancels by 1/k^2: only where A -> -1 (tension, k
+                // near 1) is it needed
+                if k <= 0.5 {
+                    minus + 2.0
+                } else {
+                    2.0 * (-md.kc2).mul_add(len, de) / (k * k * len)
+                },
+                minus,
+                2.0 * dsin2 / ((dn(chil) + dn(chi0)) * len),
+            )
+        }
+        Family::Inflectional { .. } => {
+            let minus = if sep.is_some() {
+                -2.0 * (len - de) / len
+            } else {
+                -2.0 * k * k * (d_integral(ampl, md) - d_integral(amp0, md)) / len
+            };
+            (
+                2.0 * de / len,
+                minus,
+                2.0 * k * (ampl.cos() - amp0.cos()) / len,
+            )
+        }
+    }
+}
+
+impl Shape {
+    /// The elastica of `family` with resultant inclination `beta` and modulus
+    /// `k = tanh v`, `k' = 1/cosh v` (both exact to rounding for any `v > 0`): the form
+    /// every solver uses. From `v = V_SEPARATRIX` on (`k' < 1e-130`, the high-tension
+    /// shapes of `d -> l`) the elliptic functions take their separatrix forms, exact in
+    /// double there ([`crate::separatrix`]).
+    pub fn at(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, ShapeError> {
+        if !(v > 0.0 && v.is_finite()) {
+            return Err(ShapeError::Modulus { value: v.tanh() });
+        }
+        if v < V_SEPARATRIX {
+            let md = Modulus::from_parts(v.tanh(), 1.0 / v.cosh())?;
+            return Shape::build(family, ends, beta, md, v, None);
+        }
+        let md = Modulus::from_parts(1.0, 1.0 / v.cosh())?;
+        Shape::build(family, ends, beta, md, v, Some(separatrix::complete_k(v)))
+    }
+
+    /// Evaluates the elastica of `family` with parameters `(beta, k)` through `ends`.
+    pub fn new(family: Family, ends: Ends, beta: f64, k: f64) -> Result<Shape, ShapeError> {
+        let md = Modulus::new(k).map_err(|_| ShapeError::Modulus { value: k })?;
+        Shape::with_modulus(family, ends, beta, md)
+    }
+
+    /// [`Shape::new`] with the modulus given as a [`Modulus`], whose complement `k'` may be
+    /// known exactly (`Modulus::from_parts`): shapes next to the separatrix (tight curls
+    /// under high tension) have `1 - k` far below the resolution of `k` itself.
+    pub fn with_modulus(
+        family: Family,
+        ends: Ends,
+        beta: f64,
+        md: Modulus,
+    ) -> Result<Shape, ShapeError> {
+        Shape::build(family, ends, beta, md, v_of(&md), None)
+    }
+
+    fn build(
+        family: Family,
+        ends: Ends,
+        beta: f64,
+        md: Modulus,
+        v: f64,
+        sep_k: Option<f64>,
+    ) -> Result<Shape, ShapeError> {
+        let k = md.k;
+        let chi0 = 0.5 * (ends.theta_0 - beta);
+        let chil = 0.5 * (ends.theta_l - beta);
+        // end amplitudes: chi (non-inflectional) or omega (inflectional)
+        let (amp0, ampl) = end_amplitudes(family, ends, beta, &md, sep_k, (chi0, chil))?;
+        let (u0, ul, e0, el, sep) = end_integrals(&md, sep_k, amp0, ampl)?;
+        let len = match sep {
+            None => ul - u0,
+            // exact where u_0, u_l sit in the same half period far out (2 n K >> w)
+            Some(sp) => (2.0 * (sp.ul.n - sp.u0.n)).mul_add(sp.big_k, sp.ul.w - sp.u0.w),
+        };
+        if len == 0.0 || !len.is_finite() {
+            return Err(ShapeError::Degenerate);
+        }
+        let (a_plus, a_minus, b_l) =
+            chord_forms(family, &md, sep, (chi0, chil), (amp0, ampl), (e0, el), len);
+        let a_l = if a_plus.abs() < a_minus.abs() {
+            a_plus - 1.0
+        } else {
+            a_minus + 1.0
+        };
+        Ok(Shape {
+            family,
+            ends,
+            beta,
+            k,
+            modulus: md,
+            v,
+            series: Series::new(&md),
+            sep,
+            len,
+            amp0,
+            ampl,
+            u0,
+            ul,
+            e0,
+            el,
+            a_l,
+            b_l,
+            a_plus,
+            a_minus,
+            continuum: false,
+        })
+    }
+
+    /// The same equilibrium for the ends `ends`, which are these rotated by `shift` (a
+    /// multiple of `2 pi`, eqn `transfperiod`): `beta + shift` (the degenerate shapes
+    /// keep their form).
+    pub fn rotated(&self, ends: Ends, shift: f64) -> Option<Shape> {
+        let mut out = if self.len == 0.0 {
+            Shape::straight(ends)
+        } else if self.v == 0.0 {
+            Shape::build(self.family, ends, self.beta, self.modulus, 0.0, None).ok()?
+        } else {
+            Shape::at(self.family, ends, self.beta + shift, self.v).ok()?
+        };
+        out.continuum = self.continuum;
+        Some(out)
+    }
+
+    /// The straight strip along `theta_0` (`d = l`, `theta_0 = theta_l = 2 j pi`): no
+    /// bending, and reactions that the equilibrium leaves undetermined (any tension, and
+    /// any compression below the clamped Euler load, balance it); reported as zero.
+    pub fn straight(ends: Ends) -> Shape {
+        let md = Modulus::from_parts(0.0, 1.0).expect("k = 0 is a modulus");
+        Shape {
+            family: Family::NonInflectional,
+            ends,
+            beta: ends.theta_0,
+            k: 0.0,
+            modulus: md,
+            v: 0.0,
+            series: Series::new(&md),
+            sep: None,
+            len: 0.0,
+            amp0: 0.0,
+            ampl: 0.0,
+            u0: 0.0,
+            ul: 0.0,
+            e0: 0.0,
+            el: 0.0,
+            a_l: 1.0,
+            b_l: 0.0,
+            a_plus: 2.0,
+            a_minus: 0.0,
+            continuum: false,
+        }
+    }
+
+    /// The force-free circular arc `theta(s) = theta_0 + (theta_l - theta_0) s` (the
+    /// non-inflectional family at `xi = 0`, where `beta` is undetermined and set to 0),
+    /// if it meets the ends: its chord `e^(i theta_A) sin(theta_S)/theta_S` equals
+    /// `(d, 0)` to `tol`.
+    pub fn force_free(ends: Ends, tol: f64) -> Option<Shape> {
+        let ts = ends.theta_s();
+        if ts == 0.0 {
+            return None;
+        }
+        let r = ts.sin() / ts;
+        let (sa, ca) = ends.theta_a().sin_cos();
+        if (r * ca - ends.d).abs() > tol || (r * sa).abs() > tol {
+            return None;
+        }
+        let md = Modulus::from_parts(0.0, 1.0).ok()?;
+        Shape::build(Family::NonInflectional, ends, 0.0, md, 0.0, None).ok()
+    }
+}
