@@ -1,0 +1,214 @@
+//! `det A(zeta)` of eqn `solveeq2` by Numerov integration: the three problems `phi^(2)`,
+//! `phi^(3)`, `phi^(4)` (`phi'' + zeta w phi = f`, `f = 0, sin theta, cos theta`) started
+//! by a fifth-order Taylor step, stepped by Numerov's recursion with its `zeta`-derivative,
+//! the integrals of `A` by Simpson's rule on the same nodes, and `det A` with its
+//! derivative by Jacobi's formula.
+
+use super::orthonormal::orthonormalise;
+use crate::profile::Profile;
+
+/// The columns of `A(zeta)`, their `zeta`-derivatives, and (on request) the three
+/// solutions at the nodes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Integration {
+    pub a: [[f64; 3]; 3],
+    pub da: [[f64; 3]; 3],
+    /// `phi^(2)`, `phi^(3)`, `phi^(4)` at the nodes, if kept
+    pub paths: Option<[Vec<f64>; 3]>,
+}
+
+fn det3(m: &[[f64; 3]; 3]) -> f64 {
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+}
+
+impl Integration {
+    /// `det A` and `d det A / d zeta` (Jacobi's formula, column by column).
+    pub fn det(&self) -> (f64, f64) {
+        let mut dd = 0.0;
+        for c in 0..3 {
+            let mut m = self.a;
+            for (row, drow) in m.iter_mut().zip(&self.da) {
+                row[c] = drow[c];
+            }
+            dd += det3(&m);
+        }
+        (det3(&self.a), dd)
+    }
+}
+
+/// Steps between two orthonormalisations of the three solutions.
+pub const ORTHO_EVERY: usize = 8;
+
+/// One solution of the augmented linear problem: `phi_{i-1}`, `phi_i`, the forcing
+/// coefficients `(c_3, c_4)` of `c_3 sin theta + c_4 cos theta`, and the running Simpson
+/// sums of `phi cos theta`, `phi sin theta` (weights 1, 4, 2, ..., without `h/3`).
+pub(super) type Column = [f64; 6];
+
+/// The solutions with their `zeta`-derivatives.
+type Columns = ([Column; 3], [Column; 3]);
+
+/// The three solutions kept at the nodes, if asked for.
+type Paths = Option<[Vec<f64>; 3]>;
+
+/// Simpson's weight of node `i` of `0..=n` (1, 4, 2, ..., 4, 1; without `h/3`).
+fn simpson_weight(i: usize, n: usize) -> f64 {
+    if i == 0 || i == n {
+        1.0
+    } else if i % 2 == 1 {
+        4.0
+    } else {
+        2.0
+    }
+}
+
+/// Integrates the three problems of eqn `solveeq2` at `zeta`.
+///
+/// Under tension (`w < 0`) the solutions grow like `exp(gamma s)` and align with the
+/// dominant one, so that `det A` of the raw columns would cancel to noise beyond
+/// `gamma l ~ 20`. Every [`ORTHO_EVERY`] steps the three columns (each the whole state of
+/// a linear problem: the recursion is linear in them) are replaced by an orthonormal basis
+/// of their span, `V -> V R^-1` (Gram-Schmidt, `R` with positive diagonal), and their
+/// `zeta`-derivatives by the derivative of that map, `dV -> (dV - V R^-1 dR) R^-1` with
+/// `dR R^-1` the upper part of `R^-T dG R^-1`, `G = V^T V`. The returned `A` is then
+/// `A(zeta) R_total^-1` with `det R_total > 0`: the same roots and signs as `det A`, and
+/// its exact derivative. The steps where it happens do not depend on `zeta`.
+pub fn integrate(p: &Profile, zeta: f64, keep: bool) -> Integration {
+    let n = p.n;
+    let mut paths: Paths = keep.then(|| std::array::from_fn(|_| Vec::with_capacity(n + 1)));
+    let (mut v, mut dv) = taylor_start(p, zeta, &mut paths);
+    numerov_steps(p, zeta, &mut v, &mut dv, &mut paths);
+    assemble(&v, &dv, p.h, paths)
+}
+
+/// The three solutions at nodes 0 and 1 and their Simpson sums so far.
+fn taylor_start(p: &Profile, zeta: f64, paths: &mut Paths) -> Columns {
+    let n = p.n;
+    let h = p.h;
+    // Taylor start: y(h) to O(h^5) from y(0), y'(0) and derivatives of w and f at 0,
+    // with psi = theta - beta, psi' = kappa, kappa' = -gamma^2 sin psi (the equilibrium)
+    let (k0, g2) = (p.kappa0, p.gamma2);
+    let (s0, c0) = (p.sin_tb[0], p.cos_tb[0]);
+    let dkappa = -g2 * s0;
+    let w0 = p.w[0];
+    let w1 = -g2 * s0 * k0;
+    let w2 = -g2 * (c0 * k0 * k0 + s0 * dkappa);
+    let (st, ct) = (p.sin_t[0], p.cos_t[0]);
+    // (f, f', f'') at 0 for f = 0, sin theta, cos theta
+    let fd = [
+        (0.0, 0.0, 0.0),
+        (st, ct * k0, -st * k0 * k0 + ct * dkappa),
+        (ct, -st * k0, -ct * k0 * k0 - st * dkappa),
+    ];
+    let start = [(0.0, 1.0), (0.0, 0.0), (0.0, 0.0)];
+    let forcing0 = [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)];
+    let weight = |i: usize| simpson_weight(i, n);
+    let mut v: [Column; 3] = [[0.0; 6]; 3];
+    let mut dv: [Column; 3] = [[0.0; 6]; 3];
+    let (g0, g1, g2d) = (-zeta * w0, -zeta * w1, -zeta * w2);
+    for j in 0..3 {
+        let (y0, yp0) = start[j];
+        let (f0, f1, f2) = fd[j];
+        let y2 = g0 * y0 + f0;
+        let y3 = g1 * y0 + g0 * yp0 + f1;
+        let y4 = g2d * y0 + 2.0 * g1 * yp0 + g0 * y2 + f2;
+        let y1 = y0 + h * (yp0 + h * (y2 / 2.0 + h * (y3 / 6.0 + h * y4 / 24.0)));
+        // d/dzeta (y0, y0' fixed)
+        let dy2 = -w0 * y0;
+        let dy3 = -w1 * y0 - w0 * yp0;
+        let dy4 = -w2 * y0 - 2.0 * w1 * yp0 - w0 * y2 + g0 * dy2;
+        let z1 = h * h * (dy2 / 2.0 + h * (dy3 / 6.0 + h * dy4 / 24.0));
+        let (wt0, wt1) = (weight(0), weight(1));
+        v[j] = [
+            y0,
+            y1,
+            forcing0[j].0,
+            forcing0[j].1,
+            wt0 * y0 * p.cos_t[0] + wt1 * y1 * p.cos_t[1],
+            wt0 * y0 * p.sin_t[0] + wt1 * y1 * p.sin_t[1],
+        ];
+        dv[j] = [
+            0.0,
+            z1,
+            0.0,
+            0.0,
+            wt1 * z1 * p.cos_t[1],
+            wt1 * z1 * p.sin_t[1],
+        ];
+        if let Some(ps) = paths.as_mut() {
+            ps[j].push(y0);
+            ps[j].push(y1);
+        }
+    }
+    (v, dv)
+}
+
+/// Numerov's recursion from node 1 to node `n`, with its `zeta`-derivative, the Simpson
+/// sums, and the orthonormalisation every [`ORTHO_EVERY`] steps.
+fn numerov_steps(
+    p: &Profile,
+    zeta: f64,
+    v: &mut [Column; 3],
+    dv: &mut [Column; 3],
+    paths: &mut Paths,
+) {
+    let n = p.n;
+    let h = p.h;
+    let q = h * h / 12.0;
+    let weight = |i: usize| simpson_weight(i, n);
+    for i in 1..n {
+        let (wm, wi, wp) = (p.w[i - 1], p.w[i], p.w[i + 1]);
+        let am = 1.0 + zeta * q * wm;
+        let bi = 1.0 - 5.0 * zeta * q * wi;
+        let ap = 1.0 + zeta * q * wp;
+        let wt = weight(i + 1);
+        let (cp, sp) = (p.cos_t[i + 1], p.sin_t[i + 1]);
+        let fs = p.sin_t[i + 1] + 10.0 * p.sin_t[i] + p.sin_t[i - 1];
+        let fc = p.cos_t[i + 1] + 10.0 * p.cos_t[i] + p.cos_t[i - 1];
+        for j in 0..3 {
+            let (c, dc) = (&mut v[j], &mut dv[j]);
+            let rhs = q * (c[2] * fs + c[3] * fc);
+            let yn = (2.0 * bi * c[1] - am * c[0] + rhs) / ap;
+            let drhs = q * (dc[2] * fs + dc[3] * fc);
+            let zn = (2.0 * bi * dc[1] - am * dc[0] + drhs
+                - q * (10.0 * wi * c[1] + wm * c[0] + wp * yn))
+                / ap;
+            c[0] = c[1];
+            c[1] = yn;
+            dc[0] = dc[1];
+            dc[1] = zn;
+            c[4] += wt * yn * cp;
+            c[5] += wt * yn * sp;
+            dc[4] += wt * zn * cp;
+            dc[5] += wt * zn * sp;
+            if let Some(ps) = paths.as_mut() {
+                ps[j].push(yn);
+            }
+        }
+        if (i + 1) % ORTHO_EVERY == 0 && i + 1 < n {
+            orthonormalise(v, dv, h, paths.as_mut());
+        }
+    }
+}
+
+/// `A` (and `dA / d zeta`) from the end values and the Simpson sums.
+fn assemble(v: &[Column; 3], dv: &[Column; 3], h: f64, paths: Paths) -> Integration {
+    let k = h / 3.0;
+    let mut a = [[0.0; 3]; 3];
+    let mut da = [[0.0; 3]; 3];
+    for j in 0..3 {
+        a[0][j] = v[j][1];
+        a[1][j] = k * v[j][4];
+        a[2][j] = k * v[j][5];
+        da[0][j] = dv[j][1];
+        da[1][j] = k * dv[j][4];
+        da[2][j] = k * dv[j][5];
+    }
+    Integration { a, da, paths }
+}
+
+/// `det A(zeta)` and its derivative.
+pub fn det_a(p: &Profile, zeta: f64) -> (f64, f64) {
+    integrate(p, zeta, false).det()
+}
