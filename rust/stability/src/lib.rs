@@ -10,6 +10,9 @@
 //! - [`detscan`]: `det A(zeta)` and its `zeta`-derivative by Numerov integration, the scan
 //!   of `[0, 1]` that brackets sign changes and detects near-tangencies, roots refined
 //!   to 1e-12;
+//! - [`kkt`]: the algebra of a tridiagonal form under two constraints (the bordered
+//!   matrix's solves and inertia), for the counting function and the landing's discrete
+//!   strip;
 //! - [`galerkin`](mod@galerkin): the independent cross-check, `delta^2 V` on a sine basis with the two
 //!   constraints projected out, whose negative eigenvalues count the unstable modes;
 //! - [`verdict`]: stable / unstable / critical, with higher-order variations at
@@ -18,11 +21,13 @@
 pub mod counting;
 pub mod detscan;
 pub mod galerkin;
+pub mod kkt;
 pub mod profile;
 pub mod verdict;
 
 pub use counting::count_below;
 pub use detscan::{det_a, scan, DetScan, ScanOptions};
 pub use galerkin::{galerkin, Galerkin, GalerkinOptions};
+pub use kkt::{Kkt, KktSolve};
 pub use profile::{Profile, StabilityError};
 pub use verdict::{judge, stability, Judgement, Stability, Verdict};

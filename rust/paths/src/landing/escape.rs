@@ -1,0 +1,164 @@
+//! The escape from the critical state (paper Sect. 4.1): the discrete critical shape
+//! pushed along the discrete unstable mode of `delta^2 V` (eqn `varia2`), on the side where
+//! the energy falls, by an amplitude doubled until the descent from it no longer falls back
+//! next to the critical shape.
+
+use super::descent::MAX_DESCENT;
+use super::matching::{by_enumeration, max_diff, Candidate};
+use super::polish::{newton_found, Near};
+use super::{Discrete, LandingError, LandingOptions};
+use snaprs_elastica::Shape;
+
+/// First push amplitude (`max |delta theta|`, radians), doubled while the descent falls
+/// back to the critical state, up to [`MAX_PUSH`].
+pub const FIRST_PUSH: f64 = 0.05;
+/// Largest push amplitude.
+pub const MAX_PUSH: f64 = 1.6;
+
+/// The energy changes of the two sides of the push differ by less than this fraction of
+/// their sum (the odd part of the energy along the mode is negligible): a tie, a
+/// symmetric bifurcation, where the two sides are mirror images and differ only by the
+/// imperfection of the critical shape's symmetry; broken by [`LandingOptions::direction`].
+/// At a fold the odd (cubic) part dominates and picks the side.
+pub const TIE: f64 = 0.01;
+
+/// The discrete strip at the critical ends and the critical shape on it: what the pushes
+/// start from.
+pub(super) struct Start {
+    pub(super) disc: Discrete,
+    pub(super) nodes: Vec<f64>,
+    /// the critical shape sampled at the nodes
+    pub(super) crit_nodes: Vec<f64>,
+    /// the same with the end rotations imposed, projected onto the constraints
+    pub(super) x0: Vec<f64>,
+    /// its discrete energy
+    pub(super) e0: f64,
+    /// the lowest eigenvalue of the reduced Hessian there, and its mode
+    pub(super) mu: f64,
+    pub(super) v: Vec<f64>,
+}
+
+/// The discrete minimum a push escaped to.
+pub(super) struct Escape {
+    pub(super) theta: Vec<f64>,
+    pub(super) side: i8,
+    pub(super) tie: bool,
+    /// the stable equilibrium nearest to it found so far: `(shape, distance, from_newton)`
+    pub(super) near: Option<(Shape, f64, bool)>,
+    /// the push amplitude that escaped
+    pub(super) push: f64,
+    /// Newton iterations of the descents (all pushes)
+    pub(super) iterations: usize,
+}
+
+/// The pushes of [`landing`](super::landing) (see there) and the descents from them, up
+/// to the first discrete minimum that is not the critical shape's.
+pub(super) fn escape(
+    critical: &Shape,
+    start: &Start,
+    cands: &mut Option<Vec<Candidate>>,
+    opts: LandingOptions,
+) -> Result<Escape, LandingError> {
+    let Start {
+        disc,
+        nodes,
+        crit_nodes,
+        x0,
+        e0,
+        mu,
+        v,
+    } = start;
+    let (disc, e0) = (*disc, *e0);
+    let h = disc.h();
+    let push = |a: f64| -> Option<(Vec<f64>, f64)> {
+        let t: Vec<f64> = x0.iter().zip(v).map(|(x, vi)| x + a * vi).collect();
+        let p = disc.project(&t)?;
+        let e = disc.energy(&p);
+        Some((p, e))
+    };
+    let mut iterations = 0;
+    let mut a = FIRST_PUSH;
+    loop {
+        if a > MAX_PUSH {
+            return Err(LandingError::NoEscape { lowest: mu / h });
+        }
+        let (plus, minus) = (push(a), push(-a));
+        let (ep, em) = (
+            plus.as_ref().map_or(f64::INFINITY, |p| p.1),
+            minus.as_ref().map_or(f64::INFINITY, |p| p.1),
+        );
+        // the odd part of the energy along the mode against the whole change
+        let tie = (ep - em).abs() <= TIE * ((ep - e0).abs() + (em - e0).abs());
+        let side: i8 = if tie {
+            opts.direction
+        } else if ep < em {
+            1
+        } else {
+            -1
+        };
+        let start = if side == 1 { plus } else { minus };
+        let Some((start, _)) = start else {
+            a *= 2.0;
+            continue;
+        };
+        let d = disc
+            .descend(&start, MAX_DESCENT)
+            .ok_or(LandingError::Descent)?;
+        iterations += d.iterations;
+        let back = max_diff(&d.theta, crit_nodes);
+        let near = nearest(critical, &disc, &d.theta, (back, a), nodes, cands, opts)?;
+        if near.is_some_and(|(_, dist, _)| dist < back) {
+            if !d.converged {
+                return Err(LandingError::Descent);
+            }
+            return Ok(Escape {
+                theta: d.theta,
+                side,
+                tie,
+                near,
+                push: a,
+                iterations,
+            });
+        }
+        if near.is_none() && back > MAX_PUSH && d.converged {
+            // far from the critical shape and no stable equilibrium enumerated: the
+            // estimate from the discrete minimum decides below
+            return Ok(Escape {
+                theta: d.theta,
+                side,
+                tie,
+                near: None,
+                push: a,
+                iterations,
+            });
+        }
+        a *= 2.0;
+    }
+}
+
+/// The stable equilibrium nearest the discrete minimum `theta` a push of amplitude `a`
+/// descended to, `back` from the critical shape: by the enumeration, or by Newton first
+/// ([`LandingOptions::enumerate`]); `None` where Newton finds the critical shape itself and
+/// the descent went no further than the push (it fell back).
+fn nearest(
+    critical: &Shape,
+    disc: &Discrete,
+    theta: &[f64],
+    (back, a): (f64, f64),
+    nodes: &[f64],
+    cands: &mut Option<Vec<Candidate>>,
+    opts: LandingOptions,
+) -> Result<Option<(Shape, f64, bool)>, LandingError> {
+    Ok(if opts.enumerate {
+        by_enumeration(cands, critical, theta, nodes, opts)?
+    } else {
+        match newton_found(disc, theta, critical, nodes, opts)? {
+            Near::Found(s, dist) => Some((*s, dist, true)),
+            // the minimum reached is the critical shape's (pushed further below),
+            // unless the descent went further than the push: then the enumeration
+            // decides
+            Near::Critical if back <= a => None,
+            Near::Critical | Near::Nothing => by_enumeration(cands, critical, theta, nodes, opts)?,
+        }
+    })
+}
