@@ -37,13 +37,17 @@ pub fn count_below(p: &Profile, zeta: f64) -> Option<usize> {
     let inv_h = 1.0 / h;
     // T = (1/h) tridiag(-1, 2 - h^2 zeta w_i, -1) on the interior nodes 1..n-1, the
     // constraints g = (h sin theta_i, h cos theta_i) there
-    let interior = 1..n;
-    let diag = interior
-        .clone()
-        .map(|i| (2.0 - h * h * zeta * p.w[i]) * inv_h)
-        .collect();
-    let off = vec![-inv_h; n - 2];
-    let gs = interior.clone().map(|i| h * p.sin_t[i]).collect();
-    let gc = interior.map(|i| h * p.cos_t[i]).collect();
+    let m = n - 1;
+    let (mut diag, mut gs, mut gc) = (
+        Vec::with_capacity(m),
+        Vec::with_capacity(m),
+        Vec::with_capacity(m),
+    );
+    for i in 1..n {
+        diag.push((2.0 - h * h * zeta * p.w[i]) * inv_h);
+        gs.push(h * p.sin_t[i]);
+        gc.push(h * p.cos_t[i]);
+    }
+    let off = vec![-inv_h; m - 1];
     Kkt::new(diag, off, [gs, gc]).count_below(0.0)
 }

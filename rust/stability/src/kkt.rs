@@ -4,7 +4,7 @@
 //!
 //! [`Kkt`] is the bordered (KKT) matrix `K = [T A^T; A 0]`, `T` symmetric tridiagonal, `A`
 //! the two constraint rows. Every solve with it is one tridiagonal `L D L^T` of `T + shift`
-//! ([`Ldl`], no pivoting) and a `2 x 2` Schur complement `S = A (T + shift)^-1 A^T` from
+//! (`Ldl`, no pivoting) and a `2 x 2` Schur complement `S = A (T + shift)^-1 A^T` from
 //! two solves with the same factors: `O(N)`, no dense algebra. Its inertia gives that of the
 //! reduced form `Z^T T Z` on the null space `Z` of `A` (Gould; Maddocks 1985; Haynsworth's
 //! inertia additivity): `neg(K) = neg(T) + pos(S)` and `K` has the reduced form's inertia
@@ -28,31 +28,41 @@ struct Ldl {
 }
 
 impl Ldl {
+    /// Factors `tridiag(off, diag, off) + shift I`: the pivots `p_0 = d_0 + shift`,
+    /// `l_{j-1} = e_{j-1} / p_{j-1}`, `p_j = d_j + shift - l_{j-1} e_{j-1}`, checked and
+    /// counted as they come (one pass); `None` at a zero or non-finite pivot.
     fn new(diag: &[f64], off: &[f64], shift: f64) -> Option<Ldl> {
         let n = diag.len();
         let mut piv = Vec::with_capacity(n);
         let mut l = Vec::with_capacity(n.saturating_sub(1));
-        piv.push(diag[0] + shift);
-        for j in 1..n {
-            let lj = off[j - 1] / piv[j - 1];
+        let mut neg = 0;
+        let mut p = diag[0] + shift;
+        for j in 1..=n {
+            if p == 0.0 || !p.is_finite() {
+                return None;
+            }
+            neg += usize::from(p < 0.0);
+            piv.push(p);
+            if j == n {
+                break;
+            }
+            let lj = off[j - 1] / p;
             l.push(lj);
-            piv.push(diag[j] + shift - lj * off[j - 1]);
+            p = diag[j] + shift - lj * off[j - 1];
         }
-        if piv.iter().any(|p| *p == 0.0 || !p.is_finite()) {
-            return None;
-        }
-        let neg = piv.iter().filter(|p| **p < 0.0).count();
         Some(Ldl { piv, l, neg })
     }
 
+    /// `x = L^-T D^-1 L^-1 b`: the forward substitution and the division by the pivots in
+    /// one pass, then the back substitution.
     fn solve(&self, b: &[f64]) -> Vec<f64> {
         let n = b.len();
-        let mut x = b.to_vec();
+        let mut x = Vec::with_capacity(n);
+        let mut y = b[0];
+        x.push(y / self.piv[0]);
         for j in 1..n {
-            x[j] -= self.l[j - 1] * x[j - 1];
-        }
-        for (xj, p) in x.iter_mut().zip(&self.piv) {
-            *xj /= p;
+            y = b[j] - self.l[j - 1] * y;
+            x.push(y / self.piv[j]);
         }
         for j in (0..n - 1).rev() {
             x[j] -= self.l[j] * x[j + 1];
@@ -63,6 +73,19 @@ impl Ldl {
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// `S = A W^-1 A^T` from `w_k = W^-1 a_k`: the four products `a_i . w_k` in one pass, each
+/// summed in order from `-0.0` as [`dot`] (and `Iterator::sum`) does.
+fn schur(a: &[Vec<f64>; 2], w: &[Vec<f64>; 2]) -> [[f64; 2]; 2] {
+    let mut s = [[-0.0; 2]; 2];
+    for (((a0, a1), w0), w1) in a[0].iter().zip(&a[1]).zip(&w[0]).zip(&w[1]) {
+        s[0][0] += a0 * w0;
+        s[0][1] += a0 * w1;
+        s[1][0] += a1 * w0;
+        s[1][1] += a1 * w1;
+    }
+    s
 }
 
 fn max_abs(a: &[f64]) -> f64 {
@@ -112,10 +135,7 @@ impl Kkt {
     fn factor(&self, shift: f64) -> Option<Factored> {
         let ldl = Ldl::new(&self.diag, &self.off, shift)?;
         let w = [ldl.solve(&self.a[0]), ldl.solve(&self.a[1])];
-        let s = [
-            [dot(&self.a[0], &w[0]), dot(&self.a[0], &w[1])],
-            [dot(&self.a[1], &w[0]), dot(&self.a[1], &w[1])],
-        ];
+        let s = schur(&self.a, &w);
         let s01 = 0.5 * (s[0][1] + s[1][0]);
         let det = s[0][0] * s[1][1] - s01 * s01;
         if det == 0.0 || !det.is_finite() {

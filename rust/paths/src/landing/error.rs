@@ -1,4 +1,4 @@
-//! Why a landing (paper Sect. 4.1, 4.6) was not found.
+//! Why a landing (paper Sect. 4.1, 4.5) was not found.
 
 use snaprs_elastica::ShapeError;
 use snaprs_stability::StabilityError;

@@ -4,7 +4,7 @@
 //! next to the critical shape.
 
 use super::descent::MAX_DESCENT;
-use super::matching::{by_enumeration, max_diff, Candidate};
+use super::matching::{by_enumeration, max_diff, sampled, sampled_at_ends, Candidate};
 use super::polish::{newton_found, Near};
 use super::{Discrete, LandingError, LandingOptions};
 use snaprs_elastica::Shape;
@@ -38,6 +38,31 @@ pub(super) struct Start {
     pub(super) v: Vec<f64>,
 }
 
+impl Start {
+    /// The critical shape on the discrete strip of `segments` segments: sampled,
+    /// projected onto the constraints, with its discrete energy and lowest reduced mode.
+    pub(super) fn new(critical: &Shape, segments: usize) -> Result<Start, LandingError> {
+        let ends = critical.ends;
+        let disc = Discrete::new(segments, ends);
+        let nodes = disc.nodes();
+        let crit_nodes = sampled(critical, &nodes)?;
+        let x0 = disc
+            .project(&sampled_at_ends(critical, &nodes)?)
+            .ok_or(LandingError::Constraints)?;
+        let e0 = disc.energy(&x0);
+        let (mu, v) = disc.unstable_mode(&x0).ok_or(LandingError::Constraints)?;
+        Ok(Start {
+            disc,
+            nodes,
+            crit_nodes,
+            x0,
+            e0,
+            mu,
+            v,
+        })
+    }
+}
+
 /// The discrete minimum a push escaped to.
 pub(super) struct Escape {
     pub(super) theta: Vec<f64>,
@@ -59,17 +84,9 @@ pub(super) fn escape(
     cands: &mut Option<Vec<Candidate>>,
     opts: LandingOptions,
 ) -> Result<Escape, LandingError> {
-    let Start {
-        disc,
-        nodes,
-        crit_nodes,
-        x0,
-        e0,
-        mu,
-        v,
-    } = start;
-    let (disc, e0) = (*disc, *e0);
-    let h = disc.h();
+    let (disc, nodes, e0) = (start.disc, &start.nodes[..], start.e0);
+    let (x0, v, mu, h) = (&start.x0, &start.v, start.mu, disc.h());
+    let crit_nodes = &start.crit_nodes[..];
     let push = |a: f64| -> Option<(Vec<f64>, f64)> {
         let t: Vec<f64> = x0.iter().zip(v).map(|(x, vi)| x + a * vi).collect();
         let p = disc.project(&t)?;

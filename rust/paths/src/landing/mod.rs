@@ -1,7 +1,8 @@
-//! The landing of a snap (paper Sect. 4.1 and 4.6): at the critical equilibrium of a
+//! The landing of a snap (paper Sect. 4.1 and 4.5): at the critical equilibrium of a
 //! snap-back the strip leaves its branch and moves, dynamically, to another stable
 //! equilibrium of the same end conditions; the elastic energy released is the difference
-//! of the two energies (eqn `energydefinition`, Sect. 4.6).
+//! of the two energies (eqn `energydefinition`, each evaluated by eqn `energyexplicit`,
+//! Sect. 4.5).
 //!
 //! The landing is not guessed. It is the end of an energy descent:
 //!
@@ -33,7 +34,7 @@
 //! inertia of the reduced Hessian follows from the pivots' signs and that of the Schur
 //! complement (no dense algebra).
 //!
-//! [`snap_type`] classifies a snap by the jump of the mean rotation `int theta ds`
+//! [`snap_type`](fn@snap_type) classifies a snap by the jump of the mean rotation `int theta ds`
 //! (Sect. 4.1: type 2, the brown curves, lands on the `2 pi`-shifted solution map).
 //!
 //! The files, in the order of the method:
@@ -44,7 +45,7 @@
 //! - `polish.rs`: Newton from the parameters of the discrete minimum (step 4);
 //! - `matching.rs`: the enumerated candidates, the nearest stable one and the acceptance
 //!   checks (step 4);
-//! - `snap_type.rs`: [`mean_rotation`], [`snap_type`];
+//! - `snap_type.rs`: [`mean_rotation`], [`snap_type`](fn@snap_type);
 //! - `error.rs`: [`LandingError`];
 //! - here: the options, the result and [`landing`], with the energy released (the
 //!   critical energy minus the landing's, each from eqn `energyexplicit`).
@@ -52,7 +53,7 @@
 //! The linear algebra of the KKT system (tridiagonal `LDL^T`, Schur complement, inertia) is
 //! `snaprs_stability::kkt`, shared with the stability scan's counting function.
 //!
-//! [`newton()`]: snaprs_elastica::newton
+//! [`newton()`]: fn@snaprs_elastica::newton
 //! [`equilibria`]: snaprs_elastica::equilibria
 //! [`judge`]: snaprs_stability::judge
 
@@ -72,7 +73,7 @@ pub(crate) use matching::{apart, key_scale};
 pub use snap_type::{mean_rotation, snap_type, SnapType};
 
 use escape::{escape, Escape, Start};
-use matching::{analytic, distance, sampled, sampled_at_ends, Candidate};
+use matching::{analytic, distance, Candidate};
 use snaprs_elastica::Shape;
 use snaprs_stability::ScanOptions;
 
@@ -100,7 +101,7 @@ pub struct LandingOptions {
     /// both return the same landing or an error (the survey test compares them); the
     /// enumeration is most of the cost (5-25 ms a landing against 2-3 ms).
     ///
-    /// [`newton()`]: snaprs_elastica::newton
+    /// [`newton()`]: fn@snaprs_elastica::newton
     /// [`equilibria`]: snaprs_elastica::equilibria
     /// [`judge`]: snaprs_stability::judge
     pub enumerate: bool,
@@ -123,7 +124,7 @@ impl Default for LandingOptions {
 pub struct Landing {
     /// the landing equilibrium, at the critical shape's ends
     pub shape: Shape,
-    /// critical energy minus landing energy (`B/l`, Sect. 4.6), `>= 0`
+    /// critical energy minus landing energy (`B/l`, Sect. 4.5), `>= 0`
     pub energy_release: f64,
     /// the same from the discrete model (critical shape sampled and projected, minus the
     /// descended minimum): `O(h^2)` from [`Landing::energy_release`]
@@ -149,13 +150,13 @@ pub struct Landing {
     /// how far along the loading path past the critical point the descent ran (`tau`):
     /// 0, or where it fell back at the critical ends (the discrete strip's fold lies
     /// beyond the exact one), the small step past it at which the descent escaped, the
-    /// landing then continued back to the critical ends ([`crate::run`])
+    /// landing then continued back to the critical ends ([`crate::run`](fn@crate::run))
     pub beyond: f64,
 }
 
 /// The landing of the snap at `critical` (a marginally stable equilibrium, e.g. from
 /// [`crate::critical_of`]): the stable equilibrium of `critical.ends` the energy descent
-/// from it reaches, polished analytically, and the energy released (Sect. 4.6). See the
+/// from it reaches, polished analytically, and the energy released (Sect. 4.5). See the
 /// module documentation for the method and [`LandingOptions`] for the side pushed to.
 ///
 /// The push along the discrete unstable mode `v` starts at [`FIRST_PUSH`] and doubles
@@ -168,7 +169,7 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
     if opts.segments < 16 || !(opts.direction == 1 || opts.direction == -1) {
         return Err(LandingError::Options);
     }
-    let start = start(critical, opts.segments)?;
+    let start = Start::new(critical, opts.segments)?;
     // the other equilibria of the critical ends, enumerated when first needed
     let mut cands: Option<Vec<Candidate>> = None;
     let Escape {
@@ -196,28 +197,5 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
         from_newton,
         shape,
         beyond: 0.0,
-    })
-}
-
-/// The critical shape on the discrete strip of `segments` segments: sampled, projected onto
-/// the constraints, with its discrete energy and lowest reduced mode.
-fn start(critical: &Shape, segments: usize) -> Result<Start, LandingError> {
-    let ends = critical.ends;
-    let disc = Discrete::new(segments, ends);
-    let nodes = disc.nodes();
-    let crit_nodes = sampled(critical, &nodes)?;
-    let x0 = disc
-        .project(&sampled_at_ends(critical, &nodes)?)
-        .ok_or(LandingError::Constraints)?;
-    let e0 = disc.energy(&x0);
-    let (mu, v) = disc.unstable_mode(&x0).ok_or(LandingError::Constraints)?;
-    Ok(Start {
-        disc,
-        nodes,
-        crit_nodes,
-        x0,
-        e0,
-        mu,
-        v,
     })
 }

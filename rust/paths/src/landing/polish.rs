@@ -14,7 +14,8 @@ use std::f64::consts::PI;
 pub(super) enum Near {
     /// a stable equilibrium apart from the critical shape, with its distance
     Found(Box<Shape>, f64),
-    /// the critical shape itself (by [`SAME_AS_CRITICAL`]): the descent fell back
+    /// the critical shape itself (by [`SAME_AS_CRITICAL`](super::SAME_AS_CRITICAL)): the
+    /// descent fell back
     Critical,
     /// nothing usable
     Nothing,
