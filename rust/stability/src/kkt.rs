@@ -60,9 +60,9 @@ impl Ldl {
         let mut x = Vec::with_capacity(n);
         let mut y = b[0];
         x.push(y / self.piv[0]);
-        for j in 1..n {
-            y = b[j] - self.l[j - 1] * y;
-            x.push(y / self.piv[j]);
+        for ((bj, lj), pj) in b[1..].iter().zip(&self.l).zip(&self.piv[1..]) {
+            y = bj - lj * y;
+            x.push(y / pj);
         }
         for j in (0..n - 1).rev() {
             x[j] -= self.l[j] * x[j + 1];
