@@ -69,6 +69,33 @@ impl Ldl {
         }
         x
     }
+
+    /// [`Ldl::solve`] for two right-hand sides at once (two independent recurrences in one
+    /// loop, the same operations on each).
+    fn solve2(&self, b: [&[f64]; 2]) -> [Vec<f64>; 2] {
+        let n = b[0].len();
+        assert_eq!(b[1].len(), n);
+        let mut x = [Vec::with_capacity(n), Vec::with_capacity(n)];
+        let mut y = [b[0][0], b[1][0]];
+        x[0].push(y[0] / self.piv[0]);
+        x[1].push(y[1] / self.piv[0]);
+        for (((b0, b1), lj), pj) in b[0][1..]
+            .iter()
+            .zip(&b[1][1..])
+            .zip(&self.l)
+            .zip(&self.piv[1..])
+        {
+            y = [b0 - lj * y[0], b1 - lj * y[1]];
+            x[0].push(y[0] / pj);
+            x[1].push(y[1] / pj);
+        }
+        let [x0, x1] = &mut x;
+        for j in (0..n - 1).rev() {
+            x0[j] -= self.l[j] * x0[j + 1];
+            x1[j] -= self.l[j] * x1[j + 1];
+        }
+        x
+    }
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -134,7 +161,7 @@ impl Kkt {
     /// `None` where `W + shift` or the Schur complement is singular (or not finite).
     fn factor(&self, shift: f64) -> Option<Factored> {
         let ldl = Ldl::new(&self.diag, &self.off, shift)?;
-        let w = [ldl.solve(&self.a[0]), ldl.solve(&self.a[1])];
+        let w = ldl.solve2([&self.a[0], &self.a[1]]);
         let s = schur(&self.a, &w);
         let s01 = 0.5 * (s[0][1] + s[1][0]);
         let det = s[0][0] * s[1][1] - s01 * s01;
