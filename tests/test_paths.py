@@ -87,7 +87,7 @@ def test_the_reversed_path_does_not_snap_back_where_it_snapped():
 
 @pytest.mark.parametrize(("d", "ratio"), [(0.25, 0.884), (0.5, 0.888)])
 def test_the_symmetric_snap_releases_the_papers_energy(d: float, ratio: float):
-    # Sect. 4.6: at theta_A = 0 the relative release is about 0.884 at d = l/4, and tends
+    # Sect. 4.5: at theta_A = 0 the relative release is about 0.884 at d = l/4, and tends
     # to 0.889 as d -> l
     b = follow(Path.AS([(d, 0.0, 0.0), (d, 0.0, 2.2)]), "buckled", p=0)
     (ev,) = [e for e in b.events if e.kind == "snap"]

@@ -123,7 +123,7 @@ class Event:
     ``landing`` (also ``after``) the stable equilibrium the strip snaps to, at the same end
     conditions (energy descent from the critical shape along its unstable mode, polished
     to the exact equilibrium), ``energy_release`` the critical energy minus the landing's
-    (``B/l``, Sect. 4.6), ``snap_type`` 1 or 2 (Sect. 4.1: type 2 where the strip turns
+    (``B/l``, Sect. 4.5), ``snap_type`` 1 or 2 (Sect. 4.1: type 2 where the strip turns
     over, the jump of the mean rotation ``int theta ds`` above ``pi/2``, or where the snap
     lies at ``|theta_A| >= pi`` with ``theta_A`` continued along the path from the
     buckled start: the type 2 curves lie there, and next to their red spots on

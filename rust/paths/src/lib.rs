@@ -13,7 +13,7 @@
 //!   directly, the independent check of the bisection, and [`regular_fold`];
 //! - [`landing`](mod@landing): where the strip lands after a snap (energy descent of a
 //!   discrete strip from the critical shape, polished analytically), the energy released
-//!   (Sect. 4.6) and the snap type (Sect. 4.1);
+//!   (Sect. 4.5) and the snap type (Sect. 4.1);
 //! - [`curves`]: the snap curves at fixed `d` (Sect. 4.1) traced by continuing the fold in
 //!   the second parameter, and their red and yellow spots (Sect. 4.3);
 //! - [`domain`]: the domain maps per `p` (Sect. 4.1): the state reached from the buckled

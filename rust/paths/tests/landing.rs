@@ -1,4 +1,4 @@
-//! The landing of a snap (paper Sect. 4.1, 4.6): the stable equilibrium the energy descent
+//! The landing of a snap (paper Sect. 4.1, 4.5): the stable equilibrium the energy descent
 //! from the critical shape reaches, polished analytically; the energy released; the snap
 //! type.
 
@@ -206,7 +206,7 @@ fn symmetric_release(d: f64) -> (f64, f64) {
 
 #[test]
 fn the_energy_release_of_the_paper() {
-    // Sect. 4.6: Delta E / E_0 = 0.884 at d = l/4; Delta E peaks at about 76.67 B/l near
+    // Sect. 4.5: Delta E / E_0 = 0.884 at d = l/4; Delta E peaks at about 76.67 B/l near
     // d = 0.189 l
     let (e0, de) = symmetric_release(0.25);
     assert!((de / e0 - 0.884).abs() < 5e-4, "{}", de / e0);

@@ -67,7 +67,7 @@ pub struct PyFollowEvent {
 }
 
 /// Where a snap lands: the stable `state` at the critical ends and the `energy_release`
-/// (critical energy minus the landing's, `B/l`, Sect. 4.6).
+/// (critical energy minus the landing's, `B/l`, Sect. 4.5).
 #[pyclass(frozen, name = "Landing", module = "snaprs._core")]
 pub struct PyLanding {
     #[pyo3(get)]

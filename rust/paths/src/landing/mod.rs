@@ -150,7 +150,7 @@ pub struct Landing {
     /// how far along the loading path past the critical point the descent ran (`tau`):
     /// 0, or where it fell back at the critical ends (the discrete strip's fold lies
     /// beyond the exact one), the small step past it at which the descent escaped, the
-    /// landing then continued back to the critical ends ([`crate::run`](fn@crate::run))
+    /// landing then continued back to the critical ends ([`crate::follow()`](fn@crate::follow))
     pub beyond: f64,
 }
 
