@@ -3,7 +3,7 @@ stable state of the buckled start ``p`` loses stability, type 1 (orange: snap-th
 the other buckled shape) and type 2 (brown: the strip turns over), with the red spots
 (pitchforks, no snap) and yellow spots (unstable-symmetric bifurcation at the snap).
 
-How (``rust/paths/src/curves.rs``): seeds from a few rays followed from the origin to
+How (``rust/paths/src/curves/``): seeds from a few rays followed from the origin to
 their snaps, then the fold continued in the ``theta_A - theta_S`` plane (a secant
 predictor, the critical condition solved along the normal as corrector), stopping at
 ``theta_S = 0`` and ``theta_A = 0, +-pi`` where the spots are solved exactly. ``theta_A``

@@ -14,7 +14,7 @@ snaps of random paths (``rust/paths/tests/follow_branch.rs``).
 
 After a snap the strip lands on another stable state at the same end conditions (an energy
 descent of a discretised strip from the critical shape along its unstable mode, polished to
-the exact equilibrium; ``rust/paths/src/landing.rs``) and is followed on from there. The
+the exact equilibrium; ``rust/paths/src/landing/``) and is followed on from there. The
 events along the way: snaps (with type, landing and energy released), pitchforks (every
 stable branch, the one followed chosen), grey lines crossed (``m`` or ``p`` changes) and
 ``theta_S`` crossing ``+-pi``; see :data:`EVENT_KINDS`.

@@ -278,7 +278,7 @@ fn copies_at_a_symmetric_bifurcation_are_one_equilibrium() {
 #[test]
 fn shapes_with_a_null_end_moment_are_found() {
     // end conditions exactly on a grey line of the maps (found by the clamped-hinged tracer,
-    // rust/maps/src/hinge.rs): the shape's root lies on the lower edge of its window, which
+    // rust/maps/src/grey_lines/): the shape's root lies on the lower edge of its window, which
     // the window's edge used to keep 1e-12 inside (out of Newton's reach: regression, the
     // enumerator returned nothing at the first point)
     for (d, ta, ts, both) in [
