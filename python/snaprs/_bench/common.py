@@ -1,4 +1,5 @@
-"""What every benchmark stage shares: a best-of timer and the machine's description."""
+"""What every benchmark stage shares: a best-of timer, the machine's description and the
+table cell of an optional figure."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-__all__ = ["machine", "time_best"]
+__all__ = ["cell", "machine", "time_best"]
 
 
 def time_best(f: Callable[..., object], *args: Any, repeat: int = 3) -> float:
@@ -35,3 +36,9 @@ def machine() -> str:
     import os
 
     return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}"
+
+
+def cell(row: dict[str, Any], key: str, fmt: str) -> str:
+    """``row[key]`` formatted with ``fmt``, or ``-`` where the row has no such figure."""
+    v = row.get(key)
+    return "-" if v is None else format(v, fmt)

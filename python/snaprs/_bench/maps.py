@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from snaprs._bench.common import machine
+from snaprs._bench.common import cell, machine
 
 __all__ = ["bench_maps", "print_maps"]
 
@@ -73,13 +73,11 @@ def print_maps(r: dict[str, Any]) -> None:
     print(f"{'res':>5} {'s 1 thr':>8} {'s 2 thr':>8} {'warm':>6} {'bdry pts':>9} "
           f"{'area err':>9} {'shared diff':>12} {'s every pt':>11} {'diff':>5}")
     for w in r["rows"]:
-        def g(key: str, fmt: str, w: dict[str, Any] = w) -> str:
-            v = w.get(key)
-            return "-" if v is None else format(v, fmt)
-
-        print(f"{w['resolution']:>5} {g('seconds_1t', '8.2f')} {g('seconds_2t', '8.2f')} "
-              f"{g('warm_fraction', '6.3f')} {g('boundary_points', '9d')} "
-              f"{g('area_error', '9.2e')} {g('shared_points_differing', '12d')} "
-              f"{g('seconds_every_point', '11.2f')} {g('differ_from_every_point', '5d')}")
+        print(f"{w['resolution']:>5} {cell(w, 'seconds_1t', '8.2f')} "
+              f"{cell(w, 'seconds_2t', '8.2f')} {cell(w, 'warm_fraction', '6.3f')} "
+              f"{cell(w, 'boundary_points', '9d')} {cell(w, 'area_error', '9.2e')} "
+              f"{cell(w, 'shared_points_differing', '12d')} "
+              f"{cell(w, 'seconds_every_point', '11.2f')} "
+              f"{cell(w, 'differ_from_every_point', '5d')}")
     for w in r["rows"]:
         print(f"regions at {w['resolution']}: {w['regions']}")

@@ -18,7 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from snaprs import special as sp
-from snaprs._bench.common import machine
+from snaprs._bench.common import cell, machine
 from snaprs._bench.common import time_best as _time
 
 __all__ = ["bench_special", "print_special"]
@@ -157,11 +157,8 @@ def print_special(rows: list[dict[str, Any]], threads: int) -> None:
             f"{'x shared':>9} {'x per-pt':>9}")
     print(head)
     for r in rows:
-        def g(key: str, fmt: str, r: dict[str, Any] = r) -> str:
-            v = r.get(key)
-            return "-" if v is None else format(v, fmt)
-
-        print(f"{r['function']:<8} {g('ns_shared_k', '12.1f')} {g('ns_per_point_k', '15.1f')} "
-              f"{g('worst_ulp', '10.2f')} {g('scipy_ns_shared_k', '13.1f')} "
-              f"{g('scipy_ns', '13.1f')} {g('scipy_worst_ulp', '10.3g')} "
-              f"{g('speedup_shared_k', '8.2f')}x {g('speedup_per_point_k', '8.2f')}x")
+        print(f"{r['function']:<8} {cell(r, 'ns_shared_k', '12.1f')} "
+              f"{cell(r, 'ns_per_point_k', '15.1f')} "
+              f"{cell(r, 'worst_ulp', '10.2f')} {cell(r, 'scipy_ns_shared_k', '13.1f')} "
+              f"{cell(r, 'scipy_ns', '13.1f')} {cell(r, 'scipy_worst_ulp', '10.3g')} "
+              f"{cell(r, 'speedup_shared_k', '8.2f')}x {cell(r, 'speedup_per_point_k', '8.2f')}x")
