@@ -39,7 +39,13 @@ if TYPE_CHECKING:
     from snaprs.curves import SnapCurve, SnapCurves, Spot, snap_curves
     from snaprs.domains import DomainMap, domain_map
     from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS, equilibria_batch
-    from snaprs.errors import ConvergenceError, DomainError, ResolutionError, SnaprsError
+    from snaprs.errors import (
+        ConvergenceError,
+        DomainError,
+        NumericalError,
+        ResolutionError,
+        SnaprsError,
+    )
     from snaprs.maps import GreyLine, StableMap, grey_lines, stable_map
     from snaprs.paths import Branch, Event, Path, follow
     from snaprs.stability import (
@@ -57,6 +63,7 @@ __all__ = [
     "Equilibrium",
     "Event",
     "GreyLine",
+    "NumericalError",
     "Path",
     "ResolutionError",
     "SnapCurve",
@@ -95,6 +102,7 @@ _HOME = {
     "equilibria_batch": "snaprs.equilibria",
     "ConvergenceError": "snaprs.errors",
     "DomainError": "snaprs.errors",
+    "NumericalError": "snaprs.errors",
     "ResolutionError": "snaprs.errors",
     "SnaprsError": "snaprs.errors",
     "GreyLine": "snaprs.maps",
