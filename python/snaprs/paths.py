@@ -16,8 +16,8 @@ After a snap the strip lands on another stable state at the same end conditions 
 descent of a discretised strip from the critical shape along its unstable mode, polished to
 the exact equilibrium; ``rust/paths/src/landing/``) and is followed on from there. The
 events along the way: snaps (with type, landing and energy released), pitchforks (every
-stable branch, the one followed chosen), grey lines crossed (``m`` or ``p`` changes) and
-``theta_S`` crossing ``+-pi``; see :data:`EVENT_KINDS`.
+stable branch, the one followed chosen), grey lines crossed (``m`` or ``p`` changes),
+``theta_S`` crossing ``+-pi`` and the first self-contact; see :data:`EVENT_KINDS`.
 """
 
 from __future__ import annotations
@@ -95,7 +95,7 @@ def _vertices(vertices: Sequence[tuple[float, float, float]]) -> list[tuple[floa
     return [(v[0], v[1], v[2]) for v in vs]
 
 
-EVENT_KINDS = ("snap", "bifurcation", "m_change", "p_change", "shift")
+EVENT_KINDS = ("snap", "bifurcation", "m_change", "p_change", "shift", "self_contact")
 """The kinds of :class:`Event` (paper Sect. 4.1, the lines of the domain maps, and 4.3):
 
 - ``"snap"``: the followed state stops being stable (a fold, or at ``theta_A = 0`` the
@@ -106,7 +106,13 @@ EVENT_KINDS = ("snap", "bifurcation", "m_change", "p_change", "shift")
 - ``"m_change"``: an inflection point crosses an end, ``p`` kept (dashed grey line);
 - ``"p_change"``: an inflection point crosses an end and ``p`` flips (continuous grey line);
 - ``"shift"``: ``theta_S`` crosses an odd multiple of ``pi`` (dash-dotted grey line): the
-  state varies smoothly, its place in the domain map shifts (eqn shiftingrule).
+  state varies smoothly, its place in the domain map shifts (eqn shiftingrule);
+- ``"self_contact"``: the centreline first touches itself (Sect. 3.4, Fig. fig_selfcomp:
+  ``Equilibrium.self_contact()`` of zero thickness switches to touching, located by bisection
+  to ``tol`` in ``tau``; ``before`` is clear of itself, ``after`` touches, and
+  ``after.self_contact()`` gives the contact pair ``s1 < s2``). The strip is only loaded at
+  its ends: past this event the followed states are self-intersecting, physical only for a
+  strip whose halves pass each other out of plane (a Y-shaped strip).
 """
 
 

@@ -224,6 +224,7 @@ EVENT_STYLE = {
     "m_change": ("d", "0.45"),
     "p_change": ("s", "0.2"),
     "shift": ("|", "0.45"),
+    "self_contact": ("*", "#2471a3"),
 }
 
 #: axis labels of the Branch quantities a response can be drawn in

@@ -6,6 +6,7 @@ use crate::convert;
 use crate::errors::{shape_error, stability_error, DomainError};
 use crate::pool::par_blocks;
 use crate::stability::{stability_many, stability_of, PyStability};
+use crate::statics::{self_contact, PySelfContact};
 use numpy::ndarray::ArrayD;
 use numpy::{AllowTypeChange, PyArrayDyn, PyArrayLikeDyn, PyReadonlyArray1, PyUntypedArray};
 use pyo3::prelude::*;
@@ -168,6 +169,11 @@ impl PyEquilibrium {
         steps: Option<usize>,
     ) -> PyResult<PyStability> {
         stability_of(py, self.shape, cross_check, samples, steps)
+    }
+    /// the self-contact of the centreline (Sect. 3.4) for a strip of `thickness` (units of l)
+    #[pyo3(signature = (thickness=0.0))]
+    fn self_contact(&self, py: Python<'_>, thickness: f64) -> PyResult<PySelfContact> {
+        self_contact(py, self.shape, thickness)
     }
     /// rotation theta(s) (rad), arc length s in [0, 1] (units of l); eqn rotasol
     fn theta<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {

@@ -6,7 +6,9 @@ use crate::equilibria::PyEquilibrium;
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use snaprs_elastica::{Family, Shape};
-use snaprs_paths::{Branch, End, Event, EventKind, FollowedPath, Path, Snap, SnapType, Step};
+use snaprs_paths::{
+    Branch, End, Event, EventKind, FollowedPath, Landing, Path, Snap, SnapType, Step,
+};
 
 type F64s = Py<PyArray1<f64>>;
 type I64s = Py<PyArray1<i64>>;
@@ -38,7 +40,7 @@ fn ends_at(path: &Path, tau: f64) -> EndsAt {
 }
 
 /// An event along a branch other than a snap: `kind` (`"m_change"`, `"p_change"`,
-/// `"shift"`, `"bifurcation"`), `tau` and the end conditions there, the states either side
+/// `"shift"`, `"bifurcation"`, `"self_contact"`), `tau` and the end conditions there, the states either side
 /// and, at a bifurcation, the stable `branches` found at `tau_upper`.
 #[pyclass(frozen, name = "FollowEvent", module = "snaprs._core")]
 pub struct PyFollowEvent {
@@ -67,13 +69,41 @@ pub struct PyFollowEvent {
 }
 
 /// Where a snap lands: the stable `state` at the critical ends and the `energy_release`
-/// (critical energy minus the landing's, `B/l`, Sect. 4.5).
+/// (critical energy minus the landing's, `B/l`, Sect. 4.5), with the same from the
+/// discrete strip (`discrete_release`), how far the strip travels (`descent_distance`,
+/// `max |delta theta|` at the nodes, rad), the discretisation error, the `side` pushed to
+/// and whether both sides descended alike (`tie`: a symmetric bifurcation).
 #[pyclass(frozen, name = "Landing", module = "snaprs._core")]
 pub struct PyLanding {
     #[pyo3(get)]
     state: Py<PyEquilibrium>,
     #[pyo3(get)]
     energy_release: f64,
+    #[pyo3(get)]
+    discrete_release: f64,
+    #[pyo3(get)]
+    descent_distance: f64,
+    #[pyo3(get)]
+    discretisation_error: f64,
+    #[pyo3(get)]
+    side: i8,
+    #[pyo3(get)]
+    tie: bool,
+}
+
+impl PyLanding {
+    /// The Python form of a landing.
+    pub fn new(py: Python<'_>, l: &Landing) -> PyResult<PyLanding> {
+        Ok(PyLanding {
+            state: eq(py, l.shape)?,
+            energy_release: l.energy_release,
+            discrete_release: l.discrete_release,
+            descent_distance: l.descent_distance,
+            discretisation_error: l.discretisation_error,
+            side: l.side,
+            tie: l.tie,
+        })
+    }
 }
 
 /// A snap: `tau` (the last stable step of the bisection) and `tau_upper`, the end
@@ -130,6 +160,7 @@ fn event_kind(kind: EventKind) -> &'static str {
         EventKind::PChange => "p_change",
         EventKind::Shift => "shift",
         EventKind::Bifurcation => "bifurcation",
+        EventKind::SelfContact => "self_contact",
     }
 }
 
@@ -157,13 +188,7 @@ fn event(py: Python<'_>, path: &Path, e: &Event) -> PyResult<PyFollowEvent> {
 fn snap(py: Python<'_>, path: &Path, b: &Branch, s: &Snap) -> PyResult<PyFollowSnap> {
     let at = ends_at(path, s.tau);
     let landing = match &s.landing {
-        Ok(l) => Some(Py::new(
-            py,
-            PyLanding {
-                state: eq(py, l.shape)?,
-                energy_release: l.energy_release,
-            },
-        )?),
+        Ok(l) => Some(Py::new(py, PyLanding::new(py, l)?)?),
         Err(_) => None,
     };
     Ok(PyFollowSnap {

@@ -18,6 +18,7 @@ mod maps;
 mod paths;
 mod pool;
 mod stability;
+mod statics;
 use errors::domain_error;
 
 fn n_threads(t: Option<usize>) -> usize {
@@ -210,6 +211,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<follow_result::PyFollowEvent>()?;
     m.add_class::<follow_result::PyFollowSnap>()?;
     m.add_class::<follow_result::PyLanding>()?;
+    m.add_class::<statics::PySelfContact>()?;
+    m.add_function(wrap_pyfunction!(statics::landing, m)?)?;
     m.add_function(wrap_pyfunction!(paths::buckled_start, m)?)?;
     m.add_function(wrap_pyfunction!(paths::follow, m)?)?;
     m.add_class::<domain::PyDomainMap>()?;

@@ -22,13 +22,16 @@
 //! - `residual`: the residual of eqn `sistPOSnoflex` and its Jacobians;
 //! - `energy`: the load (eqn `gammasol`), energy (eqn `energyexplicit`), reactions and end
 //!   moments (eqn `eptSP`);
-//! - `fields`: `theta`, the curvature and `(x, y)` along `s` (eqns `rotasol`, `X1X2`, `ABAB`).
+//! - `fields`: `theta`, the curvature and `(x, y)` along `s` (eqns `rotasol`, `X1X2`, `ABAB`);
+//! - `contact`: the self-contact of the centreline (Sect. 3.4).
 
 mod build;
+mod contact;
 mod energy;
 mod fields;
 mod residual;
 
+pub use contact::{ContactPair, SelfContact, TOUCH};
 pub use residual::SMALL_K;
 
 use crate::ends::Ends;

@@ -11,7 +11,7 @@
 //! also rides over steps rejected as jumps to another branch. Past a critical point where
 //! stable branches go on (Sect. 4.3) the branch is followed on along one of them.
 
-use super::events::{family_events, shift_events, Event};
+use super::events::{contact_events, family_events, shift_events, Event};
 use super::pitchfork::{branch_point, pitchfork, stable_beyond};
 use super::step::{bisect, near_root, smooth, step_at, FollowError, FollowOptions, Step};
 use crate::critical::{critical_point, regular_fold};
@@ -134,6 +134,7 @@ impl Follower<'_> {
         } = self;
         events.extend(family_events(path, &steps, &events, opts));
         events.extend(shift_events(path, &steps, opts));
+        events.extend(contact_events(path, &steps, opts));
         events.sort_by(|a, b| a.tau.total_cmp(&b.tau));
         Branch {
             steps,

@@ -4,7 +4,10 @@
 //! `p` change, continuous), located by bisection and solved on the line
 //! ([`family_events`], [`grey_point`]), and the crossings of `theta_S = (2j + 1) pi`
 //! (dash-dotted: where the representation in the domain map shifts, eqns `shifting`,
-//! `shiftingrule`; [`shift_events`]). The pitchforks are in [`super::pitchfork`].
+//! `shiftingrule`; [`shift_events`]), and where the followed state first touches itself
+//! (Sect. 3.4, Fig. `fig_selfcomp`: [`contact_events`], located by bisection on
+//! [`Shape::self_contact`] of the centreline, zero thickness). The pitchforks are in
+//! [`super::pitchfork`].
 
 use super::step::{FollowOptions, Step};
 use crate::path::Path;
@@ -26,6 +29,9 @@ pub enum EventKind {
     /// the followed state stops being stable, or its branch ends, and stable branches go
     /// on from it (a pitchfork, red spot): [`Event::branches`] lists them
     Bifurcation,
+    /// the centreline first touches itself (Sect. 3.4: [`Shape::self_contact`] of zero
+    /// thickness switches to touching; `before` clear of itself, `after` touching)
+    SelfContact,
 }
 
 /// An event along the path, at `tau` (within [`FollowOptions::tol`]).
@@ -279,6 +285,55 @@ pub(super) fn shift_events(path: &Path, steps: &[Step], opts: FollowOptions) -> 
                 });
             }
         }
+    }
+    out
+}
+
+/// Whether a state's centreline touches or crosses itself ([`Shape::self_contact`], zero
+/// thickness); a state whose fields fail counts as clear.
+fn touching(sh: &Shape) -> bool {
+    sh.self_contact(0.0).is_ok_and(|c| c.touching)
+}
+
+/// Where the followed state first touches itself (Sect. 3.4): between consecutive steps
+/// the first clear of itself and the second touching, located by bisection on
+/// "continued from the clear side and touching" to `tol` in `tau` (the contact switches
+/// once there: the least distance falls through 0 linearly in `tau`).
+pub(super) fn contact_events(path: &Path, steps: &[Step], opts: FollowOptions) -> Vec<Event> {
+    let mut out = Vec::new();
+    let mut was = steps.first().map(|s| touching(&s.shape));
+    for w in steps.windows(2) {
+        let (a, b) = (&w[0], &w[1]);
+        let now = touching(&b.shape);
+        if was == Some(false) && now {
+            let (mut lo, mut hi) = (a.tau, b.tau);
+            let (mut lo_shape, mut hi_shape) = (a.shape, b.shape);
+            while hi - lo > opts.tol {
+                let mid = 0.5 * (lo + hi);
+                if mid <= lo || mid >= hi {
+                    break;
+                }
+                let Some(sh) = continued(&lo_shape, path.at(mid), opts.m_max) else {
+                    break;
+                };
+                if touching(&sh) {
+                    hi = mid;
+                    hi_shape = sh;
+                } else {
+                    lo = mid;
+                    lo_shape = sh;
+                }
+            }
+            out.push(Event {
+                kind: EventKind::SelfContact,
+                tau: 0.5 * (lo + hi),
+                before: lo_shape,
+                after: hi_shape,
+                branches: Vec::new(),
+                beyond: hi,
+            });
+        }
+        was = Some(now);
     }
     out
 }
