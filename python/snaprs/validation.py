@@ -69,20 +69,22 @@ def exp_a(d: float, *, theta_0_max: float = math.pi, tol: float = 1e-10) -> floa
     return _first_snap([(d, 0.0, 0.0), (d, theta_0_max, 0.0)], P_EXP, tol, "exp_a")[1]
 
 
-def exp_b(theta_0: float, *, d_start: float = 0.05, d_end: float = 0.999,
+def exp_b(theta_0: float, *, d_start: float = 0.3, d_end: float = 0.999,
           tol: float = 1e-10) -> float:
-    """Exp. B (Sect. 5.1): at fixed ``theta_0`` (radians, ``theta_l = 0``), the ends moved
-    apart from ``d_start`` (where the buckled shape is brought to ``theta_0`` without
-    snapping) towards ``d_end``; returns the critical ``d`` (units of ``l``) of the type 1
-    snap.
+    """Exp. B (Sect. 5.1): at fixed ``theta_0`` (radians, ``theta_l = 0``), the end
+    distance moved from ``d_start`` (where the buckled shape is brought to ``theta_0``
+    without snapping: inside the critical curve, whose largest ``theta_0``, about 1.364,
+    lies near ``d = 0.3``) towards ``d_end`` (apart, or together where ``d_end < d_start``:
+    the curve is crossed twice for ``theta_0`` below its peak); returns the critical ``d``
+    (units of ``l``) of the type 1 snap.
 
     Raises:
         DomainError: bad ``d_start``, ``d_end``, or the lead-in to ``theta_0`` snaps.
             NumericalError: no type 1 snap on the way.
     """
-    if not 0.0 < d_start < d_end < 1.0:
-        raise DomainError(f"exp_b: arguments d_start, d_end: {d_start}, {d_end} must satisfy "
-                          "0 < d_start < d_end < 1")
+    if not (0.0 < d_start < 1.0 and 0.0 < d_end < 1.0 and d_start != d_end):
+        raise DomainError(f"exp_b: arguments d_start, d_end: {d_start}, {d_end} must be "
+                          "distinct and in (0, 1)")
     return _first_snap([(d_start, theta_0, 0.0), (d_end, theta_0, 0.0)], P_EXP, tol, "exp_b")[0]
 
 

@@ -203,19 +203,14 @@ fn thicker_strips_touch_where_thinner_ones_do() {
     let shapes = random_shapes(20, 0xfeed_beef_0000_0001);
     for sh in shapes.into_iter().chain(random_equilibria(20, 13)) {
         let mut was = false;
-        let mut last = f64::INFINITY;
-        for h in [0.0, 0.005, 0.02, 0.05, 0.1] {
+        let bare = sh.self_contact(0.0).unwrap();
+        for h in [0.0, 0.005, 0.02, 0.05, 0.1, 0.3] {
             let c = sh.self_contact(h).unwrap();
             assert!(c.touching || !was, "touching at a smaller thickness only");
-            // the least distance can only grow as pairs of short arc are left out
-            assert!(c.distance >= last.min(c.distance));
             was = c.touching;
-            last = c.distance;
             assert_eq!(c.touching, c.distance <= h + 1e-12);
-            assert!(c
-                .pairs
-                .iter()
-                .all(|p| p.s2 - p.s1 > 0.5 * std::f64::consts::PI * h));
+            // the pairs are the strip's, whatever its thickness
+            assert_eq!(c.pairs, bare.pairs);
         }
     }
 }

@@ -9,10 +9,14 @@
 //! triangle it has `t(s1) = +-t(s2)` (the chord normal to both tangents) or `D = 0` (a
 //! crossing closes a loop), on an edge (`s1 = 0` or `s2 = 1`) the chord is normal to the
 //! other tangent; either way the tangent turns, in total variation, by at least `pi/2`
-//! between `s1` and `s2` (`pi` inside). With a `thickness` `h` the strip touches where a
-//! pair is at most `h` apart; pairs with `s2 - s1 <= pi h / 2` (the arc of the tightest
-//! half-turn of a strip of thickness `h`, whose centreline legs are `h` apart) are its own
-//! bend, not a contact, and are left out.
+//! between `s1` and `s2` (`pi` inside), so that `s2 - s1 >= pi / (2 kappa_max)` with
+//! `kappa_max = max |theta'|` (`<= 2 gamma` for the elastica): the neighbours of a point,
+//! however close, are never a pair. With a `thickness` `h` the strip touches where a pair is
+//! at most `h` apart. A pair of arc `s2 - s1` of the order of `h` would need the strip bent
+//! to a radius of the order of `h` (`1 / kappa_max <= 2 (s2 - s1) / pi`), where its faces
+//! meet in any case (a half-turn of radius `h / 2` brings the legs' centrelines `h` apart):
+//! so the pairs do not depend on `h`, only the verdict does, and a thicker strip touches
+//! wherever a thinner one does.
 //!
 //! How: the centreline is sampled at `N` points (`N = max(256, 8 gamma l)`, at most 4096:
 //! the shapes vary on the scale `1 / gamma`), every sampled local minimum of `D` away from
@@ -85,9 +89,9 @@ impl Shape {
     /// non-trivial local minima of the distance between two of its points, see the module
     /// notes for which pairs count), the least `distance` and its pair `s1 < s2`, and
     /// `touching` where that is at most `thickness` (`l`, `>= 0`; 0: the centreline
-    /// itself, touching where it touches or crosses itself). Pairs with
-    /// `s2 - s1 <= pi thickness / 2` are left out. Of pairs at equal distance (crossings:
-    /// all 0) the one with the smaller `s2 - s1` (the innermost loop) is reported.
+    /// itself, touching where it touches or crosses itself; the pairs do not depend on it).
+    /// Of pairs at equal distance (crossings: all 0) the one with the smaller `s2 - s1`
+    /// (the innermost loop) is reported.
     pub fn self_contact(&self, thickness: f64) -> Result<SelfContact, ShapeError> {
         let h = if thickness.is_finite() {
             thickness.max(0.0)
@@ -113,7 +117,7 @@ impl Shape {
             let Some(p) = self.refine(s1, s2)? else {
                 continue;
             };
-            if p.s2 - p.s1 <= 0.5 * PI * h || turn(p.s1, p.s2) < MIN_TURN {
+            if turn(p.s1, p.s2) < MIN_TURN {
                 continue;
             }
             if pairs
