@@ -18,6 +18,10 @@ Submodules:
   red and yellow spots.
 - :func:`snaprs.domain_map` -- the domain maps per ``p``: the state reached from the buckled
   shape at each point of the ``theta_A - theta_S`` plane.
+- ``Equilibrium.self_contact()`` and :mod:`snaprs.contact` -- where the strip touches itself
+  (Sect. 3.4); :func:`snaprs.landing` and :func:`snaprs.energy_release` -- where a snap
+  lands and the energy it releases (Sect. 3.5); :mod:`snaprs.validation` -- the
+  experiments' plane and symmetric section (Sect. 5.1).
 - :mod:`snaprs.errors` -- the exceptions snaprs raises.
 
 ``import snaprs`` is cheap: it loads neither numpy nor the native module. Each name above
@@ -37,7 +41,9 @@ if TYPE_CHECKING:
     from snaprs import special as special
     from snaprs._core import __version__ as __version__
     from snaprs.curves import SnapCurve, SnapCurves, Spot, snap_curves
+    from snaprs._core import SelfContact
     from snaprs.domains import DomainMap, domain_map
+    from snaprs.energy import EnergyRelease, Landing, energy_release, landing
     from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS, equilibria_batch
     from snaprs.errors import (
         ConvergenceError,
@@ -60,12 +66,15 @@ __all__ = [
     "ConvergenceError",
     "DomainError",
     "DomainMap",
+    "EnergyRelease",
     "Equilibrium",
     "Event",
     "GreyLine",
+    "Landing",
     "NumericalError",
     "Path",
     "ResolutionError",
+    "SelfContact",
     "SnapCurve",
     "SnapCurves",
     "SnaprsError",
@@ -74,11 +83,13 @@ __all__ = [
     "StableMap",
     "__version__",
     "domain_map",
+    "energy_release",
     "equilibria",
     "equilibria_AS",
     "equilibria_batch",
     "follow",
     "grey_lines",
+    "landing",
     "snap_curves",
     "special",
     "stability_batch",
@@ -96,6 +107,11 @@ _HOME = {
     "snap_curves": "snaprs.curves",
     "DomainMap": "snaprs.domains",
     "domain_map": "snaprs.domains",
+    "EnergyRelease": "snaprs.energy",
+    "Landing": "snaprs.energy",
+    "energy_release": "snaprs.energy",
+    "landing": "snaprs.energy",
+    "SelfContact": "snaprs._core",
     "Equilibrium": "snaprs.equilibria",
     "equilibria": "snaprs.equilibria",
     "equilibria_AS": "snaprs.equilibria",
@@ -121,8 +137,8 @@ _HOME = {
 
 #: submodules reachable as attributes of ``snaprs`` without their own import, as before
 #: the names became lazy (``snaprs.maps.WARM`` after a bare ``import snaprs``)
-_SUBMODULES = frozenset({"_core", "curves", "domains", "equilibria", "errors", "maps", "paths",
-                         "special", "stability"})
+_SUBMODULES = frozenset({"_core", "contact", "curves", "domains", "energy", "equilibria",
+                         "errors", "maps", "paths", "special", "stability", "validation"})
 
 
 def __getattr__(name: str) -> object:

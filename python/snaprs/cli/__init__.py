@@ -35,7 +35,7 @@ def _parser() -> argparse.ArgumentParser:
         description="Snapping of elastic strips with controlled ends (Cazzolli & Dal Corso 2019).",
     )
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for add in (_add_special, _add_solve, _add_map, _add_follow, _add_curves):
+    for add in (_add_special, _add_solve, _add_map, _add_follow, _add_curves, _add_energy):
         add(sub)
     return p
 
@@ -183,6 +183,31 @@ def _add_curves(sub: _Subparsers) -> None:
     p.add_argument("--wrap", action="store_true", help="draw theta_A shifted into [-pi, pi]")
     p.add_argument("--threads", type=int, default=None, help="Rust threads (default: all)")
     p.add_argument("-o", "--output", metavar="PNG", help="draw the curves")
+    p.add_argument("--json", action="store_true", help="print one JSON document")
+
+
+def _add_energy(sub: _Subparsers) -> None:
+    """``snaprs energy``: the energy released at snap type 1."""
+    p = sub.add_parser(
+        "energy",
+        help="the energy released at snap type 1 (Sect. 3.5, Fig. deltaenergysnap1)",
+        description=(
+            "The energy released at snap-back type 1 (paper Sect. 3.5): at theta_A = 0 for "
+            "a range of d (the symmetric snap, followed along theta_S from the buckled "
+            "start), its maximum over d (a 1-D optimisation), and with -o the figure "
+            "deltaenergysnap1: Delta E and Delta E / E_0 along the type 1 snap curves of "
+            "--d against |theta_A| / theta_A^{sb1,bif}, and against d at theta_A = 0. "
+            "Energies in B/l."
+        ),
+    )
+    p.add_argument("--d", type=float, nargs="+",
+                   default=[0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9],
+                   help="end distances of the table and the curves (default: %(default)s)")
+    p.add_argument("--points", type=int, default=41,
+                   help="critical points per snap curve in the figure (default: %(default)s)")
+    p.add_argument("--no-max", action="store_true",
+                   help="skip the optimisation of the largest release over d")
+    p.add_argument("-o", "--output", metavar="PNG", help="draw Fig. deltaenergysnap1")
     p.add_argument("--json", action="store_true", help="print one JSON document")
 
 
