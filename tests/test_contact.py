@@ -9,11 +9,10 @@ import math
 
 import numpy as np
 import pytest
+import snaprs
 from conftest import SLOW_EXAMPLES
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
-import snaprs
 from snaprs import contact
 from snaprs.paths import Path, follow
 

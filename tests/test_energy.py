@@ -8,7 +8,6 @@ import math
 
 import numpy as np
 import pytest
-
 import snaprs
 from snaprs import energy
 

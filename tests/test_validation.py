@@ -7,7 +7,6 @@ from __future__ import annotations
 import math
 
 import pytest
-
 import snaprs
 from snaprs import validation
 

@@ -39,9 +39,9 @@ from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from snaprs import special as special
+    from snaprs._core import SelfContact
     from snaprs._core import __version__ as __version__
     from snaprs.curves import SnapCurve, SnapCurves, Spot, snap_curves
-    from snaprs._core import SelfContact
     from snaprs.domains import DomainMap, domain_map
     from snaprs.energy import EnergyRelease, Landing, energy_release, landing
     from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS, equilibria_batch

@@ -23,10 +23,10 @@ def run(args: argparse.Namespace) -> int:
     t = time.perf_counter()
     rows = []
     for d in args.d:
-        r = symmetric_release(d)
-        rows.append({"d": d, "theta_S": r.theta_S, "E_0": r.E_0, "E_1": r.E_1,
-                     "delta_E": r.delta_E, "relative": r.relative})
-    best = None
+        s = symmetric_release(d)
+        rows.append({"d": d, "theta_S": s.theta_S, "E_0": s.E_0, "E_1": s.E_1,
+                     "delta_E": s.delta_E, "relative": s.relative})
+    best: dict[str, float] | None = None
     if not args.no_max:
         b = max_symmetric_release()
         best = {"d": b.d, "delta_E": b.delta_E, "relative": b.relative, "theta_S": b.theta_S}
