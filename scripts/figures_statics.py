@@ -62,10 +62,14 @@ def fig_selfcomp() -> None:
         leave.append(b)
     enter_a, leave_a = np.array(enter), np.array(leave)
     keep = np.isfinite(leave_a)
-    blue_d = np.concatenate([[d_start], ds, ds[keep][::-1]])
-    blue_s = np.concatenate([[0.0], enter_a, leave_a[keep][::-1]])
+    # from the start's own contact on theta_S = 0, where it starts touching, round the tip,
+    # where it stops touching, down to where that meets the snap (the critical state touches)
+    meet = abs(energy.symmetric_snap(d_meet).theta_S)
+    blue_d = np.concatenate([[d_start], ds, ds[keep][::-1], [d_meet]])
+    blue_s = np.concatenate([[0.0], enter_a, leave_a[keep][::-1], [meet]])
     od = np.linspace(0.02, 0.5, 25)
     orange = np.array([abs(energy.symmetric_snap(float(x)).theta_S) for x in od])
+    # along rays from the origin: the near side of each contact region
     curves = [contact.contact_curve(d, rays=24) for d in (0.16, 0.18, 0.2, 0.22, 0.24)]
     type1 = {}
     for c in curves:

@@ -205,7 +205,10 @@ def contact_curve(d: float, *, rays: int = 16, radius: float = 2.5,
     fig_selfcomp, left): ``snaprs.follow`` from the buckled start ``p = 0`` along ``rays``
     rays ``phi`` in ``[pi/2, 0]`` (from the ``theta_S`` axis to the ``theta_A`` axis; the
     other half is its mirror image) of length ``radius``, the first ``"self_contact"``
-    event before the snap on each."""
+    event before the snap on each: the side of the self-intersecting region that faces
+    the origin (a ray that passes beside the region gives NaN; where the followed state
+    leaves the region again is not traced here, see :func:`symmetric_interval` on
+    ``theta_A = 0``)."""
     if not 0.0 < d < 1.0:
         raise DomainError(f"contact_curve: argument d: {d} outside (0, 1)")
     phi = np.linspace(0.5 * math.pi, 0.0, rays)

@@ -63,7 +63,10 @@ pub const TOUCH: f64 = 1e-12;
 /// a contact pair the refinement accepts (a genuine one has at least `pi/2`).
 const MIN_TURN: f64 = PI / 4.0;
 
-/// One point of the centreline: position, unit tangent and curvature.
+/// `D / 2` at a pair, its gradient and Hessian in `(s1, s2)`.
+type Quadratic = (f64, [f64; 2], [[f64; 2]; 2]);
+
+/// One point of the centreline: rotation, position, unit tangent and curvature.
 #[derive(Clone, Copy)]
 struct Point {
     theta: f64,
@@ -160,7 +163,7 @@ impl Shape {
     /// gradient), a backtracking line search on `D`, the bounds active where the gradient
     /// pushes against them. None where it lands in the valley `s1 = s2`.
     fn refine(&self, mut s1: f64, mut s2: f64) -> Result<Option<ContactPair>, ShapeError> {
-        let eval = |s1: f64, s2: f64| -> Result<(f64, [f64; 2], [[f64; 2]; 2]), ShapeError> {
+        let eval = |s1: f64, s2: f64| -> Result<Quadratic, ShapeError> {
             let (a, b) = (self.contact_point(s1)?, self.contact_point(s2)?);
             let w = [a.r[0] - b.r[0], a.r[1] - b.r[1]];
             let dot = |u: [f64; 2], v: [f64; 2]| u[0] * v[0] + u[1] * v[1];
