@@ -118,6 +118,8 @@ fn touching_agrees_with_brute_force_segment_intersection() {
     let shapes = random_shapes(80, 0x5eed_c0de_1234_5678);
     for sh in shapes.into_iter().chain(random_equilibria(100, 7)) {
         let c = sh.self_contact(0.0).unwrap();
+        // the coarse decision is the full one's
+        assert_eq!(sh.touches(0.0).unwrap(), c.touching, "{c:?}");
         // near-tangent states are left out: the polyline cannot tell them
         if c.distance > 1e-12 && c.distance < 1e-3 {
             continue;
@@ -209,6 +211,7 @@ fn thicker_strips_touch_where_thinner_ones_do() {
             assert!(c.touching || !was, "touching at a smaller thickness only");
             was = c.touching;
             assert_eq!(c.touching, c.distance <= h + 1e-12);
+            assert_eq!(sh.touches(h).unwrap(), c.touching);
             // the pairs are the strip's, whatever its thickness
             assert_eq!(c.pairs, bare.pairs);
         }

@@ -158,6 +158,59 @@ impl Shape {
         })
     }
 
+    /// Whether the centreline touches itself at `thickness`: [`Shape::self_contact`]'s
+    /// `touching`, decided first on a coarse sampling, which settles "no" in most states
+    /// at a few percent of the cost (what `follow` asks at every step).
+    ///
+    /// The sampling `r_0 .. r_{n-1}`, `n >= 64`, step `h = 1/(n-1)`, is refined until the
+    /// sampled rotation turns by at most 1/2 rad a step. A pair at distance `<= thickness`
+    /// then has a sampled pair `(i, j)` within `h/2` of it in each coordinate, so that
+    /// `|r_i - r_j| <= h + thickness` (`|r'| = 1`), and `j >= i + 2` (a contact pair needs
+    /// the tangent to turn by `pi/2`, which takes more than two steps). Where no such
+    /// sampled pair exists the strip does not touch; else the full
+    /// [`Shape::self_contact`] decides.
+    pub fn touches(&self, thickness: f64) -> Result<bool, ShapeError> {
+        let h = if thickness.is_finite() {
+            thickness.max(0.0)
+        } else {
+            0.0
+        };
+        let mut n = ((4.0 * self.gamma_l()).ceil() as usize + 1).clamp(64, 4096);
+        let pts = loop {
+            let mut pts = Vec::with_capacity(n);
+            let mut fine = true;
+            let mut last = f64::NAN;
+            for i in 0..n {
+                let s = i as f64 / (n - 1) as f64;
+                let th = self.theta(s)?;
+                if (th - last).abs() > 0.5 {
+                    fine = false;
+                    break;
+                }
+                last = th;
+                pts.push(self.xy(s)?);
+            }
+            if fine {
+                break pts;
+            }
+            if n >= 4096 {
+                return Ok(self.self_contact(h)?.touching);
+            }
+            n = (2 * n).min(4096);
+        };
+        let step = 1.0 / (n - 1) as f64;
+        let reach = (step + h + TOUCH).powi(2);
+        for i in 0..n {
+            let a = pts[i];
+            for b in &pts[(i + 2).min(n)..] {
+                if (a.0 - b.0).powi(2) + (a.1 - b.1).powi(2) <= reach {
+                    return Ok(self.self_contact(h)?.touching);
+                }
+            }
+        }
+        Ok(false)
+    }
+
     /// A local minimum of `D / 2 = |r(s1) - r(s2)|^2 / 2` in the box `0 <= s1, s2 <= 1`
     /// from `(s1, s2)`: projected Newton (the Hessian where positive definite, else the
     /// gradient), a backtracking line search on `D`, the bounds active where the gradient

@@ -289,10 +289,11 @@ pub(super) fn shift_events(path: &Path, steps: &[Step], opts: FollowOptions) -> 
     out
 }
 
-/// Whether a state's centreline touches or crosses itself ([`Shape::self_contact`], zero
-/// thickness); a state whose fields fail counts as clear.
+/// Whether a state's centreline touches or crosses itself ([`Shape::touches`]: the
+/// `touching` of [`Shape::self_contact`] at zero thickness, a coarse sampling first); a
+/// state whose fields fail counts as clear.
 fn touching(sh: &Shape) -> bool {
-    sh.self_contact(0.0).is_ok_and(|c| c.touching)
+    sh.touches(0.0).unwrap_or(false)
 }
 
 /// Where the followed state first touches itself (Sect. 3.4): between consecutive steps
