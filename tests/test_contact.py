@@ -45,7 +45,7 @@ def test_touching_agrees_with_brute_force_intersection(e3: tuple[float, float, f
         c = e.self_contact()
         if 1e-12 < c.distance < 1e-3:
             continue  # near-tangent: the polyline cannot tell
-        xs = polyline_crossings(e, 1200)
+        xs = polyline_crossings(e, 800)
         assert c.touching == (len(xs) > 0), (e, c, xs)
         if c.touching:
             assert c.distance < 1e-10

@@ -79,3 +79,23 @@ def test_the_paper_numbers_at_theta_A_0() -> None:
     assert energy.symmetric_release(0.189, p=1).delta_E == pytest.approx(s.delta_E, rel=1e-9)
     near = [energy.symmetric_release(x).delta_E for x in (0.17, 0.21)]
     assert max(near) < s.delta_E
+
+
+def test_the_energy_command(capsys: pytest.CaptureFixture[str], tmp_path: object) -> None:
+    import json
+    from pathlib import Path
+
+    from snaprs.cli import main
+
+    assert main(["energy", "--d", "0.25", "0.5", "--no-max", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["command"] == "energy" and doc["maximum"] is None
+    rows = doc["symmetric"]
+    assert [r["d"] for r in rows] == [0.25, 0.5]
+    assert round(rows[0]["relative"], 3) == 0.884
+    assert rows[0]["delta_E"] == pytest.approx(rows[0]["E_0"] - rows[0]["E_1"], abs=1e-12)
+    png = Path(str(tmp_path)) / "energy.png"
+    assert main(["energy", "--d", "0.5", "--points", "5", "--grid", "3", "--no-max",
+                 "-o", str(png)]) == 0
+    assert png.stat().st_size > 10_000
+    assert "Delta E" in capsys.readouterr().out

@@ -205,6 +205,9 @@ def _add_energy(sub: _Subparsers) -> None:
                    help="end distances of the table and the curves (default: %(default)s)")
     p.add_argument("--points", type=int, default=41,
                    help="critical points per snap curve in the figure (default: %(default)s)")
+    p.add_argument("--grid", type=int, default=49,
+                   help="end distances of the theta_A = 0 column of the figure, evenly in "
+                        "[0.02, 0.98] (default: %(default)s)")
     p.add_argument("--no-max", action="store_true",
                    help="skip the optimisation of the largest release over d")
     p.add_argument("-o", "--output", metavar="PNG", help="draw Fig. deltaenergysnap1")

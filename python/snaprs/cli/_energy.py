@@ -35,7 +35,7 @@ def run(args: argparse.Namespace) -> int:
         from snaprs.plot_statics import plot_energy
 
         curves = [energy_release(d, points=args.points) for d in args.d]
-        grid = np.linspace(0.02, 0.98, 49)
+        grid = np.linspace(0.02, 0.98, max(2, args.grid))
         sym = [symmetric_release(float(x)) for x in grid]
         fig = plot_energy(curves, grid, np.array([s.delta_E for s in sym]),
                           np.array([s.relative for s in sym]),
