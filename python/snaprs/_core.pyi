@@ -16,6 +16,7 @@ __all__ = [
     "Landing",
     "MapTile",
     "Path",
+    "SelfContact",
     "SnapCurveResult",
     "SnapCurvesResult",
     "SpotResult",
@@ -40,6 +41,7 @@ __all__ = [
     "grey_lines",
     "jacobi_epsilon",
     "jacobi_epsilon_into",
+    "landing",
     "map_tiles",
     "map_tiling",
     "shifted",
@@ -145,6 +147,7 @@ class Equilibrium:
     def stability(
         self, cross_check: bool = True, samples: int = 32, steps: int | None = None
     ) -> Stability: ...
+    def self_contact(self, thickness: float = 0.0) -> SelfContact: ...
     @overload
     def theta(self, s: float) -> float: ...
     @overload
@@ -299,6 +302,39 @@ class Landing:
     def state(self) -> Equilibrium: ...
     @property
     def energy_release(self) -> float: ...
+    @property
+    def discrete_release(self) -> float: ...
+    @property
+    def descent_distance(self) -> float: ...
+    @property
+    def discretisation_error(self) -> float: ...
+    @property
+    def side(self) -> int: ...
+    @property
+    def tie(self) -> bool: ...
+
+@final
+class SelfContact:
+    @property
+    def s1(self) -> float: ...
+    @property
+    def s2(self) -> float: ...
+    @property
+    def distance(self) -> float: ...
+    @property
+    def touching(self) -> bool: ...
+    @property
+    def thickness(self) -> float: ...
+    @property
+    def pairs(self) -> list[tuple[float, float, float]]: ...
+
+def landing(
+    critical: Equilibrium,
+    segments: int = 128,
+    direction: int = 1,
+    m_max: int = 2,
+    enumerate: bool = False,
+) -> Landing: ...
 
 @final
 class FollowSnap:
