@@ -16,6 +16,8 @@ Submodules:
   its events: where it snaps, bifurcates, changes ``m`` or ``p``.
 - :func:`snaprs.snap_curves` -- the snap curves (type 1 and 2) at a fixed ``d``, with the
   red and yellow spots.
+- :func:`snaprs.snap_surface` -- the universal snap surfaces (type 1 and 2) over
+  ``d - theta_A - theta_S``; :mod:`snaprs.data`, the packaged type 1 dataset.
 - :func:`snaprs.domain_map` -- the domain maps per ``p``: the state reached from the buckled
   shape at each point of the ``theta_A - theta_S`` plane.
 - :mod:`snaprs.errors` -- the exceptions snaprs raises.
@@ -54,6 +56,7 @@ if TYPE_CHECKING:
         stable_equilibria,
         stable_equilibria_batch,
     )
+    from snaprs.surface import SnapSurface, SurfaceSection, snap_surface
 
 __all__ = [
     "Branch",
@@ -68,10 +71,12 @@ __all__ = [
     "ResolutionError",
     "SnapCurve",
     "SnapCurves",
+    "SnapSurface",
     "SnaprsError",
     "Spot",
     "Stability",
     "StableMap",
+    "SurfaceSection",
     "__version__",
     "domain_map",
     "equilibria",
@@ -80,6 +85,7 @@ __all__ = [
     "follow",
     "grey_lines",
     "snap_curves",
+    "snap_surface",
     "special",
     "stability_batch",
     "stable_equilibria",
@@ -117,12 +123,15 @@ _HOME = {
     "stability_batch": "snaprs.stability",
     "stable_equilibria": "snaprs.stability",
     "stable_equilibria_batch": "snaprs.stability",
+    "SnapSurface": "snaprs.surface",
+    "SurfaceSection": "snaprs.surface",
+    "snap_surface": "snaprs.surface",
 }
 
 #: submodules reachable as attributes of ``snaprs`` without their own import, as before
 #: the names became lazy (``snaprs.maps.WARM`` after a bare ``import snaprs``)
-_SUBMODULES = frozenset({"_core", "curves", "domains", "equilibria", "errors", "maps", "paths",
-                         "special", "stability"})
+_SUBMODULES = frozenset({"_core", "curves", "data", "domains", "equilibria", "errors", "maps",
+                         "paths", "special", "stability", "surface"})
 
 
 def __getattr__(name: str) -> object:

@@ -35,7 +35,7 @@ def _parser() -> argparse.ArgumentParser:
         description="Snapping of elastic strips with controlled ends (Cazzolli & Dal Corso 2019).",
     )
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for add in (_add_special, _add_solve, _add_map, _add_follow, _add_curves):
+    for add in (_add_special, _add_solve, _add_map, _add_follow, _add_curves, _add_surface):
         add(sub)
     return p
 
@@ -183,6 +183,33 @@ def _add_curves(sub: _Subparsers) -> None:
     p.add_argument("--wrap", action="store_true", help="draw theta_A shifted into [-pi, pi]")
     p.add_argument("--threads", type=int, default=None, help="Rust threads (default: all)")
     p.add_argument("-o", "--output", metavar="PNG", help="draw the curves")
+    p.add_argument("--json", action="store_true", help="print one JSON document")
+
+
+def _add_surface(sub: _Subparsers) -> None:
+    """``snaprs surface``: the universal snap surface of one type and its dataset."""
+    p = sub.add_parser(
+        "surface",
+        help="the universal snap surface (type 1 or 2) over d, theta_A, theta_S",
+        description=(
+            "Build the snap surface of type 1 (orange) or 2 (brown) over d/l - theta_A - "
+            "theta_S (paper Sect. 4.2, Fig. snap3d) from sections at many d, refined in d to "
+            "--tol; draw it (one octant, and a top view) and write its critical conditions "
+            "(d, theta_A, theta_S, m, p, energy before and after the snap, residual) as CSV: "
+            "'snaprs surface --kind 1 --csv FILE' regenerates the packaged dataset "
+            "(snaprs.data.snap_surface_type1()) byte for byte."
+        ),
+    )
+    p.add_argument("--kind", type=int, choices=[1, 2], default=1,
+                   help="snap type (default: %(default)s)")
+    p.add_argument("--tol", type=float, default=1e-8,
+                   help="target error in radians (default: %(default)s)")
+    p.add_argument("--threads", type=int, default=None, help="Rust threads (default: all)")
+    p.add_argument("-o", "--output", metavar="PNG",
+                   help="draw the surface (3-D octant and top view)")
+    p.add_argument("--csv", metavar="CSV", help="write the critical conditions")
+    p.add_argument("--npz", metavar="NPZ", help="write the whole surface (SnapSurface.to_npz)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--json", action="store_true", help="print one JSON document")
 
 

@@ -18,6 +18,7 @@
 //!   the second parameter, and their red and yellow spots (Sect. 4.3);
 //! - [`domain`]: the domain maps per `p` (Sect. 4.1): the state reached from the buckled
 //!   start at each point of the plane, by a flood fill of continuations;
+//! - [`surface`]: the universal snap surfaces (Sect. 4.2) from sections at many `d`;
 //! - [`start`]: the buckled start, and the lead-in that brings it to a path's start.
 
 pub mod critical;
@@ -27,6 +28,7 @@ pub mod follow;
 pub mod landing;
 pub mod path;
 pub mod start;
+pub mod surface;
 
 pub use critical::{critical_point, regular_fold};
 pub use curves::{

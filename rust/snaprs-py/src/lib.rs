@@ -18,6 +18,7 @@ mod maps;
 mod paths;
 mod pool;
 mod stability;
+mod surface;
 use errors::domain_error;
 
 fn n_threads(t: Option<usize>) -> usize {
@@ -219,5 +220,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<curves::PySpot>()?;
     m.add_function(wrap_pyfunction!(curves::snap_curves, m)?)?;
     m.add_function(wrap_pyfunction!(curves::shifted, m)?)?;
+    m.add_class::<surface::PySurfaceInterpolant>()?;
+    m.add_function(wrap_pyfunction!(surface::surface_sections, m)?)?;
     Ok(())
 }

@@ -114,7 +114,10 @@ pub(super) fn assemble(
         pts.dedup_by(|a, b| {
             (a.theta_a - b.theta_a).abs() < 1e-9 && (a.theta_s - b.theta_s).abs() < 1e-9
         });
-        raw.push((CurveType::One, p, pts));
+        // (none where only the other p, or only type 2, was traced)
+        if !pts.is_empty() {
+            raw.push((CurveType::One, p, pts));
+        }
     }
     for p in [0u8, 1] {
         for side in [1.0, -1.0] {

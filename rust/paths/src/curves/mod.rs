@@ -115,11 +115,17 @@ pub fn snap_curves(d: f64, opts: CurveOptions) -> Result<SnapCurves, CurveError>
     type Job = (CurveType, u8, f64, std::ops::Range<usize>);
     let mut jobs: Vec<Job> = Vec::new();
     for kind in [CurveType::One, CurveType::Two] {
-        if kind == CurveType::Two && !opts.type2 {
+        if (kind == CurveType::Two && !opts.type2) || (kind == CurveType::One && !opts.type1) {
             continue;
         }
         for p in [0u8, 1] {
+            if opts.only_p.is_some_and(|q| q != p) {
+                continue;
+            }
             for side in [1.0, -1.0] {
+                if opts.only_side.is_some_and(|s| s != side) {
+                    continue;
+                }
                 jobs.push(match kind {
                     CurveType::One => (kind, p, side, 0..3),
                     CurveType::Two => (kind, p, side, 0..TYPE2_LOW),

@@ -25,8 +25,16 @@ pub struct CurveOptions {
     pub scan: ScanOptions,
     /// check the state just inside every traced point stable (one [`judge`](snaprs_stability::judge) a point)
     pub check_stable: bool,
-    /// trace the type 2 curves too (the type 1 curves are always traced)
+    /// trace the type 2 curves too
     pub type2: bool,
+    /// trace the type 1 curves (`false` with `type2`: type 2 only, e.g. one section of
+    /// the type 2 surface, [`crate::surface`])
+    pub type1: bool,
+    /// trace only the curves of this buckled start `p` (`None`: both)
+    pub only_p: Option<u8>,
+    /// trace only the arcs whose seed rays have this sign of `theta_A` (`+1.0` or `-1.0`;
+    /// `None`: both): one half of a type 1 curve (cusp to red spot), one type 2 curve
+    pub only_side: Option<f64>,
 }
 
 impl Default for CurveOptions {
@@ -39,6 +47,9 @@ impl Default for CurveOptions {
             scan: ScanOptions::default(),
             check_stable: true,
             type2: true,
+            type1: true,
+            only_p: None,
+            only_side: None,
         }
     }
 }
