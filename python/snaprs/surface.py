@@ -402,7 +402,10 @@ def snap_surface(
                     # halves (a bound: the finer interpolation is better), replaced if
                     # they are refined again
                     d_err[(a, m)] = d_err[(m, b)] = e
-                    if e > tol and b - a > 2 * MIN_WIDTH:
+                    # (where the sections' own error is most of it, refining in d does
+                    # not help: next to d = 1, where the nodes next to the cusp are hard)
+                    own = max(secs[x]["error"] for x in (a, m, b))
+                    if e > tol and b - a > 2 * MIN_WIDTH and e > 4 * own:
                         nxt += [(a, m), (m, b)]
                 else:
                     # a missing section: pin the edge of the missing range down

@@ -78,7 +78,7 @@ pub(super) fn correct(
 /// next to a fold the stable and the unstable state lie `~ sqrt(eps)` apart along the null
 /// vector of `J`, so both are sought (Newton from the critical state moved either way along
 /// it) and one of them must be stable.
-pub(super) fn stable_inside(d: f64, pt: &CurvePoint, inner: [f64; 2], opts: &CurveOptions) -> bool {
+pub(crate) fn stable_inside(d: f64, pt: &CurvePoint, inner: [f64; 2], opts: &CurveOptions) -> bool {
     let eps = 1e-6;
     let Ok(ends) = Ends::from_as(d, pt.theta_a + eps * inner[0], pt.theta_s + eps * inner[1])
     else {

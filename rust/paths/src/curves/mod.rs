@@ -83,6 +83,7 @@ mod spots;
 mod trace;
 mod types;
 
+pub(crate) use correct::stable_inside;
 pub use spots::{null_moment_state, null_moments, NULL_MOMENT};
 pub use types::{CurveError, CurveOptions, CurvePoint, CurveType, SnapCurve, SnapCurves, Spot};
 

@@ -10,7 +10,7 @@ use super::chebyshev::{coefficients, lobatto, tail_error};
 use super::param::{from_plane, g_of, plane_point, value_error, x_of, z_of};
 use super::types::{Section, SurfaceError, SurfaceOptions, SurfacePoint};
 use crate::critical::critical_point;
-use crate::curves::{snap_curves, CurveOptions, CurvePoint, CurveType};
+use crate::curves::{snap_curves, stable_inside, CurveOptions, CurvePoint, CurveType};
 use crate::landing::{landing, LandingOptions};
 use crate::path::Path;
 use snaprs_parallel::rayon_prelude::*;
@@ -101,7 +101,13 @@ fn node(d: f64, kind: CurveType, z: f64, x_max: f64, tr: &[Traced]) -> Option<Su
     let k = tr.partition_point(|t| t.z <= z).clamp(1, tr.len() - 1) - 1;
     let (a, b) = (&tr[k], &tr[k + 1]);
     let f = ((z - a.z) / (b.z - a.z)).clamp(0.0, 1.0);
-    let value_g = a.value + f * (b.value - a.value);
+    // next to the cusp (type 1, z = 0) the value and v go as z^2 (param.rs), beta as z
+    let f2 = if kind == CurveType::One && a.z == 0.0 {
+        f * f
+    } else {
+        f
+    };
+    let value_g = a.value + f2 * (b.value - a.value);
     let x = x_of(kind, z, x_max);
     // guesses: the states interpolated in z (in the family of the nearer one, which may
     // differ across a grey line), then each traced state as it is
@@ -120,15 +126,20 @@ fn node(d: f64, kind: CurveType, z: f64, x_max: f64, tr: &[Traced]) -> Option<Su
     let beta = sa.beta + f * (sb.beta - sa.beta);
     let mut interp = fam;
     interp.beta = beta;
-    interp.v = sa.v + f * (sb.v - sa.v);
+    interp.v = sa.v + f2 * (sb.v - sa.v);
     let mut edge = interp;
     let off = |s: &snaprs_elastica::Shape| (s.v - v_min(s.ends, s.beta)).max(0.0);
     let guess_pt = plane_point(kind, x, value_g);
     if let Ok(ends) = Ends::from_as(d, guess_pt[0], guess_pt[1]) {
-        edge.v = v_min(ends, beta) + off(sa) + f * (off(sb) - off(sa));
+        edge.v = v_min(ends, beta) + off(sa) + f2 * (off(sb) - off(sa));
     }
     let guesses = [interp, edge, near.point.shape, far.point.shape];
+    let copts = CurveOptions::default();
     for w in [0.02, 0.06, 0.15] {
+        // the candidates from every guess; where they differ, the marginally stable one
+        // (as the trace checks its points: one of the states just inside, towards the
+        // origin, is stable; next to the cusp the unstable asymmetric branches fold too)
+        let mut cands: Vec<SurfacePoint> = Vec::new();
         for g in &guesses {
             let p0 = plane_point(kind, x, value_g - w);
             let p1 = plane_point(kind, x, value_g + w);
@@ -145,7 +156,11 @@ fn node(d: f64, kind: CurveType, z: f64, x_max: f64, tr: &[Traced]) -> Option<Su
                 CurveType::One => value >= 0.0,
                 CurveType::Two => (PI..2.0 * PI).contains(&value),
             };
-            if (value - value_g).abs() < w && ok_value {
+            // (the fallback of critical_point that holds beta solves the symmetric
+            // bifurcation, on the lines theta_A = 0 or pi only: off them a state with the
+            // guess's beta unchanged is that branch, not the fold)
+            let held = shape.beta == g.beta;
+            if (value - value_g).abs() < w && ok_value && !held {
                 let mut q = make(CurvePoint {
                     theta_a: e.theta_a(),
                     theta_s: e.theta_s(),
@@ -156,7 +171,38 @@ fn node(d: f64, kind: CurveType, z: f64, x_max: f64, tr: &[Traced]) -> Option<Su
                     CurveType::One => q.theta_a = x,
                     CurveType::Two => q.theta_s = -x,
                 }
-                return Some(q);
+                if !cands.iter().any(|c| {
+                    (from_plane(kind, c.theta_a, c.theta_s).1 - value).abs() < 1e-9
+                }) {
+                    cands.push(q);
+                }
+            }
+        }
+        match cands.len() {
+            0 => continue,
+            1 => return cands.pop(),
+            _ => {
+                let stable: Vec<&SurfacePoint> = cands
+                    .iter()
+                    .filter(|c| {
+                        let cp = CurvePoint {
+                            theta_a: c.theta_a,
+                            theta_s: c.theta_s,
+                            shape: c.shape,
+                        };
+                        let r = cp.theta_a.hypot(cp.theta_s).max(1e-300);
+                        stable_inside(d, &cp, [-cp.theta_a / r, -cp.theta_s / r], &copts)
+                    })
+                    .collect();
+                if let [one] = stable[..] {
+                    return Some(*one);
+                }
+                // none or several judged: the one nearest the guess
+                return cands.into_iter().min_by(|p, q| {
+                    let vp = from_plane(kind, p.theta_a, p.theta_s).1;
+                    let vq = from_plane(kind, q.theta_a, q.theta_s).1;
+                    (vp - value_g).abs().total_cmp(&(vq - value_g).abs())
+                });
             }
         }
     }
@@ -168,15 +214,25 @@ pub fn section(d: f64, kind: CurveType, opts: &SurfaceOptions) -> Result<Section
     if !(d > 0.0 && d < 1.0) {
         return Err(SurfaceError::Distance(d));
     }
-    let (x_max, tr) = trace(d, kind, opts)?;
+    let (x_max, mut known) = trace(d, kind, opts)?;
     let mut n = opts.nodes_min.max(2);
     let zs = lobatto(n);
-    let mut points: Vec<Option<SurfacePoint>> = zs
-        .par_iter()
-        .map(|&z| node(d, kind, z, x_max, &tr))
-        .collect();
+    // the first nodes one after the other from the red spot (z = 1) to the cusp, each
+    // from the traced and the solved states next to it: next to the cusp two folds meet
+    // (the snap's and another), and the nearer guess keeps the solve on the snap's
+    let mut points: Vec<Option<SurfacePoint>> = Vec::with_capacity(n + 1);
+    for &z in &zs {
+        let q = node(d, kind, z, x_max, &known);
+        if let Some(q) = q {
+            add_known(&mut known, kind, &q);
+        }
+        points.push(q);
+    }
     if let Some(j) = points.iter().position(|p| p.is_none()) {
         return Err(SurfaceError::Node { z: zs[j] });
+    }
+    if !monotonic(kind, &points) {
+        return Err(SurfaceError::Node { z: f64::NAN });
     }
     loop {
         let pts: Vec<SurfacePoint> = points.iter().flatten().copied().collect();
@@ -188,9 +244,10 @@ pub fn section(d: f64, kind: CurveType, opts: &SurfaceOptions) -> Result<Section
         let g_max = g.iter().fold(0.0f64, |m, v| m.max(*v));
         let g_error = tail_error(&c, G_FLOOR);
         let error = value_error(g_max, g_error);
-        // the nodes of 2n (the old ones at the even places); where one of them cannot be
-        // solved (next to the red spot, where the critical state's end curvatures vanish
-        // and its parametrisation is singular) the section keeps n nodes, and its error
+        // the nodes of 2n (the old ones at the even places), each between two solved
+        // ones; where one of them cannot be solved (next to the red spot, where the
+        // critical state's end curvatures vanish and its parametrisation is singular), or
+        // the values stop being monotonic, the section keeps n nodes, and its error
         let z2 = lobatto(2 * n);
         let fresh: Vec<Option<SurfacePoint>> =
             if error <= 0.25 * opts.tol || 2 * n > opts.nodes_max {
@@ -198,10 +255,18 @@ pub fn section(d: f64, kind: CurveType, opts: &SurfaceOptions) -> Result<Section
             } else {
                 (0..n)
                     .into_par_iter()
-                    .map(|i| node(d, kind, z2[2 * i + 1], x_max, &tr))
+                    .map(|i| node(d, kind, z2[2 * i + 1], x_max, &known))
                     .collect()
             };
-        if fresh.is_empty() || fresh.iter().any(|p| p.is_none()) {
+        let mut merged = Vec::with_capacity(2 * n + 1);
+        if !fresh.is_empty() {
+            for i in 0..n {
+                merged.push(points[i]);
+                merged.push(fresh[i]);
+            }
+            merged.push(points[n]);
+        }
+        if fresh.is_empty() || fresh.iter().any(|p| p.is_none()) || !monotonic(kind, &merged) {
             let mut pts = pts;
             if opts.landing {
                 pts.par_iter_mut().for_each(|p| {
@@ -218,15 +283,45 @@ pub fn section(d: f64, kind: CurveType, opts: &SurfaceOptions) -> Result<Section
                 error,
             });
         }
-        let mut merged = Vec::with_capacity(2 * n + 1);
-        for i in 0..n {
-            merged.push(points[i]);
-            merged.push(fresh[i]);
+        for q in fresh.iter().flatten() {
+            add_known(&mut known, kind, q);
         }
-        merged.push(points[n]);
         points = merged;
         n *= 2;
     }
+}
+
+/// A solved node added to the states the next ones start from (kept sorted in `z`).
+fn add_known(known: &mut Vec<Traced>, kind: CurveType, q: &SurfacePoint) {
+    let value = from_plane(kind, q.theta_a, q.theta_s).1;
+    let k = known.partition_point(|t| t.z < q.z);
+    if known.get(k).is_some_and(|t| t.z == q.z) {
+        return;
+    }
+    known.insert(
+        k,
+        Traced {
+            z: q.z,
+            value,
+            point: CurvePoint {
+                theta_a: q.theta_a,
+                theta_s: q.theta_s,
+                shape: q.shape,
+            },
+        },
+    );
+}
+
+/// Whether the values of the nodes (Lobatto order, `z` from 1 down to 0) increase along
+/// them: along a section `|theta_S|` (type 1) and `theta_A` (type 2) decrease with `z`,
+/// so a node that breaks the order converged to another critical state.
+fn monotonic(kind: CurveType, pts: &[Option<SurfacePoint>]) -> bool {
+    let v: Vec<f64> = pts
+        .iter()
+        .flatten()
+        .map(|p| from_plane(kind, p.theta_a, p.theta_s).1)
+        .collect();
+    v.windows(2).all(|w| w[1] >= w[0])
 }
 
 /// The accuracy of the node values in `g` (the critical solve's, `~1e-12` in the end
