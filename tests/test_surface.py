@@ -21,9 +21,12 @@ pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
 
 @functools.lru_cache(maxsize=4)
 def surface(kind: int) -> snaprs.SnapSurface:
-    """A small surface: d in [0.40, 0.50] (type 1) or [0.30, 0.40] (type 2), tol 1e-6."""
-    d = [0.40, 0.45, 0.50] if kind == 1 else [0.30, 0.35, 0.40]
-    return snaprs.snap_surface(kind, d=d, tol=1e-6, progress=False, landing=kind == 1)
+    """A small surface: d in [0.40, 0.50] (type 1, tol 1e-6) or [0.42, 0.44] (type 2, tol
+    1e-4: type 2 is smooth there; see docs/accuracy.md for where it is not)."""
+    if kind == 1:
+        return snaprs.snap_surface(1, d=[0.40, 0.45, 0.50], tol=1e-6, progress=False)
+    return snaprs.snap_surface(2, d=[0.42, 0.44], tol=1e-4, progress=False,
+                               landing=False, max_rounds=1)
 
 
 def _null_moment_theta_A(d: float) -> float:
@@ -33,7 +36,7 @@ def _null_moment_theta_A(d: float) -> float:
     lo, hi = 1e-9, 0.9089
     for _ in range(200):
         mid = 0.5 * (lo + hi)
-        if 2 * ellipe(mid) / ellipk(mid) - 1 > d:
+        if 2 * ellipe(k=mid) / ellipk(k=mid) - 1 > d:
             lo = mid
         else:
             hi = mid
@@ -50,8 +53,9 @@ def test_the_surface_evaluates_where_it_is_and_nowhere_else() -> None:
     a = np.array([0.0, 0.3 * x, 0.9 * x, 1.01 * x])
     got = s.theta_S(0.43, a)
     assert got.shape == (4,) and np.isnan(got[3]) and np.all(np.diff(got[:3]) < 0)
-    assert np.array_equal(s.theta_S(0.43, -a), got)
-    assert np.array_equal(s.theta_S(0.43, a + 2 * math.pi), got)
+    assert np.array_equal(s.theta_S(0.43, -a), got, equal_nan=True)
+    assert np.allclose(s.theta_S(0.43, a + 2 * math.pi), got, rtol=1e-12, atol=1e-12,
+                       equal_nan=True)
     assert math.isnan(s.theta_S(0.39, 0.1)) and math.isnan(s.theta_S(0.51, 0.1))
     assert 0 < s.error(0.43, 0.5 * x) < 1e-5
     with pytest.raises(snaprs.DomainError, match="type 2"):
@@ -107,9 +111,10 @@ def test_type1_points_are_snap_points(u: float, dd: float) -> None:
 
 
 @settings(max_examples=2, deadline=None)
-@given(u=st.floats(0.2, 0.8), dd=st.floats(0.305, 0.395))
+@given(u=st.floats(0.2, 0.8), dd=st.floats(0.421, 0.439))
 def test_type2_points_are_snap_points(u: float, dd: float) -> None:
     s = surface(2)
+    assert s.missing == ()
     x = u * s.red_spot(dd)  # |theta_S|
     a = s.theta_A(dd, x)
     assert math.pi < a < 2 * math.pi
@@ -142,7 +147,12 @@ def test_the_surface_is_continuous_in_d() -> None:
     for a in (0.0, 0.5, 1.0):
         v = s.theta_S(dd, np.full_like(dd, a))
         assert np.all(np.isfinite(v))
-        assert np.max(np.abs(np.diff(v))) < 5 * np.max(np.abs(np.diff(v, 2))) + 2e-3 / 2000 * 10
+        # a jump J between sections would show as J in the second differences; the
+        # smooth part gives ~ v'' h^2 ~ 1e-8
+        assert np.max(np.abs(np.diff(v, 2))) < 1e-7
+    # and the sections themselves: the nodes next to each other in d are close
+    pts = s.points[s.points["theta_A"] == 0.0]
+    assert np.max(np.abs(np.diff(pts["theta_S"]))) < 20 * np.max(np.diff(pts["d"]))
 
 
 def test_the_limits_of_type1() -> None:

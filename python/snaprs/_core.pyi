@@ -484,3 +484,30 @@ def snap_curves(
     type2: bool = True,
 ) -> SnapCurvesResult: ...
 def shifted(theta_a: _F) -> _F: ...
+
+# --- snap surfaces (rust/snaprs-py/src/surface.rs) -------------------------------------
+def surface_sections(
+    kind: int,
+    ds: list[float],
+    tol: float = 1e-8,
+    nodes_min: int = 8,
+    nodes_max: int = 128,
+    landing: bool = True,
+    spacing: float = 0.05,
+    threads: int | None = None,
+) -> list[dict[str, Any]]: ...
+
+@final
+class SurfaceInterpolant:
+    def __new__(
+        cls,
+        kind: int,
+        d: list[float],
+        x_max: list[float],
+        coefficients: list[list[float]],
+        g_error: list[float],
+        d_error: list[float],
+    ) -> SurfaceInterpolant: ...
+    def value(self, d: float, x: float) -> tuple[float, float]: ...
+    def values(self, d: _F, x: _F) -> tuple[_F, _F]: ...
+    def x_max(self, d: _F) -> _F: ...

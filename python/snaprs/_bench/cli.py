@@ -10,14 +10,15 @@ from typing import Any
 
 __all__ = ["main"]
 
-STAGES = ("special", "import", "equilibria", "stability", "maps", "paths")
+STAGES = ("special", "import", "equilibria", "stability", "maps", "paths", "surfaces")
 
 
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="python -m snaprs.bench",
         description="Benchmarks: python -m snaprs.bench "
-                    "special|import|equilibria|stability|maps|paths (figures, no assertions).")
+                    "special|import|equilibria|stability|maps|paths|surfaces (figures, no "
+                    "assertions).")
     p.add_argument("what", choices=STAGES)
     p.add_argument("--res", type=int, nargs="+", default=[64, 128, 256, 512],
                    help="maps: resolutions")
@@ -65,6 +66,10 @@ def main(argv: list[str] | None = None) -> int:
         from snaprs._bench.maps import bench_maps, print_maps
 
         r, show = bench_maps(a.res), print_maps
+    elif a.what == "surfaces":
+        from snaprs._bench.surfaces import bench_surfaces, print_surfaces
+
+        r, show = bench_surfaces(), print_surfaces
     else:
         from snaprs._bench.paths import bench_paths, print_paths
 

@@ -39,7 +39,10 @@ fn section_dict<'py>(py: Python<'py>, s: &Section) -> PyResult<Bound<'py, PyDict
     out.set_item("ok", true)?;
     out.set_item("message", "")?;
     out.set_item("x_max", s.x_max)?;
-    out.set_item("coefficients", PyArray1::from_vec(py, s.coefficients.clone()))?;
+    out.set_item(
+        "coefficients",
+        PyArray1::from_vec(py, s.coefficients.clone()),
+    )?;
     out.set_item("g_error", s.g_error)?;
     out.set_item("error", s.error)?;
     out.set_item("z", col(&|p| p.z))?;
@@ -98,7 +101,10 @@ pub fn surface_sections<'py>(
 ) -> PyResult<Vec<Bound<'py, PyDict>>> {
     let func = "surface_sections";
     let kind = kind_of(func, kind)?;
-    if let Some(d) = ds.iter().find(|d| !(d.is_finite() && **d > 0.0 && **d < 1.0)) {
+    if let Some(d) = ds
+        .iter()
+        .find(|d| !(d.is_finite() && **d > 0.0 && **d < 1.0))
+    {
         return Err(DomainError::new_err(format!(
             "{func}: argument ds: {d} outside the allowed range (0, 1) (units of l)"
         )));

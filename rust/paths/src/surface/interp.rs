@@ -76,7 +76,9 @@ impl Interpolant {
         {
             return Err(InterpolantError::Lengths);
         }
-        if d.windows(2).any(|w| !(w[0] < w[1])) {
+        if d.windows(2)
+            .any(|w| w[0].partial_cmp(&w[1]) != Some(std::cmp::Ordering::Less))
+        {
             return Err(InterpolantError::Order);
         }
         Ok(Interpolant {
@@ -171,7 +173,11 @@ impl Interpolant {
                 .iter()
                 .map(|&i| self.g_error[i] / g_scale(kd, self.x_max[i]))
                 .fold(0.0f64, f64::max);
-        let de = if self.d.len() > 1 { self.d_error[k] } else { 0.0 };
+        let de = if self.d.len() > 1 {
+            self.d_error[k]
+        } else {
+            0.0
+        };
         (value_of(self.kind, g), value_error(g, ge) + de)
     }
 }
@@ -188,7 +194,13 @@ mod tests {
         let zs = lobatto(8);
         let coef: Vec<Vec<f64>> = ds
             .iter()
-            .map(|d| coefficients(&zs.iter().map(|z| (1.0 + d) * (1.0 - z * z)).collect::<Vec<_>>()))
+            .map(|d| {
+                coefficients(
+                    &zs.iter()
+                        .map(|z| (1.0 + d) * (1.0 - z * z))
+                        .collect::<Vec<_>>(),
+                )
+            })
             .collect();
         let it = Interpolant::new(
             CurveType::Two,

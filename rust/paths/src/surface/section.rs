@@ -13,9 +13,9 @@ use crate::critical::critical_point;
 use crate::curves::{snap_curves, stable_inside, CurveOptions, CurvePoint, CurveType};
 use crate::landing::{landing, LandingOptions};
 use crate::path::Path;
-use snaprs_parallel::rayon_prelude::*;
 use snaprs_elastica::bracket::v_min;
 use snaprs_elastica::Ends;
+use snaprs_parallel::rayon_prelude::*;
 use std::f64::consts::PI;
 
 /// A traced point in the section's coordinates.
@@ -27,7 +27,11 @@ struct Traced {
 }
 
 /// The traced arc (sorted by `z`), `X` and the exact end points at `z = 0` and `z = 1`.
-fn trace(d: f64, kind: CurveType, opts: &SurfaceOptions) -> Result<(f64, Vec<Traced>), SurfaceError> {
+fn trace(
+    d: f64,
+    kind: CurveType,
+    opts: &SurfaceOptions,
+) -> Result<(f64, Vec<Traced>), SurfaceError> {
     let copts = CurveOptions {
         spacing: opts.spacing,
         m_max: opts.m_max,
@@ -171,9 +175,10 @@ fn node(d: f64, kind: CurveType, z: f64, x_max: f64, tr: &[Traced]) -> Option<Su
                     CurveType::One => q.theta_a = x,
                     CurveType::Two => q.theta_s = -x,
                 }
-                if !cands.iter().any(|c| {
-                    (from_plane(kind, c.theta_a, c.theta_s).1 - value).abs() < 1e-9
-                }) {
+                if !cands
+                    .iter()
+                    .any(|c| (from_plane(kind, c.theta_a, c.theta_s).1 - value).abs() < 1e-9)
+                {
                     cands.push(q);
                 }
             }
@@ -249,15 +254,15 @@ pub fn section(d: f64, kind: CurveType, opts: &SurfaceOptions) -> Result<Section
         // critical state's end curvatures vanish and its parametrisation is singular), or
         // the values stop being monotonic, the section keeps n nodes, and its error
         let z2 = lobatto(2 * n);
-        let fresh: Vec<Option<SurfacePoint>> =
-            if error <= 0.25 * opts.tol || 2 * n > opts.nodes_max {
-                Vec::new()
-            } else {
-                (0..n)
-                    .into_par_iter()
-                    .map(|i| node(d, kind, z2[2 * i + 1], x_max, &known))
-                    .collect()
-            };
+        let fresh: Vec<Option<SurfacePoint>> = if error <= 0.25 * opts.tol || 2 * n > opts.nodes_max
+        {
+            Vec::new()
+        } else {
+            (0..n)
+                .into_par_iter()
+                .map(|i| node(d, kind, z2[2 * i + 1], x_max, &known))
+                .collect()
+        };
         let mut merged = Vec::with_capacity(2 * n + 1);
         if !fresh.is_empty() {
             for i in 0..n {
@@ -270,7 +275,13 @@ pub fn section(d: f64, kind: CurveType, opts: &SurfaceOptions) -> Result<Section
             let mut pts = pts;
             if opts.landing {
                 pts.par_iter_mut().for_each(|p| {
-                    p.landing = landing(&p.shape, LandingOptions::default()).ok().map(|l| l.shape);
+                    // (a landing that releases no energy is the critical state itself:
+                    // at the red spot, a pitchfork, and next to the cusp the descent may
+                    // stay there; no landing)
+                    p.landing = landing(&p.shape, LandingOptions::default())
+                        .ok()
+                        .filter(|l| l.energy_release > MIN_RELEASE)
+                        .map(|l| l.shape);
                 });
             }
             return Ok(Section {
@@ -290,6 +301,10 @@ pub fn section(d: f64, kind: CurveType, opts: &SurfaceOptions) -> Result<Section
         n *= 2;
     }
 }
+
+/// The least energy a landing releases (`B/l`): below, the descent stayed at the
+/// critical state.
+pub const MIN_RELEASE: f64 = 1e-9;
 
 /// A solved node added to the states the next ones start from (kept sorted in `z`).
 fn add_known(known: &mut Vec<Traced>, kind: CurveType, q: &SurfacePoint) {
