@@ -250,3 +250,25 @@ def test_the_packaged_dataset() -> None:
     mine = [",".join(_fmt(r[n], k) for n, k in zip(names, kinds, strict=True)) for r in part]
     theirs = [ln for ln in lines[1:] if float(ln.split(",")[0]) in pick]
     assert mine == theirs
+
+
+def test_the_command(tmp_path: object, capsys: pytest.CaptureFixture[str]) -> None:
+    import json
+    import pathlib
+
+    from snaprs.cli import main
+
+    out = pathlib.Path(str(tmp_path))
+    argv = ["surface", "--kind", "1", "--tol", "1e-3", "--d", "0.5", "0.55", "--max-rounds",
+            "1", "--threads", "1", "--no-progress", "--csv", str(out / "a.csv"), "-o",
+            str(out / "a.png"), "--json"]
+    assert main(argv) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["sections"] == 3 and doc["points"] > 20 and doc["missing"] == []
+    assert (out / "a.png").read_bytes()[:4] == b"\x89PNG"
+    first = (out / "a.csv").read_bytes()
+    # the same command writes the same bytes (with 2 threads too)
+    argv[argv.index("--threads") + 1] = "2"
+    argv[argv.index("--csv") + 1] = str(out / "b.csv")
+    assert main(argv) == 0
+    assert (out / "b.csv").read_bytes() == first

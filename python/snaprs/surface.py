@@ -25,6 +25,7 @@ sections), which ``tests/test_surface.py`` checks against independently solved p
 from __future__ import annotations
 
 import concurrent.futures as cf
+import itertools
 import math
 import time
 from collections.abc import Sequence
@@ -170,9 +171,9 @@ class SnapSurface:
         return float(self.d[0]), float(self.d[-1])
 
     # --- sections, plots, files ----------------------------------------------------------
-    def sections(self, *, d: Sequence[float] | float | None = None,
-                 theta_A: Sequence[float] | float | None = None,
-                 theta_S: Sequence[float] | float | None = None,
+    def sections(self, *, d: Sequence[float] | np.ndarray | float | None = None,
+                 theta_A: Sequence[float] | np.ndarray | float | None = None,
+                 theta_S: Sequence[float] | np.ndarray | float | None = None,
                  n: int = 200) -> list[SurfaceSection]:
         """The curves in planes of constant ``d``, ``|theta_A|`` or ``|theta_S|`` (Fig.
         compare_sections), ``n`` points each (NaN-free): constant ``d``: ``|theta_S|``
@@ -208,7 +209,10 @@ class SnapSurface:
         monotonic along a section: bisection), NaN where it does not."""
         lo = np.zeros_like(d)
         hi = np.asarray(self.red_spot(d), dtype=float)
-        f = lambda x: self._eval(d, x, 0) - value  # noqa: E731
+
+        def f(x: np.ndarray) -> np.ndarray:
+            return np.asarray(self._eval(d, x, 0)) - value
+
         flo, fhi = f(lo), f(np.where(np.isfinite(hi), hi, 0.0))
         ok = np.isfinite(flo) & np.isfinite(fhi) & (flo * fhi <= 0)
         hi = np.where(ok, hi, 0.0)
@@ -233,12 +237,13 @@ class SnapSurface:
 
     def to_npz(self, path: str) -> None:
         """Writes the surface (sections, coefficients, errors and points) to ``path``."""
-        np.savez_compressed(
-            path, kind=self.kind, tol=self.tol, d=self.d, x_max=self.x_max,
-            g_error=self.g_error, d_error=self.d_error, points=self.points,
-            missing_d=np.array([m[0] for m in self.missing], dtype=float),
-            missing_why=np.array([m[1] for m in self.missing], dtype=str),
-            **{f"coefficients_{i}": c for i, c in enumerate(self.coefficients)})
+        arrays: dict[str, Any] = {
+            "kind": self.kind, "tol": self.tol, "d": self.d, "x_max": self.x_max,
+            "g_error": self.g_error, "d_error": self.d_error, "points": self.points,
+            "missing_d": np.array([m[0] for m in self.missing], dtype=float),
+            "missing_why": np.array([m[1] for m in self.missing], dtype=str)}
+        arrays.update({f"coefficients_{i}": c for i, c in enumerate(self.coefficients)})
+        np.savez_compressed(path, **arrays)
 
     @classmethod
     def from_npz(cls, path: str) -> SnapSurface:
@@ -292,7 +297,7 @@ def _interpolant(kind: int, secs: dict[float, dict[str, Any]],
         kind, ds, [secs[x]["x_max"] if o else math.nan for x, o in zip(ds, ok, strict=True)],
         [list(secs[x]["coefficients"]) if o else [0.0] for x, o in zip(ds, ok, strict=True)],
         [secs[x]["g_error"] if o else math.nan for x, o in zip(ds, ok, strict=True)],
-        [d_err.get((a, b), math.inf) for a, b in zip(ds, ds[1:], strict=False)])
+        [d_err.get((a, b), math.inf) for a, b in itertools.pairwise(ds)])
 
 
 def snap_surface(
@@ -383,7 +388,7 @@ def snap_surface(
     d_err: dict[tuple[float, float], float] = {}
     try:
         run(ds0)
-        flagged = list(zip(ds0, ds0[1:], strict=False))
+        flagged = list(itertools.pairwise(ds0))
         for _ in range(max(0, int(max_rounds))):
             if not flagged:
                 break
@@ -443,7 +448,7 @@ def _assemble(kind: int, tol: float, secs: dict[float, dict[str, Any]],
         np.array([secs[x]["x_max"] if ok[x] else math.nan for x in ds]),
         [np.asarray(secs[x]["coefficients"]) if ok[x] else np.zeros(1) for x in ds],
         np.array([secs[x]["g_error"] if ok[x] else math.nan for x in ds]),
-        np.array([d_err.get((a, b), math.inf) for a, b in zip(ds, ds[1:], strict=False)]),
+        np.array([d_err.get((a, b), math.inf) for a, b in itertools.pairwise(ds)]),
         points,
         tuple((x, str(secs[x]["message"])) for x in ds if not ok[x]),
         seconds)

@@ -9,8 +9,8 @@ source tree; the underscore keeps them out of the package's public surface.
 
 One module a stage: :mod:`~snaprs._bench.special`, :mod:`~snaprs._bench.startup`
 (``import``), :mod:`~snaprs._bench.equilibria`, :mod:`~snaprs._bench.stability`,
-:mod:`~snaprs._bench.maps`, :mod:`~snaprs._bench.paths`, :mod:`~snaprs._bench.surfaces`; :mod:`~snaprs._bench.cli` the
-command line.
+:mod:`~snaprs._bench.maps`, :mod:`~snaprs._bench.paths`, :mod:`~snaprs._bench.surfaces`;
+:mod:`~snaprs._bench.cli` the command line.
 """
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ from snaprs._bench.maps import bench_maps
 from snaprs._bench.paths import bench_paths
 from snaprs._bench.special import bench_special
 from snaprs._bench.stability import bench_stability
-from snaprs._bench.surfaces import bench_surfaces
 from snaprs._bench.startup import bench_import
+from snaprs._bench.surfaces import bench_surfaces
 
 __all__ = ["bench_equilibria", "bench_import", "bench_maps", "bench_paths", "bench_special",
            "bench_stability", "bench_surfaces", "main"]

@@ -204,6 +204,10 @@ def _add_surface(sub: _Subparsers) -> None:
                    help="snap type (default: %(default)s)")
     p.add_argument("--tol", type=float, default=1e-8,
                    help="target error in radians (default: %(default)s)")
+    p.add_argument("--d", type=float, nargs="+", default=None, metavar="D",
+                   help="the sections before refinement (default: 0.02 to 0.98 every 0.04)")
+    p.add_argument("--max-rounds", type=int, default=8,
+                   help="refinement rounds in d (default: %(default)s)")
     p.add_argument("--threads", type=int, default=None, help="Rust threads (default: all)")
     p.add_argument("-o", "--output", metavar="PNG",
                    help="draw the surface (3-D octant and top view)")

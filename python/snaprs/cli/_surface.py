@@ -19,8 +19,8 @@ def run(args: argparse.Namespace) -> int:
 
     from snaprs.surface import snap_surface
 
-    s = snap_surface(args.kind, tol=args.tol, threads=args.threads,
-                     progress=False if args.no_progress else None)
+    s = snap_surface(args.kind, d=args.d, tol=args.tol, threads=args.threads,
+                     max_rounds=args.max_rounds, progress=False if args.no_progress else None)
     figure = None
     if args.output:
         import matplotlib
