@@ -20,6 +20,7 @@ __all__ = [
     "SnapCurvesResult",
     "SpotResult",
     "Stability",
+    "SurfaceInterpolant",
     "__version__",
     "buckled_start",
     "default_threads",
@@ -45,6 +46,7 @@ __all__ = [
     "shifted",
     "snap_curves",
     "stability_batch",
+    "surface_sections",
 ]
 
 #: what the fields of an Equilibrium take besides a number: any array-like, of any shape and
