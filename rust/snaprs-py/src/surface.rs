@@ -10,6 +10,9 @@ use snaprs_elastica::Family;
 use snaprs_paths::surface::{sections, Interpolant, Section, SurfaceOptions};
 use snaprs_paths::{snap_type, CurveType, SnapType};
 
+/// Two arrays of one length (values and errors).
+type Pair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
+
 fn kind_of(func: &str, kind: u8) -> PyResult<CurveType> {
     match kind {
         1 => Ok(CurveType::One),
@@ -192,7 +195,7 @@ impl PySurfaceInterpolant {
         py: Python<'py>,
         d: PyReadonlyArray1<'py, f64>,
         x: PyReadonlyArray1<'py, f64>,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+    ) -> PyResult<Pair<'py>> {
         let (d, x) = (d.as_slice()?, x.as_slice()?);
         if d.len() != x.len() {
             return Err(DomainError::new_err(format!(
