@@ -272,3 +272,13 @@ def test_the_command(tmp_path: object, capsys: pytest.CaptureFixture[str]) -> No
     argv[argv.index("--csv") + 1] = str(out / "b.csv")
     assert main(argv) == 0
     assert (out / "b.csv").read_bytes() == first
+
+
+def test_the_benchmark_stage_runs() -> None:
+    from snaprs._bench.surfaces import bench_surfaces, print_surfaces
+
+    r = bench_surfaces(tols=(1e-3,), threads=(1,), landing=False, d=(0.5, 0.55))
+    (row,) = r["rows"]
+    assert row["sections"] >= 3 and row["points"] > 20
+    assert r["eval_scalar_us"] > 0
+    print_surfaces(r)
