@@ -42,6 +42,8 @@ def bench_surfaces(tols: tuple[float, ...] = (1e-4, 1e-6, 1e-8),
                 got = s.theta_S(dd, r["theta_A"])
                 e = s.error(dd, r["theta_A"])
                 ok = np.isfinite(got)
+                if not ok.any():  # outside the surface's d range
+                    continue
                 key = "low" if x <= 0.9 else "high"
                 err[key] = max(err[key], float(np.max(np.abs(got[ok] - r["theta_S"][ok]))))
                 est[key] = max(est[key], float(np.max(e[ok])))
