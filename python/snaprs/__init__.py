@@ -16,6 +16,8 @@ Submodules:
   its events: where it snaps, bifurcates, changes ``m`` or ``p``.
 - :func:`snaprs.snap_curves` -- the snap curves (type 1 and 2) at a fixed ``d``, with the
   red and yellow spots.
+- :func:`snaprs.snap_surface` -- the universal snap surfaces (type 1 and 2) over
+  ``d - theta_A - theta_S``; :mod:`snaprs.data`, the packaged type 1 dataset.
 - :func:`snaprs.domain_map` -- the domain maps per ``p``: the state reached from the buckled
   shape at each point of the ``theta_A - theta_S`` plane.
 - ``Equilibrium.self_contact()`` and :mod:`snaprs.contact` -- where the strip touches itself
@@ -60,6 +62,7 @@ if TYPE_CHECKING:
         stable_equilibria,
         stable_equilibria_batch,
     )
+    from snaprs.surface import SnapSurface, SurfaceSection, snap_surface
 
 __all__ = [
     "Branch",
@@ -77,10 +80,12 @@ __all__ = [
     "SelfContact",
     "SnapCurve",
     "SnapCurves",
+    "SnapSurface",
     "SnaprsError",
     "Spot",
     "Stability",
     "StableMap",
+    "SurfaceSection",
     "__version__",
     "domain_map",
     "energy_release",
@@ -91,6 +96,7 @@ __all__ = [
     "grey_lines",
     "landing",
     "snap_curves",
+    "snap_surface",
     "special",
     "stability_batch",
     "stable_equilibria",
@@ -133,12 +139,16 @@ _HOME = {
     "stability_batch": "snaprs.stability",
     "stable_equilibria": "snaprs.stability",
     "stable_equilibria_batch": "snaprs.stability",
+    "SnapSurface": "snaprs.surface",
+    "SurfaceSection": "snaprs.surface",
+    "snap_surface": "snaprs.surface",
 }
 
 #: submodules reachable as attributes of ``snaprs`` without their own import, as before
 #: the names became lazy (``snaprs.maps.WARM`` after a bare ``import snaprs``)
-_SUBMODULES = frozenset({"_core", "contact", "curves", "domains", "energy", "equilibria",
-                         "errors", "maps", "paths", "special", "stability", "validation"})
+_SUBMODULES = frozenset({"_core", "contact", "curves", "data", "domains", "energy",
+                         "equilibria", "errors", "maps", "paths", "special", "stability",
+                         "surface", "validation"})
 
 
 def __getattr__(name: str) -> object:

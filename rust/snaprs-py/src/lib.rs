@@ -19,6 +19,7 @@ mod paths;
 mod pool;
 mod stability;
 mod statics;
+mod surface;
 use errors::domain_error;
 
 fn n_threads(t: Option<usize>) -> usize {
@@ -222,5 +223,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<curves::PySpot>()?;
     m.add_function(wrap_pyfunction!(curves::snap_curves, m)?)?;
     m.add_function(wrap_pyfunction!(curves::shifted, m)?)?;
+    m.add_class::<surface::PySurfaceInterpolant>()?;
+    m.add_function(wrap_pyfunction!(surface::surface_sections, m)?)?;
     Ok(())
 }
