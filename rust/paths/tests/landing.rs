@@ -2,9 +2,9 @@
 //! from the critical shape reaches, polished analytically; the energy released; the snap
 //! type.
 
-use snaprs_elastica::{Family, Shape};
+use snaprs_elastica::{continued, Family, Shape};
 use snaprs_paths::{
-    critical_of, follow_branch, landing, mean_rotation, snap_type, End, FollowOptions, Landing,
+    critical_of, follow, follow_branch, landing, mean_rotation, snap_type, End, FollowOptions, Landing,
     LandingError, LandingOptions, Path, SnapType,
 };
 use snaprs_stability::{judge, ScanOptions};
@@ -380,4 +380,74 @@ fn snap_types_on_random_paths() {
         "{:?}",
         t.newton_fails
     );
+}
+
+/// The critical shapes (solved directly) of the snaps of the buckled start `p` followed
+/// along the ray from the origin towards `6 (cos ang, sin ang)` in `(theta_A, theta_S)`
+/// at `d`, with the path and `tau*`.
+fn ray_snaps(d: f64, ang: f64, p: u8) -> (Path, Vec<(f64, Shape)>) {
+    let path = Path::from_as(&[(d, 0.0, 0.0), (d, 6.0 * ang.cos(), 6.0 * ang.sin())]).unwrap();
+    let start = common::buckled(path.at(0.0), p).unwrap();
+    let r = follow(
+        &path,
+        &start,
+        FollowOptions::default(),
+        LandingOptions::default(),
+    )
+    .unwrap();
+    let crits = r.snaps.iter().filter_map(|s| s.critical).collect();
+    (path, crits)
+}
+
+/// The landing of the descent at the ends `eps` further along `path` than the critical
+/// point `tc` (where the discrete strip is past its fold), from the critical shape,
+/// continued back to the critical ends (`follow`'s fallback before the forced escape).
+fn landed_beyond(path: &Path, tc: f64, crit: &Shape, eps: f64) -> Shape {
+    let mut pushed = *crit;
+    pushed.ends = path.at(tc + eps);
+    let l = landing(&pushed, LandingOptions::default()).unwrap();
+    assert_eq!(l.force, 0.0, "a push escapes there");
+    continued(&l.shape, crit.ends, 2).unwrap()
+}
+
+#[test]
+fn a_tight_loop_whose_discrete_fold_lies_beyond_lands_by_a_forced_escape() {
+    // d = 0.684, the ray towards theta_A = 6 cos(-3.0985) (p = 0): the type 2 snap at a
+    // loop (m = 1, v ~ 7.1, theta_A* = -5.99) whose discrete fold lies beyond the exact one
+    // (every push falls back to a discrete minimum O(h) from the critical shape, on strips
+    // of 128 to 2048 segments); a generalised force along the mode pushes it past
+    let (path, snaps) = ray_snaps(0.684333, -3.098518, 0);
+    let (tc, crit) = snaps.last().unwrap();
+    assert_eq!(crit.inflections(), 1);
+    assert!(crit.v > 5.0 && (crit.ends.theta_a() + 5.9915).abs() < 1e-3);
+    let l = landing(crit, LandingOptions::default()).unwrap();
+    check_landing_with(crit, &l, l.segments, false);
+    assert!(l.force > 0.0, "a forced escape");
+    assert_eq!(snap_type(crit, &l.shape).unwrap(), SnapType::Two);
+    // the same state as the descent a step further along the path (where the discrete
+    // strip is past its fold), continued back
+    let back = landed_beyond(&path, *tc, crit, 1e-4);
+    assert!((back.energy() - l.shape.energy()).abs() < 1e-9);
+    assert_eq!(back.family, l.shape.family);
+    // and the descent's: the discrete minimum within O(h^2) of it, four times nearer on a
+    // strip twice as fine
+    let fine = landing(crit, opts(2 * l.segments, 1)).unwrap();
+    assert!((fine.shape.energy() - l.shape.energy()).abs() < 1e-9);
+    let ratio = l.discretisation_error / fine.discretisation_error;
+    assert!((3.0..5.0).contains(&ratio), "{ratio}");
+}
+
+#[test]
+fn a_loop_snap_at_d_0_6_lands_alone() {
+    // d = 0.6, the ray towards 6 (cos 0.3496, sin 0.3496) (p = 0): after the type 1 snap
+    // the strip snaps at a loop (m = 1, v ~ 4.1, theta_A* = 4.38): the landing alone,
+    // without follow's step past the critical point
+    let (path, snaps) = ray_snaps(0.600137, 0.349565, 0);
+    let (tc, crit) = snaps.last().unwrap();
+    assert_eq!(crit.inflections(), 1);
+    let l = landing(crit, LandingOptions::default()).unwrap();
+    check_landing_with(crit, &l, l.segments, false);
+    let back = landed_beyond(&path, *tc, crit, 1e-4);
+    assert!((back.energy() - l.shape.energy()).abs() < 1e-9);
+    assert!((l.energy_release - 63.3771).abs() < 1e-3, "{}", l.energy_release);
 }

@@ -30,12 +30,32 @@ impl Discrete {
     /// along the negative mode. `None` if it does not converge in `max_iter` iterations (or
     /// a KKT solve fails); a stall is returned as not [`Descent::converged`].
     pub(super) fn descend(&self, theta: &[f64], max_iter: usize) -> Option<Descent> {
+        self.descend_forced(theta, max_iter, None)
+    }
+
+    /// The energy `E(theta) - f . theta` of the strip under the generalised force `f` on
+    /// the interior rotations (none: the elastic energy, eqn `energydefinition`).
+    pub(super) fn forced_energy(&self, theta: &[f64], force: Option<&[f64]>) -> f64 {
+        let e = self.energy(theta);
+        force.map_or(e, |f| e - dot(f, &theta[1..self.segments]))
+    }
+
+    /// [`Discrete::descend`] on the energy under the generalised force `force` on the
+    /// interior rotations, `E(theta) - force . theta` (the force changes the gradient, not
+    /// the Hessian): with a force along the unstable mode the strip is pushed past a fold
+    /// of the discrete model that lies beyond the exact one (see `escape.rs`).
+    pub(super) fn descend_forced(
+        &self,
+        theta: &[f64],
+        max_iter: usize,
+        force: Option<&[f64]>,
+    ) -> Option<Descent> {
         const GTOL: f64 = 1e-10;
         let mut t = theta.to_vec();
-        let mut e = self.energy(&t);
+        let mut e = self.forced_energy(&t, force);
         let mut small = 0;
         for it in 0..max_iter {
-            let g = self.gradient(&t);
+            let g = self.forced_gradient(&t, force);
             let a = self.jacobian(&t);
             let (lam, r) = self.multipliers(&g, &a);
             let rn = max_abs(&r);
@@ -84,7 +104,7 @@ impl Discrete {
                 dx.iter_mut().for_each(|x| *x *= 0.5 / m);
             }
             let slope = dot(&r, &dx);
-            match self.line_search(&t, &dx, e, rn, slope) {
+            match self.line_search(&t, &dx, (e, rn, slope), force) {
                 Some((p, ep)) => {
                     t = p;
                     e = ep;
@@ -112,9 +132,8 @@ impl Discrete {
         &self,
         t: &[f64],
         dx: &[f64],
-        e: f64,
-        rn: f64,
-        slope: f64,
+        (e, rn, slope): (f64, f64, f64),
+        force: Option<&[f64]>,
     ) -> Option<(Vec<f64>, f64)> {
         let mut step = 1.0;
         for _ in 0..40 {
@@ -123,13 +142,13 @@ impl Discrete {
                 trial[j] += step * dx[j - 1];
             }
             if let Some(p) = self.project(&trial) {
-                let ep = self.energy(&p);
+                let ep = self.forced_energy(&p, force);
                 let armijo = ep <= e + 1e-4 * step * slope.min(0.0) && ep < e;
                 // at the resolution of the energy: no increase beyond rounding, and a
                 // smaller reduced gradient
                 let flat = ep <= e + 8.0 * f64::EPSILON * e.abs()
                     && rn < 1e-4
-                    && max_abs(&self.reduced_gradient(&p)) < 0.9 * rn;
+                    && max_abs(&self.reduced_gradient_forced(&p, force)) < 0.9 * rn;
                 if armijo || flat {
                     return Some((p, ep));
                 }

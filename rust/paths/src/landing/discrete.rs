@@ -109,8 +109,23 @@ impl Discrete {
     }
 
     /// The reduced gradient at `theta`.
+    #[cfg(test)]
     pub(super) fn reduced_gradient(&self, theta: &[f64]) -> Vec<f64> {
-        let g = self.gradient(theta);
+        self.reduced_gradient_forced(theta, None)
+    }
+
+    /// The gradient of `E - force . theta` with respect to the interior rotations.
+    pub(super) fn forced_gradient(&self, theta: &[f64], force: Option<&[f64]>) -> Vec<f64> {
+        let mut g = self.gradient(theta);
+        if let Some(f) = force {
+            g.iter_mut().zip(f).for_each(|(x, fi)| *x -= fi);
+        }
+        g
+    }
+
+    /// The reduced gradient at `theta` of `E - force . theta` (see `descent.rs`).
+    pub(super) fn reduced_gradient_forced(&self, theta: &[f64], force: Option<&[f64]>) -> Vec<f64> {
+        let g = self.forced_gradient(theta, force);
         let a = self.jacobian(theta);
         self.multipliers(&g, &a).1
     }

@@ -70,8 +70,11 @@ pub(super) struct Escape {
     pub(super) tie: bool,
     /// the stable equilibrium nearest to it found so far: `(shape, distance, from_newton)`
     pub(super) near: Option<(Shape, f64, bool)>,
-    /// the push amplitude that escaped
+    /// the push amplitude that escaped (for a forced escape: how far the force moved the
+    /// strip, `max |delta theta|`)
     pub(super) push: f64,
+    /// the generalised force of a forced escape (`0` where a push escaped)
+    pub(super) force: f64,
     /// Newton iterations of the descents (all pushes)
     pub(super) iterations: usize,
 }
@@ -95,9 +98,12 @@ pub(super) fn escape(
     };
     let mut iterations = 0;
     let mut a = FIRST_PUSH;
+    let mut first_side = None;
     loop {
         if a > MAX_PUSH {
-            return Err(LandingError::NoEscape { lowest: mu / h });
+            let first = first_side.unwrap_or((opts.direction, false));
+            return forced(critical, start, cands, opts, first, iterations)?
+                .ok_or(LandingError::NoEscape { lowest: mu / h });
         }
         let (plus, minus) = (push(a), push(-a));
         let (ep, em) = (
@@ -113,6 +119,7 @@ pub(super) fn escape(
         } else {
             -1
         };
+        first_side.get_or_insert((side, tie));
         let start = if side == 1 { plus } else { minus };
         let Some((start, _)) = start else {
             a *= 2.0;
@@ -134,6 +141,7 @@ pub(super) fn escape(
                 tie,
                 near,
                 push: a,
+                force: 0.0,
                 iterations,
             });
         }
@@ -146,6 +154,7 @@ pub(super) fn escape(
                 tie,
                 near: None,
                 push: a,
+                force: 0.0,
                 iterations,
             });
         }
@@ -178,4 +187,69 @@ fn nearest(
             Near::Critical | Near::Nothing => by_enumeration(cands, critical, theta, nodes, opts)?,
         }
     })
+}
+
+/// First generalised force of a forced escape (per unit length, along the unstable mode
+/// normalised to `max |v| = 1`; units `B/l^2`), multiplied by [`FORCE_STEP`] up to
+/// [`MAX_FORCE`].
+pub const FIRST_FORCE: f64 = 1e-3;
+/// The factor between the forces tried.
+pub const FORCE_STEP: f64 = 4.0;
+/// Largest generalised force of a forced escape.
+pub const MAX_FORCE: f64 = 1.1;
+
+/// The forced escape, where every push fell back: the discrete strip at the critical ends
+/// has a minimum next to the critical shape (its fold lies beyond the exact one, by
+/// `O(h^2)` in the end conditions and so `O(h)` in the shape; or the critical shape is
+/// slightly short of the exact critical point), which no push along the mode leaves. A
+/// generalised force `f h v_i` along the unstable mode (an imperfection conjugate to the
+/// mode: the discrete counterpart of a load past the fold) is raised from
+/// [`FIRST_FORCE`] by [`FORCE_STEP`] until the forced minimum is past the discrete fold;
+/// the force is then removed and the descent runs on to the unforced minimum, which must
+/// be below the critical energy and nearer a stable equilibrium than the critical shape
+/// (the side of the first push first, then the other). The smallest force that escapes
+/// is taken: the path is then nearest the exact unstable manifold of the fold.
+fn forced(
+    critical: &Shape,
+    start: &Start,
+    cands: &mut Option<Vec<Candidate>>,
+    opts: LandingOptions,
+    (first_side, tie): (i8, bool),
+    mut iterations: usize,
+) -> Result<Option<Escape>, LandingError> {
+    let (disc, nodes, e0) = (start.disc, &start.nodes[..], start.e0);
+    let (x0, v, h) = (&start.x0, &start.v, disc.h());
+    let n = disc.segments;
+    for side in [first_side, -first_side] {
+        let mut f = FIRST_FORCE;
+        while f <= MAX_FORCE {
+            let force: Vec<f64> = v[1..n].iter().map(|vi| f64::from(side) * f * h * vi).collect();
+            let pushed = disc.descend_forced(x0, MAX_DESCENT, Some(&force));
+            f *= FORCE_STEP;
+            let Some(pushed) = pushed else { continue };
+            iterations += pushed.iterations;
+            let Some(d) = disc.descend(&pushed.theta, MAX_DESCENT) else {
+                continue;
+            };
+            iterations += d.iterations;
+            let moved = max_diff(&pushed.theta, x0);
+            let back = max_diff(&d.theta, &start.crit_nodes);
+            if !d.converged || disc.energy(&d.theta) >= e0 {
+                continue;
+            }
+            let near = nearest(critical, &disc, &d.theta, (back, moved), nodes, cands, opts)?;
+            if near.as_ref().is_some_and(|(_, dist, _)| *dist < back) {
+                return Ok(Some(Escape {
+                    theta: d.theta,
+                    side,
+                    tie,
+                    near,
+                    push: moved,
+                    force: f / FORCE_STEP,
+                    iterations,
+                }));
+            }
+        }
+    }
+    Ok(None)
 }

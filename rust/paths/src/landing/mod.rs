@@ -67,7 +67,7 @@ mod snap_type;
 
 pub use discrete::Discrete;
 pub use error::LandingError;
-pub use escape::{FIRST_PUSH, MAX_PUSH, TIE};
+pub use escape::{FIRST_FORCE, FIRST_PUSH, FORCE_STEP, MAX_FORCE, MAX_PUSH, TIE};
 pub use matching::SAME_AS_CRITICAL;
 pub(crate) use matching::{apart, key_scale};
 pub use snap_type::{mean_rotation, snap_type, SnapType};
@@ -136,8 +136,15 @@ pub struct Landing {
     pub discretisation_error: f64,
     /// Newton iterations of the descent (all pushes)
     pub iterations: usize,
-    /// the push amplitude that escaped the critical state (`max |delta theta|`, radians)
+    /// the push amplitude that escaped the critical state (`max |delta theta|`, radians;
+    /// after a forced escape how far the force moved the strip)
     pub push: f64,
+    /// the generalised force along the unstable mode of a forced escape (`B/l^2`), `0`
+    /// where a push escaped (see [`FIRST_FORCE`])
+    pub force: f64,
+    /// the segments of the discrete strip that landed: [`LandingOptions::segments`], or
+    /// a finer one of [`REFINED`] where that found no landing
+    pub segments: usize,
     /// the side pushed to: the sign of the push's mean rotation
     pub side: i8,
     /// both sides descended equally (a symmetric bifurcation), `side` is the option's
@@ -169,6 +176,30 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
     if opts.segments < 16 || !(opts.direction == 1 || opts.direction == -1) {
         return Err(LandingError::Options);
     }
+    let mut segments = opts.segments;
+    loop {
+        let r = landing_on(critical, LandingOptions { segments, ..opts });
+        match r {
+            Err(LandingError::NoEscape { .. } | LandingError::NoMatch { .. } | LandingError::Descent)
+                if segments * REFINED <= MAX_SEGMENTS =>
+            {
+                segments *= REFINED;
+            }
+            _ => return r,
+        }
+    }
+}
+
+/// The factor by which [`landing`] refines the discrete strip where it found no landing
+/// (up to [`MAX_SEGMENTS`]): a tight loop (curvature `~ 2 gamma` of tens to hundreds of
+/// `1/l`, `v >~ 5`) needs `h |theta'|` well below 1, or its discrete strip pins the loop
+/// between nodes and has minima the exact strip has not.
+pub const REFINED: usize = 4;
+/// The finest discrete strip [`landing`] tries.
+pub const MAX_SEGMENTS: usize = 2048;
+
+/// [`landing`] on the discrete strip of `opts.segments` segments.
+fn landing_on(critical: &Shape, opts: LandingOptions) -> Result<Landing, LandingError> {
     let start = Start::new(critical, opts.segments)?;
     // the other equilibria of the critical ends, enumerated when first needed
     let mut cands: Option<Vec<Candidate>> = None;
@@ -178,6 +209,7 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
         tie,
         near,
         push,
+        force,
         iterations,
     } = escape(critical, &start, &mut cands, opts)?;
     let e_disc = start.disc.energy(&theta);
@@ -191,6 +223,8 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
         discretisation_error: dist,
         iterations,
         push,
+        force,
+        segments: opts.segments,
         side,
         tie,
         discrete: theta,

@@ -1,0 +1,175 @@
+//! The landings of tight-loop snaps (paper Sect. 4.1, 4.5; issue 13 section 1): random
+//! straight rays from the buckled start at `d` in `[0.6, 0.98]` followed through every snap
+//! ([`follow`]), each snap's landing checked, and the critical shapes landed alone
+//! ([`landing`], without `follow`'s step past the critical point). Slow:
+//! `cargo test --release -p snaprs-paths --test landing_survey -- --ignored --nocapture`.
+
+use snaprs_elastica::Shape;
+use snaprs_paths::{follow, landing, FollowOptions, Landing, LandingOptions, Path, Snap};
+use snaprs_stability::{judge, ScanOptions};
+use std::f64::consts::PI;
+use std::time::Instant;
+
+mod common;
+use common::Rng;
+
+/// Why a landing fails the issue's requirements (a stable exact equilibrium at the
+/// critical ends, of lower energy), or `None`.
+fn defect(crit: &Shape, l: &Landing) -> Option<String> {
+    let s = &l.shape;
+    let r = s.residual();
+    let res = r[0].abs().max(r[1].abs());
+    if res > 1e-10 {
+        return Some(format!("residual {res:.1e}"));
+    }
+    if !judge(s, ScanOptions::default()).is_ok_and(|j| j.stable) {
+        return Some("not stable".into());
+    }
+    if l.energy_release <= 0.0 || (crit.energy() - s.energy() - l.energy_release).abs() > 1e-9 {
+        return Some(format!("release {:.3e}", l.energy_release));
+    }
+    None
+}
+
+/// The counts of a survey.
+#[derive(Debug, Default)]
+struct Tally {
+    snaps: usize,
+    landed: usize,
+    no_critical: usize,
+    failures: Vec<String>,
+    alone: usize,
+    alone_landed: usize,
+    alone_failures: Vec<String>,
+    secs: f64,
+}
+
+fn row(path_no: usize, p: u8, k: usize, snap: &Snap, last: &Shape, ray: (f64, f64)) -> String {
+    let crit = snap.critical.map_or(*last, |c| c.1);
+    let e = crit.ends;
+    format!(
+        "ray {path_no} ({:.6}, {:.6}) p={p} snap {k} (tau {:.8}, upper {:.8}): d={:.4} \
+         theta_A={:+.5} theta_S={:+.5} crit {} (m={}, v={:.2})",
+        ray.0,
+        ray.1,
+        snap.tau,
+        snap.upper,
+        e.d,
+        e.theta_a(),
+        e.theta_s(),
+        if snap.critical.is_some() {
+            "solved"
+        } else {
+            "NOT solved"
+        },
+        crit.inflections(),
+        crit.v
+    )
+}
+
+fn survey(rays: &[(f64, f64)], radius: f64) -> Tally {
+    let mut t = Tally::default();
+    let land = LandingOptions {
+        segments: std::env::var("LAND_SEGMENTS").map_or(128, |s| s.parse().unwrap()),
+        ..LandingOptions::default()
+    };
+    let only: Option<Vec<usize>> = std::env::var("LAND_RAYS")
+        .ok()
+        .map(|s| s.split(',').map(|x| x.parse().unwrap()).collect());
+    let t0 = Instant::now();
+    for (i, &(d, ang)) in rays.iter().enumerate() {
+        if only.as_ref().is_some_and(|o| !o.contains(&i)) {
+            continue;
+        }
+        let path =
+            Path::from_as(&[(d, 0.0, 0.0), (d, radius * ang.cos(), radius * ang.sin())]).unwrap();
+        for p in [0u8, 1] {
+            let Some(start) = common::buckled(path.at(0.0), p) else {
+                continue;
+            };
+            let Ok(r) = follow(
+                &path,
+                &start,
+                FollowOptions::default(),
+                land,
+            ) else {
+                continue;
+            };
+            for (k, snap) in r.snaps.iter().enumerate() {
+                let last = r.branches[k].steps.last().unwrap().shape;
+                let line = row(i, p, k, snap, &last, (d, ang));
+                t.snaps += 1;
+                if snap.critical.is_none() {
+                    t.no_critical += 1;
+                }
+                let crit = snap.critical.map_or(last, |c| c.1);
+                match &snap.landing {
+                    Ok(l) => match defect(&crit, l) {
+                        None => {
+                            t.landed += 1;
+                            println!(
+                                "{line} -> landed (m={}, dE={:.4}, beyond={:.0e}, err={:.1e}, N={}, f={:.0e})",
+                                l.shape.inflections(),
+                                l.energy_release,
+                                l.beyond,
+                                l.discretisation_error,
+                                l.segments,
+                                l.force
+                            );
+                        }
+                        Some(why) => t.failures.push(format!("{line} -> bad landing: {why}")),
+                    },
+                    Err(e) => t.failures.push(format!("{line} -> {e:?}")),
+                }
+                if let Some((_, c)) = snap.critical {
+                    t.alone += 1;
+                    match landing(&c, land) {
+                        Ok(l) if defect(&c, &l).is_none() => {
+                            t.alone_landed += 1;
+                            println!(
+                                "{line} alone -> landed (m={}, dE={:.4}, err={:.1e}, N={}, f={:.0e})",
+                                l.shape.inflections(),
+                                l.energy_release,
+                                l.discretisation_error,
+                                l.segments,
+                                l.force
+                            );
+                        }
+                        Ok(l) => t
+                            .alone_failures
+                            .push(format!("{line} -> bad: {:?}", defect(&c, &l))),
+                        Err(e) => t.alone_failures.push(format!("{line} -> {e:?}")),
+                    }
+                }
+            }
+        }
+    }
+    t.secs = t0.elapsed().as_secs_f64();
+    for f in &t.failures {
+        println!("FOLLOW FAILURE {f}");
+    }
+    for f in &t.alone_failures {
+        println!("ALONE FAILURE {f}");
+    }
+    println!(
+        "{} snaps ({} without a solved critical condition), {} landed; landing() alone on \
+         the {} solved: {} landed; {:.1} s",
+        t.snaps, t.no_critical, t.landed, t.alone, t.alone_landed, t.secs
+    );
+    t
+}
+
+/// Random rays `theta_A = r cos a`, `theta_S = r sin a` (`r` from 0 to 6) at `d` uniform in
+/// `[0.6, 0.98]`, from both buckled starts.
+#[test]
+#[ignore]
+fn every_snap_of_random_rays_at_large_d_lands() {
+    let mut rng = Rng(0x5eed_13);
+    let rays: Vec<(f64, f64)> = (0..40)
+        .map(|_| (rng.uniform(0.6, 0.98), rng.uniform(-PI, PI)))
+        .collect();
+    let t = survey(&rays, 6.0);
+    assert!(t.snaps >= 60, "{t:?}");
+    assert!(t.failures.is_empty(), "{:?}", t.failures);
+    assert!(t.alone_failures.is_empty(), "{:?}", t.alone_failures);
+}
