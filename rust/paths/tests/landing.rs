@@ -4,8 +4,8 @@
 
 use snaprs_elastica::{continued, Family, Shape};
 use snaprs_paths::{
-    critical_of, follow, follow_branch, landing, mean_rotation, snap_type, End, FollowOptions, Landing,
-    LandingError, LandingOptions, Path, SnapType,
+    critical_of, follow, follow_branch, landing, mean_rotation, snap_type, End, FollowOptions,
+    Landing, LandingError, LandingOptions, Path, SnapType,
 };
 use snaprs_stability::{judge, ScanOptions};
 use std::f64::consts::PI;
@@ -438,16 +438,29 @@ fn a_tight_loop_whose_discrete_fold_lies_beyond_lands_by_a_forced_escape() {
 }
 
 #[test]
-fn a_loop_snap_at_d_0_6_lands_alone() {
-    // d = 0.6, the ray towards 6 (cos 0.3496, sin 0.3496) (p = 0): after the type 1 snap
-    // the strip snaps at a loop (m = 1, v ~ 4.1, theta_A* = 4.38): the landing alone,
-    // without follow's step past the critical point
-    let (path, snaps) = ray_snaps(0.600137, 0.349565, 0);
-    let (tc, crit) = snaps.last().unwrap();
-    assert_eq!(crit.inflections(), 1);
-    let l = landing(crit, LandingOptions::default()).unwrap();
-    check_landing_with(crit, &l, l.segments, false);
-    let back = landed_beyond(&path, *tc, crit, 1e-4);
-    assert!((back.energy() - l.shape.energy()).abs() < 1e-9);
-    assert!((l.energy_release - 63.3771).abs() < 1e-3, "{}", l.energy_release);
+fn loop_snaps_at_d_0_6_land_alone() {
+    // d = 0.60 and 0.62, rays from the buckled p = 0 start: the strip snaps at a loop
+    // (m = 1, v ~ 4.1 and 4.6, type 2 at |theta_A*| > pi) whose discrete fold lies just
+    // beyond the exact one; the landing alone (without follow's step past the critical
+    // point) escapes by a small force and finds the landing of that step
+    for (d, ang, theta_a, release) in [
+        (0.600137, 0.349565, 4.38016, 63.3771),
+        (0.623999, -2.815605, -4.50777, 76.1924),
+    ] {
+        let (path, snaps) = ray_snaps(d, ang, 0);
+        let (tc, crit) = snaps.last().unwrap();
+        assert_eq!(crit.inflections(), 1);
+        assert!((crit.ends.theta_a() - theta_a).abs() < 1e-4);
+        let l = landing(crit, LandingOptions::default()).unwrap();
+        check_landing_with(crit, &l, l.segments, false);
+        assert!(l.force > 0.0 && l.force <= 0.01, "{}", l.force);
+        assert_eq!(snap_type(crit, &l.shape).unwrap(), SnapType::Two);
+        let back = landed_beyond(&path, *tc, crit, 1e-4);
+        assert!((back.energy() - l.shape.energy()).abs() < 1e-9);
+        assert!(
+            (l.energy_release - release).abs() < 1e-3,
+            "{}",
+            l.energy_release
+        );
+    }
 }

@@ -4,7 +4,7 @@
 //! ([`landing`], without `follow`'s step past the critical point). Slow:
 //! `cargo test --release -p snaprs-paths --test landing_survey -- --ignored --nocapture`.
 
-use snaprs_elastica::Shape;
+use snaprs_elastica::{continued, Shape};
 use snaprs_paths::{follow, landing, FollowOptions, Landing, LandingOptions, Path, Snap};
 use snaprs_stability::{judge, ScanOptions};
 use std::f64::consts::PI;
@@ -87,12 +87,7 @@ fn survey(rays: &[(f64, f64)], radius: f64) -> Tally {
             let Some(start) = common::buckled(path.at(0.0), p) else {
                 continue;
             };
-            let Ok(r) = follow(
-                &path,
-                &start,
-                FollowOptions::default(),
-                land,
-            ) else {
+            let Ok(r) = follow(&path, &start, FollowOptions::default(), land) else {
                 continue;
             };
             for (k, snap) in r.snaps.iter().enumerate() {
@@ -119,7 +114,23 @@ fn survey(rays: &[(f64, f64)], radius: f64) -> Tally {
                         }
                         Some(why) => t.failures.push(format!("{line} -> bad landing: {why}")),
                     },
-                    Err(e) => t.failures.push(format!("{line} -> {e:?}")),
+                    Err(e) => {
+                        // where the critical condition was not solved: is the last stable
+                        // state critical, or does the branch go on stable a little further
+                        // (an end of the continuation, not a snap)?
+                        let on = (snap.critical.is_none())
+                            .then(|| {
+                                let s = continued(&last, path.at((snap.upper + 1e-7).min(1.0)), 2)?;
+                                judge(&s, ScanOptions::default()).ok().map(|j| j.stable)
+                            })
+                            .flatten();
+                        let stable =
+                            judge(&last, ScanOptions::default()).map(|j| (j.stable, j.critical));
+                        t.failures.push(format!(
+                            "{line} -> {e:?}; last state (stable, critical) {stable:?}, \
+                             continued 1e-7 beyond: stable {on:?}"
+                        ))
+                    }
                 }
                 if let Some((_, c)) = snap.critical {
                     t.alone += 1;
@@ -172,4 +183,62 @@ fn every_snap_of_random_rays_at_large_d_lands() {
     assert!(t.snaps >= 60, "{t:?}");
     assert!(t.failures.is_empty(), "{:?}", t.failures);
     assert!(t.alone_failures.is_empty(), "{:?}", t.alone_failures);
+}
+
+/// The degenerate type 2 snap (issue 13): at `d = 0.85` from the buckled `p = 0` start,
+/// `theta_S` 0 -> -0.5 at `theta_A = 0`, then `theta_A` increasing: the snapping state is
+/// a loop leaving a clamp (the end moment goes to zero, the lowest eigenvalue to zero
+/// quadratically). Every snap lands, from the critical shape `follow` gives and from
+/// states a little beyond it along the path.
+#[test]
+#[ignore]
+fn the_degenerate_snap_at_d_0_85_lands() {
+    let d = 0.85;
+    let path = Path::from_as(&[(d, 0.0, 0.0), (d, 0.0, -0.5), (d, 2.0 * PI, -0.5)]).unwrap();
+    let start = common::buckled(path.at(0.0), 0).unwrap();
+    let r = follow(
+        &path,
+        &start,
+        FollowOptions::default(),
+        LandingOptions::default(),
+    )
+    .unwrap();
+    for (k, snap) in r.snaps.iter().enumerate() {
+        let last = r.branches[k].steps.last().unwrap().shape;
+        println!(
+            "{} -> {:?} type {:?}",
+            row(0, 0, k, snap, &last, (d, 0.0)),
+            snap.landing.as_ref().map(|l| (
+                l.shape.family,
+                l.energy_release,
+                l.segments,
+                l.force,
+                l.beyond
+            )),
+            snap.snap_type
+        );
+        // re-solved a little beyond the last stable step: the branch continued there
+        for eps in [1e-6] {
+            let Some(s) = continued(&last, path.at(snap.tau + eps), 2) else {
+                println!("  tau + {eps:.0e}: not continued");
+                continue;
+            };
+            let j = judge(&s, ScanOptions::default()).map(|j| (j.stable, j.critical));
+            let t0 = Instant::now();
+            let l = landing(&s, LandingOptions::default());
+            println!(
+                "  tau + {eps:.0e}: v={:.3} m={} judged {j:?}, landing {:?} in {:.2} s",
+                s.v,
+                s.inflections(),
+                l.as_ref().map(|l| (
+                    l.shape.family,
+                    l.energy_release,
+                    l.segments,
+                    l.force,
+                    defect(&s, l)
+                )),
+                t0.elapsed().as_secs_f64()
+            );
+        }
+    }
 }

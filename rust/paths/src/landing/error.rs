@@ -15,8 +15,9 @@ pub enum LandingError {
     Constraints,
     /// The descent did not reach a minimum within its iteration cap.
     Descent,
-    /// Every push up to the largest amplitude fell back next to the critical state: no
-    /// snap from there in the discrete model. `lowest` is the lowest eigenvalue of the
+    /// Every push up to the largest amplitude, and every generalised force up to the
+    /// largest (the forced escape), fell back next to the critical state, on the given
+    /// strip and on the refined one: no snap from there in the discrete model. `lowest` is the lowest eigenvalue of the
     /// discrete `delta^2 V` (eqn `varia2`, per unit `int phi^2 ds`, units `B/l`) at the
     /// sampled critical shape: `O(h^2)` at a true critical point, clearly positive where
     /// the "critical" shape is in fact stable.

@@ -1,7 +1,8 @@
 //! The escape from the critical state (paper Sect. 4.1): the discrete critical shape
 //! pushed along the discrete unstable mode of `delta^2 V` (eqn `varia2`), on the side where
 //! the energy falls, by an amplitude doubled until the descent from it no longer falls back
-//! next to the critical shape.
+//! next to the critical shape; where none escapes, the forced escape (a generalised force
+//! along the mode, raised until the strip passes the discrete fold, then removed).
 
 use super::descent::MAX_DESCENT;
 use super::matching::{by_enumeration, max_diff, sampled, sampled_at_ends, Candidate};
@@ -99,11 +100,17 @@ pub(super) fn escape(
     let mut iterations = 0;
     let mut a = FIRST_PUSH;
     let mut first_side = None;
+    // a descent that did not converge: the next push is tried, and the forced escape,
+    // before the landing fails (with [`LandingError::Descent`])
+    let mut stalled = false;
     loop {
         if a > MAX_PUSH {
             let first = first_side.unwrap_or((opts.direction, false));
-            return forced(critical, start, cands, opts, first, iterations)?
-                .ok_or(LandingError::NoEscape { lowest: mu / h });
+            return forced(critical, start, cands, opts, first, iterations)?.ok_or(if stalled {
+                LandingError::Descent
+            } else {
+                LandingError::NoEscape { lowest: mu / h }
+            });
         }
         let (plus, minus) = (push(a), push(-a));
         let (ep, em) = (
@@ -125,15 +132,19 @@ pub(super) fn escape(
             a *= 2.0;
             continue;
         };
-        let d = disc
-            .descend(&start, MAX_DESCENT)
-            .ok_or(LandingError::Descent)?;
+        let Some(d) = disc.descend(&start, MAX_DESCENT) else {
+            stalled = true;
+            a *= 2.0;
+            continue;
+        };
         iterations += d.iterations;
         let back = max_diff(&d.theta, crit_nodes);
         let near = nearest(critical, &disc, &d.theta, (back, a), nodes, cands, opts)?;
         if near.is_some_and(|(_, dist, _)| dist < back) {
             if !d.converged {
-                return Err(LandingError::Descent);
+                stalled = true;
+                a *= 2.0;
+                continue;
             }
             return Ok(Escape {
                 theta: d.theta,
@@ -196,7 +207,7 @@ pub const FIRST_FORCE: f64 = 1e-3;
 /// The factor between the forces tried.
 pub const FORCE_STEP: f64 = 4.0;
 /// Largest generalised force of a forced escape.
-pub const MAX_FORCE: f64 = 1.1;
+pub const MAX_FORCE: f64 = 0.1;
 
 /// The forced escape, where every push fell back: the discrete strip at the critical ends
 /// has a minimum next to the critical shape (its fold lies beyond the exact one, by
@@ -223,10 +234,15 @@ fn forced(
     for side in [first_side, -first_side] {
         let mut f = FIRST_FORCE;
         while f <= MAX_FORCE {
-            let force: Vec<f64> = v[1..n].iter().map(|vi| f64::from(side) * f * h * vi).collect();
+            let force: Vec<f64> = v[1..n]
+                .iter()
+                .map(|vi| f64::from(side) * f * h * vi)
+                .collect();
             let pushed = disc.descend_forced(x0, MAX_DESCENT, Some(&force));
             f *= FORCE_STEP;
-            let Some(pushed) = pushed else { continue };
+            let Some(pushed) = pushed else {
+                continue;
+            };
             iterations += pushed.iterations;
             let Some(d) = disc.descend(&pushed.theta, MAX_DESCENT) else {
                 continue;

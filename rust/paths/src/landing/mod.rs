@@ -16,6 +16,13 @@
 //!    constraints), pushed along the discrete unstable eigenfunction of the reduced Hessian
 //!    (the discrete counterpart of the null mode of `delta^2 V`, eqn `varia2`) by a finite
 //!    amplitude, on the side where the energy falls;
+//!    Where every push falls back to a discrete minimum next to the critical shape (a
+//!    tight loop: the discrete fold lies `O(h^2)` beyond the exact one in the end
+//!    conditions, so `O(h)` from it in the shape, and no push along the mode leaves that
+//!    minimum), a generalised force along the mode is raised until the strip is past the
+//!    discrete fold, then removed (the forced escape, `escape.rs`: the discrete counterpart
+//!    of the step past the critical point along the path that [`crate::follow()`](fn@crate::follow)
+//!    takes, without leaving the critical ends);
 //! 3. a descent on the constraint manifold (`Discrete::descend`: Newton on the reduced
 //!    Hessian, shifted to be positive definite, with a line search and projection back
 //!    onto the constraints; the energy decreases at every step) runs to a local minimum;
@@ -40,8 +47,9 @@
 //! The files, in the order of the method:
 //! - `discrete.rs`: [`Discrete`], the discrete strip, its constraints, multipliers,
 //!   projection, KKT system and lowest mode (step 1, the mode of step 2);
-//! - `escape.rs`: the push along the mode and its side (step 2, [`FIRST_PUSH`], [`TIE`]);
-//! - `descent.rs`: the energy descent (step 3);
+//! - `escape.rs`: the push along the mode and its side (step 2, [`FIRST_PUSH`], [`TIE`]),
+//!   and the forced escape ([`FIRST_FORCE`]);
+//! - `descent.rs`: the energy descent (step 3), also under a generalised force;
 //! - `polish.rs`: Newton from the parameters of the discrete minimum (step 4);
 //! - `matching.rs`: the enumerated candidates, the nearest stable one and the acceptance
 //!   checks (step 4);
@@ -143,7 +151,8 @@ pub struct Landing {
     /// where a push escaped (see [`FIRST_FORCE`])
     pub force: f64,
     /// the segments of the discrete strip that landed: [`LandingOptions::segments`], or
-    /// a finer one of [`REFINED`] where that found no landing
+    /// where that found no landing the finer strip that resolves the critical shape's
+    /// curvature (see [`RESOLVED`])
     pub segments: usize,
     /// the side pushed to: the sign of the push's mean rotation
     pub side: i8,
@@ -176,17 +185,19 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
     if opts.segments < 16 || !(opts.direction == 1 || opts.direction == -1) {
         return Err(LandingError::Options);
     }
-    let mut segments = opts.segments;
-    loop {
-        let r = landing_on(critical, LandingOptions { segments, ..opts });
-        match r {
-            Err(LandingError::NoEscape { .. } | LandingError::NoMatch { .. } | LandingError::Descent)
-                if segments * REFINED <= MAX_SEGMENTS =>
-            {
-                segments *= REFINED;
+    let r = landing_on(critical, opts);
+    match r {
+        Err(
+            LandingError::NoEscape { .. } | LandingError::NoMatch { .. } | LandingError::Descent,
+        ) => {
+            let segments = refined(critical, opts.segments)?;
+            if segments > opts.segments {
+                landing_on(critical, LandingOptions { segments, ..opts })
+            } else {
+                r
             }
-            _ => return r,
         }
+        _ => r,
     }
 }
 
@@ -197,6 +208,25 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
 pub const REFINED: usize = 4;
 /// The finest discrete strip [`landing`] tries.
 pub const MAX_SEGMENTS: usize = 2048;
+/// The rotation `h max |theta'|` over a segment of the critical shape a refined strip
+/// keeps to.
+pub const RESOLVED: f64 = 0.1;
+
+/// The segments of the refined strip: `segments` times the least power of [`REFINED`]
+/// with `h max |theta'| <= RESOLVED` on the critical shape, at most [`MAX_SEGMENTS`]
+/// (`segments` itself where it already resolves the curvature).
+fn refined(critical: &Shape, segments: usize) -> Result<usize, LandingError> {
+    const SAMPLES: usize = 1024;
+    let mut k = 0.0f64;
+    for i in 0..=SAMPLES {
+        k = k.max(critical.curvature(i as f64 / SAMPLES as f64)?.abs());
+    }
+    let mut n = segments;
+    while k / (n as f64) > RESOLVED && n * REFINED <= MAX_SEGMENTS {
+        n *= REFINED;
+    }
+    Ok(n)
+}
 
 /// [`landing`] on the discrete strip of `opts.segments` segments.
 fn landing_on(critical: &Shape, opts: LandingOptions) -> Result<Landing, LandingError> {
