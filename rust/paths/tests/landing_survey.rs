@@ -175,7 +175,7 @@ fn survey(rays: &[(f64, f64)], radius: f64) -> Tally {
 #[test]
 #[ignore]
 fn every_snap_of_random_rays_at_large_d_lands() {
-    let mut rng = Rng(0x5eed_13);
+    let mut rng = Rng(0x005e_ed13);
     let rays: Vec<(f64, f64)> = (0..40)
         .map(|_| (rng.uniform(0.6, 0.98), rng.uniform(-PI, PI)))
         .collect();
