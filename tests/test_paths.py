@@ -191,3 +191,23 @@ def test_a_path_reaches_its_vertices_exactly():
         d, t0, tl = Path.AS([(0.5, 0.1, 0.0), (0.5, 0.1, 1.5)]).at(e.tau)
         assert (e.d, e.theta_0, e.theta_l) == (d, t0, tl)
         assert e.theta_A == 0.5 * (t0 + tl) and e.theta_S == 0.5 * (tl - t0)
+
+
+def test_a_tight_loop_snap_lands_below_the_critical_energy():
+    # d = 0.684, the ray from the origin towards 6 (cos(-3.0985), sin(-3.0985)) in
+    # (theta_A, theta_S), buckled p = 0: every snap lands, the last at a loop (m = 1,
+    # theta_A* ~ -5.99) whose discrete fold lies beyond the exact one (landed by the
+    # forced escape, rust/paths/src/landing/escape.rs), type 2, on a stable m = 2 state
+    d, ang = 0.684333, -3.098518
+    path = Path.AS([(d, 0.0, 0.0), (d, 6.0 * math.cos(ang), 6.0 * math.sin(ang))])
+    b = follow(path, "buckled", p=0)
+    snaps = [e for e in b.events if e.kind == "snap"]
+    assert snaps and all(e.landing is not None and e.landing_error is None for e in snaps)
+    last = snaps[-1]
+    assert last.critical is not None and last.critical.m == 1
+    assert last.theta_A == pytest.approx(-5.9915, abs=1e-3)
+    assert last.snap_type == 2 and last.landing.m == 2
+    assert last.landing.stability().stable
+    assert last.energy_release == pytest.approx(last.critical.energy - last.landing.energy,
+                                                abs=1e-9)
+    assert last.energy_release == pytest.approx(189.1058, abs=1e-3)
