@@ -90,8 +90,9 @@ fn the_symmetric_snap_lands_on_the_other_buckled_shape_from_either_side() {
 fn a_type_2_snap_lands_where_the_descent_falls_back_at_the_critical_ends() {
     // d = 0.6, the ray from the origin towards theta_A = 6 cos(-2.62), theta_S = 6 sin(-2.62)
     // (p = 0): after a type 1 snap the strip snaps again, at a tight loop (m = 1) whose
-    // discrete fold lies beyond the exact one; the descent escapes a step further along
-    // the path and its landing is continued back to the critical ends
+    // discrete fold lies beyond the exact one; the descent escapes by a generalised force
+    // along the mode at the critical ends (the landing's forced escape), or a step further
+    // along the path with its landing continued back to the critical ends
     let (d, ang) = (0.6f64, -2.62f64);
     let path = Path::from_as(&[(d, 0.0, 0.0), (d, 6.0 * ang.cos(), 6.0 * ang.sin())]).unwrap();
     let start = buckled(path.at(0.0), 0);
@@ -100,7 +101,7 @@ fn a_type_2_snap_lands_where_the_descent_falls_back_at_the_critical_ends() {
     let (tc, crit) = last.critical.unwrap();
     let l = last.landing.as_ref().expect("a landing");
     assert_eq!(crit.inflections(), 1);
-    assert!(l.beyond > 0.0);
+    assert!(l.beyond > 0.0 || l.force > 0.0);
     assert_eq!(l.shape.ends, path.at(tc));
     assert_eq!(last.snap_type, Some(SnapType::Two));
     assert!(judge(&l.shape, ScanOptions::default()).unwrap().stable);
