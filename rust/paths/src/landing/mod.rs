@@ -16,6 +16,13 @@
 //!    constraints), pushed along the discrete unstable eigenfunction of the reduced Hessian
 //!    (the discrete counterpart of the null mode of `delta^2 V`, eqn `varia2`) by a finite
 //!    amplitude, on the side where the energy falls;
+//!    Where every push falls back to a discrete minimum next to the critical shape (a
+//!    tight loop: the discrete fold lies `O(h^2)` beyond the exact one in the end
+//!    conditions, so `O(h)` from it in the shape, and no push along the mode leaves that
+//!    minimum), a generalised force along the mode is raised until the strip is past the
+//!    discrete fold, then removed (the forced escape, `escape.rs`: the discrete counterpart
+//!    of the step past the critical point along the path that [`crate::follow()`](fn@crate::follow)
+//!    takes, without leaving the critical ends);
 //! 3. a descent on the constraint manifold (`Discrete::descend`: Newton on the reduced
 //!    Hessian, shifted to be positive definite, with a line search and projection back
 //!    onto the constraints; the energy decreases at every step) runs to a local minimum;
@@ -40,8 +47,9 @@
 //! The files, in the order of the method:
 //! - `discrete.rs`: [`Discrete`], the discrete strip, its constraints, multipliers,
 //!   projection, KKT system and lowest mode (step 1, the mode of step 2);
-//! - `escape.rs`: the push along the mode and its side (step 2, [`FIRST_PUSH`], [`TIE`]);
-//! - `descent.rs`: the energy descent (step 3);
+//! - `escape.rs`: the push along the mode and its side (step 2, [`FIRST_PUSH`], [`TIE`]),
+//!   and the forced escape ([`FIRST_FORCE`]);
+//! - `descent.rs`: the energy descent (step 3), also under a generalised force;
 //! - `polish.rs`: Newton from the parameters of the discrete minimum (step 4);
 //! - `matching.rs`: the enumerated candidates, the nearest stable one and the acceptance
 //!   checks (step 4);
@@ -67,7 +75,7 @@ mod snap_type;
 
 pub use discrete::Discrete;
 pub use error::LandingError;
-pub use escape::{FIRST_PUSH, MAX_PUSH, TIE};
+pub use escape::{FIRST_FORCE, FIRST_PUSH, FORCE_STEP, MAX_FORCE, MAX_PUSH, TIE};
 pub use matching::SAME_AS_CRITICAL;
 pub(crate) use matching::{apart, key_scale};
 pub use snap_type::{mean_rotation, snap_type, SnapType};
@@ -136,8 +144,16 @@ pub struct Landing {
     pub discretisation_error: f64,
     /// Newton iterations of the descent (all pushes)
     pub iterations: usize,
-    /// the push amplitude that escaped the critical state (`max |delta theta|`, radians)
+    /// the push amplitude that escaped the critical state (`max |delta theta|`, radians;
+    /// after a forced escape how far the force moved the strip)
     pub push: f64,
+    /// the generalised force along the unstable mode of a forced escape (`B/l^2`), `0`
+    /// where a push escaped (see [`FIRST_FORCE`])
+    pub force: f64,
+    /// the segments of the discrete strip that landed: [`LandingOptions::segments`], or
+    /// where that found no landing the finer strip that resolves the critical shape's
+    /// curvature (see [`RESOLVED`])
+    pub segments: usize,
     /// the side pushed to: the sign of the push's mean rotation
     pub side: i8,
     /// both sides descended equally (a symmetric bifurcation), `side` is the option's
@@ -169,6 +185,51 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
     if opts.segments < 16 || !(opts.direction == 1 || opts.direction == -1) {
         return Err(LandingError::Options);
     }
+    let r = landing_on(critical, opts);
+    match r {
+        Err(
+            LandingError::NoEscape { .. } | LandingError::NoMatch { .. } | LandingError::Descent,
+        ) => {
+            let segments = refined(critical, opts.segments)?;
+            if segments > opts.segments {
+                landing_on(critical, LandingOptions { segments, ..opts })
+            } else {
+                r
+            }
+        }
+        _ => r,
+    }
+}
+
+/// The factor by which [`landing`] refines the discrete strip where it found no landing
+/// (up to [`MAX_SEGMENTS`]): a tight loop (curvature `~ 2 gamma` of tens to hundreds of
+/// `1/l`, `v >~ 5`) needs `h |theta'|` well below 1, or its discrete strip pins the loop
+/// between nodes and has minima the exact strip has not.
+pub const REFINED: usize = 4;
+/// The finest discrete strip [`landing`] tries.
+pub const MAX_SEGMENTS: usize = 2048;
+/// The rotation `h max |theta'|` over a segment of the critical shape a refined strip
+/// keeps to.
+pub const RESOLVED: f64 = 0.1;
+
+/// The segments of the refined strip: `segments` times the least power of [`REFINED`]
+/// with `h max |theta'| <= RESOLVED` on the critical shape, at most [`MAX_SEGMENTS`]
+/// (`segments` itself where it already resolves the curvature).
+fn refined(critical: &Shape, segments: usize) -> Result<usize, LandingError> {
+    const SAMPLES: usize = 1024;
+    let mut k = 0.0f64;
+    for i in 0..=SAMPLES {
+        k = k.max(critical.curvature(i as f64 / SAMPLES as f64)?.abs());
+    }
+    let mut n = segments;
+    while k / (n as f64) > RESOLVED && n * REFINED <= MAX_SEGMENTS {
+        n *= REFINED;
+    }
+    Ok(n)
+}
+
+/// [`landing`] on the discrete strip of `opts.segments` segments.
+fn landing_on(critical: &Shape, opts: LandingOptions) -> Result<Landing, LandingError> {
     let start = Start::new(critical, opts.segments)?;
     // the other equilibria of the critical ends, enumerated when first needed
     let mut cands: Option<Vec<Candidate>> = None;
@@ -178,6 +239,7 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
         tie,
         near,
         push,
+        force,
         iterations,
     } = escape(critical, &start, &mut cands, opts)?;
     let e_disc = start.disc.energy(&theta);
@@ -191,6 +253,8 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
         discretisation_error: dist,
         iterations,
         push,
+        force,
+        segments: opts.segments,
         side,
         tie,
         discrete: theta,
