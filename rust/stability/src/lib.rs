@@ -15,6 +15,8 @@
 //!   strip;
 //! - [`galerkin`](mod@galerkin): the independent cross-check, `delta^2 V` on a sine basis with the two
 //!   constraints projected out, whose negative eigenvalues count the unstable modes;
+//! - [`reduced`]: the energy reduced onto the constraint manifold along the sliding mode
+//!   of a full period (null curvature at both ends);
 //! - [`verdict`]: stable / unstable / critical, with higher-order variations at
 //!   `zeta = 1`;
 //! - [`stable`]: the stable equilibria at one end condition (every equilibrium, each
@@ -25,6 +27,7 @@ pub mod detscan;
 pub mod galerkin;
 pub mod kkt;
 pub mod profile;
+pub mod reduced;
 pub mod stable;
 pub mod verdict;
 
@@ -33,6 +36,7 @@ pub use detscan::{det_a, scan, DetScan, ScanOptions};
 pub use galerkin::{galerkin, Galerkin, GalerkinOptions};
 pub use kkt::{Kkt, KktSolve};
 pub use profile::{Profile, StabilityError};
+pub use reduced::{is_full_period, sliding_quartic, SlidingQuartic};
 pub use stable::{
     judged, stable_among, stable_equilibria, stable_equilibria_framed, StableState, StableStates,
     VerdictBy,

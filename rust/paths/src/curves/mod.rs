@@ -38,9 +38,10 @@
 //!    - type 2 at `|theta_A| = pi`: the red spot (symmetric under the mirror `b` with the
 //!      shift `theta_A -> theta_A - 2 pi`, eqns `mirrorconds`, `shifting`), solved on the
 //!      line from the symmetric guess `beta = theta_A`;
-//!    - type 2 at `theta_S = 0`: a yellow spot where the crossing is the stable
-//!      null-moment state on the reversed resultant (`1 - 2E/K = d`, small `d`), else the
-//!      crossing solved on the axis (no spot).
+//!    - type 2 at `theta_S = 0`: a yellow spot where the crossing is the null-moment
+//!      state on the reversed resultant (`1 - 2E/K = d`), critical by its sliding mode
+//!      alone (`d` below [`yellow_threshold`], 0.36994), else the crossing solved on the
+//!      axis (no spot).
 //! 4. **Resampling**: each curve is re-placed at [`CurveOptions::points`] points equally
 //!    spaced in arclength (the cusp kept), each corrected independently (in parallel)
 //!    from the nearest traced state.
@@ -71,6 +72,8 @@
 //! - `seed.rs`: the seed rays (step 1); `trace.rs`: the trace from a seed (step 2);
 //! - `correct.rs`: the corrector on the normal and the stability check;
 //! - `spots.rs`: the stops of a trace, the spots (step 3, [`null_moment_state`]);
+//! - `yellow.rs`: where the type 2 yellow spots on `theta_S = 0` stop existing
+//!   ([`yellow_threshold`], `docs/yellow_spots.md`);
 //! - `resample.rs` (step 4), `polyline.rs` (plane geometry), `assemble.rs` (arcs joined
 //!   into curves, spots collected).
 
@@ -82,9 +85,14 @@ mod seed;
 mod spots;
 mod trace;
 mod types;
+mod yellow;
 
 pub use spots::{null_moment_state, null_moments, NULL_MOMENT};
 pub use types::{CurveError, CurveOptions, CurvePoint, CurveType, SnapCurve, SnapCurves, Spot};
+pub use yellow::{
+    yellow_criterion, yellow_exists, yellow_threshold, YellowThreshold, THRESHOLD_BRACKET,
+    THRESHOLD_STEPS,
+};
 
 use crate::start::buckled_start;
 use assemble::assemble;
