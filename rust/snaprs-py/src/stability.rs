@@ -59,7 +59,15 @@ impl PyStability {
     fn variations(&self) -> Option<(f64, f64, f64, f64)> {
         self.st.variations.map(|v| (v[0], v[1], v[2], v[3]))
     }
-    /// what the higher variations decide for a critical equilibrium (None: undecided)
+    /// for a critical full period (null curvature at both ends): c_4 of the energy reduced
+    /// onto the constraint manifold along the sliding mode (max |phi| = 1, B/l), which
+    /// decides there instead of the variations
+    #[getter]
+    fn reduced_quartic(&self) -> Option<f64> {
+        self.st.reduced_quartic
+    }
+    /// what the higher variations (or the reduced quartic) decide for a critical
+    /// equilibrium (None: undecided)
     #[getter]
     fn critical_stable(&self) -> Option<bool> {
         self.st.critical_stable

@@ -5,6 +5,15 @@
 //! `(-1)^(k/2) gamma^2 B int phi^k cos(theta - beta)` for even `k`): a non-null odd
 //! variation means unstable, the first non-null even one decides by its sign.
 //!
+//! Except for a full period (null curvature at both ends, `theta_0 = theta_l`: the red
+//! spots of type 1 and the yellow spots of type 2 on `theta_S = 0`, Sect. 4.3), whose
+//! critical mode slides the strip along its elastica: there `delta^3 V` vanishes exactly
+//! and `delta^4 V` leaves out the second-order correction of the constraints, so the
+//! energy reduced onto the constraint manifold decides ([`crate::reduced`],
+//! `docs/yellow_spots.md`): supercritical (stable) at the red spots, subcritical
+//! (unstable) at the yellow ones, for every `d`. The paper's rule on the noise of a null
+//! `delta^3 V` judged the yellow ones stable up to `d = 0.3474` only.
+//!
 //! "Only at 1" is judged against the accuracy of the root: a root within [`NEAR_ONE`] of 1
 //! is found again by a second scan on twice the steps, judged by its Richardson value
 //! (Numerov's error is `~h^4`), and counts as at 1 within three estimated errors of that
@@ -15,6 +24,7 @@
 use crate::detscan::{count_at, count_error, det_a, integrate, scan_profile, DetScan, ScanOptions};
 use crate::galerkin::{galerkin, Galerkin, GalerkinOptions};
 use crate::profile::{Profile, StabilityError, GAMMA_L_MAX, MAX_STEPS};
+use crate::reduced::sliding_quartic;
 use snaprs_elastica::Shape;
 
 /// A root of `det A` within this of `zeta = 1` is "at 1" (critical).
@@ -63,6 +73,10 @@ pub struct Stability {
     /// for a critical equilibrium: `delta^3 V .. delta^6 V` on the eigenfunction of
     /// `zeta = 1` (normalised to `max |phi| = 1`), and what they decide (`None`: all null)
     pub variations: Option<[f64; 4]>,
+    /// for a critical full period: `c_4` of the energy reduced onto the constraint
+    /// manifold along the sliding mode (`max |phi| = 1`, `B/l`), which then decides
+    /// instead of the variations ([`crate::reduced`])
+    pub reduced_quartic: Option<f64>,
     pub critical_stable: Option<bool>,
     /// the count of roots below 1 and the sign of `det A` disagree: a root next to 1 whose
     /// side is not resolved (the verdict is then critical, undecided)
@@ -159,11 +173,21 @@ pub fn stability(
     } else {
         Verdict::Stable
     };
-    let (variations, critical_stable) = if verdict == Verdict::Critical && !ambiguous {
+    let (variations, reduced_quartic, critical_stable) = if verdict == Verdict::Critical
+        && !ambiguous
+    {
         let v = higher_variations(&p);
-        (Some(v), decide(&v, &p))
+        match sliding_quartic(shape, Some(p.n))? {
+            // a full period: the reduced energy decides
+            Some(sq) => {
+                let c4 = sq.quartic;
+                let decided = (c4.abs() > VARIATION_TOL * p.gamma2.max(1.0)).then_some(c4 > 0.0);
+                (Some(v), Some(c4), decided)
+            }
+            None => (Some(v), None, decide(&v, &p)),
+        }
     } else {
-        (None, None)
+        (None, None, None)
     };
     let galerkin = cross.map(|g| galerkin(shape, g)).transpose()?;
     Ok(Stability {
@@ -172,6 +196,7 @@ pub fn stability(
         double,
         n_unstable,
         variations,
+        reduced_quartic,
         critical_stable,
         ambiguous,
         one_tol,

@@ -7,9 +7,9 @@
 
 use super::correct::solve_on;
 use super::types::{CurveOptions, CurvePoint, CurveType};
+use super::yellow::yellow_exists;
 use snaprs_elastica::bracket::v_min;
 use snaprs_elastica::{Ends, Family, Shape};
-use snaprs_stability::{judge, ScanOptions};
 use std::f64::consts::PI;
 
 /// How one direction of a trace ended.
@@ -87,7 +87,9 @@ pub fn null_moment_state(d: f64, upper: bool, sign: f64, p: u8) -> Option<CurveP
 ///   (observed: the distance to the exact state falls by `10^(2/3)` a decade of
 ///   `theta_S`), so `theta_S^(2/3)` is extrapolated linearly to its zero;
 /// - type 2: the state on the reversed resultant (`beta = +-pi`), a yellow spot if it is
-///   stable (only for small `d`); else the crossing is transversal and solved on the axis.
+///   critical by its sliding mode alone ([`yellow_exists`]: `d` below the threshold
+///   [`yellow_threshold`](super::yellow_threshold), 0.36994); else the crossing is
+///   transversal and solved on the axis.
 pub(super) fn near_axis(d: f64, kind: CurveType, a: &CurvePoint, b: &CurvePoint) -> Stop {
     let sign = 1f64.copysign(b.theta_a);
     let exact = |upper: bool| {
@@ -116,10 +118,7 @@ pub(super) fn near_axis(d: f64, kind: CurveType, a: &CurvePoint, b: &CurvePoint)
             })
         }
         CurveType::Two => {
-            if let Some(q) = exact(true).filter(|q| {
-                (q.theta_a - b.theta_a).abs() < 2e-2
-                    && judge(&q.shape, ScanOptions::default()).is_ok_and(|j| j.stable)
-            }) {
+            if let Some(q) = yellow_near(d, b.theta_a) {
                 return Stop::ThetaSZero(q);
             }
             // transversal: solved on the axis
@@ -138,6 +137,20 @@ pub(super) fn near_axis(d: f64, kind: CurveType, a: &CurvePoint, b: &CurvePoint)
         }
     }
 }
+
+/// The yellow spot of type 2 on `theta_S = 0` within [`YELLOW_WINDOW`] of `theta_a`, if
+/// the null-moment state on the reversed resultant is one ([`yellow_exists`]).
+fn yellow_near(d: f64, theta_a: f64) -> Option<CurvePoint> {
+    let sign = 1f64.copysign(theta_a);
+    [0u8, 1]
+        .into_iter()
+        .find_map(|p| null_moment_state(d, true, sign, p))
+        .filter(|q| (q.theta_a - theta_a).abs() < YELLOW_WINDOW && yellow_exists(&q.shape))
+}
+
+/// Largest distance in `theta_A` between a type 2 trace's crossing of `theta_S = 0`
+/// (extrapolated) and the yellow spot it ends at (radians).
+pub const YELLOW_WINDOW: f64 = 2e-2;
 
 /// The line crossed between `a` and `b` that ends the trace, solved on the line.
 pub(super) fn crossing(
@@ -193,6 +206,13 @@ pub(super) fn crossing(
         }
         CurveType::Two => {
             if a.theta_s * b.theta_s <= 0.0 && a.theta_s != 0.0 {
+                // the yellow spot where the crossing is the null-moment state, else the
+                // crossing solved on the axis
+                let f = a.theta_s / (a.theta_s - b.theta_s);
+                let ta = a.theta_a + f * (b.theta_a - a.theta_a);
+                if let Some(q) = yellow_near(d, ta) {
+                    return Some(Stop::ThetaSZero(q));
+                }
                 return Some(
                     on_line(1, 0.0)
                         .map(Stop::ThetaSZero)
@@ -263,6 +283,11 @@ pub(super) fn stop_at(
         } else {
             0.0
         };
+        if kind == CurveType::Two {
+            if let Some(q) = yellow_near(d, cur.theta_a + f * t[0]) {
+                return Stop::ThetaSZero(q);
+            }
+        }
         return Stop::ThetaSZero(CurvePoint {
             theta_a: cur.theta_a + f * t[0],
             theta_s: 0.0,

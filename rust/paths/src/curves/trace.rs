@@ -102,6 +102,56 @@ fn trace_dir(
     }
 }
 
+/// Where a type 2 trace heading for `theta_S = 0` is lost within [`AXIS_BAND`] of it
+/// (`d ~ 0.31-0.37`: there the critical state runs along a grey line, an end moment next to
+/// zero, crossing it back and forth, `m = 1, p` <-> `m = 2, 1 - p`, and the corrector
+/// creeps): the rest of the curve is taken from rays, the snaps of rays from the origin at
+/// the fractions [`AXIS_RAYS`] of the angle of the last point (each an exact critical
+/// state, [`seed_on_ray`]; those nearer the axis than the one before are kept), and the
+/// end on the axis from the last two ([`near_axis`]: the yellow spot, or the crossing
+/// solved on the axis).
+fn to_axis(
+    d: f64,
+    kind: CurveType,
+    start: &Shape,
+    seed: &CurvePoint,
+    pts: &mut Vec<CurvePoint>,
+    stop: &mut Stop,
+    opts: &CurveOptions,
+) {
+    let mut last = *pts.last().unwrap_or(seed);
+    if kind != CurveType::Two
+        || !matches!(stop, Stop::Lost)
+        || last.theta_s.abs() > AXIS_BAND
+        || last.theta_s.abs() >= seed.theta_s.abs()
+    {
+        return;
+    }
+    let angle = last.theta_s.atan2(last.theta_a.abs());
+    let mut prev = pts.len().checked_sub(2).map_or(*seed, |i| pts[i]);
+    for f in AXIS_RAYS {
+        let phi = f * angle;
+        let target = [7.0 * phi.cos() * last.theta_a.signum(), 7.0 * phi.sin()];
+        if let Some(q) = seed_on_ray(d, start, target, opts).filter(|q| {
+            seed_fits(kind, q)
+                && q.theta_s.abs() < last.theta_s.abs()
+                && q.theta_s * last.theta_s > 0.0
+                && (q.theta_a - last.theta_a).abs() < 0.5
+        }) {
+            pts.push(q);
+            (prev, last) = (last, q);
+        }
+    }
+    if last.theta_s.abs() < 0.1 * AXIS_BAND {
+        *stop = near_axis(d, kind, &prev, &last);
+    }
+}
+
+/// The band next to `theta_S = 0` where [`to_axis`] takes the curve from rays (radians).
+const AXIS_BAND: f64 = 0.6;
+/// The fractions of the last point's angle of the rays of [`to_axis`].
+const AXIS_RAYS: [f64; 6] = [0.6, 0.35, 0.2, 0.1, 0.04, 0.015];
+
 /// Where the trace comes this close to `theta_S = 0` (relative to the largest `|theta_S|`
 /// on it, if below 1) it ends there ([`near_axis`]).
 const NEAR_AXIS: f64 = 2e-3;
@@ -157,8 +207,10 @@ pub(super) fn trace_arc(
             t = unit(dt);
         }
     }
-    let (fw, s1) = trace_dir(d, kind, seed, t, inner, opts);
-    let (bw, s0) = trace_dir(d, kind, seed, [-t[0], -t[1]], inner, opts);
+    let (mut fw, mut s1) = trace_dir(d, kind, seed, t, inner, opts);
+    let (mut bw, mut s0) = trace_dir(d, kind, seed, [-t[0], -t[1]], inner, opts);
+    to_axis(d, kind, start, &seed, &mut fw, &mut s1, opts);
+    to_axis(d, kind, start, &seed, &mut bw, &mut s0, opts);
     let mut points: Vec<CurvePoint> = Vec::with_capacity(fw.len() + bw.len() + 3);
     let point_of = |s: &Stop| match s {
         Stop::ThetaSZero(q) | Stop::Cusp(q) | Stop::ThetaAPi(q) => Some(*q),
