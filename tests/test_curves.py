@@ -79,7 +79,7 @@ def test_red_spots_of_type_2_lie_on_theta_a_pi() -> None:
 
 def test_yellow_spots_on_type_2_only_at_small_d() -> None:
     # Sect. 4.3: yellow spots on the type 2 curve (theta_S = 0) only for d <= 0.369 (the
-    # paper's value; snaprs finds the null-moment state there stable up to d = 0.3474)
+    # paper's value; snaprs.curves.yellow_threshold() finds 0.36994, docs/yellow_spots.md)
     assert [s for s in curves(0.2).yellow if s.type == 2]
     assert not [s for s in curves(0.45).yellow if s.type == 2]
 

@@ -36,7 +36,14 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     from snaprs import special as special
     from snaprs._core import __version__ as __version__
-    from snaprs.curves import SnapCurve, SnapCurves, Spot, snap_curves
+    from snaprs.curves import (
+        SnapCurve,
+        SnapCurves,
+        Spot,
+        YellowThreshold,
+        snap_curves,
+        yellow_threshold,
+    )
     from snaprs.domains import DomainMap, domain_map
     from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS, equilibria_batch
     from snaprs.errors import (
@@ -72,6 +79,7 @@ __all__ = [
     "Spot",
     "Stability",
     "StableMap",
+    "YellowThreshold",
     "__version__",
     "domain_map",
     "equilibria",
@@ -85,6 +93,7 @@ __all__ = [
     "stable_equilibria",
     "stable_equilibria_batch",
     "stable_map",
+    "yellow_threshold",
 ]
 
 #: where each public name lives (its submodule); imported on first use
@@ -94,6 +103,8 @@ _HOME = {
     "SnapCurves": "snaprs.curves",
     "Spot": "snaprs.curves",
     "snap_curves": "snaprs.curves",
+    "YellowThreshold": "snaprs.curves",
+    "yellow_threshold": "snaprs.curves",
     "DomainMap": "snaprs.domains",
     "domain_map": "snaprs.domains",
     "Equilibrium": "snaprs.equilibria",

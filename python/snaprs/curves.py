@@ -25,7 +25,7 @@ from snaprs._core import Equilibrium
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
-__all__ = ["SnapCurve", "SnapCurves", "Spot", "snap_curves"]
+__all__ = ["SnapCurve", "SnapCurves", "Spot", "YellowThreshold", "snap_curves", "yellow_threshold"]
 
 
 def shifted(theta_A: Any) -> Any:
@@ -138,3 +138,38 @@ def snap_curves(
                     if (t, p) not in found)
     return SnapCurves(d=r.d, curves=curves, red=spots(r.red), yellow=spots(r.yellow),
                       missing=missing)
+
+
+@dataclass(frozen=True)
+class YellowThreshold:
+    """Where the yellow spots of type 2 on ``theta_S = 0`` stop existing: ``d`` (units of
+    ``l``) with its estimated ``error``, and the roots on the two grids it is extrapolated
+    from (``d_coarse`` on 1024 steps, ``d_fine`` on 2048)."""
+
+    d: float
+    error: float
+    d_coarse: float
+    d_fine: float
+
+
+def yellow_threshold() -> YellowThreshold:
+    """The end distance below which the type 2 (brown) snap curve meets ``theta_S = 0`` at a
+    yellow spot (paper Sect. 4.3, "Yellow spots" and its footnote: ``d <= 0.369 l``).
+
+    There the crossing is the null-moment state (one inflection, null curvature at both
+    ends, chord ``1 - 2E/K = d`` on the reversed resultant), critical by the mode that slides
+    it along its elastica (eqn SLproblem at ``zeta = 1`` for every ``d``). The threshold is
+    where a second eigenvalue of that state reaches ``zeta = 1`` (beyond it the state is
+    unstable by its second variation and the curve crosses the axis elsewhere): the root in
+    ``d`` of the determinant of the two linearised constraints (eqns isoperim) on the
+    shooting solutions, by Brent's method on Numerov grids of 1024 and 2048 steps,
+    Richardson-extrapolated. See ``docs/yellow_spots.md``: snaprs finds ``d = 0.36994``;
+    the paper's ``delta^4 V`` rule on the numerical ``delta^3 V`` gave 0.3474.
+
+    Returns:
+        :class:`YellowThreshold` (``d`` and ``error`` in units of ``l``).
+
+    Raises:
+        ConvergenceError: the criterion has no sign change in ``[0.30, 0.45]``.
+    """
+    return YellowThreshold(*_core.yellow_threshold())

@@ -6,7 +6,7 @@ use snaprs_paths::{
     buckled_start, critical_point, follow_branch, snap_curves, CurveOptions, CurvePoint, CurveType,
     End, FollowOptions, Path, SnapCurves,
 };
-use snaprs_stability::{judge, ScanOptions};
+use snaprs_stability::{judge, stability, ScanOptions, Verdict};
 use std::f64::consts::PI;
 
 /// Type 1 only, coarse: fast enough for debug builds.
@@ -361,11 +361,18 @@ fn the_type_2_curve_at_d_0_2_runs_from_its_red_to_its_yellow_spot() {
         );
         let (m0, ml) = s.point.shape.end_moments().unwrap();
         assert!(m0.abs() < 1e-6 && ml.abs() < 1e-6);
-        assert!(
-            judge(&s.point.shape, ScanOptions::default())
-                .unwrap()
-                .stable
+        // critical by its sliding mode alone (no root of det A in (0, 1)), and an
+        // unstable-symmetric point (Sect. 4.3): the energy reduced onto the constraint
+        // manifold falls as eps^4 (docs/yellow_spots.md; the paper's delta^4 V > 0, which
+        // leaves out the constraints' second-order correction, called it stable)
+        let st = stability(&s.point.shape, ScanOptions::default(), None).unwrap();
+        assert_eq!(
+            (st.verdict, st.n_unstable),
+            (Verdict::Critical, 0),
+            "{st:?}"
         );
+        assert!(st.reduced_quartic.is_some_and(|c4| c4 < 0.0), "{st:?}");
+        assert_eq!(st.critical_stable, Some(false));
     }
     // the seed rays snap on it: follow the ray through a middle point
     let arc = c
@@ -456,9 +463,10 @@ fn limits_d_to_one() {
 #[test]
 #[ignore]
 fn yellow_spots_on_type_2_only_for_small_d() {
-    // the type 2 crossing of theta_S = 0 is the stable null-moment state (a yellow spot)
-    // for small d, and a crossing with non-null moments for larger d (the paper: the
-    // change at d = 0.369; here the null-moment state stops being stable at d = 0.3474)
+    // the type 2 crossing of theta_S = 0 is the null-moment state (a yellow spot) for
+    // small d, and a crossing with non-null moments for larger d (the paper: the change
+    // at d = 0.369; here d = 0.36994, where a second eigenvalue of the null-moment state
+    // reaches zeta = 1, curves::yellow_threshold)
     for (d, yellow) in [
         (0.1, true),
         (0.2, true),

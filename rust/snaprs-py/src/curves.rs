@@ -170,6 +170,20 @@ pub fn snap_curves<'py>(
     })
 }
 
+/// The `d` below which the type 2 curve meets `theta_S = 0` at a yellow spot (paper Sect.
+/// 4.3, footnote: `d <= 0.369 l`), `snaprs_paths::curves::yellow_threshold`: `(d, error,
+/// d_coarse, d_fine)`, the root of the criterion on two grids and Richardson's value.
+#[pyfunction]
+pub fn yellow_threshold(py: Python<'_>) -> PyResult<(f64, f64, f64, f64)> {
+    py.detach(snaprs_paths::curves::yellow_threshold)
+        .map(|t| (t.d, t.error, t.d_coarse, t.d_fine))
+        .ok_or_else(|| {
+            ConvergenceError::new_err(
+                "yellow_threshold: the criterion has no sign change in d in [0.30, 0.45]",
+            )
+        })
+}
+
 /// `theta_A` shifted into `[-pi, pi]` by eqn `shiftingrule`, elementwise (a new array).
 #[pyfunction]
 pub fn shifted<'py>(

@@ -219,5 +219,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<curves::PySpot>()?;
     m.add_function(wrap_pyfunction!(curves::snap_curves, m)?)?;
     m.add_function(wrap_pyfunction!(curves::shifted, m)?)?;
+    m.add_function(wrap_pyfunction!(curves::yellow_threshold, m)?)?;
     Ok(())
 }
