@@ -11,7 +11,10 @@ has no root for ``zeta`` in ``[0, 1]``. ``Equilibrium.stability()`` returns a
   ``variations`` holds the third to sixth variations on the eigenfunction, eqn after
   solveeq2, and ``critical_stable`` what they decide by the paper's rule: the variations
   along the eigenfunction itself, without the second-order correction that keeps the
-  constraints, which can mislead at a subcritical pitchfork), and ``stable``. A root so
+  constraints, which can mislead at a subcritical pitchfork; for a critical full period,
+  null curvature at both ends, ``reduced_quartic`` holds the energy reduced onto the
+  constraint manifold along the sliding mode, ``c_4`` of ``E(eps) - E(0) = c_4 eps^4``,
+  and its sign decides instead: docs/yellow_spots.md), and ``stable``. A root so
   close to 1 that neither discretisation resolves its side (the count of roots below 1
   disagrees with the sign change of ``det A``) is also ``"critical"``, with
   ``ambiguous = True``;

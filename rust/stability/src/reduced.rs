@@ -49,8 +49,15 @@ pub struct SlidingQuartic {
     pub residual: f64,
 }
 
-/// Whether `shape` has null curvature at both ends and equal end rotations: a full period
-/// of the elastica, critical by its sliding mode.
+/// Least `|sin(theta_0 - beta)|` of a full period: closer to the resultant's line the ends
+/// lie on the straight tails of a loop next to the separatrix (null curvature to within
+/// `exp(-gamma l / 2)` without being a period's ends), whose sliding costs nothing to all
+/// orders these expansions see; those keep the paper's rule.
+pub const MIN_END_TURN: f64 = 1e-2;
+
+/// Whether `shape` has null curvature at both ends and equal end rotations, its ends off
+/// the resultant's line ([`MIN_END_TURN`]): a full period of the inflectional elastica,
+/// critical by its sliding mode.
 pub fn is_full_period(shape: &Shape) -> bool {
     let (Ok(k0), Ok(kl)) = (shape.curvature(0.0), shape.curvature(1.0)) else {
         return false;
@@ -60,6 +67,7 @@ pub fn is_full_period(shape: &Shape) -> bool {
         && k0.abs() <= NULL_END_CURVATURE * top
         && kl.abs() <= NULL_END_CURVATURE * top
         && (shape.ends.theta_0 - shape.ends.theta_l).abs() <= 1e-7
+        && (shape.ends.theta_0 - shape.beta).sin().abs() >= MIN_END_TURN
 }
 
 /// `max |theta'|` on 256 steps.
