@@ -131,7 +131,7 @@ def main() -> None:
     print(f"1. DOP853 shooting: 1/Q = 0 at d = {d1:.8f}; Q(0.3) = {stiffness(0.3):.4f}")
     roots = []
     for n in (200, 400, 800):
-        roots.append(brentq(lambda d: second_eigenvalue(d, n), 0.362, 0.374, xtol=1e-10))
+        roots.append(brentq(second_eigenvalue, 0.362, 0.374, args=(n,), xtol=1e-10))
         print(f"2. discrete strip N = {n}: d_N = {roots[-1]:.7f}")
     r1 = roots[1] + (roots[1] - roots[0]) / 3
     r2 = roots[2] + (roots[2] - roots[1]) / 3

@@ -45,6 +45,7 @@ __all__ = [
     "shifted",
     "snap_curves",
     "stability_batch",
+    "yellow_threshold",
 ]
 
 #: what the fields of an Equilibrium take besides a number: any array-like, of any shape and

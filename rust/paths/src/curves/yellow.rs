@@ -70,7 +70,8 @@ fn root_on(steps: usize) -> Option<f64> {
     };
     let (a, b) = THRESHOLD_BRACKET;
     let (fa, fb) = (g(a), g(b));
-    if !(fa * fb <= 0.0) {
+    // no sign change (or a NaN end)
+    if (fa * fb).partial_cmp(&0.0) != Some(std::cmp::Ordering::Less) && fa * fb != 0.0 {
         return None;
     }
     let r = brent(g, a, b, fa, fb);
