@@ -43,7 +43,14 @@ if TYPE_CHECKING:
     from snaprs import special as special
     from snaprs._core import SelfContact
     from snaprs._core import __version__ as __version__
-    from snaprs.curves import SnapCurve, SnapCurves, Spot, snap_curves
+    from snaprs.curves import (
+        SnapCurve,
+        SnapCurves,
+        Spot,
+        YellowThreshold,
+        snap_curves,
+        yellow_threshold,
+    )
     from snaprs.domains import DomainMap, domain_map
     from snaprs.energy import EnergyRelease, Landing, energy_release, landing
     from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS, equilibria_batch
@@ -86,6 +93,7 @@ __all__ = [
     "Stability",
     "StableMap",
     "SurfaceSection",
+    "YellowThreshold",
     "__version__",
     "domain_map",
     "energy_release",
@@ -102,6 +110,7 @@ __all__ = [
     "stable_equilibria",
     "stable_equilibria_batch",
     "stable_map",
+    "yellow_threshold",
 ]
 
 #: where each public name lives (its submodule); imported on first use
@@ -111,6 +120,8 @@ _HOME = {
     "SnapCurves": "snaprs.curves",
     "Spot": "snaprs.curves",
     "snap_curves": "snaprs.curves",
+    "YellowThreshold": "snaprs.curves",
+    "yellow_threshold": "snaprs.curves",
     "DomainMap": "snaprs.domains",
     "domain_map": "snaprs.domains",
     "EnergyRelease": "snaprs.energy",

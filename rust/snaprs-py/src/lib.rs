@@ -225,5 +225,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(curves::shifted, m)?)?;
     m.add_class::<surface::PySurfaceInterpolant>()?;
     m.add_function(wrap_pyfunction!(surface::surface_sections, m)?)?;
+    m.add_function(wrap_pyfunction!(curves::yellow_threshold, m)?)?;
     Ok(())
 }
