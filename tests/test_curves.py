@@ -133,3 +133,17 @@ def test_every_snap_lies_on_the_snap_curve_of_its_type(d: float) -> None:
                 assert dist < 2e-3, (d, e.theta_A, e.theta_S, e.snap_type)
                 seen.add(e.snap_type)
     assert seen == {1, 2}
+
+
+@pytest.mark.parametrize("d", [0.93125, 0.94, 0.97125])
+def test_the_type_1_cusp_is_the_symmetric_snap_of_the_followed_branch(d: float) -> None:
+    """Regression (found by the surface's held-back sections): for d >~ 0.93 the solve on
+    theta_A = 0 from the symmetric guess converged to a second critical state of the
+    symmetric branch ~4e-3 above the snap; the cusp must be where the branch followed
+    from the buckled start along theta_A = 0 loses stability."""
+    c = snaprs.snap_curves(d, type2=False)
+    b = snaprs.follow(snaprs.Path.AS([(d, 0.0, 0.0), (d, 0.0, 1.9)]), "buckled", p=0)
+    snap = next(e for e in b.events if e.kind == "snap")
+    ys = sorted(y.theta_S for y in c.yellow if y.type == 1)
+    assert ys[-1] == pytest.approx(snap.theta_S, abs=1e-8)
+    assert ys[0] == pytest.approx(-snap.theta_S, abs=1e-8)

@@ -305,3 +305,26 @@ pub fn null_moments(sh: &Shape) -> bool {
 
 /// End moments below this are null (the type 2 crossings of `theta_S = 0`).
 pub const NULL_MOMENT: f64 = 0.05;
+
+/// Largest difference in `theta_S` between the cusp solved on `theta_A = 0` and the
+/// symmetric snap of the ray along it before the ray's is taken (radians).
+pub const CUSP_AGREE: f64 = 1e-7;
+
+/// The type 1 cusp checked against the symmetric snap itself: the ray along `theta_A = 0`
+/// followed from the buckled `start` to where it loses stability (`seed_on_ray`, its
+/// critical state solved). The solve on the line from the symmetric guess may converge to
+/// a later root of the symmetric branch (for `d >~ 0.93` a second critical state lies
+/// within `~4e-3` above the first, where the branch is already unstable); the cusp is the
+/// first, where the branch followed from the origin loses stability, so where the two
+/// differ by more than [`CUSP_AGREE`] the ray's is kept.
+pub(super) fn checked_cusp(d: f64, start: &Shape, stop: &mut Stop, opts: &CurveOptions) {
+    let Stop::Cusp(q) = *stop else {
+        return;
+    };
+    let target = [0.0, 3.0_f64.copysign(q.theta_s)];
+    if let Some(r) = super::seed::seed_on_ray(d, start, target, opts) {
+        if (r.theta_s - q.theta_s).abs() > CUSP_AGREE && r.theta_a.abs() < 1e-12 {
+            *stop = Stop::Cusp(CurvePoint { theta_a: 0.0, ..r });
+        }
+    }
+}

@@ -6,7 +6,7 @@
 use super::correct::{correct, stable_inside};
 use super::polyline::unit;
 use super::seed::{ray_targets, seed_fits, seed_on_ray};
-use super::spots::{crossing, near_axis, stop_at, Stop};
+use super::spots::{checked_cusp, crossing, near_axis, stop_at, Stop};
 use super::types::{CurveError, CurveOptions, CurvePoint, CurveType};
 use snaprs_elastica::Shape;
 
@@ -211,6 +211,10 @@ pub(super) fn trace_arc(
     let (mut bw, mut s0) = trace_dir(d, kind, seed, [-t[0], -t[1]], inner, opts);
     to_axis(d, kind, start, &seed, &mut fw, &mut s1, opts);
     to_axis(d, kind, start, &seed, &mut bw, &mut s0, opts);
+    if kind == CurveType::One {
+        checked_cusp(d, start, &mut s0, opts);
+        checked_cusp(d, start, &mut s1, opts);
+    }
     let mut points: Vec<CurvePoint> = Vec::with_capacity(fw.len() + bw.len() + 3);
     let point_of = |s: &Stop| match s {
         Stop::ThetaSZero(q) | Stop::Cusp(q) | Stop::ThetaAPi(q) => Some(*q),
