@@ -211,3 +211,18 @@ def test_a_tight_loop_snap_lands_below_the_critical_energy():
     assert last.energy_release == pytest.approx(last.critical.energy - last.landing.energy,
                                                 abs=1e-9)
     assert last.energy_release == pytest.approx(189.1058, abs=1e-3)
+
+
+@pytest.mark.parametrize("d", [0.93, 0.96])
+def test_a_step_over_a_fold_next_to_the_cusp_does_not_jump_to_the_landing_branch(d: float) -> None:
+    """Regression: at theta_A = 1e-4 next to the type 1 cusp a step of the follow went over
+    the fold onto the m = 0 state the snap lands on (energy 6.30 -> 0.70 B/l at d = 0.93)
+    and was reported as an m change with no snap; the energy balance of the step rejects
+    it, and the snap lies on the snap curve."""
+    a = 1e-4
+    b = snaprs.follow(snaprs.Path.AS([(d, a, 0.0), (d, a, 1.2)]), "buckled", p=0)
+    snaps = [e for e in b.events if e.kind == "snap"]
+    assert len(snaps) == 1 and snaps[0].snap_type == 1
+    assert not any(e.kind == "m_change" and e.theta_S < snaps[0].theta_S for e in b.events)
+    surface = snaprs.snap_surface(1, d=[d], tol=1e-6, max_rounds=0)
+    assert snaps[0].theta_S == pytest.approx(float(surface.theta_S(d, a)), abs=1e-6)

@@ -93,10 +93,48 @@ const JUMP: f64 = 0.5;
 /// cannot follow, does.
 const BACK: f64 = 1e-8;
 
+/// The generalised end loads `dE/d(d, theta_0, theta_l) = (-R_x, -M_0, M_l)` of a state
+/// (the multipliers of eqn `eptSP`: [`Shape::reactions`], [`Shape::end_moments`]).
+fn end_loads(s: &Shape) -> Option<[f64; 3]> {
+    let (m0, ml) = s.end_moments().ok()?;
+    let g = [-s.reactions().0, -m0, ml];
+    g.iter().all(|x| x.is_finite()).then_some(g)
+}
+
+/// Whether a step from `cur` to `next` keeps the energy balance of one branch: along a
+/// branch the energy changes by the work of the end loads, `dE = -R_x dd - M_0 dtheta_0
+/// + M_l dtheta_l`, here the trapezoid rule over the step, to within its own error scale
+/// (the difference of the two rectangle rules) and a floor of rounding. A step that
+/// jumps to another branch changes the energy by the gap between the branches, which no
+/// straight extrapolation and no continuation back (see [`smooth`]) need notice: e.g.
+/// next to the type 1 cusp at `d = 0.93`, `theta_A = 1e-4`, a step over the fold landed
+/// on the `m = 0` state the snap lands on (energy 6.30 -> 0.70 B/l), and continued back
+/// from it in the neighbouring family Newton found the last state again.
+fn conserves_energy(cur: &Shape, next: &Shape) -> bool {
+    let (Some(g0), Some(g1)) = (end_loads(cur), end_loads(next)) else {
+        return false;
+    };
+    let (a, b) = (cur.ends, next.ends);
+    let dx = [b.d - a.d, b.theta_0 - a.theta_0, b.theta_l - a.theta_l];
+    let (mut work, mut spread) = (0.0, 0.0);
+    for i in 0..3 {
+        work += 0.5 * (g0[i] + g1[i]) * dx[i];
+        spread += (g1[i] - g0[i]) * dx[i];
+    }
+    let (e0, e1) = (cur.energy(), next.energy());
+    (e1 - e0 - work).abs() <= spread.abs() + ENERGY_FLOOR * (1.0 + e0.abs().max(e1.abs()))
+}
+
+/// The rounding floor of [`conserves_energy`], relative to the energy.
+const ENERGY_FLOOR: f64 = 1e-9;
+
 /// Whether `next` (at `tn`) continues the branch through `prev` and `cur`.
 pub(super) fn smooth(prev: Option<&Step>, cur: &Step, next: &Shape, tn: f64, m_max: u32) -> bool {
     let (kc, kn) = (energy_and_moments(&cur.shape), energy_and_moments(next));
     if !kn.iter().all(|x| x.is_finite()) {
+        return false;
+    }
+    if !conserves_energy(&cur.shape, next) {
         return false;
     }
     let Some(prev) = prev else {
