@@ -8,6 +8,7 @@
 //! critical point is a regular fold of the path or a bifurcation (Sect. 4.3,
 //! [`regular_fold`]).
 
+use crate::critical_edge::edge_critical_point;
 use crate::path::Path;
 use snaprs_elastica::Shape;
 
@@ -34,7 +35,14 @@ pub const CRITICAL_TOL: f64 = 1e-12;
 /// the symmetric shape with `beta = theta_A`) is not: there the extended system is itself
 /// singular, and the symmetric branch is solved with `beta` held, `(r_0, det J)` in
 /// `(v, tau)` (`r_1` vanishes by symmetry, and is checked).
+///
+/// Where `near` is a tight loop next to the edge of its window and the edge is degenerate
+/// (the loop leaving a clamp), the critical point is the state on the edge
+/// ([`edge_critical_point`]), tried first: there `det J / |J|_F^2` vanishes spuriously.
 pub fn critical_point(path: &Path, near: &Shape, tau: f64) -> Option<(f64, Shape)> {
+    if let Some(c) = edge_critical_point(path, near, tau) {
+        return Some(c);
+    }
     solve(path, near, [near.beta, near.v, tau], false)
         .or_else(|| solve(path, near, [near.beta, near.v, tau], true))
         .filter(|(_, sh)| {

@@ -21,6 +21,7 @@
 //! - [`start`]: the buckled start, and the lead-in that brings it to a path's start.
 
 pub mod critical;
+pub mod critical_edge;
 pub mod curves;
 pub mod domain;
 pub mod follow;
@@ -29,6 +30,7 @@ pub mod path;
 pub mod start;
 
 pub use critical::{critical_point, regular_fold};
+pub use critical_edge::edge_critical_point;
 pub use curves::{
     snap_curves, CurveError, CurveOptions, CurvePoint, CurveType, SnapCurve, SnapCurves, Spot,
 };

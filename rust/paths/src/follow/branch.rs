@@ -13,7 +13,7 @@
 
 use super::events::{family_events, shift_events, Event};
 use super::pitchfork::{branch_point, pitchfork, stable_beyond};
-use super::step::{bisect, near_root, smooth, step_at, FollowError, FollowOptions, Step};
+use super::step::{bisect, near_root, smooth, step_at, to_edge, FollowError, FollowOptions, Step};
 use crate::critical::{critical_point, regular_fold};
 use crate::path::Path;
 use snaprs_elastica::{continued, Shape};
@@ -241,7 +241,13 @@ impl Follower<'_> {
     /// taken up again, or a pitchfork's chosen branch).
     fn past_loss(&mut self, loss: Loss) -> Result<Option<Ended>, FollowError> {
         let (path, opts) = (self.path, self.opts);
-        let (lo, upper, critical) = loss;
+        let (mut lo, mut upper, critical) = loss;
+        // a loop leaving a clamp: the loss where the condition puts it, not where the
+        // verdict's threshold does
+        if let Some(edge) = critical.and_then(|(tc, sh)| to_edge(path, &lo, (tc, &sh), opts)) {
+            upper = (critical.map_or(edge.tau, |c| c.0) + opts.tol).min(1.0);
+            lo = edge;
+        }
         if lo.tau > self.steps.last().expect("at least the start").tau {
             self.steps.push(lo);
         }

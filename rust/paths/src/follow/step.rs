@@ -3,8 +3,10 @@
 //! step on the followed branch ([`smooth`]), and the bisection in `tau` on "continued and
 //! still stable" that locates a loss of stability to [`FollowOptions::tol`] (the paper's
 //! bisection, [`bisect`]), started next to a root of the critical condition
-//! ([`near_root`]).
+//! ([`near_root`]); where the critical point is a loop leaving a clamp, the branch is
+//! continued up to it instead ([`to_edge`]).
 
+use crate::critical_edge::loop_at_clamp;
 use crate::path::Path;
 use snaprs_elastica::{continued, energy_and_moments, Shape};
 use snaprs_stability::{judge, ScanOptions, StabilityError};
@@ -151,6 +153,49 @@ pub(super) fn near_root(
         }
         None => Ok(*cur),
     }
+}
+
+/// Where the critical point `(tc, crit)` is a tight loop leaving a clamp (on its window's
+/// edge, [`loop_at_clamp`]): the followed branch goes on up to it while the lowest
+/// eigenvalue falls to zero quadratically, with no sign change, so the verdict of
+/// [`judge`] turns "unstable" ahead of it (below its threshold) and the bisection stops
+/// early. The snap is located by the condition instead: the branch continued from `lo`
+/// (the bisection's last stable step) to `tc - tol` in steps halving towards `tc`, each
+/// kept on the branch ([`smooth`]); its last state is marginally stable (`critical`).
+/// None where `crit` is not on an edge or the branch does not reach it.
+pub(super) fn to_edge(
+    path: &Path,
+    lo: &Step,
+    (tc, crit): (f64, &Shape),
+    opts: FollowOptions,
+) -> Option<Step> {
+    if !loop_at_clamp(crit) || tc <= lo.tau {
+        return None;
+    }
+    let target = tc - opts.tol;
+    if target <= lo.tau {
+        return None;
+    }
+    let mut cur = *lo;
+    for _ in 0..60 {
+        let t = if target - cur.tau <= opts.tol {
+            target
+        } else {
+            cur.tau + 0.5 * (target - cur.tau)
+        };
+        let sh = continued(&cur.shape, path.at(t), opts.m_max)
+            .filter(|sh| smooth(None, &cur, sh, t, opts.m_max) && sh.family == crit.family)?;
+        cur = Step {
+            tau: t,
+            shape: sh,
+            stable: true,
+            critical: true,
+        };
+        if t == target {
+            return Some(cur);
+        }
+    }
+    None
 }
 
 /// How far before the critical point's root the bisection starts.
