@@ -109,3 +109,31 @@ fn a_type_2_snap_lands_where_the_descent_falls_back_at_the_critical_ends() {
     assert!(l.energy_release > 1.0);
     assert!((crit.energy() - l.shape.energy() - l.energy_release).abs() < 1e-9);
 }
+
+#[test]
+fn a_loop_leaving_a_clamp_snaps_on_the_window_edge() {
+    // d = 0.85, from the buckled p = 0 state: theta_S 0 -> -0.5 at theta_A = 0, then
+    // theta_A up: the type 2 snap is a tight loop leaving the clamp at s = 0 (null end
+    // moment, v ~ 16), located by the condition on the window edge, not by the verdict's
+    // threshold (which turned "unstable" ~7e-5 rad earlier)
+    let d = 0.85;
+    let path = Path::from_as(&[(d, 0.0, 0.0), (d, 0.0, -0.5), (d, 6.5, -0.5)]).unwrap();
+    let start = buckled(path.at(0.0), 0);
+    let b = snaprs_paths::follow_branch(&path, &start, FollowOptions::default()).unwrap();
+    let End::Snap { tau, upper } = b.end else {
+        panic!("a snap: {:?}", b.end)
+    };
+    let (tc, crit) = b.critical.expect("the critical point");
+    assert!(crit.v > 10.0, "a tight loop: v = {}", crit.v);
+    let (m0, _) = crit.end_moments().unwrap();
+    assert!(m0.abs() < 1e-9, "null end moment: {m0}");
+    let r = crit.residual();
+    assert!(r[0].abs().max(r[1].abs()) < 1e-9, "{r:?}");
+    // the bisection's last step is the branch continued up to the critical point
+    assert!(tc - tau <= 1e-9 && upper >= tc, "{tau} {upper} {tc}");
+    // theta_A there (the branch still exists just before it)
+    let e = path.at(tc);
+    assert!((e.theta_s() + 0.5).abs() < 1e-12);
+    assert!((e.theta_a() - 5.7613347).abs() < 1e-6, "{}", e.theta_a());
+    assert!(b.steps.last().unwrap().shape.family == crit.family);
+}
