@@ -72,44 +72,52 @@ fn degenerate(edge: &Shape, e: usize) -> bool {
     }
 }
 
-/// The state of `family` on the window edge of end `e` at `v` and `path.at(tau)`, `chi_e`
-/// taken on the branch of `chi_ref` (same signs of `sin`, `cos`, nearest period).
-fn on_edge(path: &Path, family: Family, e: usize, chi_ref: f64, v: f64, tau: f64) -> Option<Shape> {
+/// The state of `family` at `v` and `path.at(tau)` whose end `e` has `cos omega_e = c`
+/// (`c = 0`: on the window edge, `|cos chi_e| = k'`; else `|cos chi_e| = sqrt(k'^2 + k^2
+/// c^2)`), `chi_e` taken on the branch of `chi_ref` (same signs of `sin`, `cos`, nearest
+/// period).
+fn at_amplitude(
+    path: &Path,
+    family: Family,
+    (e, chi_ref): (usize, f64),
+    c: f64,
+    [v, tau]: [f64; 2],
+) -> Option<Shape> {
     if !(v > 0.0 && v.is_finite()) {
         return None;
     }
     let ends = path.at(tau);
     let (k, kc) = (v.tanh(), 1.0 / v.cosh());
-    let (s, c) = chi_ref.sin_cos();
-    let chi0 = (s.signum() * k).atan2(c.signum() * kc);
+    let ca = kc.hypot(k * c);
+    if ca >= 1.0 {
+        return None;
+    }
+    let (s, co) = chi_ref.sin_cos();
+    let chi0 = (s.signum() * ((1.0 - ca) * (1.0 + ca)).sqrt()).atan2(co.signum() * ca);
     let chi = chi0 + 2.0 * PI * ((chi_ref - chi0) / (2.0 * PI)).round();
     let theta = if e == 0 { ends.theta_0 } else { ends.theta_l };
     let beta = theta - 2.0 * chi;
-    // v as the window check evaluates the edge (to an ulp of the rounded beta)
-    let ve = v_min(ends, beta);
-    let sh = Shape::at(family, ends, beta, ve).ok()?;
+    // on the edge: v as the window check evaluates it (to an ulp of the rounded beta)
+    let v = if c == 0.0 { v_min(ends, beta) } else { v };
+    let sh = Shape::at(family, ends, beta, v).ok()?;
     (binding_end(&sh).0 == e).then_some(sh)
 }
 
-/// The critical point on the window edge next to `near` (at `tau`): a tight loop leaving
-/// a clamp (see the module docs), solved by Newton on `(r_0, r_1)` in `(v, tau)` with the
-/// state on the edge; None where `near` is not next to such an edge, the edge there is an
-/// ordinary grey-line crossing, or Newton does not converge.
-pub fn edge_critical_point(path: &Path, near: &Shape, tau: f64) -> Option<(f64, Shape)> {
-    if !matches!(near.family, Family::Inflectional { .. }) || near.v < V_LOOP {
-        return None;
-    }
-    let (e, chi_ref, cw) = binding_end(near);
-    if cw > NEAR_EDGE || !degenerate(near, e) {
-        return None;
-    }
+/// The equilibrium of `family` through the path with `cos omega_e = c` (end `e`): Newton
+/// on `(r_0, r_1)` in `(v, tau)` from `x`; `(v, tau)` and the shape.
+fn solve_at(
+    path: &Path,
+    family: Family,
+    end: (usize, f64),
+    c: f64,
+    mut x: [f64; 2],
+) -> Option<([f64; 2], Shape)> {
     let eval = |x: [f64; 2]| -> Option<([f64; 2], Shape)> {
-        let sh = on_edge(path, near.family, e, chi_ref, x[0], x[1])?;
+        let sh = at_amplitude(path, family, end, c, x)?;
         let r = sh.residual();
         (r[0].is_finite() && r[1].is_finite()).then_some((r, sh))
     };
     let norm = |r: [f64; 2]| r[0].abs().max(r[1].abs());
-    let mut x = [near.v, tau];
     let (mut r, mut sh) = eval(x)?;
     for _ in 0..60 {
         let rn = norm(r);
@@ -118,14 +126,14 @@ pub fn edge_critical_point(path: &Path, near: &Shape, tau: f64) -> Option<(f64, 
         }
         let hs = [1e-6 * x[0], 1e-8];
         let mut jac = [[0.0; 2]; 2];
-        for c in 0..2 {
+        for col in 0..2 {
             let (mut xp, mut xm) = (x, x);
-            xp[c] += hs[c];
-            xm[c] -= hs[c];
+            xp[col] += hs[col];
+            xm[col] -= hs[col];
             let (rp, _) = eval(xp)?;
             let (rm, _) = eval(xm)?;
             for i in 0..2 {
-                jac[i][c] = (rp[i] - rm[i]) / (2.0 * hs[c]);
+                jac[i][col] = (rp[i] - rm[i]) / (2.0 * hs[col]);
             }
         }
         let det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
@@ -159,7 +167,82 @@ pub fn edge_critical_point(path: &Path, near: &Shape, tau: f64) -> Option<(f64, 
             return None;
         }
     }
-    (norm(r) <= 1e3 * EDGE_TOL && (x[1] - tau).abs() < MAX_REACH).then_some((x[1], sh))
+    (norm(r) <= 1e3 * EDGE_TOL).then_some((x, sh))
+}
+
+/// The critical point next to `near` (at `tau`) where it is a tight loop next to the edge
+/// of its window and the edge is degenerate (see the module docs). The branch is
+/// parametrised by its end amplitude (regular up to the edge): `tau(c)`, `c = cos
+/// omega_e`, from the equilibria of [`solve_at`]; the critical point is its largest
+/// `tau` (the fold, where the stable branch through `near`, `c` falling, meets the
+/// unstable one), found from `c` of `near` down to the edge `c = 0` (where the fold sits
+/// if `tau` still grows there). None where `near` is not such a state or a solve fails.
+pub fn edge_critical_point(path: &Path, near: &Shape, tau: f64) -> Option<(f64, Shape)> {
+    if !matches!(near.family, Family::Inflectional { .. }) || near.v < V_LOOP {
+        return None;
+    }
+    let (e, chi_ref, cw) = binding_end(near);
+    if cw > NEAR_EDGE || !degenerate(near, e) {
+        return None;
+    }
+    let (fam, end) = (near.family, (e, chi_ref));
+    // c halved from near's down to the edge's scale (k' of the loop), until tau falls
+    let mut pts: Vec<(f64, [f64; 2], Shape)> = Vec::new();
+    let mut x = [near.v, tau];
+    let mut c = cw;
+    loop {
+        let (xs, sh) = solve_at(path, fam, end, c, x)?;
+        x = xs;
+        pts.push((c, xs, sh));
+        let n = pts.len();
+        if n >= 3 && pts[n - 1].1[1] < pts[n - 2].1[1] {
+            break;
+        }
+        if c < 1e-3 * sh.modulus.kc() {
+            // still rising at the edge: the fold is on it
+            let (xe, she) = solve_at(path, fam, end, 0.0, x)?;
+            return ((xe[1] - tau).abs() < MAX_REACH).then_some((xe[1], she));
+        }
+        c *= 0.5;
+    }
+    // the largest tau is bracketed by the last three c: golden section in ln c
+    let n = pts.len();
+    let (mut a, mut b) = (pts[n - 1].0.ln(), pts[n - 3].0.ln());
+    let mut guess = pts[n - 2].1;
+    let mut best = (pts[n - 2].1[1], pts[n - 2].2);
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let tau_at = |lnc: f64, guess: &mut [f64; 2]| -> Option<(f64, Shape)> {
+        let (xs, sh) = solve_at(path, fam, end, lnc.exp(), *guess)?;
+        *guess = xs;
+        Some((xs[1], sh))
+    };
+    let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
+    let mut f1 = tau_at(x1, &mut guess)?;
+    let mut f2 = tau_at(x2, &mut guess)?;
+    for _ in 0..60 {
+        if (b - a).abs() < 1e-6 {
+            break;
+        }
+        if f1.0 > f2.0 {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - g * (b - a);
+            f1 = tau_at(x1, &mut guess)?;
+        } else {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + g * (b - a);
+            f2 = tau_at(x2, &mut guess)?;
+        }
+    }
+    for f in [f1, f2] {
+        if f.0 > best.0 {
+            best = f;
+        }
+    }
+    ((best.0 - tau).abs() < MAX_REACH).then_some(best)
 }
 
 /// Whether `sh` is a tight loop with an end next to its inflection: where the critical

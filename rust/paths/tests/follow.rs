@@ -113,9 +113,10 @@ fn a_type_2_snap_lands_where_the_descent_falls_back_at_the_critical_ends() {
 #[test]
 fn a_loop_leaving_a_clamp_snaps_on_the_window_edge() {
     // d = 0.85, from the buckled p = 0 state: theta_S 0 -> -0.5 at theta_A = 0, then
-    // theta_A up: the type 2 snap is a tight loop leaving the clamp at s = 0 (null end
-    // moment, v ~ 16), located by the condition on the window edge, not by the verdict's
-    // threshold (which turned "unstable" ~7e-5 rad earlier)
+    // theta_A up: the type 2 snap is a tight loop leaving the clamp at s = 0 (end moment
+    // -> 0, v ~ 16), located by the condition (the largest tau of the branch
+    // parametrised by its end amplitude), not by the verdict's threshold (which turned
+    // "unstable" ~7e-5 rad earlier)
     let d = 0.85;
     let path = Path::from_as(&[(d, 0.0, 0.0), (d, 0.0, -0.5), (d, 6.5, -0.5)]).unwrap();
     let start = buckled(path.at(0.0), 0);
@@ -125,15 +126,27 @@ fn a_loop_leaving_a_clamp_snaps_on_the_window_edge() {
     };
     let (tc, crit) = b.critical.expect("the critical point");
     assert!(crit.v > 10.0, "a tight loop: v = {}", crit.v);
-    let (m0, _) = crit.end_moments().unwrap();
-    assert!(m0.abs() < 1e-9, "null end moment: {m0}");
+    let (m0, ml) = crit.end_moments().unwrap();
+    assert!(
+        m0.abs() < 1e-4 && ml.abs() > 10.0,
+        "null end moment: {m0} {ml}"
+    );
     let r = crit.residual();
     assert!(r[0].abs().max(r[1].abs()) < 1e-9, "{r:?}");
     // the bisection's last step is the branch continued up to the critical point
-    assert!(tc - tau <= 1e-9 && upper >= tc, "{tau} {upper} {tc}");
-    // theta_A there (the branch still exists just before it)
+    assert!(
+        tc - tau <= 1e-9 && tau < tc && upper >= tc,
+        "{tau} {upper} {tc}"
+    );
+    let last = b.steps.last().unwrap();
+    assert_eq!(last.tau, tau);
+    assert_eq!(last.shape.family, crit.family);
+    // a fold: the branch goes on up to tc and not beyond
+    let at = |from: &Shape, t: f64| snaprs_elastica::continued(from, path.at(t), 2);
+    let near = at(&last.shape, tc - 1e-12).expect("the branch up to the fold");
+    assert!((near.v - crit.v).abs() < 1e-2, "{} {}", near.v, crit.v);
+    assert!(at(&near, tc + 1e-9).is_none_or(|s| (s.v - crit.v).abs() > 0.1));
     let e = path.at(tc);
     assert!((e.theta_s() + 0.5).abs() < 1e-12);
-    assert!((e.theta_a() - 5.7613347).abs() < 1e-6, "{}", e.theta_a());
-    assert!(b.steps.last().unwrap().shape.family == crit.family);
+    assert!((e.theta_a() - 5.76133476).abs() < 1e-7, "{}", e.theta_a());
 }
