@@ -7,9 +7,10 @@
 use super::polyline::unit;
 use super::types::{CurveOptions, CurvePoint};
 use crate::critical::critical_point;
+use crate::critical_edge::loop_at_clamp;
 use crate::path::Path;
 use snaprs_elastica::bracket::v_min;
-use snaprs_elastica::{neighbours, newton, Ends, Family, Shape};
+use snaprs_elastica::{continued, neighbours, newton, Ends, Family, Shape};
 use snaprs_stability::judge;
 
 /// The critical state on the straight path `a -> b` (in `(theta_A, theta_S)`) next to
@@ -79,6 +80,9 @@ pub(super) fn correct(
 /// vector of `J`, so both are sought (Newton from the critical state moved either way along
 /// it) and one of them must be stable.
 pub(super) fn stable_inside(d: f64, pt: &CurvePoint, inner: [f64; 2], opts: &CurveOptions) -> bool {
+    if loop_at_clamp(&pt.shape) {
+        return stable_inside_loop(d, pt, inner, opts);
+    }
     let eps = 1e-6;
     let Ok(ends) = Ends::from_as(d, pt.theta_a + eps * inner[0], pt.theta_s + eps * inner[1])
     else {
@@ -117,3 +121,19 @@ pub(super) fn stable_inside(d: f64, pt: &CurvePoint, inner: [f64; 2], opts: &Cur
         })
     })
 }
+
+/// [`stable_inside`] for a loop leaving a clamp ([`loop_at_clamp`]): the lowest eigenvalue
+/// falls to zero quadratically towards the critical point, so [`judge`] (its threshold)
+/// calls the states within `~1e-4` of it critical; the state of the branch continued from
+/// the critical one a step `1e-3` inside (or `1e-2`) must be stable.
+fn stable_inside_loop(d: f64, pt: &CurvePoint, inner: [f64; 2], opts: &CurveOptions) -> bool {
+    LOOP_INSIDE.into_iter().any(|eps| {
+        Ends::from_as(d, pt.theta_a + eps * inner[0], pt.theta_s + eps * inner[1])
+            .ok()
+            .and_then(|ends| continued(&pt.shape, ends, opts.m_max))
+            .is_some_and(|sh| judge(&sh, opts.scan).is_ok_and(|j| j.stable))
+    })
+}
+
+/// The steps inside a loop's critical point at which [`stable_inside_loop`] judges.
+const LOOP_INSIDE: [f64; 2] = [1e-3, 1e-2];

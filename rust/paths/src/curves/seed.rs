@@ -4,6 +4,7 @@
 //! the curve; which rays seed which curve (type 1 inside `|theta_A| < pi`, type 2 beyond).
 
 use super::types::{CurveOptions, CurvePoint, CurveType};
+use crate::critical_edge::loop_at_clamp;
 use crate::follow::{critical_of, follow_branch, End, FollowOptions};
 use crate::path::Path;
 use snaprs_elastica::Shape;
@@ -40,9 +41,10 @@ pub(super) fn seed_on_ray(
 /// Whether a seed belongs to a curve of `kind`: type 1 lies in `|theta_A| < pi`, type 2 in
 /// `|theta_A| > pi` (the rule of the module docs); states next to the separatrix
 /// (`v > 10`, where `det J / |J|^2` vanishes because `J` blows up, not at a fold) are no
-/// seeds.
+/// seeds, except a loop leaving a clamp ([`loop_at_clamp`], the type 2 snaps of large `d`,
+/// solved in the end amplitude: [`edge_critical_point`](crate::edge_critical_point)).
 pub(super) fn seed_fits(kind: CurveType, q: &CurvePoint) -> bool {
-    q.shape.v < 10.0
+    (q.shape.v < 10.0 || loop_at_clamp(&q.shape))
         && match kind {
             CurveType::One => q.theta_a.abs() < PI,
             CurveType::Two => q.theta_a.abs() > PI,
