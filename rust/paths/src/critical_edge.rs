@@ -14,7 +14,7 @@
 
 use crate::path::Path;
 use snaprs_elastica::bracket::v_min;
-use snaprs_elastica::{Family, Shape};
+use snaprs_elastica::{neighbours, Family, Shape};
 use std::f64::consts::PI;
 
 /// Below this `|cos omega_e|` of the starting state the edge is tried.
@@ -186,24 +186,75 @@ pub fn edge_critical_point(path: &Path, near: &Shape, tau: f64) -> Option<(f64, 
         return None;
     }
     let (fam, end) = (near.family, (e, chi_ref));
+    let kc = near.modulus.kc();
     // c halved from near's down to the edge's scale (k' of the loop), until tau falls
-    let mut pts: Vec<(f64, [f64; 2], Shape)> = Vec::new();
     let mut x = [near.v, tau];
-    let mut c = cw;
+    let found = largest_tau(path, fam, end, cw, 0.5, 1e-3 * kc, &mut x)?;
+    let best = match found {
+        Some(best) => best,
+        None => {
+            // still rising at the edge: the stable branch passes the grey line into the
+            // neighbouring family (the one with the same state on the edge), where c grows
+            // again from 0 up to the fold
+            let (xe, edge) = solve_at(path, fam, end, 0.0, x)?;
+            let re = edge.residual();
+            let mut out = None;
+            for f in neighbours(fam, fam_m(fam) + 1) {
+                let Some(other) = at_amplitude(path, f, end, 0.0, xe) else {
+                    continue;
+                };
+                let ro = other.residual();
+                if (ro[0] - re[0]).abs().max((ro[1] - re[1]).abs()) > 1e-9 {
+                    continue;
+                }
+                let mut y = xe;
+                if let Some(Some(b)) = largest_tau(path, f, end, 1e-3 * kc, 2.0, 1e-2, &mut y) {
+                    out = Some(b);
+                    break;
+                }
+            }
+            out?
+        }
+    };
+    ((best.0 - tau).abs() < MAX_REACH).then_some(best)
+}
+
+/// `m` of an inflectional family.
+fn fam_m(f: Family) -> u32 {
+    match f {
+        Family::Inflectional { m, .. } => m,
+        Family::NonInflectional => 0,
+    }
+}
+
+/// The largest `tau` of the branch of `family` parametrised by `c = cos omega_e`, from
+/// `c0` on in steps of the factor `q` (`< 1`: towards the edge, down to `c_end`; `> 1`:
+/// away from it, up to `c_end`) until `tau` falls, then a golden section in `ln c`:
+/// `Some(Some((tau*, shape)))`; `Some(None)` where `tau` still grows at `c_end`; None
+/// where a solve fails. `x` is the Newton start `(v, tau)`, left at the last solution.
+fn largest_tau(
+    path: &Path,
+    family: Family,
+    end: (usize, f64),
+    c0: f64,
+    q: f64,
+    c_end: f64,
+    x: &mut [f64; 2],
+) -> Option<Option<(f64, Shape)>> {
+    let mut pts: Vec<(f64, [f64; 2], Shape)> = Vec::new();
+    let mut c = c0;
     loop {
-        let (xs, sh) = solve_at(path, fam, end, c, x)?;
-        x = xs;
+        let (xs, sh) = solve_at(path, family, end, c, *x)?;
+        *x = xs;
         pts.push((c, xs, sh));
         let n = pts.len();
         if n >= 3 && pts[n - 1].1[1] < pts[n - 2].1[1] {
             break;
         }
-        if c < 1e-3 * sh.modulus.kc() {
-            // still rising at the edge: the fold is on it
-            let (xe, she) = solve_at(path, fam, end, 0.0, x)?;
-            return ((xe[1] - tau).abs() < MAX_REACH).then_some((xe[1], she));
+        if (q < 1.0 && c < c_end) || (q > 1.0 && c > c_end) {
+            return Some(None);
         }
-        c *= 0.5;
+        c *= q;
     }
     // the largest tau is bracketed by the last three c: golden section in ln c
     let n = pts.len();
@@ -212,7 +263,7 @@ pub fn edge_critical_point(path: &Path, near: &Shape, tau: f64) -> Option<(f64, 
     let mut best = (pts[n - 2].1[1], pts[n - 2].2);
     let g = 0.5 * (5f64.sqrt() - 1.0);
     let tau_at = |lnc: f64, guess: &mut [f64; 2]| -> Option<(f64, Shape)> {
-        let (xs, sh) = solve_at(path, fam, end, lnc.exp(), *guess)?;
+        let (xs, sh) = solve_at(path, family, end, lnc.exp(), *guess)?;
         *guess = xs;
         Some((xs[1], sh))
     };
@@ -242,7 +293,7 @@ pub fn edge_critical_point(path: &Path, near: &Shape, tau: f64) -> Option<(f64, 
             best = f;
         }
     }
-    ((best.0 - tau).abs() < MAX_REACH).then_some(best)
+    Some(Some(best))
 }
 
 /// Whether `sh` is a tight loop with an end next to its inflection: where the critical
