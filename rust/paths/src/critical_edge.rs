@@ -243,8 +243,17 @@ fn largest_tau(
 ) -> Option<Option<(f64, Shape)>> {
     let mut pts: Vec<(f64, [f64; 2], Shape)> = Vec::new();
     let mut c = c0;
+    // where tau has settled to below RISE (next to the edge tau(c) approaches its limit
+    // like c^2): the last state, if the solve fails or the edge is reached
+    let settled = |pts: &[(f64, [f64; 2], Shape)]| -> Option<(f64, Shape)> {
+        let n = pts.len();
+        (n >= 3 && (pts[n - 1].1[1] - pts[n - 2].1[1]).abs() <= RISE)
+            .then(|| (pts[n - 1].1[1], pts[n - 1].2))
+    };
     loop {
-        let (xs, sh) = solve_at(path, family, end, c, *x)?;
+        let Some((xs, sh)) = solve_at(path, family, end, c, *x) else {
+            return settled(&pts).map(Some);
+        };
         *x = xs;
         pts.push((c, xs, sh));
         let n = pts.len();
@@ -252,7 +261,7 @@ fn largest_tau(
             break;
         }
         if (q < 1.0 && c < c_end) || (q > 1.0 && c > c_end) {
-            return Some(None);
+            return Some(settled(&pts));
         }
         c *= q;
     }
@@ -306,6 +315,10 @@ pub fn loop_at_clamp(sh: &Shape) -> bool {
 
 /// `|cos omega_e|` below which a critical state is a loop leaving the clamp.
 const AT_CLAMP: f64 = 1e-4;
+
+/// Change of `tau` between two halvings of `c` below which `tau(c)` has settled (the
+/// fold located to it).
+const RISE: f64 = 1e-12;
 
 /// Tolerance on `|(r_0, r_1)|_inf` at the edge state.
 const EDGE_TOL: f64 = 1e-12;
