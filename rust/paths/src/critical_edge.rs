@@ -317,8 +317,9 @@ pub fn loop_at_clamp(sh: &Shape) -> bool {
 const AT_CLAMP: f64 = 1e-4;
 
 /// Change of `tau` between two halvings of `c` below which `tau(c)` has settled (the
-/// fold located to it).
-const RISE: f64 = 1e-12;
+/// fold located to it: the changes fall geometrically; far below the `1e-8` asked of a
+/// snap's location).
+const RISE: f64 = 1e-10;
 
 /// Tolerance on `|(r_0, r_1)|_inf` at the edge state.
 const EDGE_TOL: f64 = 1e-12;

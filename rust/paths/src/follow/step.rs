@@ -162,7 +162,8 @@ pub(super) fn near_root(
 /// early. The snap is located by the condition instead: the branch continued from `lo`
 /// (the bisection's last stable step) to `tc - tol` in steps halving towards `tc`, each
 /// kept on the branch ([`smooth`]); its last state is marginally stable (`critical`).
-/// None where `crit` is not on an edge or the branch does not reach it.
+/// Where Newton does not get there, the critical state itself at `tc`. None where `crit`
+/// is not such a loop.
 pub(super) fn to_edge(
     path: &Path,
     lo: &Step,
@@ -176,6 +177,15 @@ pub(super) fn to_edge(
     if target <= lo.tau {
         return None;
     }
+    // where Newton cannot follow the loop up to it (its tails lengthen fast: `v` falls
+    // by several units within `1e-5` in `tau`), the critical state itself, marginally
+    // stable, is the last step
+    let at_crit = Step {
+        tau: tc,
+        shape: *crit,
+        stable: true,
+        critical: true,
+    };
     let mut cur = *lo;
     for _ in 0..60 {
         let t = if target - cur.tau <= opts.tol {
@@ -183,8 +193,11 @@ pub(super) fn to_edge(
         } else {
             cur.tau + 0.5 * (target - cur.tau)
         };
-        let sh = continued(&cur.shape, path.at(t), opts.m_max)
-            .filter(|sh| smooth(None, &cur, sh, t, opts.m_max) && sh.family == crit.family)?;
+        let Some(sh) = continued(&cur.shape, path.at(t), opts.m_max)
+            .filter(|sh| smooth(None, &cur, sh, t, opts.m_max) && sh.family == crit.family)
+        else {
+            return Some(at_crit);
+        };
         cur = Step {
             tau: t,
             shape: sh,
@@ -195,7 +208,7 @@ pub(super) fn to_edge(
             return Some(cur);
         }
     }
-    None
+    Some(at_crit)
 }
 
 /// How far before the critical point's root the bisection starts.
