@@ -8,7 +8,7 @@
 //! critical point is a regular fold of the path or a bifurcation (Sect. 4.3,
 //! [`regular_fold`]).
 
-use crate::critical_edge::edge_critical_point;
+use crate::critical_edge::{edge_cos, edge_critical_point, loop_at_clamp};
 use crate::path::Path;
 use snaprs_elastica::Shape;
 
@@ -143,7 +143,13 @@ pub fn regular_fold(path: &Path, crit: &Shape, tc: f64) -> bool {
         return false;
     };
     let rt = [(rp[0] - rm[0]) / (2.0 * h), (rp[1] - rm[1]) / (2.0 * h)];
-    let j = crit.jacobian_v();
+    let mut j = crit.jacobian_v();
+    if loop_at_clamp(crit) {
+        // a loop leaving a clamp: J in the end amplitude for beta (regular at the edge)
+        let c = edge_cos(crit);
+        j[0][0] *= c;
+        j[1][0] *= c;
+    }
     // the larger column of J spans its range
     let (c0, c1) = ([j[0][0], j[1][0]], [j[0][1], j[1][1]]);
     let col = if c0[0].hypot(c0[1]) >= c1[0].hypot(c1[1]) {

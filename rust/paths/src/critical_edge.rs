@@ -313,6 +313,12 @@ pub fn loop_at_clamp(sh: &Shape) -> bool {
         && binding_end(sh).2 <= AT_CLAMP
 }
 
+/// `|cos omega_e|` of the end of `sh` nearest its inflection: the factor that makes the
+/// `beta` column of `J` regular at the window edge.
+pub(crate) fn edge_cos(sh: &Shape) -> f64 {
+    binding_end(sh).2
+}
+
 /// `|cos omega_e|` below which a critical state is a loop leaving the clamp.
 const AT_CLAMP: f64 = 1e-4;
 

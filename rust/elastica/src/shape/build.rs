@@ -91,8 +91,9 @@ fn omega_of(chi: f64, md: &Modulus) -> Option<f64> {
     }
     let (ca, kc) = (c.abs(), md.kc());
     let cw2 = (ca - kc) * (ca + kc);
-    if cw2 < 0.0 {
-        // outside, or on the edge to rounding (`v_min` is computed to an ulp)
+    if ca - kc <= EDGE_SLACK * ca {
+        // outside, or on the edge to rounding (`v_min` is computed to an ulp): there the
+        // end sits exactly at its inflection (a null end moment, as the grey lines need)
         return (ca >= kc * (1.0 - EDGE_SLACK)).then(|| 0.5 * PI * s.signum());
     }
     Some(
