@@ -1,18 +1,25 @@
 //! The critical condition where the snapping state is a tight loop leaving a clamp (paper
-//! Sect. 4.1, type 2 at `d >~ 0.8`): next to the separatrix (`k -> 1`) the branch ends on
-//! the edge of its family's window, the end `e` nearest its inflection (`|sin chi_e| = k`,
-//! null end moment: a grey line). There the Jacobian `J` of eqn `sistPOSnoflex` in
-//! `(beta, v)` blows up (`d/d beta ~ 1/cos omega_e`) while `det J` stays bounded (moving
-//! the loop along the strip and lengthening its tails change the residual alike), so in a
-//! parametrisation regular at the edge (the end amplitude `omega_e` for `beta`) the
-//! Jacobian is singular exactly on the edge: the critical state is the state on the edge
-//! that meets the end conditions. It is solved as such, by Newton on `(r_0, r_1)` in
-//! `(v, tau)` with `beta` on the edge (`cos chi_e = k'`, `sin chi_e = +-k`), and accepted
-//! where `det J` in `(beta, v)` indeed stays bounded towards the edge (a degenerate edge,
-//! not an ordinary grey-line crossing, where `det J ~ 1/cos omega_e` and the branch goes
-//! on in the neighbouring family).
+//! Sect. 4.1, type 2 at `d >~ 0.8`, eqn `sistPOSnoflex`): next to the separatrix (`k ->
+//! 1`, `v` of 10 to 60) the followed branch runs into the edge of its family's window,
+//! the end `e` nearest its inflection (`|sin chi_e| -> k`, the end moment -> 0: a grey
+//! line). There the Jacobian `J` in `(beta, v)` blows up (`d/d beta ~ 1/cos omega_e`)
+//! while `det J` stays bounded (moving the loop along the strip and lengthening its tails
+//! change the residual alike), so `det J / |J|_F^2` vanishes spuriously and the lowest
+//! eigenvalue falls to zero quadratically: [`critical_point`](crate::critical_point)'s
+//! Newton and the verdict's threshold both fail (the verdict turns "unstable" ~1e-4 rad
+//! early).
+//!
+//! In the end amplitude `c = cos omega_e` (for `beta`, at fixed `v`) the branch is regular
+//! up to and across the edge: the equilibrium with a given `c` is solved by Newton on
+//! `(r_0, r_1)` in `(v, tau)` along the path, and the critical point is the largest `tau`
+//! of `tau(c)` (the fold, where the stable branch meets the unstable one), sought from the
+//! starting state's `c` towards the edge (halving `c`, then a golden section in `ln c`);
+//! where `tau` still rises at the edge the fold lies past the grey line, in the family
+//! sharing the edge state; where `tau(c)` settles to below `RISE` before the solves fail
+//! (`k'` below `1e-20`) the last state is taken. Accepted only where `det J` indeed stays
+//! bounded towards the edge (`degenerate`: not an ordinary grey-line crossing, where
+//! `det J ~ 1/cos omega_e` and the branch goes on in the neighbouring family).
 
-use crate::path::Path;
 use snaprs_elastica::bracket::v_min;
 use snaprs_elastica::{neighbours, Family, Shape};
 use std::f64::consts::PI;

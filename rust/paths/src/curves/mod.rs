@@ -9,7 +9,9 @@
 //! 1. **Seeds**: rays from the origin are followed ([`follow_branch`](crate::follow_branch)) from the buckled start of
 //!    each `p` to their snap, and the critical state of that snap is solved
 //!    ([`critical_of`](crate::critical_of), kept only at the snap's `tau`; states next to the separatrix, where
-//!    `det J / |J|^2` vanishes because `J` blows up, are no seeds). Type 1: one seed for
+//!    `det J / |J|^2` vanishes because `J` blows up, are no seeds, except the tight loops
+//!    leaving a clamp of type 2 at large `d`, solved in their end amplitude,
+//!    [`edge_critical_point`](crate::edge_critical_point)). Type 1: one seed for
 //!    each `p` and sign of `theta_A`. Type 2: a seed next to the axis (the arc through
 //!    `theta_S = 0`) and, where that arc stops at a corner before `|theta_A| = pi`, a
 //!    second from steeper rays (the arc through `|theta_A| = pi`), the two joined at their crossing.
