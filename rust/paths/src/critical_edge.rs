@@ -20,6 +20,7 @@
 //! bounded towards the edge (`degenerate`: not an ordinary grey-line crossing, where
 //! `det J ~ 1/cos omega_e` and the branch goes on in the neighbouring family).
 
+use crate::path::Path;
 use snaprs_elastica::bracket::v_min;
 use snaprs_elastica::{neighbours, Family, Shape};
 use std::f64::consts::PI;
