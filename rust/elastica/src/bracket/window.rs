@@ -61,29 +61,14 @@ pub fn window_edge(ends: Ends, beta: f64) -> (f64, f64) {
     // sin itself, as the shape and the samples evaluate it (sin_cos may differ by an ulp)
     let (chi0, chil) = (0.5 * (ends.theta_0 - beta), 0.5 * (ends.theta_l - beta));
     let (s0, sl) = (chi0.sin(), chil.sin());
-    // (the end nearer its inflection: the larger |sin chi|, or where both round to 1 the
-    // smaller |cos chi|)
-    let first = if s0.abs() == sl.abs() {
-        chi0.cos().abs() <= chil.cos().abs()
+    let (s, chi) = if s0.abs() >= sl.abs() {
+        (s0, chi0)
     } else {
-        s0.abs() > sl.abs()
+        (sl, chil)
     };
-    let (s, chi) = if first { (s0, chi0) } else { (sl, chil) };
     let c = chi.cos();
     let a = s.abs();
     let mut v = a.atanh();
-    if a > 0.866 {
-        // next to the separatrix (`k'^2 < 1/4`) the edge is where `|cos chi| = k' =
-        // 1/cosh v` (as the shape evaluates it, with the exact complement): `v =
-        // ln((1 + |sin chi|)/|cos chi|)`, finite where `atanh` of the rounded sine is not
-        v = ((1.0 + a) / c.abs()).ln();
-        for _ in 0..8 {
-            if !(v.is_finite() && 1.0 / v.cosh() > c.abs()) {
-                break;
-            }
-            v = v.next_up();
-        }
-    }
     // atanh and tanh are each within an ulp or two: a few steps at most
     for _ in 0..8 {
         if !(v.is_finite() && v.tanh() < a) {

@@ -61,46 +61,36 @@ fn end_amplitudes(
             if !(k > 0.0 && (md.kc2 > 0.0 || sep_k.is_some())) {
                 return Err(ShapeError::Modulus { value: k });
             }
+            let (s0, sl) = (chi0.sin() / k, chil.sin() / k);
             let lo = ends.theta_0.max(ends.theta_l) - PI;
             let hi = ends.theta_0.min(ends.theta_l) + PI;
-            let (Some(w0), Some(wl)) = (omega_of(chi0, md), omega_of(chil, md)) else {
-                return Err(ShapeError::Window { beta, eta: k });
-            };
-            if beta < lo || beta > hi {
+            if s0.abs() > 1.0 || sl.abs() > 1.0 || beta < lo || beta > hi {
                 return Err(ShapeError::Window { beta, eta: k });
             }
             let sign_m = if m % 2 == 0 { 1.0 } else { -1.0 };
             let sign_p = if m == 0 || p == 0 { 1.0 } else { -1.0 };
+            let (w0, wl) = (omega_of(chi0, s0, md), omega_of(chil, sl, md));
             (w0, sign_m * wl + sign_p * (m as f64) * PI)
         }
     })
 }
 
-/// The end amplitude `omega = asin(sin chi / k)` in `[-pi/2, pi/2]` of the inflectional
-/// family, or None outside the window (`|sin chi| > k`). Next to the separatrix `k` itself
-/// rounds to 1 (`v >~ 18.4`) while the window edge sits at `|cos chi| = k'`: the cosine is
-/// taken from `k^2 cos^2 omega = cos^2 chi - k'^2 = (|cos chi| - k')(|cos chi| + k')` with
-/// the exact complement, so the end amplitude of a tight loop's tail (and the edge where
-/// its end curvature vanishes) keeps its digits.
-fn omega_of(chi: f64, md: &Modulus) -> Option<f64> {
-    const EDGE_SLACK: f64 = 8.0 * f64::EPSILON;
-    let (s, c) = chi.sin_cos();
-    if md.kc2 > 0.25 {
-        let q = s / md.k;
-        return (q.abs() <= 1.0).then(|| q.asin());
+/// The end amplitude `omega = asin(q)`, `q = sin chi / k` (`|q| <= 1`, the window as
+/// checked, and `q = +-1` an end exactly at its inflection, as the grey lines rebuild it).
+/// Next to the separatrix (`k'^2 < 1/4`) inside the window the cosine is taken from `k^2
+/// cos^2 omega = (|cos chi| - k')(|cos chi| + k')` with the exact complement: the rounded
+/// `q` loses the distance to the edge (for `v >~ 18.4`, `k` itself rounds to 1), and with
+/// it the end amplitude of a tight loop's tail.
+fn omega_of(chi: f64, q: f64, md: &Modulus) -> f64 {
+    if q.abs() == 1.0 || md.kc2 > 0.25 {
+        return q.asin();
     }
-    let (ca, kc) = (c.abs(), md.kc());
+    let (ca, kc) = (chi.cos().abs(), md.kc());
     let cw2 = (ca - kc) * (ca + kc);
-    if ca - kc <= EDGE_SLACK * ca {
-        // outside, or on the edge to rounding (`v_min` is computed to an ulp): there the
-        // end sits exactly at its inflection (a null end moment, as the grey lines need)
-        return (ca >= kc * (1.0 - EDGE_SLACK)).then(|| 0.5 * PI * s.signum());
+    if cw2 <= 0.0 {
+        return q.asin();
     }
-    Some(
-        (s / md.k)
-            .atan2(cw2.sqrt() / md.k)
-            .clamp(-0.5 * PI, 0.5 * PI),
-    )
+    q.atan2(cw2.sqrt() / md.k)
 }
 
 /// `(u_0, u_l, E(amp0), E(ampl))` and, next to the separatrix (`sep_k = Some(K)`), the
