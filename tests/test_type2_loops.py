@@ -7,7 +7,6 @@ from __future__ import annotations
 import math
 
 import pytest
-import snaprs
 from snaprs import Path, follow
 
 
@@ -23,7 +22,7 @@ def test_the_loop_leaving_a_clamp_at_d_0_85_snaps_at_the_fold_of_its_end_amplitu
     # d = 0.85 from the buckled p = 0 state: theta_S 0 -> -0.5 at theta_A = 0, then
     # theta_A up: the critical state is a tight loop (v ~ 16) whose end moment at s = 0
     # vanishes (to ~1e-5 B/l: the fold sits 1.6e-9 in tau inside its family's window)
-    path, ev = _snap(0.85, -0.5, 6.5)
+    _, ev = _snap(0.85, -0.5, 6.5)
     assert ev.tau_critical is not None and ev.critical is not None
     # the bisection's last stable step is the branch continued up to the critical point
     assert 0.0 < ev.tau_critical - ev.tau <= 1e-9
