@@ -69,9 +69,28 @@ fn end_amplitudes(
             }
             let sign_m = if m % 2 == 0 { 1.0 } else { -1.0 };
             let sign_p = if m == 0 || p == 0 { 1.0 } else { -1.0 };
-            (s0.asin(), sign_m * sl.asin() + sign_p * (m as f64) * PI)
+            let (w0, wl) = (omega_of(chi0, s0, md), omega_of(chil, sl, md));
+            (w0, sign_m * wl + sign_p * (m as f64) * PI)
         }
     })
+}
+
+/// The end amplitude `omega = asin(q)`, `q = sin chi / k` (`|q| <= 1`, the window as
+/// checked, and `q = +-1` an end exactly at its inflection, as the grey lines rebuild it).
+/// Next to the separatrix (`k'^2 < 1/4`) inside the window the cosine is taken from `k^2
+/// cos^2 omega = (|cos chi| - k')(|cos chi| + k')` with the exact complement: the rounded
+/// `q` loses the distance to the edge (for `v >~ 18.4`, `k` itself rounds to 1), and with
+/// it the end amplitude of a tight loop's tail.
+fn omega_of(chi: f64, q: f64, md: &Modulus) -> f64 {
+    if q.abs() == 1.0 || md.kc2 > 0.25 {
+        return q.asin();
+    }
+    let (ca, kc) = (chi.cos().abs(), md.kc());
+    let cw2 = (ca - kc) * (ca + kc);
+    if cw2 <= 0.0 {
+        return q.asin();
+    }
+    q.atan2(cw2.sqrt() / md.k)
 }
 
 /// `(u_0, u_l, E(amp0), E(ampl))` and, next to the separatrix (`sep_k = Some(K)`), the
