@@ -8,6 +8,7 @@ use super::resample::resample_keeping_cusp;
 use super::spots::{null_moments, Stop};
 use super::trace::Arc;
 use super::types::{CurveError, CurveOptions, CurvePoint, CurveType, SnapCurve, SnapCurves, Spot};
+use super::yellow::yellow_exists;
 
 /// The type 2 curve from its arc through `theta_S = 0` (`a`) and its arc through
 /// `|theta_A| = pi` (`b`): one arc if `b`'s seed lies on `a` (the same fold); else two
@@ -167,8 +168,13 @@ fn spots_of(arcs: &[Arc]) -> (Vec<Spot>, Vec<Spot>) {
                         point: *q,
                     }),
                 // a bifurcation only where the state there has null curvature at both ends
-                // (Sect. 4.3, footnote: m = 1, only for d <= 0.369)
-                (CurveType::Two, Stop::ThetaSZero(q)) if null_moments(&q.shape) => {
+                // (Sect. 4.3, footnote: m = 1, only for d <= 0.369) and is critical by its
+                // sliding mode alone ([`yellow_exists`]; the tight loop on the separatrix
+                // where the type 2 curve meets theta_S = 0 next to |theta_A| = 2 pi at large
+                // d has end moments below the null-moment threshold too, but is no spot)
+                (CurveType::Two, Stop::ThetaSZero(q))
+                    if null_moments(&q.shape) && yellow_exists(&q.shape) =>
+                {
                     yellow.push(Spot {
                         kind: arc.kind,
                         p: arc.p,
