@@ -104,14 +104,15 @@ fn end_loads(s: &Shape) -> Option<[f64; 3]> {
 }
 
 /// Whether a step from `cur` to `next` keeps the energy balance of one branch: along a
-/// branch the energy changes by the work of the end loads, `dE = -R_x dd - M_0 dtheta_0
-/// + M_l dtheta_l`, here the trapezoid rule over the step, to within its own error scale
-/// (the difference of the two rectangle rules) and a floor of rounding. A step that
-/// jumps to another branch changes the energy by the gap between the branches, which no
-/// straight extrapolation and no continuation back (see [`smooth`]) need notice: e.g.
-/// next to the type 1 cusp at `d = 0.93`, `theta_A = 1e-4`, a step over the fold landed
-/// on the `m = 0` state the snap lands on (energy 6.30 -> 0.70 B/l), and continued back
-/// from it in the neighbouring family Newton found the last state again.
+/// branch the energy changes by the work of the end loads,
+/// `dE = M_l dtheta_l - M_0 dtheta_0 - R_x dd`, here the trapezoid rule over the step, to
+/// within its own error scale (the difference of the two rectangle rules) and a floor of
+/// rounding. A step that jumps to another branch changes the energy by the gap between
+/// the branches, which no straight extrapolation and no continuation back (see
+/// [`smooth`]) need notice: e.g. next to the type 1 cusp at `d = 0.93`, `theta_A = 1e-4`,
+/// a step over the fold landed on the `m = 0` state the snap lands on (energy 6.30 -> 0.70
+/// B/l), and continued back from it in the neighbouring family Newton found the last
+/// state again.
 fn conserves_energy(cur: &Shape, next: &Shape) -> bool {
     let (Some(g0), Some(g1)) = (end_loads(cur), end_loads(next)) else {
         return false;
