@@ -4,10 +4,18 @@ the threshold of the stability verdict."""
 
 from __future__ import annotations
 
+import functools
 import math
 
+import numpy as np
 import pytest
+import snaprs
 from snaprs import Path, follow
+
+
+@functools.cache
+def _curves_08() -> snaprs.SnapCurves:
+    return snaprs.snap_curves(0.8)
 
 
 def _snap(d: float, theta_s: float, theta_a_end: float, p: int = 0):
@@ -50,3 +58,30 @@ def test_loops_leaving_a_clamp_snap_at_the_condition(d: float, theta_s: float):
     assert abs(ev.theta_A) > math.pi
     # closer to |theta_S| = 2 pi - |theta_A| as d grows (Sect. 4.1, the d -> 1 list)
     assert abs(abs(ev.theta_A) + abs(ev.theta_S) - 2.0 * math.pi) < 0.6 * (1.0 - d) + 0.02
+
+
+def test_type_2_at_d_0_8_is_traced_and_the_followed_snap_lies_on_it():
+    """d = 0.8: the type 2 curves of both p are traced on both sides (no `missing`), their
+    states are exact critical equilibria, and the snap of the loop leaving a clamp found
+    by `follow` lies on the traced p = 0 curve (to the chord error of its points)."""
+    r = _curves_08()
+    assert r.missing == ()
+    for p in (0, 1):
+        sides = {np.sign(c.theta_A[0]) for c in r.of(2, p)}
+        assert sides == {1.0, -1.0}
+    for c in r.of(2):
+        for st in c.states[:: max(1, len(c.states) // 8)]:
+            assert max(abs(x) for x in st.residual) < 1e-9
+    _, ev = _snap(0.8, -0.4, 6.5)
+    c = next(c for c in r.of(2, 0) if c.theta_A[0] > 0)
+    i = np.argsort(c.theta_S)
+    assert ev.theta_A == pytest.approx(np.interp(-0.4, c.theta_S[i], c.theta_A[i]), abs=5e-3)
+
+
+def test_no_type_2_yellow_spot_at_large_d_where_the_curve_meets_the_axis_as_a_tight_loop():
+    """Regression: at d = 0.8 the type 2 curve meets theta_S = 0 next to |theta_A| = 2 pi
+    at a tight loop on the separatrix, whose end moments are below the null-moment
+    threshold too; it is no yellow spot (the threshold is d = 0.36994)."""
+    r = _curves_08()
+    assert not [y for y in r.yellow if y.type == 2]
+    assert {y.type for y in r.yellow} == {1}

@@ -82,12 +82,3 @@ def test_the_reduced_quartic_decides_the_full_periods() -> None:
     assert st.reduced_quartic is not None and st.reduced_quartic < 0.0
     assert st.variations is not None and st.variations[1] > 0.0
     assert st.critical_stable is False and not st.stable
-
-
-def test_no_type_2_yellow_spot_at_large_d_where_the_curve_meets_the_axis_as_a_tight_loop() -> None:
-    """Regression: at d = 0.8 the type 2 curve meets theta_S = 0 next to |theta_A| = 2 pi
-    at a tight loop on the separatrix, whose end moments are below the null-moment
-    threshold too; it is no yellow spot (the threshold is d = 0.36994)."""
-    r = snaprs.snap_curves(0.8)
-    assert not [y for y in r.yellow if y.type == 2]
-    assert {y.type for y in r.yellow} == {1}
