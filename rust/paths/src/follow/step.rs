@@ -96,10 +96,10 @@ const JUMP: f64 = 0.5;
 const BACK: f64 = 1e-8;
 
 /// The generalised end loads `dE/d(d, theta_0, theta_l) = (-R_x, -M_0, M_l)` of a state
-/// (the multipliers of eqn `eptSP`: [`Shape::reactions`], [`Shape::end_moments`]).
-fn end_loads(s: &Shape) -> Option<[f64; 3]> {
-    let (m0, ml) = s.end_moments().ok()?;
-    let g = [-s.reactions().0, -m0, ml];
+/// (the multipliers of eqn `eptSP`: [`Shape::reactions`], and the end moments of its
+/// [`energy_and_moments`] `k`).
+fn end_loads(s: &Shape, k: &[f64; 3]) -> Option<[f64; 3]> {
+    let g = [-s.reactions().0, -k[1], k[2]];
     g.iter().all(|x| x.is_finite()).then_some(g)
 }
 
@@ -113,8 +113,9 @@ fn end_loads(s: &Shape) -> Option<[f64; 3]> {
 /// a step over the fold landed on the `m = 0` state the snap lands on (energy 6.30 -> 0.70
 /// B/l), and continued back from it in the neighbouring family Newton found the last
 /// state again.
-fn conserves_energy(cur: &Shape, next: &Shape) -> bool {
-    let (Some(g0), Some(g1)) = (end_loads(cur), end_loads(next)) else {
+/// `kc`, `kn` are the [`energy_and_moments`] of `cur` and `next`, which [`smooth`] has.
+fn conserves_energy(cur: &Shape, next: &Shape, kc: &[f64; 3], kn: &[f64; 3]) -> bool {
+    let (Some(g0), Some(g1)) = (end_loads(cur, kc), end_loads(next, kn)) else {
         return false;
     };
     let (a, b) = (cur.ends, next.ends);
@@ -124,7 +125,7 @@ fn conserves_energy(cur: &Shape, next: &Shape) -> bool {
         work += 0.5 * (g0[i] + g1[i]) * dx[i];
         spread += (g1[i] - g0[i]) * dx[i];
     }
-    let (e0, e1) = (cur.energy(), next.energy());
+    let (e0, e1) = (kc[0], kn[0]);
     (e1 - e0 - work).abs() <= spread.abs() + ENERGY_FLOOR * (1.0 + e0.abs().max(e1.abs()))
 }
 
@@ -137,7 +138,7 @@ pub(super) fn smooth(prev: Option<&Step>, cur: &Step, next: &Shape, tn: f64, m_m
     if !kn.iter().all(|x| x.is_finite()) {
         return false;
     }
-    if !conserves_energy(&cur.shape, next) {
+    if !conserves_energy(&cur.shape, next, &kc, &kn) {
         return false;
     }
     let Some(prev) = prev else {
