@@ -24,6 +24,9 @@ Submodules:
   (Sect. 3.4); :func:`snaprs.landing` and :func:`snaprs.energy_release` -- where a snap
   lands and the energy it releases (Sect. 3.5); :mod:`snaprs.validation` -- the
   experiments' plane and symmetric section (Sect. 5.1).
+- :func:`snaprs.run_scene`, :func:`snaprs.run_scenes` and :mod:`snaprs.scenes` -- scenes:
+  a strip, its ends moving in time and only the effects it names (quasi-static on the
+  exact elastica, or the dynamic rod with inertia), from a TOML file (Sect. 5.2).
 - :mod:`snaprs.errors` -- the exceptions snaprs raises.
 
 ``import snaprs`` is cheap: it loads neither numpy nor the native module. Each name above
@@ -59,10 +62,13 @@ if TYPE_CHECKING:
         DomainError,
         NumericalError,
         ResolutionError,
+        SceneError,
         SnaprsError,
     )
     from snaprs.maps import GreyLine, StableMap, grey_lines, stable_map
     from snaprs.paths import Branch, Event, Path, follow
+    from snaprs.scenes.result import SceneResult
+    from snaprs.scenes.run import run_scene, run_scenes
     from snaprs.stability import (
         Stability,
         stability_batch,
@@ -84,6 +90,8 @@ __all__ = [
     "NumericalError",
     "Path",
     "ResolutionError",
+    "SceneError",
+    "SceneResult",
     "SelfContact",
     "SnapCurve",
     "SnapCurves",
@@ -103,6 +111,8 @@ __all__ = [
     "follow",
     "grey_lines",
     "landing",
+    "run_scene",
+    "run_scenes",
     "snap_curves",
     "snap_surface",
     "special",
@@ -137,6 +147,7 @@ _HOME = {
     "DomainError": "snaprs.errors",
     "NumericalError": "snaprs.errors",
     "ResolutionError": "snaprs.errors",
+    "SceneError": "snaprs.errors",
     "SnaprsError": "snaprs.errors",
     "GreyLine": "snaprs.maps",
     "StableMap": "snaprs.maps",
@@ -146,6 +157,9 @@ _HOME = {
     "Event": "snaprs.paths",
     "Path": "snaprs.paths",
     "follow": "snaprs.paths",
+    "SceneResult": "snaprs.scenes.result",
+    "run_scene": "snaprs.scenes.run",
+    "run_scenes": "snaprs.scenes.run",
     "Stability": "snaprs.stability",
     "stability_batch": "snaprs.stability",
     "stable_equilibria": "snaprs.stability",
@@ -158,8 +172,8 @@ _HOME = {
 #: submodules reachable as attributes of ``snaprs`` without their own import, as before
 #: the names became lazy (``snaprs.maps.WARM`` after a bare ``import snaprs``)
 _SUBMODULES = frozenset({"_core", "contact", "curves", "data", "domains", "energy",
-                         "equilibria", "errors", "maps", "paths", "special", "stability",
-                         "surface", "validation"})
+                         "equilibria", "errors", "maps", "paths", "scenes", "special",
+                         "stability", "surface", "validation"})
 
 
 def __getattr__(name: str) -> object:

@@ -12,6 +12,7 @@ __all__ = [
     "DomainError",
     "NumericalError",
     "ResolutionError",
+    "SceneError",
     "SnaprsError",
 ]
 
@@ -42,3 +43,35 @@ class NumericalError(SnaprsError, ArithmeticError):
     whose elliptic functions cannot be evaluated there, or the rotation profile a stability
     judgement samples); the message names the quantity. Also an ``ArithmeticError``, as
     these failures were before this class existed."""
+
+
+class SceneError(SnaprsError, ValueError):
+    """A scene (a TOML file or its dict, :func:`snaprs.run_scene`) that cannot run: an
+    unknown key, a value of the wrong type or out of range, an effect whose property is
+    missing, a path leaving ``0 <= d <= l``, inconsistent units, or TOML that does not
+    parse. Raised before anything runs or is written.
+
+    The message names the key (a dotted path such as ``ends.segments[2].d``) and, for a
+    file, the line where it is found; ``key``, ``line`` (1-based, None where unknown) and
+    ``source`` (the file, None for a dict) hold them."""
+
+    def __init__(self, message: str, *, key: str | None = None, line: int | None = None,
+                 source: str | None = None) -> None:
+        where = source or "scene"
+        if line is not None:
+            where += f":{line}"
+        text = f"{where}: {key}: {message}" if key else f"{where}: {message}"
+        super().__init__(text)
+        self.key = key
+        self.line = line
+        self.source = source
+        self.reason = message
+
+    def __reduce__(self) -> tuple[object, ...]:
+        return (_scene_error, (self.reason, self.key, self.line, self.source))
+
+
+def _scene_error(message: str, key: str | None, line: int | None,
+                 source: str | None) -> SceneError:
+    """Rebuilds a pickled :class:`SceneError` (process executors send errors back)."""
+    return SceneError(message, key=key, line=line, source=source)
