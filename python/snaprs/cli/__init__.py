@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import importlib
-import math
 import sys
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING
@@ -36,7 +35,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for add in (_add_special, _add_solve, _add_map, _add_follow, _add_curves, _add_surface,
-                _add_energy):
+                _add_energy, _add_run):
         add(sub)
     return p
 
@@ -246,6 +245,29 @@ def _add_surface(sub: _Subparsers) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON document")
 
 
+def _add_run(sub: _Subparsers) -> None:
+    """``snaprs run``: scenes from TOML files."""
+    p = sub.add_parser(
+        "run",
+        help="run scenes (TOML files): a strip, its ends moving in time, the effects named",
+        description=(
+            "Run scene files (paper Sect. 5.2): the strip, the end kinematics in time, the "
+            "effects simulated (none: the exact quasi-static elastica, milliseconds; "
+            "'inertia': the dynamic rod, with damping, extensibility, gravity, self_contact "
+            "where named) and the outputs written (curves, events, shapes, energies, "
+            "figures). The scene is validated first; a bad key, type, unit or path is one "
+            "error naming the key and its line, and nothing is written. Ctrl-C stops a run "
+            "(nothing written). Shipped scenes: scenes/ in the repository."
+        ),
+    )
+    p.add_argument("scene", nargs="+", help="scene file(s) (TOML)")
+    p.add_argument("-o", "--output", metavar="DIR",
+                   help="output directory (default: the scene's outputs.dir; with several "
+                        "scenes, DIR/<name> for each)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--json", action="store_true", help="print one JSON document")
+
+
 def _range(parse: Callable[[str], float]) -> Callable[[str], tuple[float, float]]:
     """A value ``X`` (as ``X:X``) or a range ``FROM:TO``, each parsed by ``parse``."""
 
@@ -260,16 +282,11 @@ def _range(parse: Callable[[str], float]) -> Callable[[str], tuple[float, float]
 
 def _angle(text: str) -> float:
     """An angle in radians: a number, or a multiple/fraction of pi ('pi', '-2pi', 'pi/2',
-    '0.16pi', '3*pi/4')."""
-    t = text.strip().replace(" ", "").replace("*", "")
+    '0.16pi', '3*pi/4'); the scenes' parser (standard library only)."""
+    from snaprs.scenes.units import angle_value
+
     try:
-        if "pi" not in t:
-            return float(t)
-        num, _, den = t.partition("pi")
-        den = den.lstrip("/")
-        coef = {"": 1.0, "-": -1.0, "+": 1.0}.get(num)
-        value = (coef if coef is not None else float(num)) * math.pi
-        return value / float(den) if den else value
+        return angle_value(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"not an angle: {text!r}") from None
 
