@@ -119,15 +119,15 @@ def _scan(text: str, i: int) -> int:
         close = "]" if c == "[" else "}"
         j = _skip(text, i + 1)
         while j < len(text) and text[j] != close:
-            if text[j] == ",":
+            if text[j] in ",=":
                 j = _skip(text, j + 1)
                 continue
-            j = _skip(text, _scan(text, j))
+            j = _skip(text, max(_scan(text, j), j + 1))
         return j + 1
     j = i
     while j < len(text) and text[j] not in ",]}\n#=":
         j += 1
-    return j
+    return max(j, i + 1)
 
 
 def _item(text: str, i: int, n: int) -> int | None:

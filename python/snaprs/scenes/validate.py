@@ -67,6 +67,14 @@ def _dotted(key: Key) -> str:
     return out
 
 
+def _hint(name: str, choices: list[str] | tuple[str, ...], cutoff: float = 0.6) -> str:
+    """`` (did you mean 'x'?)`` for the closest of ``choices`` (a match but for case
+    first), or ``""``."""
+    same = [c for c in choices if c.lower() == name.lower()]
+    close = same or difflib.get_close_matches(name, list(choices), n=1, cutoff=cutoff)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
 def _is_number(v: Any) -> bool:
     return isinstance(v, int | float) and not isinstance(v, bool)
 
@@ -109,8 +117,7 @@ class _Check:
         allowed = TABLES[table]
         for k in value:
             if k not in allowed:
-                close = difflib.get_close_matches(str(k), list(allowed), n=1, cutoff=0.6)
-                hint = f" (did you mean {close[0]!r}?)" if close else ""
+                hint = _hint(str(k), list(allowed))
                 self.fail((*key, k), f"unknown key{hint}; known: {', '.join(allowed)}")
 
     def number(self, key: Key, *, positive: bool = False, nonnegative: bool = False,
@@ -134,8 +141,7 @@ class _Check:
         if not isinstance(v, str):
             self.fail(key, f"must be a string, not {v!r}")
         if choices is not None and v not in choices:
-            close = difflib.get_close_matches(v, list(choices), n=1, cutoff=0.5)
-            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            hint = _hint(v, choices, 0.5)
             self.fail(key, f"{v!r} is not one of {', '.join(map(repr, choices))}{hint}")
         return v
 
@@ -219,8 +225,7 @@ class _Check:
             self.fail(("effects",), f"must be a list of strings, not {v!r}")
         for i, e in enumerate(v):
             if e not in EFFECTS:
-                close = difflib.get_close_matches(e, EFFECTS, n=1, cutoff=0.5)
-                hint = f" (did you mean {close[0]!r}?)" if close else ""
+                hint = _hint(e, EFFECTS, 0.5)
                 self.fail(("effects", i), f"unknown effect {e!r}{hint}; known: "
                           + ", ".join(EFFECTS), at=("effects",))
             if v.index(e) != i:
@@ -481,8 +486,7 @@ class _Check:
             self.fail(key, f"must be a list of quantity names, not {names!r}")
         for n in names:
             if n not in CURVE_KINDS:
-                close = difflib.get_close_matches(n, list(CURVE_KINDS), n=1, cutoff=0.5)
-                hint = f" (did you mean {close[0]!r}?)" if close else ""
+                hint = _hint(n, list(CURVE_KINDS), 0.5)
                 self.fail(key, f"unknown quantity {n!r}{hint}; known: "
                           + ", ".join(CURVE_KINDS))
             if dynamic and n in QUASI_STATIC_ONLY:
