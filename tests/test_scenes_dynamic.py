@@ -1,0 +1,64 @@
+"""Scenes with inertia on the dynamic rod (``snaprs.dynamics``, issue 14): short versions
+of every shipped dynamic scene run through the agreed interface and start from the exact
+equilibrium; at Omega = 1 the dynamic snap of Sim. I comes after the quasi-static one
+(paper Sect. 5.2, Fig. snapex1). Skipped where the rod is not built into this tree."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+import snaprs
+from snaprs.scenes import kinematics
+from snaprs.scenes.scene import Outputs, Scene
+
+pytest.importorskip("snaprs.dynamics")
+
+ROOT = Path(__file__).resolve().parent.parent
+SCENES = ROOT / "scenes"
+DYNAMIC = sorted(p for p in SCENES.glob("*.toml") if not p.stem.endswith("_qs"))
+
+
+def shortened(scene: Scene, until: float, elements: int) -> Scene:
+    """The scene up to time ``until`` (core), keyframes cut there, with fewer elements and
+    no files."""
+    keep = [k for k, t in enumerate(scene.t) if t < until]
+    d, a, b = (float(x) for x in kinematics.ends_at(scene, until))
+
+    def cut(xs: tuple[float, ...], last: float) -> tuple[float, ...]:
+        return (*[xs[k] for k in keep], last)
+
+    return dataclasses.replace(
+        scene, t=cut(scene.t, until), d=cut(scene.d, d), theta_0=cut(scene.theta_0, a),
+        theta_l=cut(scene.theta_l, b), elements=elements, sample_every=None,
+        outputs=Outputs())
+
+
+@pytest.mark.parametrize("path", DYNAMIC, ids=lambda p: p.stem)
+def test_every_shipped_dynamic_scene_runs_a_short_version(path: Path) -> None:
+    s = snaprs.scenes.load(path)
+    short = shortened(s, s.t[0] + 0.5, elements=16)
+    r = snaprs.run_scene(short)
+    assert r.engine == "dynamic" and r.files == ()
+    core_t = r.core("t")
+    assert core_t[0] == pytest.approx(0.0, abs=1e-12) and core_t[-1] == pytest.approx(0.5)
+    # the first state is the exact equilibrium the quasi-static path starts from (its end
+    # moment resolved by 16 elements)
+    m_exact = r.branch.M_l[0] if r.branch is not None else np.nan
+    assert r.core("M_l")[0] == pytest.approx(m_exact, rel=2e-2, abs=2e-2)
+    for k in ("kinetic", "dissipated", "work", "energy"):
+        assert np.all(np.isfinite(r.curves[k]))
+
+
+def test_sim1_omega_1_snaps_after_the_quasi_static_snap() -> None:
+    s = snaprs.scenes.load(SCENES / "sim1_d0.4_omega1.toml")
+    short = shortened(s, s.t[1], elements=40)  # the first quarter, theta_S: 0 -> pi/2
+    r = snaprs.run_scene(short)
+    assert r.snaps, "no dynamic snap up to theta_S = pi/2"
+    e = r.snaps[0]
+    qs = e.quasi_static
+    assert qs is not None and qs.theta_S == pytest.approx(0.8448215529, abs=1e-8)
+    assert e.t > qs.t and e.theta_S > qs.theta_S
+    assert e.kinetic is not None and e.kinetic >= 0.5
