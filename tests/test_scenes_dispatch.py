@@ -180,7 +180,7 @@ def test_later_snaps_rearm_below_a_tenth_of_the_threshold(
     """Sim. I at Omega = 1 (two quasi-static snaps, at t = 0.845 and 3.99 T): kinetic
     bumps at t = 1.0, 1.1 (not re-armed between: one snap) and 4.2 give two dynamic snaps,
     paired in order with the quasi-static ones."""
-    mod, calls = recorder(bumps(1.0, 1.1, 4.2))
+    mod, _ = recorder(bumps(1.0, 1.1, 4.2))
     monkeypatch.setitem(sys.modules, "snaprs.dynamics", mod)
     r = engines.run(snaprs.scenes.load(SCENES / "sim1_d0.4_omega1.toml"))
     assert REARM == 0.1

@@ -40,7 +40,8 @@ def test_the_paper_s_scenes_are_shipped() -> None:
 
 
 def test_the_files_are_what_the_generator_writes() -> None:
-    spec = importlib.util.spec_from_file_location("scenes_make", ROOT / "scripts" / "scenes_make.py")
+    script = ROOT / "scripts" / "scenes_make.py"
+    spec = importlib.util.spec_from_file_location("scenes_make", script)
     assert spec is not None and spec.loader is not None
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)

@@ -157,7 +157,8 @@ def test_inconsistent_units(tmp_path: Path) -> None:
         "bending_stiffness = 4.5", "bending_stiffness = 4.5\nmass_per_length = 1e-3"))
     assert e.key == "strip.mass_per_length" and "inconsistent units" in str(e)
     e = fails(tmp_path, dim.replace('length = "mm"', 'length = "mm"\nforce = "N"\nmass = "g"')
-              .replace("bending_stiffness = 4.5", "bending_stiffness = 4.5\nmass_per_length = 1e-3"))
+              .replace("bending_stiffness = 4.5",
+                       "bending_stiffness = 4.5\nmass_per_length = 1e-3"))
     assert e.key == "units.time" and "inconsistent units" in str(e)
     assert fails(tmp_path, GOOD.replace('units = "dimensionless"', 'units = "SI"')).key == "units"
     assert fails(tmp_path, GOOD.replace('units = "dimensionless"\n', "")).key == "units"
