@@ -90,6 +90,28 @@ sample_every = {_num(SAMPLE_EVERY)}  # T
 """
 
 
+def _dimensionless(head: list[str], name: str, effects: str, dynamic: bool,
+                   rows: list[dict[str, object]], outputs: str) -> str:
+    """A dimensionless Sim. scene: the comments, the keys, the AS keyframes from the
+    buckled start p = 0, the outputs."""
+    return "\n".join([
+        *head,
+        f'name = "{name}"',
+        'units = "dimensionless"   # l = B = rho = 1, t in T = sqrt(rho l^4 / B)',
+        f"effects = {effects}",
+        "",
+        *([_dimensionless_dynamic()] if dynamic else []),
+        "[ends]",
+        'frame = "AS"',
+        'start = "buckled"',
+        "p = 0",
+        _segments(rows),
+        "",
+        outputs,
+        "",
+    ])
+
+
 def sim1(d: float, omega: float | None) -> tuple[str, str]:
     """Sim. I at ``d`` and ``Omega`` (None: quasi-static, timed as Omega = 0.1)."""
     om = 0.1 if omega is None else omega
@@ -129,24 +151,9 @@ def sim1(d: float, omega: float | None) -> tuple[str, str]:
                  "rate)."]
         effects = "[]"
         curves = ["d", "theta_A", "theta_S", "M_0", "M_l", "R_x", "R_y", "energy", "stable"]
-    body = [
-        *head,
-        f'name = "{name}"',
-        'units = "dimensionless"   # l = B = rho = 1, t in T = sqrt(rho l^4 / B)',
-        f"effects = {effects}",
-        "",
-        *([_dimensionless_dynamic()] if dynamic else []),
-        "[ends]",
-        'frame = "AS"',
-        'start = "buckled"',
-        "p = 0",
-        _segments(rows),
-        "",
-        _outputs(name, curves, [("M_l-theta_S.png", "theta_S", "M_l")],
-                 [0.0, 0.5 * tr, tr, 2.0 * tr, 3.0 * tr, 4.0 * tr], dynamic),
-        "",
-    ]
-    return name, "\n".join(body)
+    outputs = _outputs(name, curves, [("M_l-theta_S.png", "theta_S", "M_l")],
+                       [0.0, 0.5 * tr, tr, 2.0 * tr, 3.0 * tr, 4.0 * tr], dynamic)
+    return name, _dimensionless(head, name, effects, dynamic, rows, outputs)
 
 
 def sim2(theta_s: str, delta: float | None, lengthen: bool) -> tuple[str, str]:
@@ -190,24 +197,9 @@ def sim2(theta_s: str, delta: float | None, lengthen: bool) -> tuple[str, str]:
                  "timed as at", "# Delta = 0.01 (t in T)."]
         effects = "[]"
         curves = ["d", "theta_S", "M_0", "M_l", "R_x", "R_y", "energy", "stable"]
-    body = [
-        *head,
-        f'name = "{name}"',
-        'units = "dimensionless"   # l = B = rho = 1, t in T = sqrt(rho l^4 / B)',
-        f"effects = {effects}",
-        "",
-        *([_dimensionless_dynamic()] if dynamic else []),
-        "[ends]",
-        'frame = "AS"',
-        'start = "buckled"',
-        "p = 0",
-        _segments(rows),
-        "",
-        _outputs(name, curves, [("R_x-d.png", "d", "R_x"), ("M_l-d.png", "d", "M_l")],
-                 [0.0, 0.5 * duration, duration], dynamic),
-        "",
-    ]
-    return name, "\n".join(body)
+    outputs = _outputs(name, curves, [("R_x-d.png", "d", "R_x"), ("M_l-d.png", "d", "M_l")],
+                       [0.0, 0.5 * duration, duration], dynamic)
+    return name, _dimensionless(head, name, effects, dynamic, rows, outputs)
 
 
 def _exp_T() -> float:

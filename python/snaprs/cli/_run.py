@@ -26,10 +26,13 @@ def _bar(name: str, enabled: bool) -> Iterator[Callable[[float], None] | None]:
         return
     from tqdm import tqdm  # type: ignore[import-untyped]
 
-    with tqdm(total=1000, desc=name, unit="‰", leave=False, file=sys.stderr) as bar:
+    with tqdm(total=100, desc=name, unit="%", leave=False, file=sys.stderr,
+              bar_format="{desc}: {percentage:3.0f}%|{bar}| [{elapsed}<{remaining}]") as bar:
 
         def update(fraction: float) -> None:
-            bar.update(max(0, round(1000 * min(max(fraction, 0.0), 1.0)) - bar.n))
+            done = round(100 * min(max(fraction, 0.0), 1.0), 1)
+            if done > bar.n:
+                bar.update(done - bar.n)
 
         yield update
 
