@@ -33,21 +33,23 @@ def shortened(scene: Scene, until: float, elements: int) -> Scene:
     return dataclasses.replace(
         scene, t=cut(scene.t, until), d=cut(scene.d, d), theta_0=cut(scene.theta_0, a),
         theta_l=cut(scene.theta_l, b), elements=elements, sample_every=None,
-        outputs=Outputs())
+        outputs=Outputs(summary=None))
 
 
 @pytest.mark.parametrize("path", DYNAMIC, ids=lambda p: p.stem)
 def test_every_shipped_dynamic_scene_runs_a_short_version(path: Path) -> None:
     s = snaprs.scenes.load(path)
-    short = shortened(s, s.t[0] + 0.5, elements=16)
+    short = shortened(s, s.t[0] + 0.5, elements=s.elements)
     r = snaprs.run_scene(short)
     assert r.engine == "dynamic" and r.files == ()
     core_t = r.core("t")
     assert core_t[0] == pytest.approx(0.0, abs=1e-12) and core_t[-1] == pytest.approx(0.5)
-    # the first state is the exact equilibrium the quasi-static path starts from (its end
-    # moment resolved by 16 elements)
-    m_exact = r.branch.M_l[0] if r.branch is not None else np.nan
-    assert r.core("M_l")[0] == pytest.approx(m_exact, rel=2e-2, abs=2e-2)
+    # the first state is the exact equilibrium the quasi-static path starts from, as the
+    # scene's 100 elements resolve it (the end moment's error falls as 1/elements^2: for
+    # Sim. I at d = 0.4, 3.7 %, 0.90 %, 0.22 %, 0.085 % at 16, 32, 64, 100 elements)
+    assert r.branch is not None
+    assert r.core("M_l")[0] == pytest.approx(r.branch.M_l[0], rel=1e-2)
+    assert r.core("M_0")[0] == pytest.approx(r.branch.M_0[0], rel=1e-2)
     for k in ("kinetic", "dissipated", "work", "energy"):
         assert np.all(np.isfinite(r.curves[k]))
 

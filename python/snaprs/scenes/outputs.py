@@ -75,6 +75,7 @@ def write(result: SceneResult, out: Path, outputs: Outputs) -> list[str]:
     returns the files written."""
     from snaprs.scenes import plot
 
+    out = out.resolve()
     out.mkdir(parents=True, exist_ok=True)
     files: list[str] = []
     dynamic = result.engine == "dynamic"
