@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 import snaprs
 from snaprs.scenes import engines
-from snaprs.scenes.dynamic import REARM
+from snaprs.scenes.dynamic import REARM, REARM_WINDOW
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENES = ROOT / "scenes"
@@ -178,18 +178,24 @@ def test_only_the_named_effects_reach_the_rod(monkeypatch: pytest.MonkeyPatch) -
 def test_later_snaps_rearm_below_a_tenth_of_the_threshold(
         monkeypatch: pytest.MonkeyPatch) -> None:
     """Sim. I at Omega = 1 (two quasi-static snaps, at t = 0.845 and 3.99 T): kinetic
-    bumps at t = 1.0, 1.1 (not re-armed between: one snap) and 4.2 give two dynamic snaps,
-    paired in order with the quasi-static ones."""
-    mod, _ = recorder(bumps(1.0, 1.1, 4.2))
+    bumps at t = 1.0, 1.25, 1.5, 1.75 (a transient swinging through zero: not re-armed, one
+    snap) and 4.2 (after a quiet 2.4 T) give two dynamic snaps, paired in order with the
+    quasi-static ones; a bump 0.9 T after a quiet start does not re-arm."""
+    mod, _ = recorder(bumps(1.0, 1.25, 1.5, 1.75, 4.2))
     monkeypatch.setitem(sys.modules, "snaprs.dynamics", mod)
     r = engines.run(snaprs.scenes.load(SCENES / "sim1_d0.4_omega1.toml"))
-    assert REARM == 0.1
+    assert (REARM, REARM_WINDOW) == (0.1, 1.0)
     assert [round(e.t, 1) for e in r.snaps] == [1.0, 4.2]
     assert [e.quasi_static.theta_S for e in r.snaps if e.quasi_static] == pytest.approx(
         [0.8448215529, -0.8448215527], abs=1e-8)
     for e in r.snaps:
         assert e.kinetic is not None and e.kinetic > 0.5
         assert e.theta_A == pytest.approx(0.16 * math.pi)
+    # a second burst only 0.8 T after the first transient has died out: the same snap
+    mod, _ = recorder(bumps(1.0, 2.0))
+    monkeypatch.setitem(sys.modules, "snaprs.dynamics", mod)
+    r = engines.run(snaprs.scenes.load(SCENES / "sim1_d0.4_omega1.toml"))
+    assert [round(e.t, 1) for e in r.snaps] == [1.0]
 
 
 def test_dynamic_outputs_carry_the_quasi_static_curves(tmp_path: Path,
