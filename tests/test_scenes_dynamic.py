@@ -64,3 +64,24 @@ def test_sim1_omega_1_snaps_after_the_quasi_static_snap() -> None:
     assert qs is not None and qs.theta_S == pytest.approx(0.8448215529, abs=1e-8)
     assert e.t > qs.t and e.theta_S > qs.theta_S
     assert e.kinetic is not None and e.kinetic >= 0.5
+
+
+def test_ctrl_c_stops_a_long_dynamic_scene_and_writes_nothing(tmp_path: Path) -> None:
+    """``snaprs run`` on Sim. I at Omega = 0.01 (628 T) stopped by SIGINT after a second:
+    exit code 130 well before the run would end, nothing written."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "o"
+    proc = subprocess.Popen([sys.executable, "-m", "snaprs", "run",
+                             str(SCENES / "sim1_d0.4_omega0.01.toml"), "-o", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(1.5)
+    start = time.perf_counter()
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert time.perf_counter() - start < 5.0
+    assert "interrupted, nothing written" in err and not out.exists()

@@ -237,3 +237,17 @@ def test_the_cli_text_and_errors(tmp_path: Path) -> None:
                         str(tmp_path / "b")], capture_output=True, text=True, timeout=120)
     assert r.returncode == 1 and "stirp" in r.stderr and "did you mean 'strip'" in r.stderr
     assert not (tmp_path / "b").exists()
+
+
+def test_the_cli_stops_on_ctrl_c_and_writes_nothing(tmp_path: Path,
+                                                    monkeypatch: pytest.MonkeyPatch,
+                                                    capsys: pytest.CaptureFixture[str]) -> None:
+    """A KeyboardInterrupt during the run (the dynamic rod raises it on Ctrl-C): exit code
+    130, a message, no files."""
+    def interrupted(scene: Any, progress: Any = None) -> SceneResult:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(engines, "run", interrupted)
+    assert main(["run", str(SCENES / "sim1_d0.4_qs.toml"), "-o", str(tmp_path / "o")]) == 130
+    assert "interrupted, nothing written" in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()
