@@ -36,3 +36,11 @@ def test_bench_paths_smoke() -> None:
     assert row["energy_release"] > 1.0
     (c,) = r["curves"]
     assert c["seconds"] > 0 and c["curves"] >= 2 and c["points"] == 50 * c["curves"]
+
+
+def test_bench_scenes_smoke() -> None:
+    r = bench.bench_scenes(quick=True)
+    (row,) = r["grid"]
+    assert row["s_per_T"] > 0 and row["steps"] > 0 and row["scipy_band_s"] > 0
+    (c,) = r["cycles"]
+    assert c["seconds"] > 0 and c["qs_theta_S"] > 0

@@ -24,6 +24,8 @@ Submodules:
   (Sect. 3.4); :func:`snaprs.landing` and :func:`snaprs.energy_release` -- where a snap
   lands and the energy it releases (Sect. 3.5); :mod:`snaprs.validation` -- the
   experiments' plane and symmetric section (Sect. 5.1).
+- :func:`snaprs.simulate_rod` -- the dynamic strip (inertia, Rayleigh damping, optional
+  extensibility and weight) along end histories in time (Sect. 5.2, Sim. I and II).
 - :mod:`snaprs.errors` -- the exceptions snaprs raises.
 
 ``import snaprs`` is cheap: it loads neither numpy nor the native module. Each name above
@@ -52,6 +54,7 @@ if TYPE_CHECKING:
         yellow_threshold,
     )
     from snaprs.domains import DomainMap, domain_map
+    from snaprs.dynamics import DynamicSnap, RodHistory, RodShape, simulate_rod
     from snaprs.energy import EnergyRelease, Landing, energy_release, landing
     from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS, equilibria_batch
     from snaprs.errors import (
@@ -76,6 +79,7 @@ __all__ = [
     "ConvergenceError",
     "DomainError",
     "DomainMap",
+    "DynamicSnap",
     "EnergyRelease",
     "Equilibrium",
     "Event",
@@ -84,6 +88,8 @@ __all__ = [
     "NumericalError",
     "Path",
     "ResolutionError",
+    "RodHistory",
+    "RodShape",
     "SelfContact",
     "SnapCurve",
     "SnapCurves",
@@ -104,6 +110,7 @@ __all__ = [
     "grey_lines",
     "landing",
     "snap_curves",
+    "simulate_rod",
     "snap_surface",
     "special",
     "stability_batch",
@@ -124,6 +131,10 @@ _HOME = {
     "yellow_threshold": "snaprs.curves",
     "DomainMap": "snaprs.domains",
     "domain_map": "snaprs.domains",
+    "DynamicSnap": "snaprs.dynamics",
+    "RodHistory": "snaprs.dynamics",
+    "RodShape": "snaprs.dynamics",
+    "simulate_rod": "snaprs.dynamics",
     "EnergyRelease": "snaprs.energy",
     "Landing": "snaprs.energy",
     "energy_release": "snaprs.energy",
@@ -157,7 +168,7 @@ _HOME = {
 
 #: submodules reachable as attributes of ``snaprs`` without their own import, as before
 #: the names became lazy (``snaprs.maps.WARM`` after a bare ``import snaprs``)
-_SUBMODULES = frozenset({"_core", "contact", "curves", "data", "domains", "energy",
+_SUBMODULES = frozenset({"_core", "contact", "curves", "data", "domains", "dynamics", "energy",
                          "equilibria", "errors", "maps", "paths", "special", "stability",
                          "surface", "validation"})
 

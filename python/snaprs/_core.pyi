@@ -554,3 +554,23 @@ class SurfaceInterpolant:
     def x_max(self, d: _F) -> _F: ...
 
 def yellow_threshold() -> tuple[float, float, float, float]: ...
+def simulate_rod(
+    t: NDArray[np.float64],
+    d: NDArray[np.float64],
+    theta_0: NDArray[np.float64],
+    theta_l: NDArray[np.float64],
+    start: Equilibrium,
+    *,
+    damping: tuple[float, float] | None = None,
+    axial_stiffness: float | None = None,
+    gravity: tuple[float, float] | None = None,
+    elements: int = 100,
+    dt: float | None = None,
+    adaptive: bool = True,
+    tolerance: float | None = None,
+    rho_inf: float = 0.8,
+    snap_kinetic_energy: float = 0.5,
+    sample_every: float | None = None,
+    shapes_at: Sequence[float] = ...,
+    progress: Callable[[float], None] | None = None,
+) -> dict[str, Any]: ...

@@ -10,14 +10,14 @@ from typing import Any
 
 __all__ = ["main"]
 
-STAGES = ("special", "import", "equilibria", "stability", "maps", "paths", "surfaces")
+STAGES = ("special", "import", "equilibria", "stability", "maps", "paths", "surfaces", "scenes")
 
 
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="python -m snaprs.bench",
         description="Benchmarks: python -m snaprs.bench "
-                    "special|import|equilibria|stability|maps|paths|surfaces (figures, no "
+                    "special|import|equilibria|stability|maps|paths|surfaces|scenes (figures, no "
                     "assertions).")
     p.add_argument("what", choices=STAGES)
     p.add_argument("--res", type=int, nargs="+", default=[64, 128, 256, 512],
@@ -70,6 +70,10 @@ def main(argv: list[str] | None = None) -> int:
         from snaprs._bench.surfaces import bench_surfaces, print_surfaces
 
         r, show = bench_surfaces(), print_surfaces
+    elif a.what == "scenes":
+        from snaprs._bench.scenes import bench_scenes, print_scenes
+
+        r, show = bench_scenes(), print_scenes
     else:
         from snaprs._bench.paths import bench_paths, print_paths
 

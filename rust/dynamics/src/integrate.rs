@@ -215,6 +215,37 @@ impl Run<'_> {
         }
     }
 
+    /// The free DOFs' velocity of the quasi-static motion at `s` under the clamps' rates:
+    /// `K_ff v_f = -K_fc v_c`, the coupling `K_fc v_c` by a central difference of the
+    /// static force along the clamps' motion.
+    fn quasi_static_velocity(&mut self, s: &mut State) -> Result<(), DynamicsError> {
+        let statics = Rod {
+            beta: None,
+            ..self.rod
+        };
+        let n = 3 * statics.elements;
+        let zero = vec![0.0; s.q.len()];
+        let eps = 1e-6;
+        let (mut qp, mut qm) = (s.q.clone(), s.q.clone());
+        for g in (0..3).chain(n..n + 3) {
+            qp[g] += eps * s.v[g];
+            qm[g] -= eps * s.v[g];
+        }
+        let (fp, fm) = (
+            statics.eval(&qp, &zero, None).force,
+            statics.eval(&qm, &zero, None).force,
+        );
+        let mut r: Vec<f64> = (3..n).map(|g| -(fp[g] - fm[g]) / (2.0 * eps)).collect();
+        let mut vals = vec![0.0; self.pat.nnz()];
+        statics.eval(&s.q, &zero, Some((&self.pat, &mut vals, 1.0, 0.0)));
+        self.solver.factor(&vals).map_err(|_| {
+            DynamicsError::Start("the start's tangent stiffness is not positive definite".into())
+        })?;
+        self.solver.solve(&mut r);
+        s.v[3..n].copy_from_slice(&r);
+        Ok(())
+    }
+
     /// Impose the clamps at the end of a step on segment `seg`.
     fn clamp(&self, s: &mut State, seg: usize) {
         let (pose, rate) = self.kf.poses(seg, s.t);
@@ -336,16 +367,10 @@ impl Run<'_> {
             a: vec![0.0; nd],
         };
         self.clamp(&mut s, 0);
-        // the consistent initial acceleration of the free DOFs (the damping of the moving
-        // clamps may push the strip at t = 0)
-        let ev = self.rod.eval(&s.q, &s.v, None);
-        for g in 3..3 * self.rod.elements {
-            let mut f = -ev.force[g];
-            if let Some([gx, gy]) = self.rod.weight {
-                f += self.rod.h() * [gx, gy, 0.0][g % 3];
-            }
-            s.a[g] = f / self.rod.mass(g);
-        }
+        // the strip starts moving with the clamps quasi-statically: the velocity of the
+        // equilibrium under the clamps' rates (K_ff v_f = -K_fc v_c), no acceleration; a
+        // strip at rest under moving clamps would start with an impulse of the damping
+        self.quasi_static_velocity(&mut s)?;
         let mut acc = self.accounts(&s);
         let (mut work, mut dissipated) = (0.0, 0.0);
         let record = |hist: &mut History, s: &State, acc: &Accounts, work: f64, dis: f64| {

@@ -11,6 +11,7 @@ use snaprs_elliptic::EllipticError;
 mod convert;
 mod curves;
 mod domain;
+mod dynamics;
 mod equilibria;
 mod errors;
 mod follow_result;
@@ -226,5 +227,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<surface::PySurfaceInterpolant>()?;
     m.add_function(wrap_pyfunction!(surface::surface_sections, m)?)?;
     m.add_function(wrap_pyfunction!(curves::yellow_threshold, m)?)?;
+    m.add_function(wrap_pyfunction!(dynamics::simulate_rod, m)?)?;
     Ok(())
 }

@@ -4,7 +4,7 @@
 //! blocks with Ctrl-C checked between them ([`par_blocks`]).
 
 use pyo3::prelude::*;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 use std::time::Duration;
 
 /// How often the calling thread checks for signals and reports progress.
@@ -139,4 +139,53 @@ pub(crate) fn par_blocks<T: Sync, R: Send>(
         py.check_signals()?;
     }
     Ok(out)
+}
+
+/// [`interruptible`] with progress: `f(cancel, done)` stores the fraction done (`f64` bits)
+/// in `done` as it goes, and the calling thread passes it to `progress` whenever it changed
+/// at a poll.
+pub(crate) fn interruptible_progress<R: Send>(
+    py: Python<'_>,
+    progress: Option<Py<PyAny>>,
+    f: impl FnOnce(&AtomicBool, &AtomicU64) -> R + Send,
+) -> PyResult<R> {
+    let cancel = AtomicBool::new(false);
+    let done = AtomicU64::new(0f64.to_bits());
+    let (result, err) = py.detach(|| {
+        std::thread::scope(|scope| {
+            let worker = scope.spawn(|| f(&cancel, &done));
+            let mut err: Option<PyErr> = None;
+            let mut reported = u64::MAX;
+            loop {
+                let finished = worker.is_finished();
+                let bits = done.load(Ordering::Relaxed);
+                let polled = Python::attach(|py| -> PyResult<()> {
+                    py.check_signals()?;
+                    if bits != reported {
+                        if let Some(cb) = &progress {
+                            cb.bind(py).call1((f64::from_bits(bits),))?;
+                        }
+                    }
+                    Ok(())
+                });
+                reported = bits;
+                if let Err(e) = polled {
+                    cancel.store(true, Ordering::Relaxed);
+                    err = Some(e);
+                    break;
+                }
+                if finished {
+                    break;
+                }
+                std::thread::sleep(POLL);
+            }
+            (worker.join(), err)
+        })
+    });
+    if let Some(e) = err {
+        return Err(e);
+    }
+    result.map_err(|_| {
+        pyo3::exceptions::PyRuntimeError::new_err("a worker thread panicked (a bug in snaprs)")
+    })
 }

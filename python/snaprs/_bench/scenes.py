@@ -1,0 +1,124 @@
+"""``scenes``: the dynamic strip (``snaprs.simulate_rod``, paper Sect. 5.2) against the
+quasi-static engine on Sim. I, and what accuracy costs in time.
+
+``grid``: wall time per simulated ``T`` for 50/100/200 elements and several steps (the
+adaptive scheme's largest step ``dt`` and local error ``tol``) on Sim. I at ``d = 0.4``,
+``Omega = 0.1``, with the error of the dynamic snap angle against a converged answer
+(400 elements, ``tol = 1e-8``). ``cycles``: the whole Sim. I cycles (``d = 0.4, 0.8``,
+``Omega = 0.1, 0.01``) with 100 elements, next to the quasi-static ``follow`` of the same
+path. The yardstick: ``scipy.linalg.solve_banded`` on a band of the same size and width,
+timed once per Newton iteration the run made (the linear algebra alone, in scipy).
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import numpy as np
+
+from snaprs._bench.common import machine
+
+__all__ = ["bench_scenes", "print_scenes"]
+
+THETA_A = 0.16 * np.pi
+PAPER = {"rayleigh_mass": 8.25e-3, "rayleigh_stiffness": 6.06e-3, "axial_stiffness": 1e6}
+EFFECTS = ("inertia", "damping", "extensibility")
+
+
+def _sim_one(d: float, omega: float) -> tuple[np.ndarray, ...]:
+    tr = np.pi / (2 * omega)
+    ts = np.array([0.0, np.pi / 2, -np.pi / 2, 0.0])
+    return (np.array([0.0, tr, 3 * tr, 4 * tr]), np.full(4, d), THETA_A - ts, THETA_A + ts)
+
+
+def _banded_seconds(elements: int, solves: int) -> float:
+    """scipy.linalg.solve_banded on a symmetric positive definite band of the rod's size
+    (3 (N - 1) unknowns, half-bandwidth 5), ``solves`` times (timed on 200 and scaled)."""
+    from scipy.linalg import solve_banded
+
+    n, w = 3 * (elements - 1), 5
+    rng = np.random.default_rng(0)
+    ab = rng.standard_normal((2 * w + 1, n))
+    ab[w] = 4 * w + 10.0
+    b = rng.standard_normal(n)
+    reps = 200
+    t = time.perf_counter()
+    for _ in range(reps):
+        solve_banded((w, w), ab, b)
+    return (time.perf_counter() - t) / reps * solves
+
+
+def bench_scenes(quick: bool = False) -> dict[str, Any]:
+    """The figures (see the module notes); ``quick``: one small case of each (the smoke
+    test)."""
+    from snaprs import Path, follow, simulate_rod
+
+    def start(d: float) -> Any:
+        b = follow(Path.AS([(d, THETA_A, 0.0), (d, THETA_A, 0.01)]), "buckled", p=0)
+        return b.states[0]
+
+    def run(d: float, omega: float, **kw: Any) -> tuple[float, Any]:
+        s = start(d)
+        t = time.perf_counter()
+        h = simulate_rod(*_sim_one(d, omega), s, effects=EFFECTS, sample_every=0.5,
+                         **PAPER, **kw)
+        return time.perf_counter() - t, h
+
+    omega = 0.1
+    duration = 2 * np.pi / omega
+    if quick:
+        ref = None
+        cases = [(20, 0.02, 1e-5)]
+    else:
+        _, href = run(0.4, omega, elements=400, tolerance=1e-8, dt=0.01)
+        ref = href.snap.theta_S if href.snap is not None else None
+        cases = [(n, dt, tol) for n in (50, 100, 200)
+                 for dt, tol in ((0.05, 1e-5), (0.02, 1e-6), (0.01, 1.25e-7))]
+    grid = []
+    for n, dt, tol in cases:
+        secs, h = run(0.4, omega, elements=n, dt=dt, tolerance=tol)
+        snap = h.snap.theta_S if h.snap is not None else float("nan")
+        grid.append({"elements": n, "dt": dt, "tol": tol, "s_per_T": secs / duration,
+                     "seconds": secs, "steps": h.steps, "newton": h.newton_iterations,
+                     "snap_theta_S": snap,
+                     "snap_error": abs(snap / ref - 1) if ref else float("nan"),
+                     "balance": float(np.abs(h.balance_error()).max()),
+                     "scipy_band_s": _banded_seconds(n, h.newton_iterations)})
+    cycles = []
+    for d, om in ([(0.4, 1.0)] if quick else [(0.4, 0.1), (0.8, 0.1), (0.4, 0.01), (0.8, 0.01)]):
+        secs, h = run(d, om, **({"elements": 20} if quick else {}))
+        path = Path.AS([(d, THETA_A, 0.0), (d, THETA_A, np.pi / 2), (d, THETA_A, -np.pi / 2),
+                        (d, THETA_A, 0.0)])
+        t = time.perf_counter()
+        b = follow(path, "buckled", p=0)
+        qs_secs = time.perf_counter() - t
+        qs = next((e.theta_S for e in b.events if e.kind == "snap"), float("nan"))
+        dyn = h.snap.theta_S if h.snap is not None else float("nan")
+        cycles.append({"d": d, "omega": om, "T": 2 * np.pi / om, "seconds": secs,
+                       "steps": h.steps, "snap_theta_S": dyn, "qs_theta_S": qs,
+                       "delay": dyn / qs - 1, "follow_ms": 1e3 * qs_secs,
+                       "scipy_band_s": _banded_seconds(h.elements, h.newton_iterations)})
+    return {"grid": grid, "cycles": cycles, "reference_theta_S": ref, "machine": machine()}
+
+
+def print_scenes(r: dict[str, Any]) -> None:
+    print(f"snaprs.simulate_rod, Sim. I d = 0.4, theta_A = 0.16 pi, Omega = 0.1 (62.8 T), "
+          f"paper damping, EA = 1e6; 1 core; {r['machine']}")
+    print(f"snap angle error against 400 elements, tol 1e-8 (theta_S = "
+          f"{r['reference_theta_S']})")
+    print(f"{'N':>4} {'dt':>6} {'tol':>8} {'s/T':>8} {'steps':>7} {'newton':>7} "
+          f"{'theta_S snap':>13} {'error':>9} {'balance':>9} {'x scipy band':>12}")
+    for w in r["grid"]:
+        print(f"{w['elements']:>4} {w['dt']:>6.3f} {w['tol']:>8.1e} {w['s_per_T']:>8.4f} "
+              f"{w['steps']:>7} {w['newton']:>7} {w['snap_theta_S']:>13.6f} "
+              f"{w['snap_error']:>9.1e} {w['balance']:>9.1e} "
+              f"{w['seconds'] / w['scipy_band_s']:>12.2f}")
+    print("whole Sim. I cycles, 100 elements, defaults; the quasi-static follow of the path")
+    print(f"{'d':>4} {'Omega':>6} {'T':>7} {'s':>7} {'steps':>7} {'dyn snap':>9} "
+          f"{'qs snap':>9} {'delay':>7} {'follow ms':>9} {'x scipy band':>12}")
+    for w in r["cycles"]:
+        print(f"{w['d']:>4} {w['omega']:>6} {w['T']:>7.1f} {w['seconds']:>7.2f} "
+              f"{w['steps']:>7} {w['snap_theta_S']:>9.5f} {w['qs_theta_S']:>9.5f} "
+              f"{w['delay']:>7.2%} {w['follow_ms']:>9.1f} "
+              f"{w['seconds'] / w['scipy_band_s']:>12.2f}")

@@ -1,0 +1,272 @@
+"""The dynamic strip: a planar geometrically exact rod whose clamps follow prescribed
+histories of ``d``, ``theta_0`` and ``theta_l`` (paper Sect. 5.2, Sim. I and II, Fig. snapex1).
+
+Only a scene that names ``inertia`` runs this engine (the others run the exact quasi-static
+model, :func:`snaprs.follow`); each further effect adds its term only when named. The rod
+(``rust/dynamics``) is made of planar Simo-Reissner beam elements (like the paper's ABAQUS
+B21 elements), integrated in time by the implicit generalised-alpha scheme with Newton on the
+banded system each step and adaptive steps, started from the **exact** analytical
+equilibrium at ``t = 0`` (sampled at the nodes and solved once statically for the discrete
+rod). Without ``extensibility`` the rod is inextensible by a penalty ``EA = GA = 1e7 B/l^2``
+(axial strains below ``1e-5`` on the paper's paths). The stiffness-proportional Rayleigh term
+is the Kelvin-Voigt form ``beta K_mat v`` (``K_mat`` the material tangent stiffness), inside
+the implicit scheme.
+
+Core units throughout: ``l = B = rho = 1``; time in ``T = sqrt(rho l^4 / B)``, lengths in
+``l``, moments and energies in ``B/l``, forces in ``B/l^2``. ``M_0``, ``M_l``, ``R_x``,
+``R_y`` have the sign conventions of :class:`snaprs.Equilibrium` (so the dynamic and the
+quasi-static curves overlay): ``M_l`` is the counter-clockwise moment the clamp at ``s = l``
+applies to the strip, ``M_0`` minus the one the clamp at ``s = 0`` applies, and
+``(R_x, R_y)`` minus the force the clamp at ``s = l`` applies (the paper plots the right
+end's reaction; in a static state it is the force the clamp at ``s = 0`` applies, as for
+:class:`snaprs.Equilibrium`); ``R_x_0``, ``R_y_0`` are the force of the clamp at ``s = 0``.
+
+Accuracy (``python -m snaprs.bench scenes``, docs/benchmarks.md): the discrete rod's static
+error is ``O(h^2)`` (end moments about ``1e-3`` relative at 100 elements); the dynamic snap
+angle of Sim. I at ``Omega = 0.1`` moves by about ``0.1 %`` from 100 to 200 elements.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Collection, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from snaprs import _core
+from snaprs._core import Equilibrium
+from snaprs.errors import DomainError
+
+__all__ = ["EFFECTS", "DynamicSnap", "RodHistory", "RodShape", "simulate_rod"]
+
+#: the effects a scene may name; the dynamic engine needs ``inertia``
+EFFECTS = frozenset({"inertia", "damping", "extensibility", "gravity", "self_contact"})
+
+#: the default largest time step (T) and local error per step (l) of the adaptive scheme
+DEFAULT_DT = 0.02
+DEFAULT_TOLERANCE = 1e-6
+
+
+@dataclass(frozen=True)
+class DynamicSnap:
+    """The dynamic snap: the first time the kinetic energy exceeds the threshold
+    (``t`` in ``T``, interpolated between the two steps around the crossing), the end
+    conditions there (``d`` in ``l``, rotations in rad, eqn thetasymeasym) and the first
+    sampled kinetic energy above the threshold (``B/l``)."""
+
+    t: float
+    d: float
+    theta_0: float
+    theta_l: float
+    theta_A: float
+    theta_S: float
+    kinetic: float
+
+
+@dataclass(frozen=True)
+class RodShape:
+    """The centreline ``x(s)``, ``y(s)`` (``l``) and rotation ``theta(s)`` (rad) at the
+    nodes ``s`` (``l``) at time ``t`` (``T``), in the frame of Fig. 1 (the end ``s = 0`` at
+    the origin, the end ``s = l`` at ``(d, 0)``)."""
+
+    t: float
+    s: NDArray[np.float64]
+    x: NDArray[np.float64]
+    y: NDArray[np.float64]
+    theta: NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class RodHistory:
+    """The sampled history of a dynamic run (:func:`simulate_rod`), arrays of one length:
+
+    ``t`` (T); the end conditions ``d``, ``theta_0``, ``theta_l``, ``theta_A``, ``theta_S``;
+    the clamp reactions ``M_0``, ``M_l`` (``B/l``), ``R_x``, ``R_y``, ``R_x_0``, ``R_y_0``
+    (``B/l^2``; conventions in the module notes); the energies (``B/l``) ``kinetic``,
+    ``elastic`` (bending, axial and shear), ``potential`` (of the weight; zero without
+    gravity), ``dissipated`` (by the damping since ``t = 0``) and ``work`` (of the clamps
+    since ``t = 0``). Energy balance: ``elastic + kinetic + potential + dissipated - work``
+    stays at its ``t = 0`` value up to the integration error (:meth:`balance_error`).
+    """
+
+    t: NDArray[np.float64]
+    d: NDArray[np.float64]
+    theta_0: NDArray[np.float64]
+    theta_l: NDArray[np.float64]
+    theta_A: NDArray[np.float64]
+    theta_S: NDArray[np.float64]
+    M_0: NDArray[np.float64]
+    M_l: NDArray[np.float64]
+    R_x: NDArray[np.float64]
+    R_y: NDArray[np.float64]
+    R_x_0: NDArray[np.float64]
+    R_y_0: NDArray[np.float64]
+    kinetic: NDArray[np.float64]
+    elastic: NDArray[np.float64]
+    potential: NDArray[np.float64]
+    dissipated: NDArray[np.float64]
+    work: NDArray[np.float64]
+    snap: DynamicSnap | None
+    shapes: list[RodShape] = field(default_factory=list)
+    steps: int = 0
+    rejected: int = 0
+    newton_iterations: int = 0
+    start_iterations: int = 0
+    elements: int = 0
+    dt: float = 0.0
+    dt_min: float = 0.0
+
+    def balance_error(self) -> NDArray[np.float64]:
+        """``elastic + kinetic + potential + dissipated - work`` minus its value at
+        ``t = 0`` (``B/l``): zero for an exact energy balance."""
+        e = self.elastic + self.kinetic + self.potential + self.dissipated - self.work
+        return np.asarray(e - e[0], dtype=np.float64)
+
+
+def _positive(name: str, value: float, *, zero: bool = False) -> float:
+    v = float(value)
+    if not np.isfinite(v) or v < 0.0 or (v == 0.0 and not zero):
+        bound = ">= 0" if zero else "> 0"
+        raise DomainError(f"simulate_rod: argument {name}: {value!r} must be finite and {bound}")
+    return v
+
+
+def _keyframes(t: ArrayLike, d: ArrayLike, theta_0: ArrayLike,
+               theta_l: ArrayLike) -> list[NDArray[np.float64]]:
+    arrays = [np.ascontiguousarray(np.asarray(a, dtype=np.float64).reshape(-1))
+              for a in (t, d, theta_0, theta_l)]
+    n = arrays[0].size
+    for name, a in zip(("d", "theta_0", "theta_l"), arrays[1:], strict=True):
+        if a.size == 1 and n > 1:
+            continue
+        if a.size != n:
+            raise DomainError(f"simulate_rod: argument {name}: length {a.size}, t has {n}")
+    return [a if a.size == n else np.full(n, a[0]) for a in arrays]
+
+
+def simulate_rod(
+    t: ArrayLike,
+    d: ArrayLike,
+    theta_0: ArrayLike,
+    theta_l: ArrayLike,
+    start: Equilibrium,
+    *,
+    effects: Collection[str],
+    axial_stiffness: float | None = None,
+    rayleigh_mass: float = 0.0,
+    rayleigh_stiffness: float = 0.0,
+    gravity: tuple[float, float] = (0.0, 0.0),
+    thickness: float = 0.0,
+    elements: int = 100,
+    dt: float | None = None,
+    snap_kinetic_energy: float = 0.5,
+    sample_every: float | None = None,
+    shapes_at: Sequence[float] = (),
+    progress: Callable[[float], None] | None = None,
+    adaptive: bool = True,
+    tolerance: float | None = None,
+    rho_inf: float = 0.8,
+) -> RodHistory:
+    """Runs the dynamic strip along piecewise-linear end histories (paper Sect. 5.2).
+
+    Args:
+        t: keyframe times (T), strictly increasing from ``t[0] = 0``.
+        d, theta_0, theta_l: the end conditions at the keyframes (``d`` in ``l`` within
+            ``[0, 1]``, rotations in rad; eqn BCkinematics), linear in between; a single
+            value is held constant.
+        start: the exact equilibrium at the first keyframe (e.g. the first state of
+            :func:`snaprs.follow` on the same path), stable.
+        effects: a subset of :data:`EFFECTS` holding ``"inertia"``. ``"damping"`` adds
+            Rayleigh damping ``C = alpha M + beta K`` with ``alpha = rayleigh_mass`` (1/T)
+            and ``beta = rayleigh_stiffness`` (T; the paper's 8.25e-3 and 6.06e-3);
+            ``"extensibility"`` the axial stiffness ``axial_stiffness`` (``EA`` in ``B/l^2``,
+            required with it, ignored without); ``"gravity"`` the weight per length
+            ``gravity = (g_x, g_y)`` (``B/l^3``; the half-element weights at the clamped
+            nodes go to the clamps). ``"self_contact"`` is not available in the dynamic
+            engine yet (``DomainError``); ``thickness`` (``l``) is kept for it.
+        elements: number of elements (``[4, 100000]``; the paper's 100).
+        dt: the largest time step (T); ``None``: 0.02 T. With ``adaptive=False``, the fixed
+            step (steps are cut to end on every keyframe and ``shapes_at`` time).
+        snap_kinetic_energy: kinetic energy (``B/l``) whose first crossing is the dynamic
+            snap.
+        sample_every: record the first step at least this long (T) after the last record;
+            ``None``: every step.
+        shapes_at: times (T) at which to store the shape (:class:`RodShape`).
+        progress: called with the fraction of the run done, from the calling thread.
+        adaptive: adapt the step to the local error estimate of the scheme.
+        tolerance: the local error allowed per step (``l``); ``None``: 1e-6 l.
+        rho_inf: the generalised-alpha scheme's spectral radius at infinite frequency
+            (``[0, 1]``; lower damps the unresolved stiff modes more).
+
+    Returns:
+        The :class:`RodHistory` with the dynamic snap (or ``None``) and the shapes.
+
+    Raises:
+        DomainError: a bad argument (named), an unknown effect, an effect missing its
+            property, a ``start`` not at the first keyframe or not stable.
+        ConvergenceError: the time step fell below its floor.
+        KeyboardInterrupt: Ctrl-C (checked every 25 ms).
+    """
+    names = set(effects)
+    unknown = names - EFFECTS
+    if unknown:
+        raise DomainError(f"simulate_rod: argument effects: unknown {sorted(unknown)}; "
+                          f"allowed {sorted(EFFECTS)}")
+    if "inertia" not in names:
+        raise DomainError("simulate_rod: argument effects: must hold 'inertia' (a scene without "
+                          "it runs the quasi-static engine, snaprs.follow)")
+    if "self_contact" in names:
+        raise DomainError("simulate_rod: argument effects: 'self_contact' is not available in "
+                          "the dynamic engine yet (the quasi-static engine reports contacts)")
+    if not isinstance(start, Equilibrium):
+        raise DomainError(f"simulate_rod: argument start: an Equilibrium, not {type(start)}")
+    damping = None
+    if "damping" in names:
+        damping = (_positive("rayleigh_mass", rayleigh_mass, zero=True),
+                   _positive("rayleigh_stiffness", rayleigh_stiffness, zero=True))
+    ea = None
+    if "extensibility" in names:
+        if axial_stiffness is None:
+            raise DomainError("simulate_rod: argument axial_stiffness: required with the "
+                              "effect 'extensibility' (EA in B/l^2)")
+        ea = _positive("axial_stiffness", axial_stiffness)
+    weight = None
+    if "gravity" in names:
+        weight = (float(gravity[0]), float(gravity[1]))
+    if isinstance(elements, bool) or int(elements) != elements or elements < 4:
+        raise DomainError(f"simulate_rod: argument elements: {elements!r} must be an integer "
+                          ">= 4")
+    tt, dd, t0, tl = _keyframes(t, d, theta_0, theta_l)
+    raw: dict[str, Any] = _core.simulate_rod(
+        tt, dd, t0, tl, start,
+        damping=damping, axial_stiffness=ea, gravity=weight, elements=int(elements),
+        dt=None if dt is None else _positive("dt", dt), adaptive=bool(adaptive),
+        tolerance=None if tolerance is None else _positive("tolerance", tolerance),
+        rho_inf=float(rho_inf),
+        snap_kinetic_energy=_positive("snap_kinetic_energy", snap_kinetic_energy),
+        sample_every=None if sample_every is None else _positive("sample_every", sample_every),
+        shapes_at=[float(x) for x in shapes_at], progress=progress)
+    return _history(raw)
+
+
+def _history(raw: dict[str, Any]) -> RodHistory:
+    """The :class:`RodHistory` of the core's dict."""
+    arr = {k: raw[k] for k in ("t", "d", "theta_0", "theta_l", "M_0", "M_l", "R_x", "R_y",
+                               "R_x_0", "R_y_0", "kinetic", "elastic", "potential",
+                               "dissipated", "work")}
+    snap = None
+    if raw["snap"] is not None:
+        ts, ds, a, b, ke = raw["snap"]
+        snap = DynamicSnap(t=ts, d=ds, theta_0=a, theta_l=b, theta_A=0.5 * (a + b),
+                           theta_S=0.5 * (b - a), kinetic=ke)
+    shapes = [RodShape(t=st, s=s, x=x, y=y, theta=th) for st, s, x, y, th in raw["shapes"]]
+    return RodHistory(
+        **arr,
+        theta_A=0.5 * (arr["theta_0"] + arr["theta_l"]),
+        theta_S=0.5 * (arr["theta_l"] - arr["theta_0"]),
+        snap=snap, shapes=shapes,
+        steps=raw["steps"], rejected=raw["rejected"],
+        newton_iterations=raw["newton_iterations"], start_iterations=raw["start_iterations"],
+        elements=raw["elements"], dt=raw["dt"], dt_min=raw["dt_min"])

@@ -1,0 +1,189 @@
+"""The dynamic strip (paper Sect. 5.2): energy balance, the static limit, convergence, the
+paper's findings on the snap delay, effects that add nothing when not named, bad input."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import snaprs
+from snaprs import DomainError, Path, simulate_rod
+
+THETA_A = 0.16 * np.pi
+PAPER = {"rayleigh_mass": 8.25e-3, "rayleigh_stiffness": 6.06e-3, "axial_stiffness": 1e6}
+ALL = ("inertia", "damping", "extensibility")
+
+
+def sim_one(d: float, omega: float) -> tuple[np.ndarray, ...]:
+    """Sim. I keyframes (Sect. 5.2): theta_S 0 -> pi/2 -> -pi/2 -> 0 at |rate| = Omega / T."""
+    tr = np.pi / (2 * omega)
+    ts = np.array([0.0, np.pi / 2, -np.pi / 2, 0.0])
+    return (np.array([0.0, tr, 3 * tr, 4 * tr]), np.full(4, d), THETA_A - ts, THETA_A + ts)
+
+
+def start_at(d: float, theta_s: float = 0.0) -> snaprs.Equilibrium:
+    """The buckled p = 0 state brought to (d, theta_A = 0.16 pi, theta_S)."""
+    b = snaprs.follow(Path.AS([(d, THETA_A, theta_s), (d, THETA_A, theta_s + 0.01)]),
+                      "buckled", p=0)
+    return b.states[0]
+
+
+def qs_snap(d: float) -> float:
+    """theta_S of the first quasi-static snap of Sim. I's path (snaprs.follow)."""
+    b = snaprs.follow(Path.AS([(d, THETA_A, 0.0), (d, THETA_A, np.pi / 2)]), "buckled", p=0)
+    return next(e.theta_S for e in b.events if e.kind == "snap")
+
+
+@pytest.fixture(scope="module")
+def sim_04_01() -> snaprs.RodHistory:
+    return simulate_rod(*sim_one(0.4, 0.1), start_at(0.4), effects=ALL, **PAPER)
+
+
+def test_energy_balance_over_a_sim_one_cycle(sim_04_01: snaprs.RodHistory) -> None:
+    """elastic + kinetic + dissipated = work of the clamps, to 0.5 % of the work done over
+    the whole cycle (measured 0.14 %: the trapezoidal accounts and the scheme's numerical
+    dissipation); both snaps happen, and nearly all the work is dissipated."""
+    h = sim_04_01
+    err = np.abs(h.balance_error()).max()
+    assert err <= 5e-3 * np.abs(h.work).max()
+    assert h.work[-1] > 10 and h.dissipated[-1] > 0.95 * h.work[-1]
+    assert np.all(np.diff(h.dissipated) >= 0)
+    assert h.kinetic.max() > 1.0
+
+
+def test_static_limit_reproduces_the_exact_equilibrium() -> None:
+    """Ends held still, with damping, inextensible (the penalty; the paper's EA = 1e6 alone
+    moves the shape by ~6e-5 l here): the rod stays at rest at the discrete equilibrium,
+    whose end moments, reactions and shape converge as h^2 to the exact ones; with 400
+    elements they match to 1e-4 (theta, x, y absolute, moments and reactions relative)."""
+    eq = start_at(0.4, 0.3)
+    keys = ([0.0, 1.0], [0.4] * 2, [eq.theta_0] * 2, [eq.theta_l] * 2)
+    exact = np.array([eq.M_0, eq.M_l, eq.R_x, eq.R_y])
+    # relative errors of M_0, M_l and of the reaction vector
+    scale = np.array([abs(eq.M_0), abs(eq.M_l), np.hypot(eq.R_x, eq.R_y),
+                      np.hypot(eq.R_x, eq.R_y)])
+    errors = []
+    for n in (100, 200, 400):
+        h = simulate_rod(*keys, eq, effects=("inertia", "damping"), elements=n,
+                         shapes_at=[1.0], **PAPER)
+        assert h.kinetic.max() < 1e-12
+        # still to the Newton tolerance (1e-10 l against the stiff axial penalty)
+        assert np.ptp(h.M_l) < 1e-8 * abs(h.M_l[0]) and np.ptp(h.R_x) < 1e-8 * abs(h.R_x[0])
+        v = np.array([h.M_0[-1], h.M_l[-1], h.R_x[-1], h.R_y[-1]])
+        sh = h.shapes[0]
+        shape_err = max(np.abs(sh.x - eq.x(sh.s)).max(), np.abs(sh.y - eq.y(sh.s)).max(),
+                        np.abs(sh.theta - eq.theta(sh.s)).max())
+        errors.append(((np.abs(v - exact) / scale).max(), shape_err))
+    (m100, s100), (m200, s200), (m400, s400) = errors
+    assert m400 < 1e-4 and s400 < 1e-4
+    # second order: each halving of h divides the errors by 4 to 6 (measured)
+    assert 3 < m100 / m200 < 8 and 3 < s100 / s200 < 8 and 3 < s200 / s400 < 8
+
+
+def test_slow_ramp_follows_the_quasi_static_path() -> None:
+    """A slow ramp of theta_S (Omega = 0.01) before the snap: M_l tracks the exact
+    equilibrium of the same ends within the discretisation error (about 1e-3 relative)."""
+    eq = start_at(0.4)
+    h = simulate_rod([0.0, 50.0], 0.4, [THETA_A, THETA_A - 0.5], [THETA_A, THETA_A + 0.5],
+                     eq, effects=ALL, sample_every=5.0, **PAPER)
+    assert h.snap is None and h.kinetic.max() < 1e-3
+    b = snaprs.follow(Path.AS([(0.4, THETA_A, 0.0), (0.4, THETA_A, 0.5)]), "buckled", p=0)
+    m_qs = np.interp(h.theta_S[1:], b.theta_S if hasattr(b, "theta_S") else
+                     0.5 * (b.theta_l - b.theta_0), b.M_l)
+    assert np.abs(h.M_l[1:] - m_qs).max() < 2e-3 * np.abs(m_qs).max()
+
+
+def test_snap_is_delayed_at_omega_1_and_near_quasi_static_when_slow(
+        sim_04_01: snaprs.RodHistory) -> None:
+    """The paper's finding (Sect. 5.2, Fig. snapex1): the faster the clamps rotate, the later
+    the dynamic snap; at Omega = 0.1 it is a few % past the quasi-static snap, at
+    Omega = 1 more than 10 %."""
+    qs = qs_snap(0.4)
+    fast = simulate_rod(*sim_one(0.4, 1.0), start_at(0.4), effects=ALL, **PAPER)
+    assert sim_04_01.snap is not None and fast.snap is not None
+    mid, late = sim_04_01.snap.theta_S, fast.snap.theta_S
+    assert qs < mid < late
+    assert 0.01 < mid / qs - 1 < 0.1
+    assert late / qs - 1 > 0.1
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("d", [0.4, 0.8])
+def test_snap_at_omega_001_is_close_to_the_quasi_static_one(d: float) -> None:
+    """Omega = 0.01 (630 T): the dynamic snap (kinetic energy past 0.5 B/l) lies past the
+    quasi-static one by less than 1 % of the cycle's theta_S amplitude pi/2 (measured 0.75 %
+    at d = 0.4 and 0.57 % at d = 0.8; relative to theta_S itself 1.4 % and 3.1 %), and the
+    delay is the slow passage through a fold: it shrinks like Omega^(2/3) (ratio 4.3 and
+    4.6 from Omega = 0.1, against 10^(2/3) = 4.64)."""
+    qs = qs_snap(d)
+    eq = start_at(d)
+    slow, mid = (simulate_rod(*sim_one(d, om), eq, effects=ALL, sample_every=1.0, **PAPER)
+                 for om in (0.01, 0.1))
+    assert slow.snap is not None and mid.snap is not None
+    delay, delay_mid = slow.snap.theta_S - qs, mid.snap.theta_S - qs
+    assert 0 < delay < 0.01 * np.pi / 2
+    assert 3.5 < delay_mid / delay < 5.5
+
+
+@pytest.mark.slow
+def test_converged_in_dt_and_elements(sim_04_01: snaprs.RodHistory) -> None:
+    """Halving the step (tolerance / 8) and doubling the elements moves the Sim. I snap
+    angle at Omega = 0.1 by less than 0.2 %."""
+    fine = simulate_rod(*sim_one(0.4, 0.1), start_at(0.4), effects=ALL, elements=200,
+                        dt=0.01, tolerance=1.25e-7, sample_every=0.5, **PAPER)
+    assert sim_04_01.snap is not None and fine.snap is not None
+    assert abs(fine.snap.theta_S / sim_04_01.snap.theta_S - 1) < 2e-3
+
+
+def short_run(**kw: object) -> snaprs.RodHistory:
+    eq = start_at(0.4)
+    return simulate_rod([0.0, 2.0], 0.4, [THETA_A, THETA_A - 0.2], [THETA_A, THETA_A + 0.2],
+                        eq, **kw)  # type: ignore[arg-type]
+
+
+def test_effects_off_add_nothing() -> None:
+    """Without damping nothing is dissipated; gravity named with zero weight gives the same
+    bits as no gravity (its term is the only difference); the weight does work."""
+    bare = short_run(effects={"inertia"})
+    assert np.all(bare.dissipated == 0.0) and np.all(bare.potential == 0.0)
+    damped = short_run(effects={"inertia", "damping"}, **PAPER)
+    assert damped.dissipated[-1] > 0
+    zero_g = short_run(effects={"inertia", "damping", "gravity"}, gravity=(0.0, 0.0), **PAPER)
+    for name in ("t", "M_l", "R_x", "kinetic", "elastic", "work", "dissipated"):
+        assert np.array_equal(getattr(zero_g, name), getattr(damped, name))
+    heavy = short_run(effects={"inertia", "damping", "gravity"}, gravity=(0.0, -1.0), **PAPER)
+    assert np.abs(heavy.potential).max() > 0 and not np.array_equal(heavy.M_l, damped.M_l)
+    err = np.abs(heavy.balance_error()).max()
+    assert err < 1e-3 * max(1.0, np.abs(heavy.work).max())
+
+
+def test_progress_and_shapes() -> None:
+    seen: list[float] = []
+    h = short_run(effects={"inertia"}, shapes_at=[0.0, 1.0, 2.0], progress=seen.append)
+    assert [s.t for s in h.shapes] == [0.0, 1.0, 2.0]
+    assert h.shapes[1].x[-1] == pytest.approx(0.4) and h.shapes[1].theta[-1] == pytest.approx(
+        THETA_A + 0.1)
+    assert seen and all(0 <= x <= 1 for x in seen)
+
+
+@pytest.mark.parametrize(("kw", "arg"), [
+    ({"effects": {"damping"}}, "effects"),
+    ({"effects": {"inertia", "magic"}}, "effects"),
+    ({"effects": {"inertia", "extensibility"}}, "axial_stiffness"),
+    ({"effects": {"inertia"}, "elements": 2}, "elements"),
+    ({"effects": {"inertia"}, "dt": -1.0}, "dt"),
+    ({"effects": {"inertia", "damping"}, "rayleigh_mass": -1.0}, "rayleigh_mass"),
+])
+def test_bad_input_names_the_argument(kw: dict[str, object], arg: str) -> None:
+    with pytest.raises(DomainError, match=f"argument {arg}"):
+        short_run(**kw)
+
+
+def test_bad_keyframes_and_start() -> None:
+    eq = start_at(0.4)
+    with pytest.raises(DomainError, match="argument t"):
+        simulate_rod([0.0, 0.0], 0.4, THETA_A, THETA_A, eq, effects={"inertia"})
+    with pytest.raises(DomainError, match="argument d"):
+        simulate_rod([0.0, 1.0], [0.4, 1.3], THETA_A, THETA_A, eq, effects={"inertia"})
+    with pytest.raises(DomainError, match="argument start"):
+        simulate_rod([0.0, 1.0], 0.5, THETA_A, THETA_A, eq, effects={"inertia"})
