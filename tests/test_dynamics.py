@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 import snaprs
 from snaprs import DomainError, Path, simulate_rod
 
@@ -187,3 +186,37 @@ def test_bad_keyframes_and_start() -> None:
         simulate_rod([0.0, 1.0], [0.4, 1.3], THETA_A, THETA_A, eq, effects={"inertia"})
     with pytest.raises(DomainError, match="argument start"):
         simulate_rod([0.0, 1.0], 0.5, THETA_A, THETA_A, eq, effects={"inertia"})
+
+
+def crossings(shape: snaprs.RodShape) -> int:
+    """Pairs of non-neighbouring segments of the centreline that cross."""
+    p = np.stack([shape.x, shape.y], axis=1)
+    a, b = p[:-1], p[1:]
+    def orient(u: np.ndarray, v: np.ndarray, w: np.ndarray) -> np.ndarray:
+        return np.sign((v[..., 0] - u[..., 0]) * (w[..., 1] - u[..., 1])
+                       - (v[..., 1] - u[..., 1]) * (w[..., 0] - u[..., 0]))
+    n = len(a)
+    i, j = np.triu_indices(n, k=2)
+    o1 = orient(a[i], b[i], a[j]) * orient(a[i], b[i], b[j])
+    o2 = orient(a[j], b[j], a[i]) * orient(a[j], b[j], b[i])
+    return int(np.count_nonzero((o1 < 0) & (o2 < 0)))
+
+
+def test_self_contact_keeps_the_strip_from_passing_through_itself() -> None:
+    """d = 0.2, theta_A = 0, theta_S 0 -> 0.7 (the analytical strip touches itself at
+    theta_S ~ 0.45, Sect. 3.4, and then passes through itself): with ``self_contact`` the
+    rod stops at the thickness, without it the centreline crosses itself."""
+    d, thick = 0.2, 0.01
+    eq = snaprs.follow(Path.AS([(d, 0.0, 0.0), (d, 0.0, 0.01)]), "buckled", p=0).states[0]
+    keys = ([0.0, 14.0], d, [0.0, -0.7], [0.0, 0.7])
+    free = simulate_rod(*keys, eq, effects=ALL, shapes_at=[14.0], **PAPER)
+    assert crossings(free.shapes[0]) > 0 and np.isnan(free.least_distance).all()
+    touch = simulate_rod(*keys, eq, effects=(*ALL, "self_contact"), thickness=thick,
+                         shapes_at=[14.0], **PAPER)
+    assert crossings(touch.shapes[0]) == 0
+    assert touch.first_contact is not None
+    theta_s = np.interp(touch.first_contact, touch.t, touch.theta_S)
+    assert 0.3 < theta_s < 0.5
+    assert touch.least_distance.min() > 0.9 * thick and touch.contact.max() > 0
+    err = np.abs(touch.balance_error()).max()
+    assert err < 5e-3 * np.abs(touch.work).max()

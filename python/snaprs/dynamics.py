@@ -86,9 +86,12 @@ class RodHistory:
     the clamp reactions ``M_0``, ``M_l`` (``B/l``), ``R_x``, ``R_y``, ``R_x_0``, ``R_y_0``
     (``B/l^2``; conventions in the module notes); the energies (``B/l``) ``kinetic``,
     ``elastic`` (bending, axial and shear), ``potential`` (of the weight; zero without
-    gravity), ``dissipated`` (by the damping since ``t = 0``) and ``work`` (of the clamps
-    since ``t = 0``). Energy balance: ``elastic + kinetic + potential + dissipated - work``
-    stays at its ``t = 0`` value up to the integration error (:meth:`balance_error`).
+    gravity), ``contact`` (of the self-contact penalty; zero without it), ``dissipated`` (by
+    the damping since ``t = 0``) and ``work`` (of the clamps since ``t = 0``); with
+    self-contact ``least_distance``, the least distance between non-neighbouring segments
+    (``l``; NaN without it) and ``first_contact``, the first recorded time (T) it fell below
+    the thickness. Energy balance: ``elastic + kinetic + potential + contact + dissipated -
+    work`` stays at its ``t = 0`` value up to the integration error (:meth:`balance_error`).
     """
 
     t: NDArray[np.float64]
@@ -106,9 +109,12 @@ class RodHistory:
     kinetic: NDArray[np.float64]
     elastic: NDArray[np.float64]
     potential: NDArray[np.float64]
+    contact: NDArray[np.float64]
+    least_distance: NDArray[np.float64]
     dissipated: NDArray[np.float64]
     work: NDArray[np.float64]
     snap: DynamicSnap | None
+    first_contact: float | None = None
     shapes: list[RodShape] = field(default_factory=list)
     steps: int = 0
     rejected: int = 0
@@ -119,9 +125,10 @@ class RodHistory:
     dt_min: float = 0.0
 
     def balance_error(self) -> NDArray[np.float64]:
-        """``elastic + kinetic + potential + dissipated - work`` minus its value at
-        ``t = 0`` (``B/l``): zero for an exact energy balance."""
-        e = self.elastic + self.kinetic + self.potential + self.dissipated - self.work
+        """``elastic + kinetic + potential + contact + dissipated - work`` minus its value
+        at ``t = 0`` (``B/l``): zero for an exact energy balance."""
+        e = (self.elastic + self.kinetic + self.potential + self.contact + self.dissipated
+             - self.work)
         return np.asarray(e - e[0], dtype=np.float64)
 
 
@@ -168,6 +175,7 @@ def simulate_rod(
     adaptive: bool = True,
     tolerance: float | None = None,
     rho_inf: float = 0.8,
+    contact_stiffness: float = 1e5,
 ) -> RodHistory:
     """Runs the dynamic strip along piecewise-linear end histories (paper Sect. 5.2).
 
@@ -184,8 +192,10 @@ def simulate_rod(
             ``"extensibility"`` the axial stiffness ``axial_stiffness`` (``EA`` in ``B/l^2``,
             required with it, ignored without); ``"gravity"`` the weight per length
             ``gravity = (g_x, g_y)`` (``B/l^3``; the half-element weights at the clamped
-            nodes go to the clamps). ``"self_contact"`` is not available in the dynamic
-            engine yet (``DomainError``); ``thickness`` (``l``) is kept for it.
+            nodes go to the clamps); ``"self_contact"`` a penalty
+            ``contact_stiffness / 2 (thickness - dist)^2`` between non-neighbouring
+            segments closer than ``thickness`` (``l``, required with it, in ``(0, 0.5)``;
+            Sect. 3.4: the analytical model lets the strip pass through itself).
         elements: number of elements (``[4, 100000]``; the paper's 100).
         dt: the largest time step (T); ``None``: 0.02 T. With ``adaptive=False``, the fixed
             step (steps are cut to end on every keyframe and ``shapes_at`` time).
@@ -199,6 +209,8 @@ def simulate_rod(
         tolerance: the local error allowed per step (``l``); ``None``: 1e-6 l.
         rho_inf: the generalised-alpha scheme's spectral radius at infinite frequency
             (``[0, 1]``; lower damps the unresolved stiff modes more).
+        contact_stiffness: the self-contact penalty (``B/l^3`` per segment pair; a force
+            of ``1 B/l^2`` per pair presses in by ``1e-5 l``).
 
     Returns:
         The :class:`RodHistory` with the dynamic snap (or ``None``) and the shapes.
@@ -217,9 +229,9 @@ def simulate_rod(
     if "inertia" not in names:
         raise DomainError("simulate_rod: argument effects: must hold 'inertia' (a scene without "
                           "it runs the quasi-static engine, snaprs.follow)")
+    contact = None
     if "self_contact" in names:
-        raise DomainError("simulate_rod: argument effects: 'self_contact' is not available in "
-                          "the dynamic engine yet (the quasi-static engine reports contacts)")
+        contact = _positive("thickness", thickness)
     if not isinstance(start, Equilibrium):
         raise DomainError(f"simulate_rod: argument start: an Equilibrium, not {type(start)}")
     damping = None
@@ -241,7 +253,9 @@ def simulate_rod(
     tt, dd, t0, tl = _keyframes(t, d, theta_0, theta_l)
     raw: dict[str, Any] = _core.simulate_rod(
         tt, dd, t0, tl, start,
-        damping=damping, axial_stiffness=ea, gravity=weight, elements=int(elements),
+        damping=damping, axial_stiffness=ea, gravity=weight, thickness=contact,
+        contact_stiffness=_positive("contact_stiffness", contact_stiffness),
+        elements=int(elements),
         dt=None if dt is None else _positive("dt", dt), adaptive=bool(adaptive),
         tolerance=None if tolerance is None else _positive("tolerance", tolerance),
         rho_inf=float(rho_inf),
@@ -255,7 +269,7 @@ def _history(raw: dict[str, Any]) -> RodHistory:
     """The :class:`RodHistory` of the core's dict."""
     arr = {k: raw[k] for k in ("t", "d", "theta_0", "theta_l", "M_0", "M_l", "R_x", "R_y",
                                "R_x_0", "R_y_0", "kinetic", "elastic", "potential",
-                               "dissipated", "work")}
+                               "contact", "least_distance", "dissipated", "work")}
     snap = None
     if raw["snap"] is not None:
         ts, ds, a, b, ke = raw["snap"]
@@ -266,7 +280,7 @@ def _history(raw: dict[str, Any]) -> RodHistory:
         **arr,
         theta_A=0.5 * (arr["theta_0"] + arr["theta_l"]),
         theta_S=0.5 * (arr["theta_l"] - arr["theta_0"]),
-        snap=snap, shapes=shapes,
+        snap=snap, first_contact=raw["first_contact"], shapes=shapes,
         steps=raw["steps"], rejected=raw["rejected"],
         newton_iterations=raw["newton_iterations"], start_iterations=raw["start_iterations"],
         elements=raw["elements"], dt=raw["dt"], dt_min=raw["dt_min"])

@@ -1,5 +1,6 @@
 """The benchmarks (private: ``import snaprs`` never loads this package, and nothing here is
-API). Run them as ``python -m snaprs.bench special|import|equilibria|stability|maps|paths|surfaces|scenes``
+API). Run them as
+``python -m snaprs.bench special|import|equilibria|stability|maps|paths|surfaces|scenes``
 (needs the ``bench`` extra: scipy for the side-by-side comparison, mpmath for the error
 column). Benchmarks print figures; they assert nothing (the tests check correctness).
 
@@ -9,8 +10,8 @@ source tree; the underscore keeps them out of the package's public surface.
 
 One module a stage: :mod:`~snaprs._bench.special`, :mod:`~snaprs._bench.startup`
 (``import``), :mod:`~snaprs._bench.equilibria`, :mod:`~snaprs._bench.stability`,
-:mod:`~snaprs._bench.maps`, :mod:`~snaprs._bench.paths`, :mod:`~snaprs._bench.surfaces`, :mod:`~snaprs._bench.scenes`;
-:mod:`~snaprs._bench.cli` the command line.
+:mod:`~snaprs._bench.maps`, :mod:`~snaprs._bench.paths`, :mod:`~snaprs._bench.surfaces`,
+:mod:`~snaprs._bench.scenes` (the dynamic strip); :mod:`~snaprs._bench.cli` the command line.
 """
 
 from __future__ import annotations
@@ -25,5 +26,5 @@ from snaprs._bench.stability import bench_stability
 from snaprs._bench.startup import bench_import
 from snaprs._bench.surfaces import bench_surfaces
 
-__all__ = ["bench_equilibria", "bench_import", "bench_maps", "bench_paths", "bench_scenes", "bench_special",
-           "bench_stability", "bench_surfaces", "main"]
+__all__ = ["bench_equilibria", "bench_import", "bench_maps", "bench_paths", "bench_scenes",
+           "bench_special", "bench_stability", "bench_surfaces", "main"]

@@ -22,11 +22,12 @@ from snaprs._bench.common import machine
 __all__ = ["bench_scenes", "print_scenes"]
 
 THETA_A = 0.16 * np.pi
-PAPER = {"rayleigh_mass": 8.25e-3, "rayleigh_stiffness": 6.06e-3, "axial_stiffness": 1e6}
+PAPER: dict[str, Any] = {"rayleigh_mass": 8.25e-3, "rayleigh_stiffness": 6.06e-3,
+                         "axial_stiffness": 1e6}
 EFFECTS = ("inertia", "damping", "extensibility")
 
 
-def _sim_one(d: float, omega: float) -> tuple[np.ndarray, ...]:
+def _sim_one(d: float, omega: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     tr = np.pi / (2 * omega)
     ts = np.array([0.0, np.pi / 2, -np.pi / 2, 0.0])
     return (np.array([0.0, tr, 3 * tr, 4 * tr]), np.full(4, d), THETA_A - ts, THETA_A + ts)
@@ -58,12 +59,13 @@ def bench_scenes(quick: bool = False) -> dict[str, Any]:
         b = follow(Path.AS([(d, THETA_A, 0.0), (d, THETA_A, 0.01)]), "buckled", p=0)
         return b.states[0]
 
-    def run(d: float, omega: float, **kw: Any) -> tuple[float, Any]:
+    def run(d: float, omega: float, **kw: Any) -> tuple[float, float, Any]:
         s = start(d)
+        cpu = time.process_time()
         t = time.perf_counter()
-        h = simulate_rod(*_sim_one(d, omega), s, effects=EFFECTS, sample_every=0.5,
-                         **PAPER, **kw)
-        return time.perf_counter() - t, h
+        tt, dd, t0, tl = _sim_one(d, omega)
+        h = simulate_rod(tt, dd, t0, tl, s, effects=EFFECTS, sample_every=0.5, **PAPER, **kw)
+        return time.perf_counter() - t, time.process_time() - cpu, h
 
     omega = 0.1
     duration = 2 * np.pi / omega
@@ -71,23 +73,24 @@ def bench_scenes(quick: bool = False) -> dict[str, Any]:
         ref = None
         cases = [(20, 0.02, 1e-5)]
     else:
-        _, href = run(0.4, omega, elements=400, tolerance=1e-8, dt=0.01)
+        _, _, href = run(0.4, omega, elements=400, tolerance=1e-8, dt=0.01)
         ref = href.snap.theta_S if href.snap is not None else None
         cases = [(n, dt, tol) for n in (50, 100, 200)
                  for dt, tol in ((0.05, 1e-5), (0.02, 1e-6), (0.01, 1.25e-7))]
     grid = []
     for n, dt, tol in cases:
-        secs, h = run(0.4, omega, elements=n, dt=dt, tolerance=tol)
+        secs, cpu, h = run(0.4, omega, elements=n, dt=dt, tolerance=tol)
         snap = h.snap.theta_S if h.snap is not None else float("nan")
         grid.append({"elements": n, "dt": dt, "tol": tol, "s_per_T": secs / duration,
-                     "seconds": secs, "steps": h.steps, "newton": h.newton_iterations,
+                     "seconds": secs, "cpu_s_per_T": cpu / duration, "steps": h.steps,
+                     "newton": h.newton_iterations,
                      "snap_theta_S": snap,
                      "snap_error": abs(snap / ref - 1) if ref else float("nan"),
                      "balance": float(np.abs(h.balance_error()).max()),
                      "scipy_band_s": _banded_seconds(n, h.newton_iterations)})
     cycles = []
     for d, om in ([(0.4, 1.0)] if quick else [(0.4, 0.1), (0.8, 0.1), (0.4, 0.01), (0.8, 0.01)]):
-        secs, h = run(d, om, **({"elements": 20} if quick else {}))
+        secs, cpu, h = run(d, om, **({"elements": 20} if quick else {}))
         path = Path.AS([(d, THETA_A, 0.0), (d, THETA_A, np.pi / 2), (d, THETA_A, -np.pi / 2),
                         (d, THETA_A, 0.0)])
         t = time.perf_counter()
@@ -96,6 +99,7 @@ def bench_scenes(quick: bool = False) -> dict[str, Any]:
         qs = next((e.theta_S for e in b.events if e.kind == "snap"), float("nan"))
         dyn = h.snap.theta_S if h.snap is not None else float("nan")
         cycles.append({"d": d, "omega": om, "T": 2 * np.pi / om, "seconds": secs,
+                       "cpu": cpu,
                        "steps": h.steps, "snap_theta_S": dyn, "qs_theta_S": qs,
                        "delay": dyn / qs - 1, "follow_ms": 1e3 * qs_secs,
                        "scipy_band_s": _banded_seconds(h.elements, h.newton_iterations)})
@@ -107,18 +111,21 @@ def print_scenes(r: dict[str, Any]) -> None:
           f"paper damping, EA = 1e6; 1 core; {r['machine']}")
     print(f"snap angle error against 400 elements, tol 1e-8 (theta_S = "
           f"{r['reference_theta_S']})")
-    print(f"{'N':>4} {'dt':>6} {'tol':>8} {'s/T':>8} {'steps':>7} {'newton':>7} "
+    print("wall and CPU seconds (the CPU of all the process's threads: the machine may be shared)")
+    print(f"{'N':>4} {'dt':>6} {'tol':>8} {'s/T':>8} {'cpu s/T':>8} {'steps':>7} {'newton':>7} "
           f"{'theta_S snap':>13} {'error':>9} {'balance':>9} {'x scipy band':>12}")
     for w in r["grid"]:
         print(f"{w['elements']:>4} {w['dt']:>6.3f} {w['tol']:>8.1e} {w['s_per_T']:>8.4f} "
+              f"{w['cpu_s_per_T']:>8.4f} "
               f"{w['steps']:>7} {w['newton']:>7} {w['snap_theta_S']:>13.6f} "
               f"{w['snap_error']:>9.1e} {w['balance']:>9.1e} "
               f"{w['seconds'] / w['scipy_band_s']:>12.2f}")
     print("whole Sim. I cycles, 100 elements, defaults; the quasi-static follow of the path")
-    print(f"{'d':>4} {'Omega':>6} {'T':>7} {'s':>7} {'steps':>7} {'dyn snap':>9} "
+    print(f"{'d':>4} {'Omega':>6} {'T':>7} {'s':>7} {'cpu s':>7} {'steps':>7} {'dyn snap':>9} "
           f"{'qs snap':>9} {'delay':>7} {'follow ms':>9} {'x scipy band':>12}")
     for w in r["cycles"]:
         print(f"{w['d']:>4} {w['omega']:>6} {w['T']:>7.1f} {w['seconds']:>7.2f} "
+              f"{w['cpu']:>7.2f} "
               f"{w['steps']:>7} {w['snap_theta_S']:>9.5f} {w['qs_theta_S']:>9.5f} "
               f"{w['delay']:>7.2%} {w['follow_ms']:>9.1f} "
               f"{w['seconds'] / w['scipy_band_s']:>12.2f}")

@@ -35,6 +35,7 @@ fn main() {
         }),
         axial_stiffness: Some(1e6),
         gravity: None,
+        contact: None,
     };
     let mut opts = Options {
         elements: n,

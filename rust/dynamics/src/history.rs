@@ -28,11 +28,18 @@ pub struct History {
     pub elastic: Vec<f64>,
     /// potential energy of the weight (B/l; zero without gravity)
     pub potential: Vec<f64>,
+    /// energy of the self-contact penalty (B/l; zero without self-contact)
+    pub contact: Vec<f64>,
+    /// least distance between non-neighbouring segments (l; NaN without self-contact)
+    pub least_distance: Vec<f64>,
     /// energy dissipated by the Rayleigh damping since `t = 0` (B/l)
     pub dissipated: Vec<f64>,
     /// work done by the clamps since `t = 0` (B/l)
     pub work: Vec<f64>,
     pub snap: Option<Snap>,
+    /// the first recorded time (T) at which two non-neighbouring segments are closer than
+    /// the thickness (only with self-contact)
+    pub first_contact: Option<f64>,
     pub shapes: Vec<ShapeSample>,
     /// accepted time steps
     pub steps: usize,
@@ -79,6 +86,8 @@ pub(crate) struct Record {
     pub kinetic: f64,
     pub elastic: f64,
     pub potential: f64,
+    pub contact: f64,
+    pub least: f64,
     pub dissipated: f64,
     pub work: f64,
 }
@@ -98,15 +107,21 @@ impl History {
         self.kinetic.push(r.kinetic);
         self.elastic.push(r.elastic);
         self.potential.push(r.potential);
+        self.contact.push(r.contact);
+        self.least_distance.push(r.least);
         self.dissipated.push(r.dissipated);
         self.work.push(r.work);
     }
 
-    /// `elastic + kinetic + potential + dissipated - work`, minus its value at `t = 0`:
+    /// `elastic + kinetic + potential + contact + dissipated - work`, minus its value at `t = 0`:
     /// zero for an exact energy balance.
     pub fn balance_error(&self) -> Vec<f64> {
         let e = |i: usize| {
-            self.elastic[i] + self.kinetic[i] + self.potential[i] + self.dissipated[i]
+            self.elastic[i]
+                + self.kinetic[i]
+                + self.potential[i]
+                + self.contact[i]
+                + self.dissipated[i]
                 - self.work[i]
         };
         let e0 = e(0);

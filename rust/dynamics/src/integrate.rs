@@ -113,6 +113,20 @@ fn check(opts: &Options, effects: &Effects) -> Result<(), DynamicsError> {
             );
         }
     }
+    if let Some(c) = effects.contact {
+        if !(c.thickness.is_finite() && c.thickness > 0.0 && c.thickness < 0.5) {
+            return arg(
+                "thickness",
+                format!("{} must be finite, > 0 and < 0.5 l", c.thickness),
+            );
+        }
+        if !(c.stiffness.is_finite() && c.stiffness > 0.0) {
+            return arg(
+                "contact_stiffness",
+                format!("{} must be finite and > 0", c.stiffness),
+            );
+        }
+    }
     if let Some(g) = effects.gravity {
         if !g.iter().all(|x| x.is_finite()) {
             return arg("gravity", format!("{g:?} must be finite"));
@@ -150,6 +164,7 @@ pub fn simulate(
         rotary: 1.0 / ea,
         weight: effects.gravity,
         beta: effects.damping.map(|r| r.stiffness).filter(|&b| b > 0.0),
+        contact: effects.contact,
     };
     let mut q = sample(start, opts.elements)?;
     let start_iterations = polish(&rod, &mut q)?;
@@ -179,6 +194,8 @@ struct Accounts {
     kinetic: f64,
     elastic: f64,
     potential: f64,
+    contact: f64,
+    least: f64,
     power: f64,
 }
 
@@ -211,6 +228,8 @@ impl Run<'_> {
             kinetic,
             elastic: ev.energy,
             potential,
+            contact: ev.contact,
+            least: ev.least,
             power,
         }
     }
@@ -283,10 +302,8 @@ impl Run<'_> {
         }
         self.clamp(&mut s, seg);
         let mut v0 = s0.v.clone();
-        for k in 0..3 {
-            v0[k] = rate[k];
-            v0[n + k] = rate[3 + k];
-        }
+        v0[..3].copy_from_slice(&rate[..3]);
+        v0[n..n + 3].copy_from_slice(&rate[3..]);
         let cm = (1.0 - am) / (beta * h * h);
         let cv = (1.0 - af) * gamma / (beta * h);
         let mut qa = vec![0.0; s.q.len()];
@@ -358,6 +375,7 @@ impl Run<'_> {
         control: &mut dyn FnMut(f64) -> bool,
     ) -> Result<(), DynamicsError> {
         let kf = self.kf;
+        let effects_contact = self.rod.contact;
         let end = kf.end();
         let nd = q.len();
         let mut s = State {
@@ -381,6 +399,8 @@ impl Run<'_> {
                 kinetic: acc.kinetic,
                 elastic: acc.elastic,
                 potential: acc.potential,
+                contact: acc.contact,
+                least: acc.least,
                 dissipated: dis,
                 work,
             });
@@ -474,6 +494,11 @@ impl Run<'_> {
                     theta_l: tl,
                     kinetic: acc1.kinetic,
                 });
+            }
+            if let Some(c) = effects_contact {
+                if hist.first_contact.is_none() && acc1.least < c.thickness {
+                    hist.first_contact = Some(s1.t);
+                }
             }
             hist.steps += 1;
             hist.dt_min = hist.dt_min.min(h);

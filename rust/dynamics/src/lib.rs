@@ -33,13 +33,17 @@
 //!   far too long past an instability, and a failed factorisation rejects the step (it is
 //!   retried shorter). `nalgebra` alone has no sparse or banded factorisation; `faer`
 //!   would also do, but is a much larger dependency for a 300-unknown band.
+//! - Self-contact ([`contact`]): a penalty between non-neighbouring segments closer than
+//!   the thickness, only when named.
 //! - Only the named effects are assembled: without damping no damping force, matrix term
-//!   or dissipation; without gravity no load vector; the inertia always.
+//!   or dissipation; without gravity no load vector; without self-contact no pair search;
+//!   the inertia always.
 //! - Energy accounting each step ([`History`]): elastic, kinetic, potential of the weight,
 //!   dissipated (trapezoidal rule of the damping power), and the work of the clamps
 //!   (trapezoidal rule of their reactions times their displacements).
 
 pub mod clamps;
+pub mod contact;
 pub mod element;
 pub mod history;
 pub mod integrate;
@@ -47,6 +51,7 @@ pub mod model;
 pub mod start;
 
 pub use clamps::Keyframes;
+pub use contact::{Contact, CONTACT_STIFFNESS};
 pub use history::{History, ShapeSample, Snap};
 pub use integrate::simulate;
 
@@ -70,6 +75,8 @@ pub struct Effects {
     pub axial_stiffness: Option<f64>,
     /// weight per length `(g_x, g_y)` in B/l^3 (`gravity`)
     pub gravity: Option<[f64; 2]>,
+    /// the self-contact penalty (`self_contact`)
+    pub contact: Option<Contact>,
 }
 
 /// Discretisation and run options.

@@ -7,6 +7,7 @@
 //! pattern and factorised by the sparse Cholesky of `nalgebra-sparse` (symmetric: the
 //! tangent of a hyperelastic rod, the Kelvin-Voigt damping and the lumped mass are).
 
+use crate::contact::Contact;
 use crate::element::{self, Section, Strains, V6};
 use nalgebra::DMatrix;
 use nalgebra_sparse::factorization::CscCholesky;
@@ -24,6 +25,8 @@ pub struct Rod {
     pub weight: Option<[f64; 2]>,
     /// Kelvin-Voigt (stiffness-proportional Rayleigh) coefficient `beta` (T), if any
     pub beta: Option<f64>,
+    /// the self-contact penalty, only when self-contact is named
+    pub contact: Option<Contact>,
 }
 
 /// Element quantities summed over the rod at one state.
@@ -34,6 +37,10 @@ pub struct Eval {
     pub force: Vec<f64>,
     /// the dissipation power of the Kelvin-Voigt term, `beta sum h (EA eps'^2 + ...)`
     pub power: f64,
+    /// the energy of the contact penalty (B/l), 0 without self-contact
+    pub contact: f64,
+    /// the least distance between non-neighbouring segments (l), NaN without self-contact
+    pub least: f64,
 }
 
 impl Rod {
@@ -82,6 +89,8 @@ impl Rod {
             energy: 0.0,
             force: vec![0.0; self.dofs()],
             power: 0.0,
+            contact: 0.0,
+            least: f64::NAN,
         };
         for e in 0..self.elements {
             let u = Self::element_dofs(q, e);
@@ -121,6 +130,12 @@ impl Rod {
                     }
                 }
             }
+        }
+        if let Some(c) = self.contact {
+            let m = matrix
+                .as_mut()
+                .map(|(pat, vals, ck, _)| (*pat, &mut **vals, *ck));
+            (out.contact, out.least) = c.eval(q, self.elements, &mut out.force, m);
         }
         out
     }
@@ -226,6 +241,7 @@ mod tests {
             rotary: 0.01,
             weight: None,
             beta: None,
+            contact: None,
         };
         let pat = Pattern::new(n);
         let q: Vec<f64> = (0..rod.dofs())

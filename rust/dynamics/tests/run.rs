@@ -28,6 +28,7 @@ fn paper() -> Effects {
         }),
         axial_stiffness: Some(1e6),
         gravity: None,
+        contact: None,
     }
 }
 

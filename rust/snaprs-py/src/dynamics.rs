@@ -8,7 +8,9 @@ use crate::pool::interruptible_progress;
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use snaprs_dynamics::{simulate, DynamicsError, Effects, Keyframes, Options, Rayleigh};
+use snaprs_dynamics::{
+    simulate, Contact, DynamicsError, Effects, Keyframes, Options, Rayleigh, CONTACT_STIFFNESS,
+};
 use std::sync::atomic::Ordering;
 
 fn error(e: DynamicsError) -> PyErr {
@@ -29,7 +31,7 @@ fn error(e: DynamicsError) -> PyErr {
 /// The run; see `snaprs.dynamics.simulate_rod` for the arguments and units.
 #[pyfunction]
 #[pyo3(signature = (t, d, theta_0, theta_l, start, *, damping=None, axial_stiffness=None,
-    gravity=None, elements=100, dt=None, adaptive=true, tolerance=None, rho_inf=0.8,
+    gravity=None, thickness=None, contact_stiffness=None, elements=100, dt=None, adaptive=true, tolerance=None, rho_inf=0.8,
     snap_kinetic_energy=0.5, sample_every=None, shapes_at=Vec::new(), progress=None))]
 #[allow(clippy::too_many_arguments)] // the binding's arguments, checked in one place
 pub fn simulate_rod<'py>(
@@ -42,6 +44,8 @@ pub fn simulate_rod<'py>(
     damping: Option<(f64, f64)>,
     axial_stiffness: Option<f64>,
     gravity: Option<(f64, f64)>,
+    thickness: Option<f64>,
+    contact_stiffness: Option<f64>,
     elements: usize,
     dt: Option<f64>,
     adaptive: bool,
@@ -63,6 +67,10 @@ pub fn simulate_rod<'py>(
         damping: damping.map(|(mass, stiffness)| Rayleigh { mass, stiffness }),
         axial_stiffness,
         gravity: gravity.map(|(x, y)| [x, y]),
+        contact: thickness.map(|thickness| Contact {
+            thickness,
+            stiffness: contact_stiffness.unwrap_or(CONTACT_STIFFNESS),
+        }),
     };
     let defaults = Options::default();
     let opts = Options {
@@ -84,7 +92,7 @@ pub fn simulate_rod<'py>(
     })?
     .map_err(error)?;
     let out = PyDict::new(py);
-    let arrays: [(&str, &Vec<f64>); 15] = [
+    let arrays: [(&str, &Vec<f64>); 17] = [
         ("t", &hist.t),
         ("d", &hist.d),
         ("theta_0", &hist.theta_0),
@@ -98,6 +106,8 @@ pub fn simulate_rod<'py>(
         ("kinetic", &hist.kinetic),
         ("elastic", &hist.elastic),
         ("potential", &hist.potential),
+        ("contact", &hist.contact),
+        ("least_distance", &hist.least_distance),
         ("dissipated", &hist.dissipated),
         ("work", &hist.work),
     ];
@@ -108,6 +118,7 @@ pub fn simulate_rod<'py>(
         .snap
         .map(|s| (s.t, s.d, s.theta_0, s.theta_l, s.kinetic));
     out.set_item("snap", snap)?;
+    out.set_item("first_contact", hist.first_contact)?;
     let shapes: Vec<_> = hist
         .shapes
         .iter()
