@@ -203,16 +203,18 @@ def crossings(shape: snaprs.RodShape) -> int:
 
 
 def test_self_contact_keeps_the_strip_from_passing_through_itself() -> None:
-    """d = 0.2, theta_A = 0, theta_S 0 -> 0.7 (the analytical strip touches itself at
-    theta_S ~ 0.45, Sect. 3.4, and then passes through itself): with ``self_contact`` the
-    rod stops at the thickness, without it the centreline crosses itself."""
+    """d = 0.2, theta_A = 0, theta_S 0.25 -> 0.6 (the analytical strip touches itself at
+    theta_S ~ 0.45, Sect. 3.4, and then passes through itself; 40 elements): with
+    ``self_contact`` the rod stops at the thickness, without it the centreline crosses
+    itself."""
     d, thick = 0.2, 0.01
-    eq = snaprs.follow(Path.AS([(d, 0.0, 0.0), (d, 0.0, 0.01)]), "buckled", p=0).states[0]
-    keys = ([0.0, 14.0], d, [0.0, -0.7], [0.0, 0.7])
-    free = simulate_rod(*keys, eq, effects=ALL, shapes_at=[14.0], **PAPER)
+    eq = snaprs.follow(Path.AS([(d, 0.0, 0.25), (d, 0.0, 0.26)]), "buckled", p=0).states[0]
+    keys = ([0.0, 5.0], d, [-0.25, -0.6], [0.25, 0.6])
+    kw = {"elements": 40, "shapes_at": [5.0], **PAPER}
+    free = simulate_rod(*keys, eq, effects=ALL, **kw)  # type: ignore[arg-type]
     assert crossings(free.shapes[0]) > 0 and np.isnan(free.least_distance).all()
     touch = simulate_rod(*keys, eq, effects=(*ALL, "self_contact"), thickness=thick,
-                         shapes_at=[14.0], **PAPER)
+                         **kw)  # type: ignore[arg-type]
     assert crossings(touch.shapes[0]) == 0
     assert touch.first_contact is not None
     theta_s = np.interp(touch.first_contact, touch.t, touch.theta_S)

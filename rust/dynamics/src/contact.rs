@@ -1,11 +1,11 @@
 //! Self-contact of the strip (paper Sect. 3.4: the analytical model lets the centreline
-//! pass through itself; the dynamic strip does not when `self_contact` is named): a penalty
-//! `k/2 (t - dist)^2` on every pair of non-neighbouring segments closer than the thickness
-//! `t`, `dist` the distance between the two segments (the least of the four
-//! endpoint-to-segment distances; the segments never cross while the penalty holds). The
-//! force is exact; the Newton matrix keeps only the parts of the contact stiffness inside
-//! the band (the pairs are far apart along the strip), so Newton converges linearly while
-//! a contact is active.
+//! pass through itself; the dynamic strip does not when `self_contact` is named): node to
+//! segment, a penalty `k/2 (t - dist)^2` for every node closer than the thickness `t` to a
+//! segment that is not among its neighbours along the strip (`dist` the node-to-segment
+//! distance; the segments never cross while the penalty holds). The force is exact; the
+//! Newton matrix keeps only the parts of the contact stiffness inside the band (the node
+//! and the segment are far apart along the strip), so Newton converges linearly while a
+//! contact is active.
 
 /// The contact parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -72,36 +72,24 @@ impl Contact {
         };
         for e in 0..elements {
             let (mx, my) = mid(e);
-            for f in e + skip + 1..elements {
-                let (nx, ny) = mid(f);
-                // two segments of length ~h: no closer than their midpoints less h
-                if (mx - nx).hypot(my - ny) > 1.5 * h + t {
+            for p in 0..=elements {
+                // the nodes of the segment and of its `skip` neighbours on either side
+                if p + skip >= e && p <= e + 1 + skip {
                     continue;
                 }
-                let cands = [
-                    (e, f, f + 1),
-                    (e + 1, f, f + 1),
-                    (f, e, e + 1),
-                    (f + 1, e, e + 1),
-                ];
-                let mut best: Option<(f64, usize)> = None;
-                let mut res = [(0.0, 0.0, [0.0; 2]); 4];
-                for (k, &(p, a, b)) in cands.iter().enumerate() {
-                    res[k] = point_segment(q, p, a, b);
-                    if best.is_none_or(|(d, _)| res[k].0 < d) {
-                        best = Some((res[k].0, k));
-                    }
+                // a segment of length ~h: no point is closer than its midpoint less h
+                if (q[3 * p] - mx).hypot(q[3 * p + 1] - my) > h + t {
+                    continue;
                 }
-                let (d, k) = best.expect("four candidates");
+                let (d, u, n) = point_segment(q, p, e, e + 1);
                 least = least.min(d);
                 if d < t {
-                    let (p, a, b) = cands[k];
                     out.push(Touch {
                         p,
-                        a,
-                        b,
-                        u: res[k].1,
-                        n: res[k].2,
+                        a: e,
+                        b: e + 1,
+                        u,
+                        n,
                         pen: t - d,
                     });
                 }
