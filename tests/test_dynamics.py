@@ -222,3 +222,22 @@ def test_self_contact_keeps_the_strip_from_passing_through_itself() -> None:
     assert touch.least_distance.min() > 0.9 * thick and touch.contact.max() > 0
     err = np.abs(touch.balance_error()).max()
     assert err < 5e-3 * np.abs(touch.work).max()
+
+
+def test_ctrl_c_stops_a_run() -> None:
+    import os
+    import signal
+    import threading
+    import time
+
+    keys = sim_one(0.4, 0.001)  # 6300 T, half a minute uninterrupted
+    eq = start_at(0.4)
+    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            simulate_rod(*keys, eq, effects=ALL, sample_every=10.0, **PAPER)
+    finally:
+        timer.cancel()
+    assert time.perf_counter() - start < 5.0
