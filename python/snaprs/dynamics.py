@@ -10,7 +10,8 @@ equilibrium at ``t = 0`` (sampled at the nodes and solved once statically for th
 rod). Without ``extensibility`` the rod is inextensible by a penalty ``EA = GA = 1e7 B/l^2``
 (axial strains below ``1e-5`` on the paper's paths). The stiffness-proportional Rayleigh term
 is the Kelvin-Voigt form ``beta K_mat v`` (``K_mat`` the material tangent stiffness), inside
-the implicit scheme.
+the implicit scheme. ``self_contact`` adds a node-to-segment penalty at the strip's
+thickness (Sect. 3.4; the analytical model lets the strip pass through itself).
 
 Core units throughout: ``l = B = rho = 1``; time in ``T = sqrt(rho l^4 / B)``, lengths in
 ``l``, moments and energies in ``B/l``, forces in ``B/l^2``. ``M_0``, ``M_l``, ``R_x``,
