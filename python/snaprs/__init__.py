@@ -27,6 +27,8 @@ Submodules:
 - :func:`snaprs.run_scene`, :func:`snaprs.run_scenes` and :mod:`snaprs.scenes` -- scenes:
   a strip, its ends moving in time and only the effects it names (quasi-static on the
   exact elastica, or the dynamic rod with inertia), from a TOML file (Sect. 5.2).
+- :func:`snaprs.simulate_rod` -- the dynamic strip (inertia, Rayleigh damping, optional
+  extensibility and weight) along end histories in time (Sect. 5.2, Sim. I and II).
 - :mod:`snaprs.errors` -- the exceptions snaprs raises.
 
 ``import snaprs`` is cheap: it loads neither numpy nor the native module. Each name above
@@ -55,6 +57,7 @@ if TYPE_CHECKING:
         yellow_threshold,
     )
     from snaprs.domains import DomainMap, domain_map
+    from snaprs.dynamics import DynamicSnap, RodHistory, RodShape, simulate_rod
     from snaprs.energy import EnergyRelease, Landing, energy_release, landing
     from snaprs.equilibria import Equilibrium, equilibria, equilibria_AS, equilibria_batch
     from snaprs.errors import (
@@ -82,6 +85,7 @@ __all__ = [
     "ConvergenceError",
     "DomainError",
     "DomainMap",
+    "DynamicSnap",
     "EnergyRelease",
     "Equilibrium",
     "Event",
@@ -90,6 +94,8 @@ __all__ = [
     "NumericalError",
     "Path",
     "ResolutionError",
+    "RodHistory",
+    "RodShape",
     "SceneError",
     "SceneResult",
     "SelfContact",
@@ -113,6 +119,7 @@ __all__ = [
     "landing",
     "run_scene",
     "run_scenes",
+    "simulate_rod",
     "snap_curves",
     "snap_surface",
     "special",
@@ -134,6 +141,10 @@ _HOME = {
     "yellow_threshold": "snaprs.curves",
     "DomainMap": "snaprs.domains",
     "domain_map": "snaprs.domains",
+    "DynamicSnap": "snaprs.dynamics",
+    "RodHistory": "snaprs.dynamics",
+    "RodShape": "snaprs.dynamics",
+    "simulate_rod": "snaprs.dynamics",
     "EnergyRelease": "snaprs.energy",
     "Landing": "snaprs.energy",
     "energy_release": "snaprs.energy",
@@ -171,9 +182,9 @@ _HOME = {
 
 #: submodules reachable as attributes of ``snaprs`` without their own import, as before
 #: the names became lazy (``snaprs.maps.WARM`` after a bare ``import snaprs``)
-_SUBMODULES = frozenset({"_core", "contact", "curves", "data", "domains", "energy",
-                         "equilibria", "errors", "maps", "paths", "scenes", "special",
-                         "stability", "surface", "validation"})
+_SUBMODULES = frozenset({"_core", "contact", "curves", "data", "domains", "dynamics",
+                         "energy", "equilibria", "errors", "maps", "paths", "scenes",
+                         "special", "stability", "surface", "validation"})
 
 
 def __getattr__(name: str) -> object:
