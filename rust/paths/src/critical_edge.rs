@@ -258,6 +258,7 @@ fn largest_tau(
         (n >= 3 && (pts[n - 1].1[1] - pts[n - 2].1[1]).abs() <= RISE)
             .then(|| (pts[n - 1].1[1], pts[n - 1].2))
     };
+    let (mut q, mut c_end) = (q, c_end);
     loop {
         let Some((xs, sh)) = solve_at(path, family, end, c, *x) else {
             return settled(&pts).map(Some);
@@ -265,6 +266,16 @@ fn largest_tau(
         *x = xs;
         pts.push((c, xs, sh));
         let n = pts.len();
+        if n == 2 && q < 1.0 && pts[1].1[1] < pts[0].1[1] {
+            // tau falls from the first step towards the edge: c0 lies between the fold
+            // and the edge (a start from a critical state of a neighbouring end
+            // condition), so the fold is sought away from the edge
+            pts.swap(0, 1);
+            *x = pts[1].1;
+            (q, c_end) = (1.0 / q, UP_TO);
+            c = c0 * q;
+            continue;
+        }
         if n >= 3 && pts[n - 1].1[1] < pts[n - 2].1[1] {
             break;
         }
@@ -335,8 +346,29 @@ const AT_CLAMP: f64 = 1e-4;
 /// snap's location).
 const RISE: f64 = 1e-10;
 
+/// Largest end amplitude `cos omega_e` up to which [`largest_tau`] seeks a fold lying
+/// away from the edge.
+const UP_TO: f64 = 0.5;
+
 /// Tolerance on `|(r_0, r_1)|_inf` at the edge state.
 const EDGE_TOL: f64 = 1e-12;
 
 /// Farthest in `tau` from the starting state an edge solution is accepted.
 const MAX_REACH: f64 = 0.1;
+
+/// DIAG (temporary): tau(c) of the branch of `near` at the given amplitudes.
+#[doc(hidden)]
+pub fn edge_profile(path: &Path, near: &Shape, tau: f64, cs: &[f64]) -> Vec<(f64, f64, f64, f64)> {
+    let (e, chi_ref, cw) = binding_end(near);
+    eprintln!("binding end {e} cw {cw:.3e} degenerate {}", degenerate(near, e));
+    let mut x = [near.v, tau];
+    let mut out = Vec::new();
+    for &c in cs {
+        if let Some((xs, sh)) = solve_at(path, near.family, (e, chi_ref), c, x) {
+            x = xs;
+            let m = sh.end_moments().unwrap_or((f64::NAN, f64::NAN));
+            out.push((c, xs[1], m.0, xs[0]));
+        }
+    }
+    out
+}
