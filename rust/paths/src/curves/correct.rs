@@ -14,7 +14,10 @@ use snaprs_elastica::{continued, neighbours, newton, Ends, Family, Shape};
 use snaprs_stability::judge;
 
 /// The critical state on the straight path `a -> b` (in `(theta_A, theta_S)`) next to
-/// `near`, starting the Newton at `tau0`.
+/// `near`, starting the Newton at `tau0`; where that fails, on the reversed path `b -> a`
+/// (the fold of a loop leaving a clamp is sought as the largest load parameter along the
+/// path, [`edge_critical_point`](crate::edge_critical_point), so the path must cross the
+/// curve from its stable side).
 pub(super) fn solve_on(
     d: f64,
     a: [f64; 2],
@@ -22,6 +25,11 @@ pub(super) fn solve_on(
     near: &Shape,
     tau0: f64,
 ) -> Option<CurvePoint> {
+    solve_along(d, a, b, near, tau0).or_else(|| solve_along(d, b, a, near, 1.0 - tau0))
+}
+
+/// [`solve_on`] in the one direction.
+fn solve_along(d: f64, a: [f64; 2], b: [f64; 2], near: &Shape, tau0: f64) -> Option<CurvePoint> {
     let path = Path::from_as(&[(d, a[0], a[1]), (d, b[0], b[1])]).ok()?;
     let (tau, shape) = critical_point(&path, near, tau0)?;
     let e = path.at(tau);
