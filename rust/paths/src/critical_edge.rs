@@ -355,20 +355,3 @@ const EDGE_TOL: f64 = 1e-12;
 
 /// Farthest in `tau` from the starting state an edge solution is accepted.
 const MAX_REACH: f64 = 0.1;
-
-/// DIAG (temporary): tau(c) of the branch of `near` at the given amplitudes.
-#[doc(hidden)]
-pub fn edge_profile(path: &Path, near: &Shape, tau: f64, cs: &[f64]) -> Vec<(f64, f64, f64, f64)> {
-    let (e, chi_ref, cw) = binding_end(near);
-    eprintln!("binding end {e} cw {cw:.3e} degenerate {}", degenerate(near, e));
-    let mut x = [near.v, tau];
-    let mut out = Vec::new();
-    for &c in cs {
-        if let Some((xs, sh)) = solve_at(path, near.family, (e, chi_ref), c, x) {
-            x = xs;
-            let m = sh.end_moments().unwrap_or((f64::NAN, f64::NAN));
-            out.push((c, xs[1], m.0, xs[0]));
-        }
-    }
-    out
-}

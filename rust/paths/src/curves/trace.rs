@@ -42,7 +42,10 @@ fn trace_dir(
             return (pts, Stop::Lost);
         }
         let x = [cur.theta_a + h * t[0], cur.theta_s + h * t[1]];
-        let n = [-t[1], t[0]];
+        // the normal pointing out of the stable side: the corrector's path crosses the
+        // curve from the stable side, so the fold is the largest load parameter along it
+        // (what the fold of a loop leaving a clamp is sought as, `edge_critical_point`)
+        let n = [sgn * t[1], -sgn * t[0]];
         let next = correct(d, x, n, h, &cur.shape, opts.m_max, |q| {
             // the step should advance along the tangent, not jump to another branch
             let dx = [q.theta_a - cur.theta_a, q.theta_s - cur.theta_s];
@@ -191,7 +194,8 @@ pub(super) fn trace_arc(
     // inner side: towards the origin; first tangent: normal to the ray
     let inner = unit([-seed.theta_a, -seed.theta_s]);
     let mut t = [-inner[1], inner[0]];
-    // the tangent at the seed, from a tiny step (the curve need not be normal to the ray)
+    // the tangent at the seed, from a tiny step (the curve need not be normal to the ray;
+    // the corrector's normal points outwards, as in the trace)
     let eps = 1e-3;
     if let Some(q) = correct(
         d,
