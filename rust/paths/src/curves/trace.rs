@@ -3,12 +3,14 @@
 //! fold in the `theta_A - theta_S` plane (secant predictor, corrector on the normal,
 //! [`correct`]), each way until a stop ([`Stop`], the spots of Sect. 4.3).
 
-use super::correct::{correct, stable_inside};
+use super::correct::{correct, solve_on, stable_inside};
 use super::polyline::unit;
 use super::seed::{ray_targets, seed_fits, seed_on_ray};
 use super::spots::{checked_cusp, crossing, near_axis, stop_at, Stop};
 use super::types::{CurveError, CurveOptions, CurvePoint, CurveType};
-use snaprs_elastica::Shape;
+use snaprs_elastica::bracket::v_min;
+use snaprs_elastica::{neighbours, Ends, Shape};
+use std::f64::consts::PI;
 
 /// Traces from `seed` in the direction `t0` (unit) until a stop. `inner` is the unit vector
 /// towards the stable side at the seed. Returns the points after the seed and the stop.
@@ -150,6 +152,60 @@ fn to_axis(
     }
 }
 
+/// Where a type 2 trace is lost within [`PI_BAND`] of `|theta_A| = pi` (`d >~ 0.8`: there
+/// both end moments of the critical state fall towards zero, it leaves its family `m = 1`
+/// across a grey line and the fold Newton is lost in the last `1e-4` rad): the red spot,
+/// the symmetric critical state on the line (`beta = theta_A`, equal end moments: mirror
+/// `b` with the shift, eqns `mirrorconds`, `shifting`), solved on the line from the
+/// symmetric guess in the last point's family and in its neighbours (`m +- 1`, `m +- 2`,
+/// either `p`; found in `m = 2`), `v` as it is or kept at its offset from the window edge;
+/// of those found, the nearest to the last point.
+fn red_on_pi(d: f64, kind: CurveType, pts: &[CurvePoint], stop: &mut Stop) {
+    let Some(cur) = pts.last() else {
+        return;
+    };
+    if kind != CurveType::Two
+        || !matches!(stop, Stop::Lost)
+        || (cur.theta_a.abs() - PI).abs() > PI_BAND
+    {
+        return;
+    }
+    let (ta, ts) = (PI.copysign(cur.theta_a), cur.theta_s);
+    let Ok(ends) = Ends::from_as(d, ta, ts) else {
+        return;
+    };
+    let y = (cur.shape.v - v_min(cur.shape.ends, cur.shape.beta)).max(0.0);
+    let mut fams = vec![cur.shape.family];
+    fams.extend(neighbours(cur.shape.family, 2));
+    let symmetric = |q: &CurvePoint| {
+        q.shape
+            .end_moments()
+            .is_ok_and(|(m0, ml)| (m0 - ml).abs() <= 1e-6 * m0.abs().max(ml.abs()).max(1.0))
+    };
+    // the nearest to the last point of those found
+    let found = fams
+        .into_iter()
+        .flat_map(|fam| {
+            [cur.shape.v, v_min(ends, ta) + y]
+                .into_iter()
+                .filter_map(move |v| Shape::at(fam, ends, ta, v).ok())
+        })
+        .filter_map(|guess| {
+            [1e-3, 1e-2].into_iter().find_map(|w| {
+                solve_on(d, [ta, ts - w], [ta, ts + w], &guess, 0.5)
+                    .filter(|q| (q.theta_s - ts).abs() < w && symmetric(q))
+            })
+        })
+        .min_by(|p, q| (p.theta_s - ts).abs().total_cmp(&(q.theta_s - ts).abs()));
+    if let Some(mut q) = found {
+        q.theta_a = ta;
+        *stop = Stop::ThetaAPi(q);
+    }
+}
+
+/// How close to `|theta_A| = pi` a lost type 2 trace is ended by [`red_on_pi`] (radians).
+const PI_BAND: f64 = 1e-3;
+
 /// The band next to `theta_S = 0` where [`to_axis`] takes the curve from rays (radians).
 const AXIS_BAND: f64 = 0.6;
 /// The fractions of the last point's angle of the rays of [`to_axis`].
@@ -213,6 +269,8 @@ pub(super) fn trace_arc(
     }
     let (mut fw, mut s1) = trace_dir(d, kind, seed, t, inner, opts);
     let (mut bw, mut s0) = trace_dir(d, kind, seed, [-t[0], -t[1]], inner, opts);
+    red_on_pi(d, kind, &fw, &mut s1);
+    red_on_pi(d, kind, &bw, &mut s0);
     to_axis(d, kind, start, &seed, &mut fw, &mut s1, opts);
     to_axis(d, kind, start, &seed, &mut bw, &mut s0, opts);
     if kind == CurveType::One {
