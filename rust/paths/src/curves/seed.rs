@@ -18,9 +18,12 @@ pub(super) fn seed_on_ray(
     opts: &CurveOptions,
 ) -> Option<CurvePoint> {
     let path = Path::from_as(&[(d, 0.0, 0.0), (d, target[0], target[1])]).ok()?;
+    // the snap located only as far as the critical solve needs a start (the seed is the
+    // critical state itself, exact whatever the bisection's width)
     let fo = FollowOptions {
         m_max: opts.m_max,
         scan: opts.scan,
+        tol: SEED_TOL,
         ..FollowOptions::default()
     };
     let b = follow_branch(&path, start, fo).ok()?;
@@ -29,7 +32,8 @@ pub(super) fn seed_on_ray(
     };
     // the critical state of this snap (critical_of may converge elsewhere from an
     // earlier step)
-    let (tau, shape) = critical_of(&path, &b).filter(|(tc, _)| (tc - snap).abs() < 1e-6)?;
+    let (tau, shape) =
+        critical_of(&path, &b).filter(|(tc, _)| (tc - snap).abs() < 1e-6 + 2.0 * SEED_TOL)?;
     let e = path.at(tau);
     Some(CurvePoint {
         theta_a: e.theta_a(),
@@ -37,6 +41,10 @@ pub(super) fn seed_on_ray(
         shape,
     })
 }
+
+/// Width in `tau` to which a seed ray's snap is bisected before its critical state is
+/// solved ([`critical_of`], from the last stable step).
+const SEED_TOL: f64 = 1e-5;
 
 /// Whether a seed belongs to a curve of `kind`: type 1 lies in `|theta_A| < pi`, type 2 in
 /// `|theta_A| > pi` (the rule of the module docs); states next to the separatrix
