@@ -115,8 +115,10 @@ def snap_curves(
 
     Returns:
         :class:`SnapCurves`; its ``missing`` lists the curves that could not be traced
-        (type 2 for ``d >~ 0.8``, where the snapping states are tight loops, ``v`` of 16 to
-        185, beyond the critical solve).
+        (no seed). Type 2 is traced whole (from ``theta_S = 0`` to its red spots on
+        ``|theta_A| = pi``) up to ``d ~ 0.85``; beyond, where the snapping states are tight
+        loops (``v`` above ~18, up to 185), only arcs of it (``d = 0.9``: from its seed
+        at ``theta_S ~ -0.57`` to the red spot) or its seeds alone (``d >= 0.95``).
 
     Raises:
         DomainError: ``d`` or an option out of range. ConvergenceError: a seed ray could

@@ -19,7 +19,10 @@
 //!    [`CurveOptions::spacing`], halved on failure or on a turn of more than ~18 degrees,
 //!    regrown by 1.5 on success), corrector [`critical_point`](crate::critical_point) on a short straight path
 //!    through the predicted point along the normal (the arclength condition: the correction
-//!    is orthogonal to the tangent); a candidate must advance along the tangent. Where the
+//!    is orthogonal to the tangent), crossing the curve from its stable side (the fold of a
+//!    tight loop leaving a clamp, type 2 at large `d`, is the largest load parameter along
+//!    that path, [`edge_critical_point`](crate::edge_critical_point)); a candidate must
+//!    advance along the tangent. Where the
 //!    Newton fails from the previous critical state, it restarts from that state moved with
 //!    the window edge `v_min` (next to an end of null curvature the previous `(beta, v)`
 //!    lies outside the window at the new ends), first in its own family, then in the
@@ -39,7 +42,12 @@
 //!      extrapolated crossing (`theta_S^(2/3)` linear in `theta_A`);
 //!    - type 2 at `|theta_A| = pi`: the red spot (symmetric under the mirror `b` with the
 //!      shift `theta_A -> theta_A - 2 pi`, eqns `mirrorconds`, `shifting`), solved on the
-//!      line from the symmetric guess `beta = theta_A`;
+//!      line from the symmetric guess `beta = theta_A`; for `d >~ 0.8` both end moments of
+//!      the critical state fall towards zero in the last `1e-4` rad, the trace is lost
+//!      there and the red spot is the symmetric critical state of a neighbouring family
+//!      (`m = 2`), nearest to the last point (`trace.rs`, `red_on_pi`); it tends to the half
+//!      period with null end curvatures, `|theta_S| = 2 arcsin eta`, `1 - 2E/K = d`
+//!      (`2e-5` from it at `d = 0.8`, `7e-7` at `0.85`);
 //!    - type 2 at `theta_S = 0`: a yellow spot where the crossing is the null-moment
 //!      state on the reversed resultant (`1 - 2E/K = d`), critical by its sliding mode
 //!      alone (`d` below [`yellow_threshold`], 0.36994), else the crossing solved on the
