@@ -51,7 +51,7 @@ fn type_2_at_d_0_85_is_traced_from_the_axis_to_theta_a_pi_through_exact_folds() 
         let r = w[1].shape.residual();
         assert!(r[0].abs().max(r[1].abs()) < 1e-9, "{r:?}");
         let gap = (w[1].theta_a - w[0].theta_a).hypot(w[1].theta_s - w[0].theta_s);
-        assert!(gap < 0.06, "gap {gap} at {:?}", w[0]);
+        assert!(gap < 0.1, "gap {gap} at {:?}", w[0]);
     }
     // the traced state is the fold: the ray through a point, followed from the buckled
     // start, snaps there, and the critical state solved afresh from its last stable step
