@@ -5,11 +5,12 @@
 //! fold must be found on either side of the starting amplitude. Heavy (release):
 //! `cargo test --release -p snaprs-paths --test type2_large_d -- --ignored`.
 
+use snaprs_elastica::{continued, Ends};
 use snaprs_paths::{
     buckled_start, critical_point, follow_branch, snap_curves, CurveOptions, CurveType, End,
     FollowOptions, Path,
 };
-use snaprs_stability::ScanOptions;
+use snaprs_stability::{judge, ScanOptions};
 use std::f64::consts::PI;
 
 #[test]
@@ -52,6 +53,38 @@ fn type_2_at_d_0_85_is_traced_from_the_axis_to_theta_a_pi_through_exact_folds() 
         assert!(r[0].abs().max(r[1].abs()) < 1e-9, "{r:?}");
         let gap = (w[1].theta_a - w[0].theta_a).hypot(w[1].theta_s - w[0].theta_s);
         assert!(gap < 0.1, "gap {gap} at {:?}", w[0]);
+    }
+    // ... where it ends at its red spot: the symmetric critical state on |theta_A| = pi
+    // (mirror b with the shift: equal end moments), next to the half period with null end
+    // curvatures (|theta_S| = 2 arcsin eta, 1 - 2E/K = d: 3.1415797 at d = 0.85)
+    let reds: Vec<_> = c.red.iter().filter(|s| s.kind == CurveType::Two).collect();
+    assert_eq!(reds.len(), 1);
+    let red = reds[0].point;
+    assert_eq!(red.theta_a, PI);
+    assert_eq!((red.theta_a, red.theta_s), (last.theta_a, last.theta_s));
+    let (m0, ml) = red.shape.end_moments().unwrap();
+    assert!((m0 - ml).abs() < 1e-6 * m0.abs().max(1.0), "{m0} {ml}");
+    assert!((red.theta_s + 3.141_579_7).abs() < 2e-6, "{}", red.theta_s);
+    // inside the curve (a step 1e-3 or 1e-2 along the normal on the origin's side) the
+    // state continued from the traced critical one is stable (the traced points, not the
+    // stops nor the last point next to the axis, which the trace takes unjudged)
+    for i in (1..pts.len() - 1).step_by(pts.len() / 6) {
+        let (q, a, b) = (pts[i], pts[i - 1], pts[i + 1]);
+        if q.theta_s.abs() < 1e-2 {
+            continue;
+        }
+        let t = [b.theta_a - a.theta_a, b.theta_s - a.theta_s];
+        let nt = t[0].hypot(t[1]);
+        let mut n = [-t[1] / nt, t[0] / nt];
+        if n[0] * q.theta_a + n[1] * q.theta_s > 0.0 {
+            n = [-n[0], -n[1]];
+        }
+        let stable = [1e-3, 1e-2].into_iter().any(|eps| {
+            let ends = Ends::from_as(d, q.theta_a + eps * n[0], q.theta_s + eps * n[1]).unwrap();
+            continued(&q.shape, ends, 2)
+                .is_some_and(|sh| judge(&sh, ScanOptions::default()).is_ok_and(|j| j.stable))
+        });
+        assert!(stable, "{q:?}");
     }
     // the traced state is the fold: the ray through a point, followed from the buckled
     // start, snaps there, and the critical state solved afresh from its last stable step
