@@ -17,13 +17,25 @@ pub(super) fn seed_on_ray(
     target: [f64; 2],
     opts: &CurveOptions,
 ) -> Option<CurvePoint> {
+    seed_on_ray_to(d, start, target, opts, FollowOptions::default().tol)
+}
+
+/// [`seed_on_ray`] with the snap bisected to `tol` in `tau` before its critical state is
+/// solved (the seed is the critical state itself, exact whatever the bisection's width:
+/// the type 2 seeds use [`SEED_TOL`]; type 1 keeps the default, so that its surface
+/// dataset regenerates byte for byte).
+pub(super) fn seed_on_ray_to(
+    d: f64,
+    start: &Shape,
+    target: [f64; 2],
+    opts: &CurveOptions,
+    tol: f64,
+) -> Option<CurvePoint> {
     let path = Path::from_as(&[(d, 0.0, 0.0), (d, target[0], target[1])]).ok()?;
-    // the snap located only as far as the critical solve needs a start (the seed is the
-    // critical state itself, exact whatever the bisection's width)
     let fo = FollowOptions {
         m_max: opts.m_max,
         scan: opts.scan,
-        tol: SEED_TOL,
+        tol,
         ..FollowOptions::default()
     };
     let b = follow_branch(&path, start, fo).ok()?;
@@ -33,7 +45,7 @@ pub(super) fn seed_on_ray(
     // the critical state of this snap (critical_of may converge elsewhere from an
     // earlier step)
     let (tau, shape) =
-        critical_of(&path, &b).filter(|(tc, _)| (tc - snap).abs() < 1e-6 + 2.0 * SEED_TOL)?;
+        critical_of(&path, &b).filter(|(tc, _)| (tc - snap).abs() < 1e-6 + 2.0 * tol)?;
     let e = path.at(tau);
     Some(CurvePoint {
         theta_a: e.theta_a(),
@@ -42,9 +54,10 @@ pub(super) fn seed_on_ray(
     })
 }
 
-/// Width in `tau` to which a seed ray's snap is bisected before its critical state is
-/// solved ([`critical_of`], from the last stable step).
-const SEED_TOL: f64 = 1e-5;
+/// Width in `tau` to which a type 2 seed ray's snap is bisected before its critical state
+/// is solved ([`critical_of`], from the last stable step): the bisection of the seed rays
+/// to the default `1e-10` was 80% of the time of `snap_curves` at `d = 0.85`.
+pub(super) const SEED_TOL: f64 = 1e-5;
 
 /// Whether a seed belongs to a curve of `kind`: type 1 lies in `|theta_A| < pi`, type 2 in
 /// `|theta_A| > pi` (the rule of the module docs); states next to the separatrix

@@ -5,7 +5,7 @@
 
 use super::correct::{correct, solve_on, stable_inside};
 use super::polyline::unit;
-use super::seed::{ray_targets, seed_fits, seed_on_ray};
+use super::seed::{ray_targets, seed_fits, seed_on_ray, seed_on_ray_to, SEED_TOL};
 use super::spots::{checked_cusp, crossing, near_axis, stop_at, Stop};
 use super::types::{CurveError, CurveOptions, CurvePoint, CurveType};
 use snaprs_elastica::bracket::v_min;
@@ -47,7 +47,11 @@ fn trace_dir(
         // the normal pointing out of the stable side: the corrector's path crosses the
         // curve from the stable side, so the fold is the largest load parameter along it
         // (what the fold of a loop leaving a clamp is sought as, `edge_critical_point`)
-        let n = [sgn * t[1], -sgn * t[0]];
+        // (type 1 keeps its normal: its dataset regenerates byte for byte)
+        let n = match kind {
+            CurveType::One => [-t[1], t[0]],
+            CurveType::Two => [sgn * t[1], -sgn * t[0]],
+        };
         let next = correct(d, x, n, h, &cur.shape, opts.m_max, |q| {
             // the step should advance along the tangent, not jump to another branch
             let dx = [q.theta_a - cur.theta_a, q.theta_s - cur.theta_s];
@@ -137,7 +141,7 @@ fn to_axis(
     for f in AXIS_RAYS {
         let phi = f * angle;
         let target = [7.0 * phi.cos() * last.theta_a.signum(), 7.0 * phi.sin()];
-        if let Some(q) = seed_on_ray(d, start, target, opts).filter(|q| {
+        if let Some(q) = seed_on_ray_to(d, start, target, opts, SEED_TOL).filter(|q| {
             seed_fits(kind, q)
                 && q.theta_s.abs() < last.theta_s.abs()
                 && q.theta_s * last.theta_s > 0.0
@@ -243,7 +247,10 @@ pub(super) fn trace_arc(
     let seed = targets[rays.start.min(targets.len())..rays.end.min(targets.len())]
         .iter()
         .find_map(|&tg| {
-            let q = seed_on_ray(d, start, tg, opts);
+            let q = match kind {
+                CurveType::One => seed_on_ray(d, start, tg, opts),
+                CurveType::Two => seed_on_ray_to(d, start, tg, opts, SEED_TOL),
+            };
             q.filter(|q| seed_fits(kind, q))
         })
         .ok_or(CurveError::Seed { kind, p })?;
