@@ -3,12 +3,14 @@
 //! fold in the `theta_A - theta_S` plane (secant predictor, corrector on the normal,
 //! [`correct`]), each way until a stop ([`Stop`], the spots of Sect. 4.3).
 
-use super::correct::{correct, stable_inside};
+use super::correct::{correct, solve_on, stable_inside};
 use super::polyline::unit;
-use super::seed::{ray_targets, seed_fits, seed_on_ray};
+use super::seed::{ray_targets, seed_fits, seed_on_ray, seed_on_ray_to, SEED_TOL};
 use super::spots::{checked_cusp, crossing, near_axis, stop_at, Stop};
 use super::types::{CurveError, CurveOptions, CurvePoint, CurveType};
-use snaprs_elastica::Shape;
+use snaprs_elastica::bracket::v_min;
+use snaprs_elastica::{neighbours, Ends, Shape};
+use std::f64::consts::PI;
 
 /// Traces from `seed` in the direction `t0` (unit) until a stop. `inner` is the unit vector
 /// towards the stable side at the seed. Returns the points after the seed and the stop.
@@ -42,7 +44,14 @@ fn trace_dir(
             return (pts, Stop::Lost);
         }
         let x = [cur.theta_a + h * t[0], cur.theta_s + h * t[1]];
-        let n = [-t[1], t[0]];
+        // the normal pointing out of the stable side: the corrector's path crosses the
+        // curve from the stable side, so the fold is the largest load parameter along it
+        // (what the fold of a loop leaving a clamp is sought as, `edge_critical_point`)
+        // (type 1 keeps its normal: its dataset regenerates byte for byte)
+        let n = match kind {
+            CurveType::One => [-t[1], t[0]],
+            CurveType::Two => [sgn * t[1], -sgn * t[0]],
+        };
         let next = correct(d, x, n, h, &cur.shape, opts.m_max, |q| {
             // the step should advance along the tangent, not jump to another branch
             let dx = [q.theta_a - cur.theta_a, q.theta_s - cur.theta_s];
@@ -132,7 +141,7 @@ fn to_axis(
     for f in AXIS_RAYS {
         let phi = f * angle;
         let target = [7.0 * phi.cos() * last.theta_a.signum(), 7.0 * phi.sin()];
-        if let Some(q) = seed_on_ray(d, start, target, opts).filter(|q| {
+        if let Some(q) = seed_on_ray_to(d, start, target, opts, SEED_TOL).filter(|q| {
             seed_fits(kind, q)
                 && q.theta_s.abs() < last.theta_s.abs()
                 && q.theta_s * last.theta_s > 0.0
@@ -146,6 +155,60 @@ fn to_axis(
         *stop = near_axis(d, kind, &prev, &last);
     }
 }
+
+/// Where a type 2 trace is lost within [`PI_BAND`] of `|theta_A| = pi` (`d >~ 0.8`: there
+/// both end moments of the critical state fall towards zero, it leaves its family `m = 1`
+/// across a grey line and the fold Newton is lost in the last `1e-4` rad): the red spot,
+/// the symmetric critical state on the line (`beta = theta_A`, equal end moments: mirror
+/// `b` with the shift, eqns `mirrorconds`, `shifting`), solved on the line from the
+/// symmetric guess in the last point's family and in its neighbours (`m +- 1`, `m +- 2`,
+/// either `p`; found in `m = 2`), `v` as it is or kept at its offset from the window edge;
+/// of those found, the nearest to the last point.
+fn red_on_pi(d: f64, kind: CurveType, pts: &[CurvePoint], stop: &mut Stop) {
+    let Some(cur) = pts.last() else {
+        return;
+    };
+    if kind != CurveType::Two
+        || !matches!(stop, Stop::Lost)
+        || (cur.theta_a.abs() - PI).abs() > PI_BAND
+    {
+        return;
+    }
+    let (ta, ts) = (PI.copysign(cur.theta_a), cur.theta_s);
+    let Ok(ends) = Ends::from_as(d, ta, ts) else {
+        return;
+    };
+    let y = (cur.shape.v - v_min(cur.shape.ends, cur.shape.beta)).max(0.0);
+    let mut fams = vec![cur.shape.family];
+    fams.extend(neighbours(cur.shape.family, 2));
+    let symmetric = |q: &CurvePoint| {
+        q.shape
+            .end_moments()
+            .is_ok_and(|(m0, ml)| (m0 - ml).abs() <= 1e-6 * m0.abs().max(ml.abs()).max(1.0))
+    };
+    // the nearest to the last point of those found
+    let found = fams
+        .into_iter()
+        .flat_map(|fam| {
+            [cur.shape.v, v_min(ends, ta) + y]
+                .into_iter()
+                .filter_map(move |v| Shape::at(fam, ends, ta, v).ok())
+        })
+        .filter_map(|guess| {
+            [1e-3, 1e-2].into_iter().find_map(|w| {
+                solve_on(d, [ta, ts - w], [ta, ts + w], &guess, 0.5)
+                    .filter(|q| (q.theta_s - ts).abs() < w && symmetric(q))
+            })
+        })
+        .min_by(|p, q| (p.theta_s - ts).abs().total_cmp(&(q.theta_s - ts).abs()));
+    if let Some(mut q) = found {
+        q.theta_a = ta;
+        *stop = Stop::ThetaAPi(q);
+    }
+}
+
+/// How close to `|theta_A| = pi` a lost type 2 trace is ended by [`red_on_pi`] (radians).
+const PI_BAND: f64 = 1e-3;
 
 /// The band next to `theta_S = 0` where [`to_axis`] takes the curve from rays (radians).
 const AXIS_BAND: f64 = 0.6;
@@ -184,14 +247,18 @@ pub(super) fn trace_arc(
     let seed = targets[rays.start.min(targets.len())..rays.end.min(targets.len())]
         .iter()
         .find_map(|&tg| {
-            let q = seed_on_ray(d, start, tg, opts);
+            let q = match kind {
+                CurveType::One => seed_on_ray(d, start, tg, opts),
+                CurveType::Two => seed_on_ray_to(d, start, tg, opts, SEED_TOL),
+            };
             q.filter(|q| seed_fits(kind, q))
         })
         .ok_or(CurveError::Seed { kind, p })?;
     // inner side: towards the origin; first tangent: normal to the ray
     let inner = unit([-seed.theta_a, -seed.theta_s]);
     let mut t = [-inner[1], inner[0]];
-    // the tangent at the seed, from a tiny step (the curve need not be normal to the ray)
+    // the tangent at the seed, from a tiny step (the curve need not be normal to the ray;
+    // the corrector's normal points outwards, as in the trace)
     let eps = 1e-3;
     if let Some(q) = correct(
         d,
@@ -209,6 +276,8 @@ pub(super) fn trace_arc(
     }
     let (mut fw, mut s1) = trace_dir(d, kind, seed, t, inner, opts);
     let (mut bw, mut s0) = trace_dir(d, kind, seed, [-t[0], -t[1]], inner, opts);
+    red_on_pi(d, kind, &fw, &mut s1);
+    red_on_pi(d, kind, &bw, &mut s0);
     to_axis(d, kind, start, &seed, &mut fw, &mut s1, opts);
     to_axis(d, kind, start, &seed, &mut bw, &mut s0, opts);
     if kind == CurveType::One {
