@@ -22,7 +22,7 @@
 
 use crate::path::Path;
 use snaprs_elastica::bracket::v_min;
-use snaprs_elastica::{neighbours, Family, Shape};
+use snaprs_elastica::{neighbours, Ends, Family, Shape};
 use std::f64::consts::PI;
 
 /// Below this `|cos omega_e|` of the starting state the edge is tried.
@@ -32,7 +32,7 @@ const NEAR_EDGE: f64 = 1e-2;
 const V_LOOP: f64 = 6.0;
 
 /// The end of `sh` nearest its inflection: `(0 or 1, chi_e, |cos omega_e|)`.
-fn binding_end(sh: &Shape) -> (usize, f64, f64) {
+pub(crate) fn binding_end(sh: &Shape) -> (usize, f64, f64) {
     let chi = [
         0.5 * (sh.ends.theta_0 - sh.beta),
         0.5 * (sh.ends.theta_l - sh.beta),
@@ -81,20 +81,31 @@ fn degenerate(edge: &Shape, e: usize) -> bool {
 }
 
 /// The state of `family` at `v` and `path.at(tau)` whose end `e` has `cos omega_e = c`
+/// ([`at_amplitude_ends`]).
+pub(crate) fn at_amplitude(
+    path: &Path,
+    family: Family,
+    end: (usize, f64),
+    c: f64,
+    [v, tau]: [f64; 2],
+) -> Option<Shape> {
+    at_amplitude_ends(path.at(tau), family, end, c, v)
+}
+
+/// The state of `family` at `v` and `ends` whose end `e` has `cos omega_e = c`
 /// (`c = 0`: on the window edge, `|cos chi_e| = k'`; else `|cos chi_e| = sqrt(k'^2 + k^2
 /// c^2)`), `chi_e` taken on the branch of `chi_ref` (same signs of `sin`, `cos`, nearest
 /// period).
-fn at_amplitude(
-    path: &Path,
+pub(crate) fn at_amplitude_ends(
+    ends: Ends,
     family: Family,
     (e, chi_ref): (usize, f64),
     c: f64,
-    [v, tau]: [f64; 2],
+    v: f64,
 ) -> Option<Shape> {
     if !(v > 0.0 && v.is_finite()) {
         return None;
     }
-    let ends = path.at(tau);
     let (k, kc) = (v.tanh(), 1.0 / v.cosh());
     let ca = kc.hypot(k * c);
     if ca >= 1.0 {

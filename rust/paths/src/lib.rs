@@ -23,6 +23,7 @@
 
 pub mod critical;
 pub mod critical_edge;
+pub mod critical_grey;
 pub mod curves;
 pub mod domain;
 pub mod follow;
@@ -33,6 +34,7 @@ pub mod surface;
 
 pub use critical::{critical_point, regular_fold};
 pub use critical_edge::edge_critical_point;
+pub use critical_grey::grey_critical_point;
 pub use curves::{
     snap_curves, CurveError, CurveOptions, CurvePoint, CurveType, SnapCurve, SnapCurves, Spot,
 };

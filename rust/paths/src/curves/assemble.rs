@@ -11,14 +11,19 @@ use super::types::{CurveError, CurveOptions, CurvePoint, CurveType, SnapCurve, S
 use super::yellow::yellow_exists;
 
 /// The type 2 curve from its arc through `theta_S = 0` (`a`) and its arc through
-/// `|theta_A| = pi` (`b`): one arc if `b`'s seed lies on `a` (the same fold); else two
-/// folds meeting at a corner, each cut where it crosses the other (beyond the corner a
-/// fold is no longer where the followed state snaps), keeping the part through its own
-/// seed (a snap found by following its ray), and joined there.
+/// `|theta_A| = pi` (`b`): one arc if `b`'s seed lies on `a` (the same fold), or `b` alone
+/// if `a`'s seed lies on `b` (`a` stopped short, e.g. at its seed: `b` holds it) or `a` is
+/// a single point; else two folds meeting at a corner, each cut where it crosses the other
+/// (beyond the corner a fold is no longer where the followed state snaps), keeping the
+/// part through its own seed (a snap found by following its ray), and joined there.
 fn join_at_corner(a: &Arc, b: &Arc) -> Vec<CurvePoint> {
     let sb = &b.points[b.seed];
-    if to_polyline(&a.points, sb.theta_a, sb.theta_s) < 2e-3 {
+    if to_polyline(&a.points, sb.theta_a, sb.theta_s) < ON_ARC {
         return a.points.clone();
+    }
+    let sa = &a.points[a.seed];
+    if a.points.len() < 2 || to_polyline(&b.points, sa.theta_a, sa.theta_s) < ON_ARC {
+        return b.points.clone();
     }
     let xy = |q: &CurvePoint| [q.theta_a, q.theta_s];
     // the crossing nearest to the seeds
@@ -89,6 +94,9 @@ fn join_at_corner(a: &Arc, b: &Arc) -> Vec<CurvePoint> {
     pa.extend(pb);
     pa
 }
+
+/// Distance from an arc within which a seed lies on it (radians).
+const ON_ARC: f64 = 2e-3;
 
 /// The snap curves and their spots from the traced arcs, each curve resampled where
 /// [`CurveOptions::points`] asks.
@@ -202,4 +210,56 @@ fn spots_of(arcs: &[Arc]) -> (Vec<Spot>, Vec<Spot>) {
         }
     }
     (red, yellow)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::curves::null_moment_state;
+
+    fn arc(seed: usize, xy: &[(f64, f64)]) -> Arc {
+        // (the shapes play no part in the join)
+        let shape = [0u8, 1]
+            .into_iter()
+            .find_map(|p| null_moment_state(0.5, false, 1.0, p))
+            .unwrap()
+            .shape;
+        Arc {
+            kind: CurveType::Two,
+            p: 0,
+            side: 1.0,
+            seed,
+            points: xy
+                .iter()
+                .map(|&(theta_a, theta_s)| CurvePoint {
+                    theta_a,
+                    theta_s,
+                    shape,
+                })
+                .collect(),
+            stops: [Stop::Lost, Stop::Lost],
+        }
+    }
+
+    #[test]
+    fn an_arc_stuck_at_its_seed_adds_no_stray_point() {
+        // (d = 0.33 before the grey-line solve: the arc next to the axis could not leave
+        // its seed at (5.17, -0.52), and the join kept it as a stray first point)
+        let b = arc(
+            2,
+            &[
+                (5.92, 0.0),
+                (5.42, -0.36),
+                (5.09, -0.57),
+                (4.0, -1.5),
+                (3.1416, -2.2),
+            ],
+        );
+        let lone = arc(0, &[(5.17, -0.9)]);
+        assert_eq!(join_at_corner(&lone, &b), b.points);
+        // an arc whose seed lies on the other: the other holds it
+        let short = arc(1, &[(5.5, -0.3), (5.17, -0.5196), (5.15, -0.53)]);
+        let j = join_at_corner(&short, &b);
+        assert_eq!(j, b.points);
+    }
 }

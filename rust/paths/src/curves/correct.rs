@@ -8,6 +8,7 @@ use super::polyline::unit;
 use super::types::{CurveOptions, CurvePoint};
 use crate::critical::critical_point;
 use crate::critical_edge::loop_at_clamp;
+use crate::critical_grey::{grey_critical_point, grey_states_near};
 use crate::path::Path;
 use snaprs_elastica::bracket::v_min;
 use snaprs_elastica::{continued, neighbours, newton, Ends, Family, Shape};
@@ -23,7 +24,9 @@ pub(super) fn solve_on(
     tau0: f64,
 ) -> Option<CurvePoint> {
     let path = Path::from_as(&[(d, a[0], a[1]), (d, b[0], b[1])]).ok()?;
-    let (tau, shape) = critical_point(&path, near, tau0)?;
+    // (next to a grey line, where that Newton fails: the solve across the window edge)
+    let (tau, shape) =
+        critical_point(&path, near, tau0).or_else(|| grey_critical_point(&path, near, tau0))?;
     let e = path.at(tau);
     Some(CurvePoint {
         theta_a: e.theta_a(),
@@ -103,7 +106,10 @@ pub(crate) fn stable_inside(d: f64, pt: &CurvePoint, inner: [f64; 2], opts: &Cur
             .filter(|f| matches!(f, Family::Inflectional { m: m2, .. } if m2.abs_diff(m) == 1)),
     );
     let y = (pt.shape.v - v_min(pt.shape.ends, pt.shape.beta)).max(0.0);
-    fams.into_iter().any(|fam| {
+    let stable = |sh: &Shape| judge(sh, opts.scan).is_ok_and(|j| j.stable);
+    // (next to a grey line: the states on either side of the fold solved across the edge)
+    let grey = || grey_states_near(&pt.shape, ends).iter().any(stable);
+    let ordinary = fams.into_iter().any(|fam| {
         [1.0, -1.0].into_iter().any(|sg| {
             let delta = sg * 3e-3;
             let b = pt.shape.beta + delta * nv[0];
@@ -116,10 +122,11 @@ pub(crate) fn stable_inside(d: f64, pt: &CurvePoint, inner: [f64; 2], opts: &Cur
                 newton(fam, ends, b, v)
                     .ok()
                     .filter(|sh| (sh.beta - pt.shape.beta).hypot(sh.v - pt.shape.v) < 0.05)
-                    .is_some_and(|sh| judge(&sh, opts.scan).is_ok_and(|j| j.stable))
+                    .is_some_and(|sh| stable(&sh))
             })
         })
-    })
+    });
+    ordinary || grey()
 }
 
 /// [`stable_inside`] for a loop leaving a clamp ([`loop_at_clamp`]): the lowest eigenvalue

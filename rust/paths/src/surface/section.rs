@@ -10,6 +10,7 @@ use super::chebyshev::{coefficients, lobatto, tail_error};
 use super::param::{from_plane, g_of, plane_point, value_error, x_of, z_of};
 use super::types::{Section, SurfaceError, SurfaceOptions, SurfacePoint};
 use crate::critical::critical_point;
+use crate::critical_grey::grey_critical_point;
 use crate::curves::{snap_curves, stable_inside, CurveOptions, CurvePoint, CurveType};
 use crate::landing::{landing, LandingOptions};
 use crate::path::Path;
@@ -150,7 +151,10 @@ fn node(d: f64, kind: CurveType, z: f64, x_max: f64, tr: &[Traced]) -> Option<Su
             let Ok(path) = Path::from_as(&[(d, p0[0], p0[1]), (d, p1[0], p1[1])]) else {
                 continue;
             };
-            let Some((tau, shape)) = critical_point(&path, g, 0.5) else {
+            // (next to a grey line, where that Newton fails: solved across the window edge)
+            let Some((tau, shape)) =
+                critical_point(&path, g, 0.5).or_else(|| grey_critical_point(&path, g, 0.5))
+            else {
                 continue;
             };
             let e = path.at(tau);
