@@ -7,9 +7,10 @@ How (``rust/paths/src/surface/``): a *section* at fixed ``d`` is the snap curve 
 on the side ``theta_A > 0`` (traced by :func:`snaprs.snap_curves`' algorithm, only that
 arc), on which the critical condition is solved again at the Lobatto nodes of a smooth
 parameter ``z`` (type 1: ``z = (|theta_A| / theta_A^{sb1,bif}(d))^(1/3)``, interpolating
-``g = |theta_S|^(2/3)``; type 2: ``z = |theta_S| / |theta_S^red|``, interpolating
-``g = (theta_A - pi)^(2/3)``): these remove the ``t^3``/``t^2`` behaviour at the cusp and
-the ``(3/2)``-power at the red spot, so ``g(z)`` is analytic and its Chebyshev
+``g = |theta_S|^(2/3)``; type 2: ``z = (|theta_S| / |theta_S^red|)^(1/3)``, interpolating
+``g = (theta_A - pi)^(2/3)``): these remove the ``t^3``/``t^2`` behaviour at the cusp (type
+2: at the yellow spot on ``theta_S = 0``, ``d < 0.36994``) and the ``(3/2)``-power at the
+red spot, so ``g(z)`` is analytic and its Chebyshev
 interpolant converges geometrically; its nodes are doubled until the tail coefficients
 are below the tolerance. Between sections: cubic Lagrange interpolation in ``d`` at fixed
 ``z``, the sections' ``d`` refined where the section at an interval's midpoint (held back)
@@ -85,13 +86,15 @@ class SnapSurface:
     NaN where the section is missing), ``coefficients`` (Chebyshev coefficients of ``g``),
     ``g_error``, ``d_error`` (per interval between sections, radians), ``points`` (every
     node, :data:`POINT_DTYPE`), ``missing`` (``(d, why)`` of the sections that could not be
-    computed), ``seconds``.
+    computed), ``seconds``, ``grid`` (the sections' ``d`` before refinement where they were
+    not the default, as the dataset's header records them; else None).
     """
 
     def __init__(self, kind: int, tol: float, d: np.ndarray, x_max: np.ndarray,
                  coefficients: Sequence[np.ndarray], g_error: np.ndarray,
                  d_error: np.ndarray, points: np.ndarray,
-                 missing: tuple[tuple[float, str], ...] = (), seconds: float = 0.0) -> None:
+                 missing: tuple[tuple[float, str], ...] = (), seconds: float = 0.0,
+                 grid: Sequence[float] | None = None) -> None:
         self.kind = int(kind)
         self.tol = float(tol)
         self.d = np.asarray(d, dtype=float)
@@ -102,6 +105,8 @@ class SnapSurface:
         self.points = np.asarray(points, dtype=POINT_DTYPE)
         self.missing = tuple(missing)
         self.seconds = float(seconds)
+        #: the sections' ``d`` before refinement where not :data:`DEFAULT_D` (else None)
+        self.grid = None if grid is None else tuple(float(x) for x in grid)
         self._interp = _core.SurfaceInterpolant(
             self.kind, [float(x) for x in self.d], [float(x) for x in self.x_max],
             [[float(v) for v in c] for c in self.coefficients],
@@ -110,7 +115,7 @@ class SnapSurface:
     def __reduce__(self) -> tuple[Any, ...]:
         return (SnapSurface, (self.kind, self.tol, self.d, self.x_max, self.coefficients,
                               self.g_error, self.d_error, self.points, self.missing,
-                              self.seconds))
+                              self.seconds, self.grid))
 
     def __repr__(self) -> str:
         return (f"SnapSurface(kind={self.kind}, tol={self.tol:g}, sections={len(self.d)}, "
@@ -241,7 +246,8 @@ class SnapSurface:
             "kind": self.kind, "tol": self.tol, "d": self.d, "x_max": self.x_max,
             "g_error": self.g_error, "d_error": self.d_error, "points": self.points,
             "missing_d": np.array([m[0] for m in self.missing], dtype=float),
-            "missing_why": np.array([m[1] for m in self.missing], dtype=str)}
+            "missing_why": np.array([m[1] for m in self.missing], dtype=str),
+            "grid": np.array(self.grid if self.grid is not None else [], dtype=float)}
         arrays.update({f"coefficients_{i}": c for i, c in enumerate(self.coefficients)})
         np.savez_compressed(path, **arrays)
 
@@ -254,7 +260,8 @@ class SnapSurface:
                        [f[f"coefficients_{i}"] for i in range(nsec)], f["g_error"],
                        f["d_error"], f["points"],
                        tuple(zip((float(x) for x in f["missing_d"]),
-                                 (str(x) for x in f["missing_why"]), strict=True)))
+                                 (str(x) for x in f["missing_why"]), strict=True)),
+                       grid=(tuple(f["grid"].tolist()) or None) if "grid" in f else None)
 
     def to_csv(self, path: str) -> None:
         """Writes :attr:`points` to ``path`` as CSV with a ``#`` header saying how it was
@@ -423,11 +430,13 @@ def snap_surface(
     finally:
         if bar is not None:
             bar.close()
-    return _assemble(kind, tol, secs, d_err, time.perf_counter() - start)
+    grid = None if tuple(ds0) == tuple(sorted(DEFAULT_D)) else ds0
+    return _assemble(kind, tol, secs, d_err, time.perf_counter() - start, grid)
 
 
 def _assemble(kind: int, tol: float, secs: dict[float, dict[str, Any]],
-              d_err: dict[tuple[float, float], float], seconds: float) -> SnapSurface:
+              d_err: dict[tuple[float, float], float], seconds: float,
+              grid: Sequence[float] | None = None) -> SnapSurface:
     ds = sorted(secs)
     okd = [x for x in ds if secs[x]["ok"]]
     rows: list[np.ndarray] = []
@@ -451,4 +460,4 @@ def _assemble(kind: int, tol: float, secs: dict[float, dict[str, Any]],
         np.array([d_err.get((a, b), math.inf) for a, b in itertools.pairwise(ds)]),
         points,
         tuple((x, str(secs[x]["message"])) for x in ds if not ok[x]),
-        seconds)
+        seconds, grid)

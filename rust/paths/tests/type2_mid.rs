@@ -7,7 +7,7 @@
 //! hook next to `theta_A = -pi`), `0.32` (the trace stopped at its seed), `0.33` (a stray
 //! point), `0.46`, `0.54` (an unsolved node), `0.58`, `0.6` (no red spot).
 
-use snaprs_paths::surface::{section, SurfaceOptions};
+use snaprs_paths::surface::{param, section, SurfaceOptions};
 use snaprs_paths::{
     buckled_start, follow_branch, grey_critical_point, snap_curves, CurveOptions, CurvePoint,
     CurveType, End, FollowOptions, Path, SnapCurves,
@@ -146,7 +146,7 @@ fn the_sections_at_d_0_46_and_0_54_solve_every_node() {
         for q in &s.points {
             assert!(q.residual < 1e-9, "d = {d}");
             // on its line of constant theta_S
-            assert!((q.theta_s + q.z * s.x_max).abs() < 1e-12);
+            assert!((q.theta_s + param::x_of(CurveType::Two, q.z, s.x_max)).abs() < 1e-12);
         }
     }
 }

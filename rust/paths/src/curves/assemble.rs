@@ -11,19 +11,19 @@ use super::types::{CurveError, CurveOptions, CurvePoint, CurveType, SnapCurve, S
 use super::yellow::yellow_exists;
 
 /// The type 2 curve from its arc through `theta_S = 0` (`a`) and its arc through
-/// `|theta_A| = pi` (`b`): one arc if `b`'s seed lies on `a` (the same fold), or `b` alone
-/// if `a`'s seed lies on `b` (`a` stopped short, e.g. at its seed: `b` holds it) or `a` is
-/// a single point; else two folds meeting at a corner, each cut where it crosses the other
+/// `|theta_A| = pi` (`b`): one fold if a seed of one lies on the other ([`merged`]), `b`
+/// alone where `a` is a single point (stuck at its seed); else two folds meeting at a corner, each cut where it crosses the other
 /// (beyond the corner a fold is no longer where the followed state snaps), keeping the
 /// part through its own seed (a snap found by following its ray), and joined there.
 fn join_at_corner(a: &Arc, b: &Arc) -> Vec<CurvePoint> {
-    let sb = &b.points[b.seed];
-    if to_polyline(&a.points, sb.theta_a, sb.theta_s) < ON_ARC {
-        return a.points.clone();
-    }
-    let sa = &a.points[a.seed];
-    if a.points.len() < 2 || to_polyline(&b.points, sa.theta_a, sa.theta_s) < ON_ARC {
+    if a.points.len() < 2 {
         return b.points.clone();
+    }
+    let (sa, sb) = (&a.points[a.seed], &b.points[b.seed]);
+    if to_polyline(&a.points, sb.theta_a, sb.theta_s) < ON_ARC
+        || to_polyline(&b.points, sa.theta_a, sa.theta_s) < ON_ARC
+    {
+        return merged(a, b);
     }
     let xy = |q: &CurvePoint| [q.theta_a, q.theta_s];
     // the crossing nearest to the seeds
@@ -93,6 +93,30 @@ fn join_at_corner(a: &Arc, b: &Arc) -> Vec<CurvePoint> {
     }
     pa.extend(pb);
     pa
+}
+
+/// Two arcs of the same fold (a seed of one on the other), e.g. one lost next to the red
+/// spot that the other reaches: along a type 2 curve `|theta_S|` grows from the axis to the
+/// red spot, so `a` is kept and extended by the points of `b` beyond either of its ends in
+/// `|theta_S|`.
+fn merged(a: &Arc, b: &Arc) -> Vec<CurvePoint> {
+    let rising = |pts: &[CurvePoint]| {
+        let mut v = pts.to_vec();
+        if v[0].theta_s.abs() > v[v.len() - 1].theta_s.abs() {
+            v.reverse();
+        }
+        v
+    };
+    let (pa, pb) = (rising(&a.points), rising(&b.points));
+    let (lo, hi) = (pa[0].theta_s.abs(), pa[pa.len() - 1].theta_s.abs());
+    let mut out: Vec<CurvePoint> = pb
+        .iter()
+        .filter(|q| q.theta_s.abs() < lo)
+        .copied()
+        .collect();
+    out.extend(pa);
+    out.extend(pb.iter().filter(|q| q.theta_s.abs() > hi).copied());
+    out
 }
 
 /// Distance from an arc within which a seed lies on it (radians).
@@ -259,7 +283,27 @@ mod tests {
         assert_eq!(join_at_corner(&lone, &b), b.points);
         // an arc whose seed lies on the other: the other holds it
         let short = arc(1, &[(5.5, -0.3), (5.17, -0.5196), (5.15, -0.53)]);
-        let j = join_at_corner(&short, &b);
-        assert_eq!(j, b.points);
+        let j: Vec<(f64, f64)> = join_at_corner(&short, &b)
+            .iter()
+            .map(|q| (q.theta_a, q.theta_s))
+            .collect();
+        assert_eq!(
+            j,
+            [
+                (5.92, 0.0),
+                (5.5, -0.3),
+                (5.17, -0.5196),
+                (5.15, -0.53),
+                (5.09, -0.57),
+                (4.0, -1.5),
+                (3.1416, -2.2)
+            ]
+        );
+        // the other way round (the arc lost next to the red spot, the other reaching it)
+        let lost = arc(0, &[(5.92, 0.0), (5.42, -0.36), (5.09, -0.57), (4.0, -1.5)]);
+        let far = arc(1, &[(4.5, -1.1), (4.0, -1.5), (3.5, -1.9), (3.1416, -2.2)]);
+        let j = join_at_corner(&lost, &far);
+        assert_eq!(j.len(), 6);
+        assert_eq!((j[5].theta_a, j[5].theta_s), (3.1416, -2.2));
     }
 }

@@ -221,7 +221,13 @@ pub(super) fn crossing(
             }
             for v in [PI, -PI] {
                 if (a.theta_a - v) * (b.theta_a - v) <= 0.0 && a.theta_a != v {
-                    return on_line(0, v).map(Stop::ThetaAPi).or(Some(Stop::Lost));
+                    // (the red spot ends the traced fold: a symmetric state of the branch
+                    // of `a`, else the one solved next to `a` on the line, [`stop_at`])
+                    return Some(
+                        on_line(0, v)
+                            .filter(|q| red_spot_of(q, a))
+                            .map_or_else(|| stop_at(d, kind, a, [0.0, 0.0], opts), Stop::ThetaAPi),
+                    );
                 }
             }
             None
@@ -271,7 +277,9 @@ pub(super) fn stop_at(
             }
         }
         CurveType::Two if (cur.theta_a.abs() - PI).abs() < 0.05 => {
-            if let Some(q) = symmetric(PI.copysign(cur.theta_a), cur.theta_s) {
+            if let Some(q) =
+                symmetric(PI.copysign(cur.theta_a), cur.theta_s).filter(|q| red_spot_of(q, cur))
+            {
                 return Stop::ThetaAPi(q);
             }
         }
@@ -296,6 +304,21 @@ pub(super) fn stop_at(
     }
     Stop::Lost
 }
+
+/// Whether `q`, solved on `|theta_A| = pi`, is the red spot of the fold traced up to `a`:
+/// symmetric (mirror `b` with the shift: `M_0 = M_l`) and on the same branch (`v` within
+/// [`RED_DV`] of `a`'s). At `d = 0.64` the solve on the line from the last step's states
+/// converged to another symmetric state, a tight loop (`m = 0`, `v = 17.9`, `|theta_S|`
+/// 3.126 against the red spot's 3.0988 with `v = 4.58`).
+fn red_spot_of(q: &CurvePoint, a: &CurvePoint) -> bool {
+    (q.shape.v - a.shape.v).abs() < RED_DV
+        && q.shape
+            .end_moments()
+            .is_ok_and(|(m0, ml)| (m0 - ml).abs() <= 1e-3 * (1.0 + m0.abs().max(ml.abs())))
+}
+
+/// Largest change of `v` from the last traced state to the red spot.
+pub const RED_DV: f64 = 1.0;
 
 /// Both end moments below [`NULL_MOMENT`] (in `B/l`).
 pub fn null_moments(sh: &Shape) -> bool {

@@ -213,7 +213,8 @@ mod tests {
         .unwrap();
         let (d, x): (f64, f64) = (0.43, 0.5);
         let xm = 1.0 + d * d;
-        let z = x / xm;
+        // (type 2: z = (x / X)^(1/3), param.rs)
+        let z = (x / xm).cbrt();
         let exact = std::f64::consts::PI + ((1.0 + d) * (1.0 - z * z)).powf(1.5);
         let (v, _) = it.value(d, x);
         assert!((v - exact).abs() < 1e-12, "{v} {exact}");

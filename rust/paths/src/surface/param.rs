@@ -11,9 +11,14 @@
 //!   `z = (x / X)^(1/3)`, and linear at `z = 1`.
 //! - **type 2**: `x = |theta_S|`, `value = theta_A` (continued, in `[pi, 2 pi)`),
 //!   `X = |theta_S|` at the red spot on `theta_A = pi`, which the curve touches tangentially
-//!   (`theta_A - pi ~ (X - |theta_S|)^(3/2)`, as type 1 at its red spot); at `x = 0` the curve
-//!   crosses `theta_S = 0` transversally (or ends at a yellow spot, `d <= 0.369`). So
-//!   `g = (theta_A - pi)^(2/3)` in `z = x / X`.
+//!   (`theta_A - pi ~ (X - |theta_S|)^(3/2)`, as type 1 at its red spot); at `x = 0` the
+//!   curve ends at a yellow spot for `d` below 0.36994, a cusp where the curves of `p = 0`
+//!   and its mirror meet (`theta_A^yellow - theta_A ~ |theta_S|^(2/3)`, observed at `d =
+//!   0.3`: as type 1 at its cusp, `|theta_S| ~ t^3`, `theta_A ~ t^2`), and crosses
+//!   `theta_S = 0` transversally above. So, as for type 1, `z = (x / X)^(1/3)` and
+//!   `g = (theta_A - pi)^(2/3)`: analytic in both cases (in `z = x / X` the cusp left a
+//!   `z^(2/3)` singularity, and the Chebyshev coefficients fell only like `k^-2`: `4e-6` in
+//!   `g` at 128 nodes at `d = 0.2`, against `1e-14` in `z^(1/3)`).
 //!
 //! The point of `p = 0` on the side `theta_A > 0` (type 1: `theta_S > 0`; type 2:
 //! `theta_S < 0`) is the one traced; the other octants follow by the mirror symmetries
@@ -24,19 +29,14 @@ use std::f64::consts::PI;
 
 /// `z` of the argument `x` on a section whose red spot lies at `x_max`.
 pub fn z_of(kind: CurveType, x: f64, x_max: f64) -> f64 {
-    let r = (x / x_max).clamp(0.0, 1.0);
-    match kind {
-        CurveType::One => r.cbrt(),
-        CurveType::Two => r,
-    }
+    let _ = kind;
+    (x / x_max).clamp(0.0, 1.0).cbrt()
 }
 
 /// The argument `x` at `z`.
 pub fn x_of(kind: CurveType, z: f64, x_max: f64) -> f64 {
-    match kind {
-        CurveType::One => x_max * z * z * z,
-        CurveType::Two => x_max * z,
-    }
+    let _ = kind;
+    x_max * z * z * z
 }
 
 /// The interpolated quantity `g` of a value.

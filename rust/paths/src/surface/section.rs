@@ -106,12 +106,9 @@ fn node(d: f64, kind: CurveType, z: f64, x_max: f64, tr: &[Traced]) -> Option<Su
     let k = tr.partition_point(|t| t.z <= z).clamp(1, tr.len() - 1) - 1;
     let (a, b) = (&tr[k], &tr[k + 1]);
     let f = ((z - a.z) / (b.z - a.z)).clamp(0.0, 1.0);
-    // next to the cusp (type 1, z = 0) the value and v go as z^2 (param.rs), beta as z
-    let f2 = if kind == CurveType::One && a.z == 0.0 {
-        f * f
-    } else {
-        f
-    };
+    // next to the cusp (type 1) or the yellow spot (type 2) at z = 0 the value and v go as
+    // z^2 (param.rs), beta as z
+    let f2 = if a.z == 0.0 { f * f } else { f };
     let value_g = a.value + f2 * (b.value - a.value);
     let x = x_of(kind, z, x_max);
     // guesses: the states interpolated in z (in the family of the nearer one, which may
