@@ -3,7 +3,7 @@
 //! Per `d` and per curve (`p`, side): the arcs, the red and yellow spots, whether the
 //! curve is one arc from `theta_S = 0` to the red spot with `|theta_S|` rising and
 //! `|theta_A|` falling along it (the largest gap between points); then the section of the
-//! surface at `TOL` (nodes, error) or why it failed.
+//! surface at `TOL` (nodes, error) or why it failed (not with `NOSEC` set).
 use snaprs_paths::surface::{section, SurfaceOptions};
 use snaprs_paths::{snap_curves, CurveOptions, CurveType};
 use std::f64::consts::PI;
@@ -83,6 +83,10 @@ fn main() {
             } else {
                 line += &format!(" [p{p}{side:+}: none]");
             }
+        }
+        if std::env::var("NOSEC").is_ok() {
+            println!("{line} ({:.1} s)", t.elapsed().as_secs_f64());
+            continue;
         }
         let so = SurfaceOptions {
             tol,

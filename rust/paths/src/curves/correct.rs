@@ -14,6 +14,14 @@ use snaprs_elastica::bracket::v_min;
 use snaprs_elastica::{continued, neighbours, newton, Ends, Family, Shape};
 use snaprs_stability::judge;
 
+/// Whether the grey-line fallbacks ([`grey_critical_point`], [`grey_states_near`]) apply
+/// to a state of the trace: on the type 2 curves (`|theta_A| >= pi`, the type rule of the
+/// module docs). Type 1 is traced as before (its curves pass the edge of one end next to
+/// the red spot, where the fallback would move its dataset's nodes by rounding).
+fn type2_grey(sh: &Shape) -> bool {
+    sh.ends.theta_a().abs() >= std::f64::consts::PI
+}
+
 /// The critical state on the straight path `a -> b` (in `(theta_A, theta_S)`) next to
 /// `near`, starting the Newton at `tau0`.
 pub(super) fn solve_on(
@@ -24,9 +32,13 @@ pub(super) fn solve_on(
     tau0: f64,
 ) -> Option<CurvePoint> {
     let path = Path::from_as(&[(d, a[0], a[1]), (d, b[0], b[1])]).ok()?;
-    // (next to a grey line, where that Newton fails: the solve across the window edge)
-    let (tau, shape) =
-        critical_point(&path, near, tau0).or_else(|| grey_critical_point(&path, near, tau0))?;
+    // (type 2 next to a grey line, where that Newton fails: the solve across the window
+    // edge, [`type2_grey`])
+    let (tau, shape) = critical_point(&path, near, tau0).or_else(|| {
+        type2_grey(near)
+            .then(|| grey_critical_point(&path, near, tau0))
+            .flatten()
+    })?;
     let e = path.at(tau);
     Some(CurvePoint {
         theta_a: e.theta_a(),
@@ -108,7 +120,7 @@ pub(crate) fn stable_inside(d: f64, pt: &CurvePoint, inner: [f64; 2], opts: &Cur
     let y = (pt.shape.v - v_min(pt.shape.ends, pt.shape.beta)).max(0.0);
     let stable = |sh: &Shape| judge(sh, opts.scan).is_ok_and(|j| j.stable);
     // (next to a grey line: the states on either side of the fold solved across the edge)
-    let grey = || grey_states_near(&pt.shape, ends).iter().any(stable);
+    let grey = || type2_grey(&pt.shape) && grey_states_near(&pt.shape, ends).iter().any(stable);
     let ordinary = fams.into_iter().any(|fam| {
         [1.0, -1.0].into_iter().any(|sg| {
             let delta = sg * 3e-3;

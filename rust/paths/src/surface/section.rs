@@ -148,10 +148,13 @@ fn node(d: f64, kind: CurveType, z: f64, x_max: f64, tr: &[Traced]) -> Option<Su
             let Ok(path) = Path::from_as(&[(d, p0[0], p0[1]), (d, p1[0], p1[1])]) else {
                 continue;
             };
-            // (next to a grey line, where that Newton fails: solved across the window edge)
-            let Some((tau, shape)) =
-                critical_point(&path, g, 0.5).or_else(|| grey_critical_point(&path, g, 0.5))
-            else {
+            // (type 2 next to a grey line, where that Newton fails: solved across the window
+            // edge; type 1 is left as its dataset was made)
+            let Some((tau, shape)) = critical_point(&path, g, 0.5).or_else(|| {
+                (kind == CurveType::Two)
+                    .then(|| grey_critical_point(&path, g, 0.5))
+                    .flatten()
+            }) else {
                 continue;
             };
             let e = path.at(tau);
