@@ -102,7 +102,7 @@ def snap_surface_type2() -> np.ndarray:
     """The packaged type 2 dataset (paper Sect. 4.2): as :func:`snap_surface_type1`, for the
     brown surface (``theta_A`` in ``[pi, 2 pi)`` continued from the origin, ``theta_S <= 0``:
     the octant ``p = 0``, ``theta_A >= 0``); the ``d`` range it covers is the file's
-    header's (``d <= 0.78`` while the type 2 curves at larger ``d`` are not all traced)."""
+    header's (``d <= 0.70`` while the type 2 curves at larger ``d`` are not all traced)."""
     text = resources.files(__package__).joinpath(TYPE2_CSV).read_text(encoding="ascii")
     from snaprs.surface import POINT_DTYPE
 

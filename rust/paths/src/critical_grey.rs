@@ -52,7 +52,7 @@ impl Sides {
             return None;
         }
         let (e, chi_e, cw) = binding_end(sh);
-        if !(cw < NEAR_GREY) {
+        if cw.is_nan() || cw >= NEAR_GREY {
             return None;
         }
         let end = (e, chi_e);

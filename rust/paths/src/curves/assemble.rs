@@ -276,7 +276,7 @@ mod tests {
                 (5.42, -0.36),
                 (5.09, -0.57),
                 (4.0, -1.5),
-                (3.1416, -2.2),
+                (3.2, -2.2),
             ],
         );
         let lone = arc(0, &[(5.17, -0.9)]);
@@ -296,14 +296,14 @@ mod tests {
                 (5.15, -0.53),
                 (5.09, -0.57),
                 (4.0, -1.5),
-                (3.1416, -2.2)
+                (3.2, -2.2)
             ]
         );
         // the other way round (the arc lost next to the red spot, the other reaching it)
         let lost = arc(0, &[(5.92, 0.0), (5.42, -0.36), (5.09, -0.57), (4.0, -1.5)]);
-        let far = arc(1, &[(4.5, -1.1), (4.0, -1.5), (3.5, -1.9), (3.1416, -2.2)]);
+        let far = arc(1, &[(4.5, -1.1), (4.0, -1.5), (3.5, -1.9), (3.2, -2.2)]);
         let j = join_at_corner(&lost, &far);
         assert_eq!(j.len(), 6);
-        assert_eq!((j[5].theta_a, j[5].theta_s), (3.1416, -2.2));
+        assert_eq!((j[5].theta_a, j[5].theta_s), (3.2, -2.2));
     }
 }
