@@ -64,7 +64,7 @@ def test_the_packaged_dataset_covers_its_range_with_critical_states() -> None:
     red = {d: -data["theta_S"][data["d"] == d].min() for d in np.unique(data["d"])}
     frac = -data["theta_S"] / np.array([red[d] for d in data["d"]])
     away = ok & (frac < 0.9)
-    assert np.mean(data["snap_type"][away] == 2) > 0.97
+    assert np.mean(data["snap_type"][away] == 2) > 0.97  # (0.987 in the file)
 
 
 @settings(max_examples=3, deadline=None)
