@@ -10,6 +10,7 @@ use super::chebyshev::{coefficients, lobatto, tail_error};
 use super::param::{from_plane, g_of, plane_point, value_error, x_of, z_of};
 use super::types::{Section, SurfaceError, SurfaceOptions, SurfacePoint};
 use crate::critical::critical_point;
+use crate::critical_grey::grey_critical_point;
 use crate::curves::{snap_curves, stable_inside, CurveOptions, CurvePoint, CurveType};
 use crate::landing::{landing, LandingOptions};
 use crate::path::Path;
@@ -105,12 +106,9 @@ fn node(d: f64, kind: CurveType, z: f64, x_max: f64, tr: &[Traced]) -> Option<Su
     let k = tr.partition_point(|t| t.z <= z).clamp(1, tr.len() - 1) - 1;
     let (a, b) = (&tr[k], &tr[k + 1]);
     let f = ((z - a.z) / (b.z - a.z)).clamp(0.0, 1.0);
-    // next to the cusp (type 1, z = 0) the value and v go as z^2 (param.rs), beta as z
-    let f2 = if kind == CurveType::One && a.z == 0.0 {
-        f * f
-    } else {
-        f
-    };
+    // next to the cusp (type 1) or the yellow spot (type 2) at z = 0 the value and v go as
+    // z^2 (param.rs), beta as z
+    let f2 = if a.z == 0.0 { f * f } else { f };
     let value_g = a.value + f2 * (b.value - a.value);
     let x = x_of(kind, z, x_max);
     // guesses: the states interpolated in z (in the family of the nearer one, which may
@@ -150,7 +148,13 @@ fn node(d: f64, kind: CurveType, z: f64, x_max: f64, tr: &[Traced]) -> Option<Su
             let Ok(path) = Path::from_as(&[(d, p0[0], p0[1]), (d, p1[0], p1[1])]) else {
                 continue;
             };
-            let Some((tau, shape)) = critical_point(&path, g, 0.5) else {
+            // (type 2 next to a grey line, where that Newton fails: solved across the window
+            // edge; type 1 is left as its dataset was made)
+            let Some((tau, shape)) = critical_point(&path, g, 0.5).or_else(|| {
+                (kind == CurveType::Two)
+                    .then(|| grey_critical_point(&path, g, 0.5))
+                    .flatten()
+            }) else {
                 continue;
             };
             let e = path.at(tau);
