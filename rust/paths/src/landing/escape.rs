@@ -98,6 +98,20 @@ pub(super) fn escape(
         Some((p, e))
     };
     let mut iterations = 0;
+    if crate::critical_edge::loop_at_clamp(critical) {
+        // a loop leaving a clamp: its unstable direction is the loop's slide along the
+        // strip, a flat valley no push nor force crosses (see `slide.rs`)
+        let (ep, em) = (
+            push(FIRST_PUSH).map_or(f64::INFINITY, |p| p.1),
+            push(-FIRST_PUSH).map_or(f64::INFINITY, |p| p.1),
+        );
+        let first: i8 = if ep <= em { 1 } else { -1 };
+        let tie = (ep - em).abs() <= TIE * ((ep - e0).abs() + (em - e0).abs());
+        let first = if tie { opts.direction } else { first };
+        if let Some(esc) = slid(critical, start, cands, opts, (first, tie))? {
+            return Ok(esc);
+        }
+    }
     let mut a = FIRST_PUSH;
     let mut first_side = None;
     // a descent that did not converge: the next push is tried, and the forced escape,
@@ -198,6 +212,44 @@ fn nearest(
             Near::Critical | Near::Nothing => by_enumeration(cands, critical, theta, nodes, opts)?,
         }
     })
+}
+
+/// The slide down the valley of the unstable mode (`slide.rs`), from the side `first`
+/// first, then the other: the first minimum below the critical energy that is nearer a
+/// stable equilibrium than the critical shape.
+fn slid(
+    critical: &Shape,
+    start: &Start,
+    cands: &mut Option<Vec<Candidate>>,
+    opts: LandingOptions,
+    (first, tie): (i8, bool),
+) -> Result<Option<Escape>, LandingError> {
+    let (disc, nodes) = (start.disc, &start.nodes[..]);
+    let mut iterations = 0;
+    for side in [first, -first] {
+        let dir: Vec<f64> = start.v.iter().map(|x| f64::from(side) * x).collect();
+        let Some(s) = disc.slide(&start.x0, &dir) else {
+            continue;
+        };
+        iterations += s.iterations;
+        if disc.energy(&s.theta) >= start.e0 {
+            continue;
+        }
+        let back = max_diff(&s.theta, &start.crit_nodes);
+        let near = nearest(critical, &disc, &s.theta, (back, 0.0), nodes, cands, opts)?;
+        if near.as_ref().is_some_and(|(_, dist, _)| *dist < back) {
+            return Ok(Some(Escape {
+                push: back,
+                theta: s.theta,
+                side,
+                tie,
+                near,
+                force: 0.0,
+                iterations,
+            }));
+        }
+    }
+    Ok(None)
 }
 
 /// First generalised force of a forced escape (per unit length, along the unstable mode

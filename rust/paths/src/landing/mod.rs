@@ -71,6 +71,7 @@ mod error;
 mod escape;
 mod matching;
 mod polish;
+mod slide;
 mod snap_type;
 
 pub use discrete::Discrete;
@@ -184,6 +185,12 @@ pub struct Landing {
 pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, LandingError> {
     if opts.segments < 16 || !(opts.direction == 1 || opts.direction == -1) {
         return Err(LandingError::Options);
+    }
+    if crate::critical_edge::loop_at_clamp(critical) {
+        // a loop leaving a clamp (a degenerate snap): the slide needs the loop resolved
+        // from the start (on a coarse strip the lattice pins it)
+        let segments = refined(critical, opts.segments)?;
+        return landing_on(critical, LandingOptions { segments, ..opts });
     }
     let r = landing_on(critical, opts);
     match r {
