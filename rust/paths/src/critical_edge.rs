@@ -327,6 +327,12 @@ pub(crate) fn edge_cos(sh: &Shape) -> f64 {
     binding_end(sh).2
 }
 
+/// The end (`0`: `s = 0`, `1`: `s = l`) a loop leaving a clamp ([`loop_at_clamp`]) leaves:
+/// the one nearest its inflection (end moment next to zero).
+pub(crate) fn leaving_end(sh: &Shape) -> usize {
+    binding_end(sh).0
+}
+
 /// `|cos omega_e|` below which a critical state is a loop leaving the clamp.
 const AT_CLAMP: f64 = 1e-4;
 

@@ -53,24 +53,45 @@ impl Discrete {
     /// End-position residual `(h sum cos phi_i - d, h sum sin phi_i)` (eqn `BCkinematic`
     /// in the chord frame, `phi_i` the midpoint rotation of segment `i`).
     pub fn constraints(&self, theta: &[f64]) -> [f64; 2] {
+        let sc = Self::midpoint_sin_cos(theta);
+        self.constraints_of(&sc)
+    }
+
+    /// `(sin phi_i, cos phi_i)` of the midpoint rotations of the segments.
+    fn midpoint_sin_cos(theta: &[f64]) -> Vec<(f64, f64)> {
+        theta
+            .windows(2)
+            .map(|w| (0.5 * (w[0] + w[1])).sin_cos())
+            .collect()
+    }
+
+    /// [`Discrete::constraints`] from the midpoint `(sin, cos)`.
+    fn constraints_of(&self, sc: &[(f64, f64)]) -> [f64; 2] {
         let h = self.h();
         let (mut c, mut s) = (0.0, 0.0);
-        for w in theta.windows(2) {
-            let (sp, cp) = (0.5 * (w[0] + w[1])).sin_cos();
+        for (sp, cp) in sc {
             c += cp;
             s += sp;
         }
         [h * c - self.ends.d, h * s]
     }
 
+    /// The constraint residual and its gradients (one evaluation of the midpoint
+    /// rotations' sines and cosines for both).
+    pub(super) fn constraints_and_jacobian(&self, theta: &[f64]) -> ([f64; 2], [Vec<f64>; 2]) {
+        let sc = Self::midpoint_sin_cos(theta);
+        (self.constraints_of(&sc), self.jacobian_of(&sc))
+    }
+
     /// The two constraint gradients with respect to the interior rotations.
     pub(super) fn jacobian(&self, theta: &[f64]) -> [Vec<f64>; 2] {
+        self.jacobian_of(&Self::midpoint_sin_cos(theta))
+    }
+
+    /// [`Discrete::jacobian`] from the midpoint `(sin, cos)`.
+    fn jacobian_of(&self, sc: &[(f64, f64)]) -> [Vec<f64>; 2] {
         let h = self.h();
         let n = self.segments;
-        let sc: Vec<(f64, f64)> = theta
-            .windows(2)
-            .map(|w| (0.5 * (w[0] + w[1])).sin_cos())
-            .collect();
         let mut a0 = Vec::with_capacity(n - 1);
         let mut a1 = Vec::with_capacity(n - 1);
         for j in 1..n {
@@ -153,14 +174,13 @@ impl Discrete {
     pub fn project(&self, theta: &[f64]) -> Option<Vec<f64>> {
         let mut t = theta.to_vec();
         for _ in 0..50 {
-            let g = self.constraints(&t);
+            let (g, a) = self.constraints_and_jacobian(&t);
             if !(g[0].is_finite() && g[1].is_finite()) {
                 return None;
             }
             if g[0].abs().max(g[1].abs()) <= 1e-14 {
                 return Some(t);
             }
-            let a = self.jacobian(&t);
             let m = [
                 [dot(&a[0], &a[0]), dot(&a[0], &a[1])],
                 [dot(&a[1], &a[0]), dot(&a[1], &a[1])],

@@ -101,14 +101,10 @@ pub(super) fn escape(
     if crate::critical_edge::loop_at_clamp(critical) {
         // a loop leaving a clamp: its unstable direction is the loop's slide along the
         // strip, a flat valley no push nor force crosses (see `slide.rs`)
-        let (ep, em) = (
-            push(FIRST_PUSH).map_or(f64::INFINITY, |p| p.1),
-            push(-FIRST_PUSH).map_or(f64::INFINITY, |p| p.1),
-        );
-        let first: i8 = if ep <= em { 1 } else { -1 };
-        let tie = (ep - em).abs() <= TIE * ((ep - e0).abs() + (em - e0).abs());
-        let first = if tie { opts.direction } else { first };
-        if let Some(esc) = slid(critical, start, cands, opts, (first, tie))? {
+        // (the energy along it is flat to rounding: the side the loop moves to is away
+        // from the clamp it leaves, the other one tried second)
+        let first = away_from_clamp(critical, start)?;
+        if let Some(esc) = slid(critical, start, cands, opts, (first, false))? {
             return Ok(esc);
         }
     }
@@ -214,6 +210,23 @@ fn nearest(
     })
 }
 
+/// The side of the unstable mode `v` that moves the loop of a loop leaving a clamp away
+/// from that clamp: a translation of the loop by `delta` along the strip changes the
+/// rotations by `-theta'(s) delta`, so the side is the sign of `-/+ v . theta'` (leaving
+/// the clamp at `s = 0` / `s = l`).
+fn away_from_clamp(critical: &Shape, start: &Start) -> Result<i8, LandingError> {
+    let mut along = 0.0;
+    for (vi, s) in start.v.iter().zip(&start.nodes) {
+        along += vi * critical.curvature(*s)?;
+    }
+    let away = if crate::critical_edge::leaving_end(critical) == 0 {
+        -along
+    } else {
+        along
+    };
+    Ok(if away >= 0.0 { 1 } else { -1 })
+}
+
 /// The slide down the valley of the unstable mode (`slide.rs`), from the side `first`
 /// first, then the other: the first minimum below the critical energy that is nearer a
 /// stable equilibrium than the critical shape.
@@ -228,7 +241,11 @@ fn slid(
     let mut iterations = 0;
     for side in [first, -first] {
         let dir: Vec<f64> = start.v.iter().map(|x| f64::from(side) * x).collect();
-        let Some(s) = disc.slide(&start.x0, &dir) else {
+        let sl = disc.slide(&start.x0, &dir);
+        if std::env::var("SLIDE_DEBUG").is_ok() {
+            eprintln!("slide side {side}: {:?}", sl.as_ref().map(|s| (s.steps, s.iterations)));
+        }
+        let Some(s) = sl else {
             continue;
         };
         iterations += s.iterations;
@@ -236,7 +253,11 @@ fn slid(
             continue;
         }
         let back = max_diff(&s.theta, &start.crit_nodes);
+        let t_dbg = std::time::Instant::now();
         let near = nearest(critical, &disc, &s.theta, (back, 0.0), nodes, cands, opts)?;
+        if std::env::var("SLIDE_DEBUG").is_ok() {
+            eprintln!("nearest {:.3}", t_dbg.elapsed().as_secs_f64());
+        }
         if near.as_ref().is_some_and(|(_, dist, _)| *dist < back) {
             return Ok(Some(Escape {
                 push: back,

@@ -189,7 +189,7 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
     if crate::critical_edge::loop_at_clamp(critical) {
         // a loop leaving a clamp (a degenerate snap): the slide needs the loop resolved
         // from the start (on a coarse strip the lattice pins it)
-        let segments = refined(critical, opts.segments)?;
+        let segments = refined(critical, opts.segments, MAX_EDGE_SEGMENTS)?;
         return landing_on(critical, LandingOptions { segments, ..opts });
     }
     let r = landing_on(critical, opts);
@@ -197,7 +197,7 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
         Err(
             LandingError::NoEscape { .. } | LandingError::NoMatch { .. } | LandingError::Descent,
         ) => {
-            let segments = refined(critical, opts.segments)?;
+            let segments = refined(critical, opts.segments, MAX_SEGMENTS)?;
             if segments > opts.segments {
                 landing_on(critical, LandingOptions { segments, ..opts })
             } else {
@@ -215,21 +215,26 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
 pub const REFINED: usize = 4;
 /// The finest discrete strip [`landing`] tries.
 pub const MAX_SEGMENTS: usize = 2048;
+/// The finest discrete strip of a degenerate snap (a loop leaving a clamp,
+/// [`crate::critical_edge::loop_at_clamp`]): its loop is tighter (`v` up to ~200 at `d =
+/// 0.98`) and its landing is a slide of the loop along the strip, which the lattice must
+/// not pin.
+pub const MAX_EDGE_SEGMENTS: usize = 8192;
 /// The rotation `h max |theta'|` over a segment of the critical shape a refined strip
 /// keeps to.
 pub const RESOLVED: f64 = 0.1;
 
 /// The segments of the refined strip: `segments` times the least power of [`REFINED`]
-/// with `h max |theta'| <= RESOLVED` on the critical shape, at most [`MAX_SEGMENTS`]
-/// (`segments` itself where it already resolves the curvature).
-fn refined(critical: &Shape, segments: usize) -> Result<usize, LandingError> {
+/// with `h max |theta'| <= RESOLVED` on the critical shape, at most `max` (`segments`
+/// itself where it already resolves the curvature).
+fn refined(critical: &Shape, segments: usize, max: usize) -> Result<usize, LandingError> {
     const SAMPLES: usize = 1024;
     let mut k = 0.0f64;
     for i in 0..=SAMPLES {
         k = k.max(critical.curvature(i as f64 / SAMPLES as f64)?.abs());
     }
     let mut n = segments;
-    while k / (n as f64) > RESOLVED && n * REFINED <= MAX_SEGMENTS {
+    while k / (n as f64) > RESOLVED && n * REFINED <= max {
         n *= REFINED;
     }
     Ok(n)
@@ -237,7 +242,11 @@ fn refined(critical: &Shape, segments: usize) -> Result<usize, LandingError> {
 
 /// [`landing`] on the discrete strip of `opts.segments` segments.
 fn landing_on(critical: &Shape, opts: LandingOptions) -> Result<Landing, LandingError> {
+    let t_dbg = std::time::Instant::now();
     let start = Start::new(critical, opts.segments)?;
+    if std::env::var("SLIDE_DEBUG").is_ok() {
+        eprintln!("start done at {:.3}", t_dbg.elapsed().as_secs_f64());
+    }
     // the other equilibria of the critical ends, enumerated when first needed
     let mut cands: Option<Vec<Candidate>> = None;
     let Escape {
@@ -250,9 +259,15 @@ fn landing_on(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landing
         iterations,
     } = escape(critical, &start, &mut cands, opts)?;
     let e_disc = start.disc.energy(&theta);
+    if std::env::var("SLIDE_DEBUG").is_ok() {
+        eprintln!("escape done at {:.3}", t_dbg.elapsed().as_secs_f64());
+    }
     // the analytic equilibrium: the nearest stable one, or from Newton
     let (shape, dist, from_newton) = analytic(critical, &start, &theta, near, &mut cands, opts)?;
     let travel = distance(&start.crit_nodes, &shape, &start.nodes)?;
+    if std::env::var("SLIDE_DEBUG").is_ok() {
+        eprintln!("analytic done at {:.3}", t_dbg.elapsed().as_secs_f64());
+    }
     Ok(Landing {
         energy_release: critical.energy() - shape.energy(),
         discrete_release: start.e0 - e_disc,

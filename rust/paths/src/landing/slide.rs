@@ -27,7 +27,7 @@ use super::Discrete;
 /// First displacement along the valley (`max |delta theta|`, radians).
 pub const FIRST_SLIDE: f64 = 0.05;
 /// Largest displacement of one slide step.
-const MAX_SLIDE: f64 = 0.8;
+const MAX_SLIDE: f64 = 1.6;
 /// Below this displacement the slide stops (the valley's floor turns up).
 const MIN_SLIDE: f64 = 1e-4;
 /// Energy rises below `FLAT (1 + E)` are flat (the rounding of the energy and the lattice's
@@ -79,7 +79,7 @@ impl Discrete {
         let n = self.segments;
         let mut t = theta.to_vec();
         for _ in 0..50 {
-            let g = self.constraints(&t);
+            let (g, a) = self.constraints_and_jacobian(&t);
             let g3 = (1..n).map(|j| d[j - 1] * (t[j] - base[j])).sum::<f64>() - c;
             if !(g[0].is_finite() && g[1].is_finite() && g3.is_finite()) {
                 return None;
@@ -87,7 +87,6 @@ impl Discrete {
             if g[0].abs().max(g[1].abs()).max(g3.abs()) <= 1e-14 {
                 return Some(t);
             }
-            let a = self.jacobian(&t);
             let rows = [&a[0][..], &a[1][..], d];
             let mut m = [[0.0; 3]; 3];
             for i in 0..3 {
@@ -139,7 +138,8 @@ impl Discrete {
         base: &[f64],
         c: f64,
     ) -> Option<(Vec<f64>, f64, usize)> {
-        const GTOL: f64 = 1e-10;
+        // (the free descent polishes the end of the slide to 1e-10)
+        const GTOL: f64 = 1e-9;
         let mut t = theta;
         let mut e = self.energy(&t);
         for it in 0..RELAX_ITER {
@@ -178,7 +178,7 @@ impl Discrete {
             let slope = dot(&r, &dx);
             let mut step = 1.0;
             let mut next = None;
-            for _ in 0..30 {
+            for _ in 0..12 {
                 let mut trial = t.clone();
                 for j in 1..self.segments {
                     trial[j] += step * dx[j - 1];
