@@ -136,7 +136,11 @@ class Event:
     ``|theta_A| = pi`` the snaps are too small for the jump to tell); where no
     landing was found these are None and ``landing_error`` says why. ``bifurcation`` is
     ``"unstable-symmetric"`` where the snap is not at a regular fold but at a bifurcation
-    (the symmetric one at ``theta_A = 0``: a yellow spot crossed, Sect. 4.3), else None."""
+    (the symmetric one at ``theta_A = 0``: a yellow spot crossed, Sect. 4.3);
+    ``"fold-at-clamp"`` where it is a degenerate fold, a tight loop leaving a clamp (type
+    2 at ``d >~ 0.8``, Sect. 4.1: the end moment there goes to zero and the lowest
+    eigenvalue to zero quadratically; no bifurcation, the loop slides along the strip to
+    the landing); else None."""
 
     kind: str
     tau: float

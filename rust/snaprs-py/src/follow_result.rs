@@ -110,7 +110,8 @@ impl PyLanding {
 /// conditions at `tau`, the last stable state `before`, the direct solve of the critical
 /// condition (`tau_critical`, `critical`: None where it did not converge), the `landing`
 /// (None, with `landing_error`, where none was found; `after` its state), `snap_type` 1
-/// or 2, and `bifurcation` (`"unstable-symmetric"` where the snap is not at a regular fold).
+/// or 2, and `bifurcation` (`"fold-at-clamp"` at a degenerate fold, a tight loop leaving
+/// a clamp; `"unstable-symmetric"` where the snap is not at a regular fold).
 #[pyclass(frozen, name = "FollowSnap", module = "snaprs._core")]
 pub struct PyFollowSnap {
     #[pyo3(get)]
@@ -214,7 +215,11 @@ fn snap(py: Python<'_>, path: &Path, b: &Branch, s: &Snap) -> PyResult<PyFollowS
             SnapType::One => 1,
             SnapType::Two => 2,
         }),
-        bifurcation: (!s.regular).then_some("unstable-symmetric"),
+        bifurcation: if s.degenerate {
+            Some("fold-at-clamp")
+        } else {
+            (!s.regular).then_some("unstable-symmetric")
+        },
     })
 }
 

@@ -25,6 +25,7 @@ pub use events::{Event, EventKind};
 pub use step::{FollowError, FollowOptions, Step};
 
 use crate::critical::regular_fold;
+use crate::critical_edge::loop_at_clamp;
 use crate::landing::{
     apart, key_scale, landing, snap_type, Landing, LandingError, LandingOptions, SnapType,
 };
@@ -51,6 +52,11 @@ pub struct Snap {
     /// bifurcation (the unstable-symmetric one at `theta_A = 0`, a yellow spot when the
     /// path crosses the snap curve there)
     pub regular: bool,
+    /// the critical point is a degenerate fold: a tight loop leaving a clamp
+    /// ([`loop_at_clamp`]: type 2 at `d >~ 0.8`, the end moment zero, located by
+    /// [`crate::critical_edge`]), landed by the slide of the loop along the strip
+    /// ([`landing`]); not a bifurcation, though [`regular_fold`] does not hold there
+    pub degenerate: bool,
 }
 
 /// A whole path followed: the branches followed (one more than the snaps landed) and the
@@ -133,10 +139,17 @@ pub fn follow(
         let last = b.steps.last().expect("a branch has its start").shape;
         let crit = critical.map_or(last, |c| c.1);
         let t_crit = critical.map_or(tau, |c| c.0);
+        let degenerate = critical.is_some_and(|(_, c)| loop_at_clamp(&c));
         let landed = landing(&crit, land).or_else(|e| match e {
+            // (a degenerate snap's slide does not depend on where the discrete fold lies:
+            // no step past it)
             LandingError::NoEscape { .. }
             | LandingError::NoMatch { .. }
-            | LandingError::Descent => landing_beyond(path, &crit, t_crit, land).ok_or(e),
+            | LandingError::Descent
+                if !degenerate =>
+            {
+                landing_beyond(path, &crit, t_crit, land).ok_or(e)
+            }
             _ => Err(e),
         });
         let kind = landed
@@ -155,6 +168,7 @@ pub fn follow(
             landing: landed,
             snap_type: kind,
             regular,
+            degenerate,
         });
         match next {
             // on from the landing, unless the path has ended or it would not advance

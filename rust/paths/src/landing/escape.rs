@@ -78,6 +78,8 @@ pub(super) struct Escape {
     pub(super) force: f64,
     /// Newton iterations of the descents (all pushes)
     pub(super) iterations: usize,
+    /// the steps of the slide that escaped (`0` where a push or a force did)
+    pub(super) slide: usize,
 }
 
 /// The pushes of [`landing`](super::landing) (see there) and the descents from them, up
@@ -164,6 +166,7 @@ pub(super) fn escape(
                 push: a,
                 force: 0.0,
                 iterations,
+                slide: 0,
             });
         }
         if near.is_none() && back > MAX_PUSH && d.converged {
@@ -177,6 +180,7 @@ pub(super) fn escape(
                 push: a,
                 force: 0.0,
                 iterations,
+                slide: 0,
             });
         }
         a *= 2.0;
@@ -241,11 +245,7 @@ fn slid(
     let mut iterations = 0;
     for side in [first, -first] {
         let dir: Vec<f64> = start.v.iter().map(|x| f64::from(side) * x).collect();
-        let sl = disc.slide(&start.x0, &dir);
-        if std::env::var("SLIDE_DEBUG").is_ok() {
-            eprintln!("slide side {side}: {:?}", sl.as_ref().map(|s| (s.steps, s.iterations)));
-        }
-        let Some(s) = sl else {
+        let Some(s) = disc.slide(&start.x0, &dir) else {
             continue;
         };
         iterations += s.iterations;
@@ -253,11 +253,7 @@ fn slid(
             continue;
         }
         let back = max_diff(&s.theta, &start.crit_nodes);
-        let t_dbg = std::time::Instant::now();
         let near = nearest(critical, &disc, &s.theta, (back, 0.0), nodes, cands, opts)?;
-        if std::env::var("SLIDE_DEBUG").is_ok() {
-            eprintln!("nearest {:.3}", t_dbg.elapsed().as_secs_f64());
-        }
         if near.as_ref().is_some_and(|(_, dist, _)| *dist < back) {
             return Ok(Some(Escape {
                 push: back,
@@ -267,6 +263,7 @@ fn slid(
                 near,
                 force: 0.0,
                 iterations,
+                slide: s.steps,
             }));
         }
     }
@@ -336,6 +333,7 @@ fn forced(
                     push: moved,
                     force: f / FORCE_STEP,
                     iterations,
+                    slide: 0,
                 }));
             }
         }

@@ -23,6 +23,15 @@
 //!    discrete fold, then removed (the forced escape, `escape.rs`: the discrete counterpart
 //!    of the step past the critical point along the path that [`crate::follow()`](fn@crate::follow)
 //!    takes, without leaving the critical ends);
+//!    Where the critical shape is a degenerate fold (a tight loop leaving a clamp,
+//!    [`crate::critical_edge::loop_at_clamp`]: type 2 at `d >~ 0.8`), the unstable
+//!    direction is the loop's slide along the strip, a valley flat to rounding (the
+//!    loop's tails are straight to `exp(-gamma s)`) and curved in `theta`: there the strip
+//!    slides down it instead (`slide.rs`: the constrained minimum with the displacement
+//!    along the mode, then along the secant, imposed, continued while the energy does not
+//!    rise), on the strip that resolves the loop (up to [`MAX_EDGE_SEGMENTS`]), the loop
+//!    moving away from the clamp it leaves (the other side second), until the free
+//!    descent takes over;
 //! 3. a descent on the constraint manifold (`Discrete::descend`: Newton on the reduced
 //!    Hessian, shifted to be positive definite, with a line search and projection back
 //!    onto the constraints; the energy decreases at every step) runs to a local minimum;
@@ -49,6 +58,7 @@
 //!   projection, KKT system and lowest mode (step 1, the mode of step 2);
 //! - `escape.rs`: the push along the mode and its side (step 2, [`FIRST_PUSH`], [`TIE`]),
 //!   and the forced escape ([`FIRST_FORCE`]);
+//! - `slide.rs`: the slide down the flat valley of a degenerate snap (step 2);
 //! - `descent.rs`: the energy descent (step 3), also under a generalised force;
 //! - `polish.rs`: Newton from the parameters of the discrete minimum (step 4);
 //! - `matching.rs`: the enumerated candidates, the nearest stable one and the acceptance
@@ -146,11 +156,15 @@ pub struct Landing {
     /// Newton iterations of the descent (all pushes)
     pub iterations: usize,
     /// the push amplitude that escaped the critical state (`max |delta theta|`, radians;
-    /// after a forced escape how far the force moved the strip)
+    /// after a forced escape how far the force moved the strip; after a slide how far the
+    /// strip slid, `max |delta theta|` from the critical shape)
     pub push: f64,
     /// the generalised force along the unstable mode of a forced escape (`B/l^2`), `0`
     /// where a push escaped (see [`FIRST_FORCE`])
     pub force: f64,
+    /// the steps of the slide down the valley of a degenerate snap (a loop leaving a
+    /// clamp: see `slide.rs`), `0` where a push or a force escaped
+    pub slide: usize,
     /// the segments of the discrete strip that landed: [`LandingOptions::segments`], or
     /// where that found no landing the finer strip that resolves the critical shape's
     /// curvature (see [`RESOLVED`])
@@ -242,11 +256,7 @@ fn refined(critical: &Shape, segments: usize, max: usize) -> Result<usize, Landi
 
 /// [`landing`] on the discrete strip of `opts.segments` segments.
 fn landing_on(critical: &Shape, opts: LandingOptions) -> Result<Landing, LandingError> {
-    let t_dbg = std::time::Instant::now();
     let start = Start::new(critical, opts.segments)?;
-    if std::env::var("SLIDE_DEBUG").is_ok() {
-        eprintln!("start done at {:.3}", t_dbg.elapsed().as_secs_f64());
-    }
     // the other equilibria of the critical ends, enumerated when first needed
     let mut cands: Option<Vec<Candidate>> = None;
     let Escape {
@@ -257,17 +267,12 @@ fn landing_on(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landing
         push,
         force,
         iterations,
+        slide,
     } = escape(critical, &start, &mut cands, opts)?;
     let e_disc = start.disc.energy(&theta);
-    if std::env::var("SLIDE_DEBUG").is_ok() {
-        eprintln!("escape done at {:.3}", t_dbg.elapsed().as_secs_f64());
-    }
     // the analytic equilibrium: the nearest stable one, or from Newton
     let (shape, dist, from_newton) = analytic(critical, &start, &theta, near, &mut cands, opts)?;
     let travel = distance(&start.crit_nodes, &shape, &start.nodes)?;
-    if std::env::var("SLIDE_DEBUG").is_ok() {
-        eprintln!("analytic done at {:.3}", t_dbg.elapsed().as_secs_f64());
-    }
     Ok(Landing {
         energy_release: critical.energy() - shape.energy(),
         discrete_release: start.e0 - e_disc,
@@ -276,6 +281,7 @@ fn landing_on(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landing
         iterations,
         push,
         force,
+        slide,
         segments: opts.segments,
         side,
         tie,

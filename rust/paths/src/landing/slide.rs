@@ -233,25 +233,10 @@ impl Discrete {
                 .project_along(&trial, &d, &t, c)
                 .and_then(|p| self.relax_along(p, &d, &t, c));
             let Some((x, ex, it)) = relaxed else {
-                if std::env::var("SLIDE_DEBUG").is_ok() {
-                    eprintln!("N {n} a {a:.3e} relax failed");
-                }
                 a *= 0.5;
                 continue;
             };
             iterations += it;
-            if std::env::var("SLIDE_DEBUG").is_ok() {
-                {
-                    let g = self.gradient(&x);
-                    let aa = self.jacobian(&x);
-                    let (lam, r) = self.multipliers(&g, &aa);
-                    let low = self.kkt(&x, lam, aa).lowest(1e-6, false).map(|l| l.0);
-                    let mv = (1..n).map(|j| (x[j] - t[j]).abs()).fold(0.0, f64::max);
-                    eprintln!("N {n} a {a:.3e} e {e:.14} de {:.3e} it {it} move {mv:.3e} low {low:?} freegrad {:.3e}", ex - e, max_abs(&r));
-                }
-            }
-            // a step is taken where it lowers the energy, or leaves it flat to FLAT
-            // above the lowest reached (a neutral valley: the loop's translation)
             if !(ex < best + flat) {
                 a *= 0.5;
                 continue;
