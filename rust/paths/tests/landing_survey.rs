@@ -89,9 +89,14 @@ fn survey(rays: &[(f64, f64)], radius: f64) -> Tally {
             let Some(start) = common::buckled(path.at(0.0), p) else {
                 continue;
             };
+            let t_ray = Instant::now();
             let Ok(r) = follow(&path, &start, FollowOptions::default(), land) else {
                 continue;
             };
+            println!(
+                "ray {i} p={p}: followed in {:.2} s",
+                t_ray.elapsed().as_secs_f64()
+            );
             for (k, snap) in r.snaps.iter().enumerate() {
                 let last = r.branches[k].steps.last().unwrap().shape;
                 let line = row(i, p, k, snap, &last, (d, ang));
@@ -131,10 +136,12 @@ fn survey(rays: &[(f64, f64)], radius: f64) -> Tally {
                             .flatten();
                         let stable =
                             judge(&last, ScanOptions::default()).map(|j| (j.stable, j.critical));
-                        t.failures.push(format!(
+                        let f = format!(
                             "{line} -> {e:?}; last state (stable, critical) {stable:?}, \
                              continued 1e-7 beyond: stable {on:?}"
-                        ))
+                        );
+                        println!("failed: {f}");
+                        t.failures.push(f)
                     }
                 }
                 if let Some((_, c)) = snap.critical {

@@ -50,6 +50,10 @@ pub(super) struct Slid {
     pub(super) steps: usize,
 }
 
+/// The end multipliers, the reduced gradient on the three constraints and the end
+/// constraints' gradients.
+type Along = ([f64; 2], Vec<f64>, [Vec<f64>; 2]);
+
 /// `x` solving the `3 x 3` system `m x = b` (Cramer), `None` where singular.
 fn solve3(m: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
     let det3 = |m: [[f64; 3]; 3]| {
@@ -105,7 +109,7 @@ impl Discrete {
 
     /// The reduced gradient of the energy on the end constraints and the linear one along
     /// `d`, with the end multipliers `lambda`.
-    fn reduced_along(&self, theta: &[f64], d: &[f64]) -> Option<([f64; 2], Vec<f64>, [Vec<f64>; 2])> {
+    fn reduced_along(&self, theta: &[f64], d: &[f64]) -> Option<Along> {
         let g = self.gradient(theta);
         let a = self.jacobian(theta);
         let rows = [&a[0][..], &a[1][..], d];
@@ -237,7 +241,7 @@ impl Discrete {
                 continue;
             };
             iterations += it;
-            if !(ex < best + flat) {
+            if ex.is_nan() || ex >= best + flat {
                 a *= 0.5;
                 continue;
             }
