@@ -10,6 +10,12 @@ use super::Discrete;
 /// Iteration cap of one descent.
 pub(super) const MAX_DESCENT: usize = 400;
 
+/// A descent whose energy falls by less than `1e-10 (1 + E)` over `2 CRAWL` iterations
+/// while its reduced gradient does not halve crawls along a flat valley (a loop sliding;
+/// see `slide.rs`) and is stopped there as stalled: it would not converge within
+/// [`MAX_DESCENT`], and a failing landing would pay for every one of its iterations.
+const CRAWL: usize = 50;
+
 /// The outcome of a descent.
 #[derive(Debug, Clone)]
 pub(super) struct Descent {
@@ -54,11 +60,25 @@ impl Discrete {
         let mut t = theta.to_vec();
         let mut e = self.forced_energy(&t, force);
         let mut small = 0;
+        // (energy, reduced gradient) every CRAWL iterations: a crawl is cut short
+        let mut marks: Vec<(f64, f64)> = Vec::new();
         for it in 0..max_iter {
             let g = self.forced_gradient(&t, force);
             let a = self.jacobian(&t);
             let (lam, r) = self.multipliers(&g, &a);
             let rn = max_abs(&r);
+            if it % CRAWL == 0 {
+                marks.push((e, rn));
+                if let [.., (e0, r0), _, (e2, r2)] = marks[..] {
+                    if it >= 2 * CRAWL && e0 - e2 < 1e-10 * (1.0 + e.abs()) && r2 > 0.5 * r0 {
+                        return Some(Descent {
+                            theta: t,
+                            iterations: it,
+                            converged: false,
+                        });
+                    }
+                }
+            }
             let kkt = self.kkt(&t, lam, a);
             let neg = kkt.count_below(0.0);
             if rn <= GTOL && neg == Some(0) {

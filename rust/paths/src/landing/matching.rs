@@ -145,9 +145,17 @@ pub(super) fn max_diff(a: &[f64], b: &[f64]) -> f64 {
         .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
 }
 
+/// Energies of two discrete minima within `NEUTRAL (1 + E)` of each other (and within the
+/// discretisation bound in `theta`) lie in one neutral valley: a tight loop whose position
+/// along the strip is pinned only by exponentially small forces (its tails straight to
+/// `exp(-gamma s)`), so that descents from nearby starts stop at different points of it.
+const NEUTRAL: f64 = 1e-10;
+
 /// Whether the analytic equilibrium `s` is the continuum counterpart of the discrete
 /// minimum `theta`: their distance `dist` within [`error_bound`], and the descent from `s`
-/// sampled at the nodes ends on `theta` itself (the same discrete minimum, to 1e-6).
+/// sampled at the nodes ends on `theta` itself (the same discrete minimum, to 1e-6, where
+/// `theta` is a converged one; or, in a neutral valley, within the bound of it at the same
+/// energy to [`NEUTRAL`]).
 pub(super) fn accept(
     disc: &Discrete,
     theta: &[f64],
@@ -155,7 +163,8 @@ pub(super) fn accept(
     dist: f64,
     nodes: &[f64],
 ) -> Result<bool, LandingError> {
-    if dist > error_bound(disc.h(), s, nodes)? {
+    let bound = error_bound(disc.h(), s, nodes)?;
+    if dist > bound {
         return Ok(false);
     }
     let Some(start) = disc.project(&sampled_at_ends(s, nodes)?) else {
@@ -164,7 +173,12 @@ pub(super) fn accept(
     let Some(d) = disc.descend(&start, MAX_DESCENT) else {
         return Ok(false);
     };
-    Ok(d.converged && max_diff(theta, &d.theta) <= 1e-6)
+    let apart = max_diff(theta, &d.theta);
+    let e = disc.energy(theta);
+    let neutral = apart <= bound && (disc.energy(&d.theta) - e).abs() <= NEUTRAL * (1.0 + e.abs());
+    // (`theta` is a converged minimum: a descent that ends on it, stalled at the
+    // energy's resolution in the flat direction of a loop, is as good)
+    Ok(apart <= 1e-6 || (d.converged && neutral))
 }
 
 /// The exact equilibrium the discrete minimum `theta` stands for: `near` (the nearest

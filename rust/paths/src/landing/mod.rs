@@ -203,8 +203,23 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
     if crate::critical_edge::loop_at_clamp(critical) {
         // a loop leaving a clamp (a degenerate snap): the slide needs the loop resolved
         // from the start (on a coarse strip the lattice pins it)
-        let segments = refined(critical, opts.segments, MAX_EDGE_SEGMENTS)?;
-        return landing_on(critical, LandingOptions { segments, ..opts });
+        let segments = refined(critical, opts.segments, MAX_SEGMENTS)?;
+        let r = landing_on(critical, LandingOptions { segments, ..opts });
+        let finer = refined(critical, opts.segments, MAX_EDGE_SEGMENTS)?;
+        return match r {
+            Err(
+                LandingError::NoEscape { .. }
+                | LandingError::NoMatch { .. }
+                | LandingError::Descent,
+            ) if finer > segments => landing_on(
+                critical,
+                LandingOptions {
+                    segments: finer,
+                    ..opts
+                },
+            ),
+            _ => r,
+        };
     }
     let r = landing_on(critical, opts);
     match r {
