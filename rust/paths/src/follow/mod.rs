@@ -141,15 +141,9 @@ pub fn follow(
         let t_crit = critical.map_or(tau, |c| c.0);
         let degenerate = critical.is_some_and(|(_, c)| loop_at_clamp(&c));
         let landed = landing(&crit, land).or_else(|e| match e {
-            // (a degenerate snap's slide does not depend on where the discrete fold lies:
-            // no step past it)
             LandingError::NoEscape { .. }
             | LandingError::NoMatch { .. }
-            | LandingError::Descent
-                if !degenerate =>
-            {
-                landing_beyond(path, &crit, t_crit, land).ok_or(e)
-            }
+            | LandingError::Descent => landing_beyond(path, &crit, t_crit, land).ok_or(e),
             _ => Err(e),
         });
         let kind = landed

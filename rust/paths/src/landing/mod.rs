@@ -203,23 +203,28 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
     if crate::critical_edge::loop_at_clamp(critical) {
         // a loop leaving a clamp (a degenerate snap): the slide needs the loop resolved
         // from the start (on a coarse strip the lattice pins it)
+        // (where the slide fails, the given strip as for any snap, then the finest)
         let segments = refined(critical, opts.segments, MAX_SEGMENTS)?;
-        let r = landing_on(critical, LandingOptions { segments, ..opts });
         let finer = refined(critical, opts.segments, MAX_EDGE_SEGMENTS)?;
-        return match r {
-            Err(
-                LandingError::NoEscape { .. }
-                | LandingError::NoMatch { .. }
-                | LandingError::Descent,
-            ) if finer > segments => landing_on(
-                critical,
-                LandingOptions {
-                    segments: finer,
-                    ..opts
-                },
-            ),
-            _ => r,
-        };
+        let mut r = landing_on(critical, LandingOptions { segments, ..opts });
+        for n in [opts.segments, finer] {
+            let again = matches!(
+                r,
+                Err(LandingError::NoEscape { .. }
+                    | LandingError::NoMatch { .. }
+                    | LandingError::Descent)
+            );
+            if again && n != segments {
+                r = landing_on(
+                    critical,
+                    LandingOptions {
+                        segments: n,
+                        ..opts
+                    },
+                );
+            }
+        }
+        return r;
     }
     let r = landing_on(critical, opts);
     match r {
