@@ -196,7 +196,13 @@ fn every_snap_of_random_rays_at_large_d_lands() {
     // every snap whose critical condition is solved lands, in follow and alone (before
     // the forced escape and the refined strip 6 of the 52 failed alone); the snaps
     // without a solved critical condition (tight loops, v of 10 to 85) mostly do not
-    // (40 of 42: the descent stalls or falls back from the last stable step)
+    // (40 of 42: the descent stalls or falls back from the last stable step). With the
+    // slide of the degenerate snaps (a loop leaving a clamp, `landing/slide.rs`) the
+    // followed paths go on past them: 94 snaps, 10 without a solved critical condition
+    // (5 states, m = 0 loops at v 23-86 whose verdict flips on a neutral mode while the
+    // branch goes on smoothly: no fold, nothing to land on), 82 landed; the one solved
+    // failure (ray 35, both p) is an edge critical point whose sampled shape is clearly
+    // stable on the discrete strip (lowest eigenvalue +1.1e3)
     assert_eq!(t.failures_solved, 0, "{:?}", t.failures);
     assert!(t.alone_failures.is_empty(), "{:?}", t.alone_failures);
 }
