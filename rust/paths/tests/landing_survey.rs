@@ -89,9 +89,14 @@ fn survey(rays: &[(f64, f64)], radius: f64) -> Tally {
             let Some(start) = common::buckled(path.at(0.0), p) else {
                 continue;
             };
+            let t_ray = Instant::now();
             let Ok(r) = follow(&path, &start, FollowOptions::default(), land) else {
                 continue;
             };
+            println!(
+                "ray {i} p={p}: followed in {:.2} s",
+                t_ray.elapsed().as_secs_f64()
+            );
             for (k, snap) in r.snaps.iter().enumerate() {
                 let last = r.branches[k].steps.last().unwrap().shape;
                 let line = row(i, p, k, snap, &last, (d, ang));
@@ -131,10 +136,12 @@ fn survey(rays: &[(f64, f64)], radius: f64) -> Tally {
                             .flatten();
                         let stable =
                             judge(&last, ScanOptions::default()).map(|j| (j.stable, j.critical));
-                        t.failures.push(format!(
+                        let f = format!(
                             "{line} -> {e:?}; last state (stable, critical) {stable:?}, \
                              continued 1e-7 beyond: stable {on:?}"
-                        ))
+                        );
+                        println!("failed: {f}");
+                        t.failures.push(f)
                     }
                 }
                 if let Some((_, c)) = snap.critical {
@@ -189,7 +196,13 @@ fn every_snap_of_random_rays_at_large_d_lands() {
     // every snap whose critical condition is solved lands, in follow and alone (before
     // the forced escape and the refined strip 6 of the 52 failed alone); the snaps
     // without a solved critical condition (tight loops, v of 10 to 85) mostly do not
-    // (40 of 42: the descent stalls or falls back from the last stable step)
+    // (40 of 42: the descent stalls or falls back from the last stable step). With the
+    // slide of the degenerate snaps (a loop leaving a clamp, `landing/slide.rs`) the
+    // followed paths go on past them: 94 snaps, 10 without a solved critical condition
+    // (5 states, m = 0 loops at v 23-86 whose verdict flips on a neutral mode while the
+    // branch goes on smoothly: no fold, nothing to land on), 82 landed; the one solved
+    // failure (ray 35, both p) is an edge critical point whose sampled shape is clearly
+    // stable on the discrete strip (lowest eigenvalue +1.1e3)
     assert_eq!(t.failures_solved, 0, "{:?}", t.failures);
     assert!(t.alone_failures.is_empty(), "{:?}", t.alone_failures);
 }

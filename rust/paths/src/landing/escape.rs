@@ -78,6 +78,8 @@ pub(super) struct Escape {
     pub(super) force: f64,
     /// Newton iterations of the descents (all pushes)
     pub(super) iterations: usize,
+    /// the steps of the slide that escaped (`0` where a push or a force did)
+    pub(super) slide: usize,
 }
 
 /// The pushes of [`landing`](super::landing) (see there) and the descents from them, up
@@ -98,6 +100,16 @@ pub(super) fn escape(
         Some((p, e))
     };
     let mut iterations = 0;
+    if crate::critical_edge::loop_at_clamp(critical) {
+        // a loop leaving a clamp: its unstable direction is the loop's slide along the
+        // strip, a flat valley no push nor force crosses (see `slide.rs`)
+        // (the energy along it is flat to rounding: the side the loop moves to is away
+        // from the clamp it leaves, the other one tried second)
+        let first = away_from_clamp(critical, start)?;
+        if let Some(esc) = slid(critical, start, cands, opts, (first, false))? {
+            return Ok(esc);
+        }
+    }
     let mut a = FIRST_PUSH;
     let mut first_side = None;
     // a descent that did not converge: the next push is tried, and the forced escape,
@@ -154,6 +166,7 @@ pub(super) fn escape(
                 push: a,
                 force: 0.0,
                 iterations,
+                slide: 0,
             });
         }
         if near.is_none() && back > MAX_PUSH && d.converged {
@@ -167,6 +180,7 @@ pub(super) fn escape(
                 push: a,
                 force: 0.0,
                 iterations,
+                slide: 0,
             });
         }
         a *= 2.0;
@@ -198,6 +212,62 @@ fn nearest(
             Near::Critical | Near::Nothing => by_enumeration(cands, critical, theta, nodes, opts)?,
         }
     })
+}
+
+/// The side of the unstable mode `v` that moves the loop of a loop leaving a clamp away
+/// from that clamp: a translation of the loop by `delta` along the strip changes the
+/// rotations by `-theta'(s) delta`, so the side is the sign of `-/+ v . theta'` (leaving
+/// the clamp at `s = 0` / `s = l`).
+fn away_from_clamp(critical: &Shape, start: &Start) -> Result<i8, LandingError> {
+    let mut along = 0.0;
+    for (vi, s) in start.v.iter().zip(&start.nodes) {
+        along += vi * critical.curvature(*s)?;
+    }
+    let away = if crate::critical_edge::leaving_end(critical) == 0 {
+        -along
+    } else {
+        along
+    };
+    Ok(if away >= 0.0 { 1 } else { -1 })
+}
+
+/// The slide down the valley of the unstable mode (`slide.rs`), from the side `first`
+/// first, then the other: the first minimum below the critical energy that is nearer a
+/// stable equilibrium than the critical shape.
+fn slid(
+    critical: &Shape,
+    start: &Start,
+    cands: &mut Option<Vec<Candidate>>,
+    opts: LandingOptions,
+    (first, tie): (i8, bool),
+) -> Result<Option<Escape>, LandingError> {
+    let (disc, nodes) = (start.disc, &start.nodes[..]);
+    let mut iterations = 0;
+    for side in [first, -first] {
+        let dir: Vec<f64> = start.v.iter().map(|x| f64::from(side) * x).collect();
+        let Some(s) = disc.slide(&start.x0, &dir) else {
+            continue;
+        };
+        iterations += s.iterations;
+        if disc.energy(&s.theta) >= start.e0 {
+            continue;
+        }
+        let back = max_diff(&s.theta, &start.crit_nodes);
+        let near = nearest(critical, &disc, &s.theta, (back, 0.0), nodes, cands, opts)?;
+        if near.as_ref().is_some_and(|(_, dist, _)| *dist < back) {
+            return Ok(Some(Escape {
+                push: back,
+                theta: s.theta,
+                side,
+                tie,
+                near,
+                force: 0.0,
+                iterations,
+                slide: s.steps,
+            }));
+        }
+    }
+    Ok(None)
 }
 
 /// First generalised force of a forced escape (per unit length, along the unstable mode
@@ -263,6 +333,7 @@ fn forced(
                     push: moved,
                     force: f / FORCE_STEP,
                     iterations,
+                    slide: 0,
                 }));
             }
         }

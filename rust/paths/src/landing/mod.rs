@@ -23,6 +23,15 @@
 //!    discrete fold, then removed (the forced escape, `escape.rs`: the discrete counterpart
 //!    of the step past the critical point along the path that [`crate::follow()`](fn@crate::follow)
 //!    takes, without leaving the critical ends);
+//!    Where the critical shape is a degenerate fold (a tight loop leaving a clamp,
+//!    [`crate::critical_edge::loop_at_clamp`]: type 2 at `d >~ 0.8`), the unstable
+//!    direction is the loop's slide along the strip, a valley flat to rounding (the
+//!    loop's tails are straight to `exp(-gamma s)`) and curved in `theta`: there the strip
+//!    slides down it instead (`slide.rs`: the constrained minimum with the displacement
+//!    along the mode, then along the secant, imposed, continued while the energy does not
+//!    rise), on the strip that resolves the loop (up to [`MAX_EDGE_SEGMENTS`]), the loop
+//!    moving away from the clamp it leaves (the other side second), until the free
+//!    descent takes over;
 //! 3. a descent on the constraint manifold (`Discrete::descend`: Newton on the reduced
 //!    Hessian, shifted to be positive definite, with a line search and projection back
 //!    onto the constraints; the energy decreases at every step) runs to a local minimum;
@@ -49,6 +58,7 @@
 //!   projection, KKT system and lowest mode (step 1, the mode of step 2);
 //! - `escape.rs`: the push along the mode and its side (step 2, [`FIRST_PUSH`], [`TIE`]),
 //!   and the forced escape ([`FIRST_FORCE`]);
+//! - `slide.rs`: the slide down the flat valley of a degenerate snap (step 2);
 //! - `descent.rs`: the energy descent (step 3), also under a generalised force;
 //! - `polish.rs`: Newton from the parameters of the discrete minimum (step 4);
 //! - `matching.rs`: the enumerated candidates, the nearest stable one and the acceptance
@@ -71,6 +81,7 @@ mod error;
 mod escape;
 mod matching;
 mod polish;
+mod slide;
 mod snap_type;
 
 pub use discrete::Discrete;
@@ -145,11 +156,15 @@ pub struct Landing {
     /// Newton iterations of the descent (all pushes)
     pub iterations: usize,
     /// the push amplitude that escaped the critical state (`max |delta theta|`, radians;
-    /// after a forced escape how far the force moved the strip)
+    /// after a forced escape how far the force moved the strip; after a slide how far the
+    /// strip slid, `max |delta theta|` from the critical shape)
     pub push: f64,
     /// the generalised force along the unstable mode of a forced escape (`B/l^2`), `0`
     /// where a push escaped (see [`FIRST_FORCE`])
     pub force: f64,
+    /// the steps of the slide down the valley of a degenerate snap (a loop leaving a
+    /// clamp: see `slide.rs`), `0` where a push or a force escaped
+    pub slide: usize,
     /// the segments of the discrete strip that landed: [`LandingOptions::segments`], or
     /// where that found no landing the finer strip that resolves the critical shape's
     /// curvature (see [`RESOLVED`])
@@ -185,12 +200,38 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
     if opts.segments < 16 || !(opts.direction == 1 || opts.direction == -1) {
         return Err(LandingError::Options);
     }
+    if crate::critical_edge::loop_at_clamp(critical) {
+        // a loop leaving a clamp (a degenerate snap): the slide needs the loop resolved
+        // from the start (on a coarse strip the lattice pins it)
+        // (where the slide fails, the given strip as for any snap, then the finest)
+        let segments = refined(critical, opts.segments, MAX_SEGMENTS)?;
+        let finer = refined(critical, opts.segments, MAX_EDGE_SEGMENTS)?;
+        let mut r = landing_on(critical, LandingOptions { segments, ..opts });
+        for n in [opts.segments, finer] {
+            let again = matches!(
+                r,
+                Err(LandingError::NoEscape { .. }
+                    | LandingError::NoMatch { .. }
+                    | LandingError::Descent)
+            );
+            if again && n != segments {
+                r = landing_on(
+                    critical,
+                    LandingOptions {
+                        segments: n,
+                        ..opts
+                    },
+                );
+            }
+        }
+        return r;
+    }
     let r = landing_on(critical, opts);
     match r {
         Err(
             LandingError::NoEscape { .. } | LandingError::NoMatch { .. } | LandingError::Descent,
         ) => {
-            let segments = refined(critical, opts.segments)?;
+            let segments = refined(critical, opts.segments, MAX_SEGMENTS)?;
             if segments > opts.segments {
                 landing_on(critical, LandingOptions { segments, ..opts })
             } else {
@@ -208,21 +249,26 @@ pub fn landing(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landin
 pub const REFINED: usize = 4;
 /// The finest discrete strip [`landing`] tries.
 pub const MAX_SEGMENTS: usize = 2048;
+/// The finest discrete strip of a degenerate snap (a loop leaving a clamp,
+/// [`crate::critical_edge::loop_at_clamp`]): its loop is tighter (`v` up to ~200 at `d =
+/// 0.98`) and its landing is a slide of the loop along the strip, which the lattice must
+/// not pin.
+pub const MAX_EDGE_SEGMENTS: usize = 8192;
 /// The rotation `h max |theta'|` over a segment of the critical shape a refined strip
 /// keeps to.
 pub const RESOLVED: f64 = 0.1;
 
 /// The segments of the refined strip: `segments` times the least power of [`REFINED`]
-/// with `h max |theta'| <= RESOLVED` on the critical shape, at most [`MAX_SEGMENTS`]
-/// (`segments` itself where it already resolves the curvature).
-fn refined(critical: &Shape, segments: usize) -> Result<usize, LandingError> {
+/// with `h max |theta'| <= RESOLVED` on the critical shape, at most `max` (`segments`
+/// itself where it already resolves the curvature).
+fn refined(critical: &Shape, segments: usize, max: usize) -> Result<usize, LandingError> {
     const SAMPLES: usize = 1024;
     let mut k = 0.0f64;
     for i in 0..=SAMPLES {
         k = k.max(critical.curvature(i as f64 / SAMPLES as f64)?.abs());
     }
     let mut n = segments;
-    while k / (n as f64) > RESOLVED && n * REFINED <= MAX_SEGMENTS {
+    while k / (n as f64) > RESOLVED && n * REFINED <= max {
         n *= REFINED;
     }
     Ok(n)
@@ -241,6 +287,7 @@ fn landing_on(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landing
         push,
         force,
         iterations,
+        slide,
     } = escape(critical, &start, &mut cands, opts)?;
     let e_disc = start.disc.energy(&theta);
     // the analytic equilibrium: the nearest stable one, or from Newton
@@ -254,6 +301,7 @@ fn landing_on(critical: &Shape, opts: LandingOptions) -> Result<Landing, Landing
         iterations,
         push,
         force,
+        slide,
         segments: opts.segments,
         side,
         tie,
