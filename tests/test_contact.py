@@ -126,6 +126,22 @@ def test_follow_reports_the_first_contact_where_self_contact_switches() -> None:
     assert c.distance < 1e-9 and 0.0 < c.s1 < 0.5 < c.s2 < 1.0
 
 
+def test_follow_without_the_contact_search_has_the_same_branch() -> None:
+    """``self_contact=False`` drops the search and its events, nothing else: the steps,
+    the snap and the other events are bit for bit those of the full follow."""
+    path = Path.AS([(0.2, 0.0, 0.0), (0.2, 0.0, 1.0), (0.2, 0.6, 2.0)])
+    full = follow(path, "buckled", p=0)
+    bare = follow(path, "buckled", p=0, self_contact=False)
+    kinds = [e.kind for e in full.events]
+    assert "self_contact" in kinds and "snap" in kinds
+    assert [e.kind for e in bare.events] == [k for k in kinds if k != "self_contact"]
+    for name in ("tau", "theta_0", "theta_l", "beta", "energy", "M_0", "M_l", "R_x", "R_y"):
+        assert np.array_equal(getattr(full, name), getattr(bare, name)), name
+    snaps = [[(e.tau, e.snap_type, e.energy_release) for e in b.events if e.kind == "snap"]
+             for b in (full, bare)]
+    assert snaps[0] == snaps[1]
+
+
 def test_buckled_start_touches_itself_below_a_distance() -> None:
     d0 = contact.start_contact_d(xtol=1e-6)
     assert 0.14 < d0 < 0.16

@@ -432,6 +432,7 @@ def follow(
     m_max: int = 2,
     branch: int = 0,
     direction: int = 1,
+    self_contact: bool = True,
 ) -> FollowResult: ...
 
 @final

@@ -284,6 +284,7 @@ def follow(
     m_max: int = 2,
     branch: int = 0,
     direction: int = 1,
+    self_contact: bool = True,
 ) -> Branch:
     """Follows an equilibrium along ``path`` (paper Sect. 4.1): while it is stable, and at a
     snap from the state it lands on, to the end of the path.
@@ -304,6 +305,9 @@ def follow(
         direction: at a snap where both sides of the unstable mode descend alike (the
             symmetric bifurcation at ``theta_A = 0``, whose landings are mirror images):
             +1 pushes towards a larger mean rotation ``int theta ds``, -1 a smaller.
+        self_contact: locate where a followed state first touches itself (the
+            ``"self_contact"`` events, Sect. 3.4, zero thickness). ``False`` skips that
+            search and its cost; the steps, snaps and landings are the same.
 
     Returns:
         A :class:`Branch`; its ``events`` by ``tau`` (kinds in :data:`EVENT_KINDS`).
@@ -313,5 +317,5 @@ def follow(
             beyond the resolved range (``gamma l > 1024``).
     """
     r = _core.follow(path._path, start, None if p is None else int(p), float(ds), float(tol),
-                     int(m_max), int(branch), int(direction))
+                     int(m_max), int(branch), int(direction), bool(self_contact))
     return _branch(r)

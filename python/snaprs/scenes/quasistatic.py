@@ -36,7 +36,9 @@ def quasi_static(scene: Scene) -> QuasiStatic:
     """Follows the scene's path (core units throughout) and collects its response and
     events; ``self_contact`` events only where the scene names the effect."""
     ds, tol = kinematics.follow_options(scene)
-    b = follow(kinematics.path(scene), scene.start, p=scene.p, ds=ds, tol=tol)
+    # the self-contact search runs only where the scene names the effect
+    b = follow(kinematics.path(scene), scene.start, p=scene.p, ds=ds, tol=tol,
+               self_contact="self_contact" in scene.effects)
     core = {
         "t": kinematics.t_of_tau(scene, b.tau), "d": b.d, "theta_0": b.theta_0,
         "theta_l": b.theta_l, "theta_A": b.theta_A, "theta_S": b.theta_S,
@@ -44,11 +46,8 @@ def quasi_static(scene: Scene) -> QuasiStatic:
         "M_S": 0.5 * (b.M_0 + b.M_l), "R_x": b.R_x, "R_y": b.R_y, "energy": b.energy,
         "stable": b.stable, "segment": b.segment,
     }
-    keep_contact = "self_contact" in scene.effects
     events = []
     for e in b.events:
-        if e.kind == "self_contact" and not keep_contact:
-            continue
         t = float(kinematics.t_of_tau(scene, e.tau))
         events.append(event_in_units(scene, "quasi-static", e.kind, t, e.d, e.theta_0,
                                      e.theta_l, snap_type=e.snap_type,

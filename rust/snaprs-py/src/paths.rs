@@ -90,6 +90,7 @@ fn options(
     m_max: u32,
     branch: usize,
     direction: i8,
+    contact: bool,
 ) -> PyResult<(FollowOptions, LandingOptions)> {
     if !(max_step.is_finite() && max_step > 0.0 && max_step <= 1.0) {
         return Err(DomainError::new_err(format!(
@@ -111,6 +112,7 @@ fn options(
         tol,
         m_max,
         branch,
+        contact,
         ..FollowOptions::default()
     };
     let land = LandingOptions {
@@ -184,7 +186,7 @@ fn start_of(
 /// along a straight lead-in that must not snap) along `path` through its snaps: a
 /// [`PyFollowResult`].
 #[pyfunction]
-#[pyo3(signature = (path, start, p=None, max_step=1.0 / 64.0, tol=1e-10, m_max=2, branch=0, direction=1))]
+#[pyo3(signature = (path, start, p=None, max_step=1.0 / 64.0, tol=1e-10, m_max=2, branch=0, direction=1, self_contact=true))]
 #[allow(clippy::too_many_arguments)]
 pub fn follow(
     py: Python<'_>,
@@ -196,8 +198,9 @@ pub fn follow(
     m_max: u32,
     branch: usize,
     direction: i8,
+    self_contact: bool,
 ) -> PyResult<PyFollowResult> {
-    let (opts, land) = options(max_step, tol, m_max, branch, direction)?;
+    let (opts, land) = options(max_step, tol, m_max, branch, direction, self_contact)?;
     let path = &path.path;
     let (from, lead_in) = start_of(py, path, start, p, (opts, land))?;
     let r = py

@@ -36,6 +36,7 @@ pub(super) fn seed_on_ray_to(
         m_max: opts.m_max,
         scan: opts.scan,
         tol,
+        contact: false,
         ..FollowOptions::default()
     };
     let b = follow_branch(&path, start, fo).ok()?;

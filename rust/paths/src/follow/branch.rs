@@ -134,7 +134,9 @@ impl Follower<'_> {
         } = self;
         events.extend(family_events(path, &steps, &events, opts));
         events.extend(shift_events(path, &steps, opts));
-        events.extend(contact_events(path, &steps, opts));
+        if opts.contact {
+            events.extend(contact_events(path, &steps, opts));
+        }
         events.sort_by(|a, b| a.tau.total_cmp(&b.tau));
         Branch {
             steps,

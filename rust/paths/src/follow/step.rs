@@ -28,6 +28,10 @@ pub struct FollowOptions {
     /// at a pitchfork (more than one stable branch beyond it), the index of the branch
     /// followed in [`Event::branches`](super::Event::branches) (clamped to the last)
     pub branch: usize,
+    /// locate where a state first touches itself (the `SelfContact` event, Sect. 3.4);
+    /// off where only the branch is wanted (a seed ray, a scene without `self_contact`):
+    /// it adds events and their cost, never changes the steps or the snap
+    pub contact: bool,
 }
 
 impl Default for FollowOptions {
@@ -39,6 +43,7 @@ impl Default for FollowOptions {
             m_max: 2,
             scan: ScanOptions::default(),
             branch: 0,
+            contact: true,
         }
     }
 }
