@@ -24,57 +24,32 @@ pub(crate) fn par_interruptible<T: Sync, R: Send>(
     let t = snaprs_parallel::resolve_threads(threads);
     let cancel = AtomicBool::new(false);
     let done = AtomicUsize::new(0);
-    let (results, err) = py.detach(|| {
-        std::thread::scope(|scope| {
-            let worker = scope.spawn(|| {
-                snaprs_parallel::with_pool(t, || {
-                    use snaprs_parallel::rayon_prelude::*;
-                    items
-                        .par_iter()
-                        .map(|it| {
-                            if cancel.load(Ordering::Relaxed) {
-                                return None;
-                            }
-                            let r = f(it);
-                            done.fetch_add(1, Ordering::Relaxed);
-                            Some(r)
-                        })
-                        .collect::<Vec<Option<R>>>()
-                })
-            });
-            let mut err: Option<PyErr> = None;
-            let mut reported = 0;
-            loop {
-                let finished = worker.is_finished();
-                let n = done.load(Ordering::Relaxed);
-                let polled = Python::attach(|py| -> PyResult<()> {
-                    py.check_signals()?;
-                    if n != reported {
-                        if let Some(cb) = &progress {
-                            cb.bind(py).call1((n,))?;
-                        }
-                    }
-                    Ok(())
-                });
-                reported = n;
-                if let Err(e) = polled {
-                    cancel.store(true, Ordering::Relaxed);
-                    err = Some(e);
-                    break;
-                }
-                if finished {
-                    break;
-                }
-                std::thread::sleep(POLL);
+    let mut reported = 0;
+    let report = |py: Python<'_>| -> PyResult<()> {
+        let n = done.load(Ordering::Relaxed);
+        if n != reported {
+            if let Some(cb) = &progress {
+                cb.bind(py).call1((n,))?;
             }
-            (worker.join(), err)
+        }
+        reported = n;
+        Ok(())
+    };
+    let results = polled(py, &cancel, report, || {
+        snaprs_parallel::with_pool(t, || {
+            use snaprs_parallel::rayon_prelude::*;
+            items
+                .par_iter()
+                .map(|it| {
+                    if cancel.load(Ordering::Relaxed) {
+                        return None;
+                    }
+                    let r = f(it);
+                    done.fetch_add(1, Ordering::Relaxed);
+                    Some(r)
+                })
+                .collect::<Vec<Option<R>>>()
         })
-    });
-    if let Some(e) = err {
-        return Err(e);
-    }
-    let results = results.map_err(|_| {
-        pyo3::exceptions::PyRuntimeError::new_err("a worker thread panicked (a bug in snaprs)")
     })?;
     results
         .into_iter()
@@ -151,24 +126,40 @@ pub(crate) fn interruptible_progress<R: Send>(
 ) -> PyResult<R> {
     let cancel = AtomicBool::new(false);
     let done = AtomicU64::new(0f64.to_bits());
+    let mut reported = u64::MAX;
+    let report = |py: Python<'_>| -> PyResult<()> {
+        let bits = done.load(Ordering::Relaxed);
+        if bits != reported {
+            if let Some(cb) = &progress {
+                cb.bind(py).call1((f64::from_bits(bits),))?;
+            }
+        }
+        reported = bits;
+        Ok(())
+    };
+    polled(py, &cancel, report, || f(&cancel, &done))
+}
+
+/// `work` on a scoped Rust thread with the GIL released, while the calling thread
+/// re-attaches every [`POLL`] to check for Ctrl-C and run `report` (progress), once more
+/// after `work` finished. A signal or an error of `report` sets `cancel` (which `work`
+/// checks as it goes), waits for `work` to return and is raised.
+fn polled<R: Send>(
+    py: Python<'_>,
+    cancel: &AtomicBool,
+    mut report: impl FnMut(Python<'_>) -> PyResult<()> + Send,
+    work: impl FnOnce() -> R + Send,
+) -> PyResult<R> {
     let (result, err) = py.detach(|| {
         std::thread::scope(|scope| {
-            let worker = scope.spawn(|| f(&cancel, &done));
+            let worker = scope.spawn(work);
             let mut err: Option<PyErr> = None;
-            let mut reported = u64::MAX;
             loop {
                 let finished = worker.is_finished();
-                let bits = done.load(Ordering::Relaxed);
                 let polled = Python::attach(|py| -> PyResult<()> {
                     py.check_signals()?;
-                    if bits != reported {
-                        if let Some(cb) = &progress {
-                            cb.bind(py).call1((f64::from_bits(bits),))?;
-                        }
-                    }
-                    Ok(())
+                    report(py)
                 });
-                reported = bits;
                 if let Err(e) = polled {
                     cancel.store(true, Ordering::Relaxed);
                     err = Some(e);
