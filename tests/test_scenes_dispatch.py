@@ -3,7 +3,8 @@
 its place: what a scene with inertia passes (core units, only the effects named, the
 exact start of the path) and how the history comes back (the scene's units, the snaps
 from the kinetic energy beside the quasi-static ones). The rod itself is tested in
-``tests/test_scenes_dynamic.py`` once it is there."""
+``tests/test_scenes_dynamic.py`` and ``tests/test_dynamics.py``; the snap and shape records
+are the real :class:`snaprs.dynamics.DynamicSnap` and :class:`snaprs.dynamics.RodShape`."""
 
 from __future__ import annotations
 
@@ -18,31 +19,13 @@ from typing import Any
 import numpy as np
 import pytest
 import snaprs
+from snaprs.dynamics import DynamicSnap as Snap
+from snaprs.dynamics import RodShape as Shape
 from snaprs.scenes import engines
 from snaprs.scenes.dynamic import REARM, REARM_WINDOW
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENES = ROOT / "scenes"
-
-
-@dataclass
-class Snap:
-    t: float
-    d: float
-    theta_0: float
-    theta_l: float
-    theta_A: float
-    theta_S: float
-    kinetic: float
-
-
-@dataclass
-class Shape:
-    t: float
-    s: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    theta: np.ndarray
 
 
 @dataclass

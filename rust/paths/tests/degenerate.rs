@@ -8,7 +8,7 @@
 use snaprs_elastica::{energy_and_moments, equilibria, Shape};
 use snaprs_paths::critical_edge::loop_at_clamp;
 use snaprs_paths::{
-    follow, follow_branch, landing, FollowOptions, Landing, LandingOptions, Path, SnapType,
+    follow_branch, landing, FollowOptions, Landing, LandingOptions, Path, SnapType,
 };
 use snaprs_stability::{judge, ScanOptions};
 use std::f64::consts::PI;
@@ -58,14 +58,7 @@ fn check(crit: &Shape, l: &Landing) {
 #[test]
 fn the_degenerate_snap_at_d_0_85_lands() {
     let path = issue_path(0.85);
-    let start = common::buckled(path.at(0.0), 0).unwrap();
-    let r = follow(
-        &path,
-        &start,
-        FollowOptions::default(),
-        LandingOptions::default(),
-    )
-    .unwrap();
+    let r = common::follow_buckled(&path, 0);
     let snap = r.snaps.last().expect("a snap");
     let (_, crit) = snap.critical.expect("the critical point");
     assert!(loop_at_clamp(&crit) && snap.degenerate && crit.v > 10.0);

@@ -4,8 +4,8 @@
 
 use snaprs_elastica::{continued, Family, Shape};
 use snaprs_paths::{
-    critical_of, follow, follow_branch, landing, mean_rotation, snap_type, End, FollowOptions,
-    Landing, LandingError, LandingOptions, Path, SnapType,
+    critical_of, follow_branch, landing, mean_rotation, snap_type, End, FollowOptions, Landing,
+    LandingError, LandingOptions, Path, SnapType,
 };
 use snaprs_stability::{judge, ScanOptions};
 use std::f64::consts::PI;
@@ -387,14 +387,7 @@ fn snap_types_on_random_paths() {
 /// at `d`, with the path and `tau*`.
 fn ray_snaps(d: f64, ang: f64, p: u8) -> (Path, Vec<(f64, Shape)>) {
     let path = Path::from_as(&[(d, 0.0, 0.0), (d, 6.0 * ang.cos(), 6.0 * ang.sin())]).unwrap();
-    let start = common::buckled(path.at(0.0), p).unwrap();
-    let r = follow(
-        &path,
-        &start,
-        FollowOptions::default(),
-        LandingOptions::default(),
-    )
-    .unwrap();
+    let r = common::follow_buckled(&path, p);
     let crits = r.snaps.iter().filter_map(|s| s.critical).collect();
     (path, crits)
 }

@@ -217,14 +217,7 @@ fn every_snap_of_random_rays_at_large_d_lands() {
 fn the_degenerate_snap_at_d_0_85_lands() {
     let d = 0.85;
     let path = Path::from_as(&[(d, 0.0, 0.0), (d, 0.0, -0.5), (d, 2.0 * PI, -0.5)]).unwrap();
-    let start = common::buckled(path.at(0.0), 0).unwrap();
-    let r = follow(
-        &path,
-        &start,
-        FollowOptions::default(),
-        LandingOptions::default(),
-    )
-    .unwrap();
+    let r = common::follow_buckled(&path, 0);
     for (k, snap) in r.snaps.iter().enumerate() {
         let last = r.branches[k].steps.last().unwrap().shape;
         println!(
@@ -287,14 +280,7 @@ fn landing_times() {
     ] {
         let path =
             Path::from_as(&[(d, 0.0, 0.0), (d, 6.0 * f64::cos(ang), 6.0 * f64::sin(ang))]).unwrap();
-        let start = common::buckled(path.at(0.0), 0).unwrap();
-        let r = follow(
-            &path,
-            &start,
-            FollowOptions::default(),
-            LandingOptions::default(),
-        )
-        .unwrap();
+        let r = common::follow_buckled(&path, 0);
         cases.push((name, r.snaps.last().unwrap().critical.unwrap().1));
     }
     for (name, crit) in cases {

@@ -2,6 +2,7 @@
 //! it: hence the `allow(dead_code)`).
 
 use snaprs_elastica::{equilibria, Ends, Family, Shape};
+use snaprs_paths::{follow, FollowOptions, FollowedPath, LandingOptions, Path};
 use snaprs_stability::{judge, ScanOptions};
 
 /// The buckled strip (`m = 2`) with curvature sign `p` at `s = 0` that is stable at `ends`.
@@ -11,6 +12,21 @@ pub fn buckled(ends: Ends, p: u8) -> Option<Shape> {
         .into_iter()
         .filter(|s| s.family == Family::Inflectional { m: 2, p })
         .find(|s| judge(s, ScanOptions::default()).is_ok_and(|j| j.stable))
+}
+
+/// `path` followed through its snaps with the default options, from the stable buckled
+/// start with curvature sign `p` at its first end conditions (a test's setup: panics where
+/// there is no such start or the path cannot be followed).
+#[allow(dead_code)]
+pub fn follow_buckled(path: &Path, p: u8) -> FollowedPath {
+    let start = buckled(path.at(0.0), p).expect("a stable buckled start");
+    follow(
+        path,
+        &start,
+        FollowOptions::default(),
+        LandingOptions::default(),
+    )
+    .expect("the path followed")
 }
 
 /// A small deterministic generator (xorshift), for random paths.
