@@ -65,27 +65,7 @@ pub(crate) fn interruptible<R: Send>(
     f: impl FnOnce(&AtomicBool) -> R + Send,
 ) -> PyResult<R> {
     let cancel = AtomicBool::new(false);
-    let (result, err) = py.detach(|| {
-        std::thread::scope(|scope| {
-            let worker = scope.spawn(|| f(&cancel));
-            let mut err: Option<PyErr> = None;
-            while !worker.is_finished() {
-                if let Err(e) = Python::attach(|py| py.check_signals()) {
-                    cancel.store(true, Ordering::Relaxed);
-                    err = Some(e);
-                    break;
-                }
-                std::thread::sleep(POLL);
-            }
-            (worker.join(), err)
-        })
-    });
-    if let Some(e) = err {
-        return Err(e);
-    }
-    result.map_err(|_| {
-        pyo3::exceptions::PyRuntimeError::new_err("a worker thread panicked (a bug in snaprs)")
-    })
+    polled(py, &cancel, |_| Ok(()), || f(&cancel))
 }
 
 /// Items handed to the thread pool at a time by [`par_blocks`]; Ctrl-C is checked between
