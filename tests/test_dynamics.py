@@ -50,6 +50,38 @@ def test_energy_balance_over_a_sim_one_cycle(sim_04_01: snaprs.RodHistory) -> No
     assert h.kinetic.max() > 1.0
 
 
+def qs_cycle_snaps(d: float) -> list[float]:
+    """theta_S of the quasi-static snaps of the whole Sim. I cycle (snaprs.follow)."""
+    b = snaprs.follow(Path.AS([(d, THETA_A, 0.0), (d, THETA_A, np.pi / 2),
+                               (d, THETA_A, -np.pi / 2), (d, THETA_A, 0.0)]), "buckled", p=0)
+    return [e.theta_S for e in b.events if e.kind == "snap"]
+
+
+def test_both_snaps_of_a_sim_one_cycle(sim_04_01: snaprs.RodHistory) -> None:
+    """Sim. I snaps twice a cycle (Sect. 5.2, Fig. snapex1): on the way up past the
+    quasi-static snap at theta_S = +0.8448 and on the way down past the one at -0.8448,
+    both found by the rod at its own steps (``snaps``; ``snap`` is the first). By the
+    cycle's mirror symmetry both lie at the same |theta_S| to 1e-5 relative (measured
+    6e-7 at d = 0.4 and 0.8; at Omega = 1 2e-6 and 2e-4: the second snap starts from the
+    decayed transient of the first and its own step sequence); the same snaps, bit for
+    bit, with any sampling of the history; without the re-arm rule only the first."""
+    h = sim_04_01
+    assert len(h.snaps) == 2 and h.snap == h.snaps[0]
+    up, down = h.snaps
+    qs_up, qs_down = qs_cycle_snaps(0.4)
+    assert qs_up == pytest.approx(-qs_down, rel=1e-8)
+    assert up.theta_S > qs_up > 0 > qs_down > down.theta_S
+    assert abs(-down.theta_S / up.theta_S - 1) < 1e-5
+    assert 0 < up.step < down.step and min(up.kinetic, down.kinetic) > 0.5
+    assert up.theta_A == pytest.approx(THETA_A) and up.d == pytest.approx(0.4)
+    sampled = simulate_rod(*sim_one(0.4, 0.1), start_at(0.4), effects=ALL, sample_every=1.0,
+                           **PAPER)
+    assert sampled.snaps == h.snaps and len(sampled.t) < len(h.t) // 10
+    once = simulate_rod(*sim_one(0.4, 1.0), start_at(0.4), effects=ALL, elements=30,
+                        snap_rearm=None, sample_every=1.0, **PAPER)
+    assert len(once.snaps) == 1 and once.snap == once.snaps[0]
+
+
 def test_static_limit_reproduces_the_exact_equilibrium() -> None:
     """Ends held still, with damping, inextensible (the penalty; the paper's EA = 1e6 alone
     moves the shape by ~6e-5 l here): the rod stays at rest at the discrete equilibrium,
@@ -172,6 +204,9 @@ def test_progress_and_shapes() -> None:
     ({"effects": {"inertia"}, "elements": 2}, "elements"),
     ({"effects": {"inertia"}, "dt": -1.0}, "dt"),
     ({"effects": {"inertia", "damping"}, "rayleigh_mass": -1.0}, "rayleigh_mass"),
+    ({"effects": {"inertia"}, "snap_rearm": (1.5, 1.0)}, "snap_rearm"),
+    ({"effects": {"inertia"}, "snap_rearm": (0.1, -1.0)}, "snap_rearm"),
+    ({"effects": {"inertia"}, "snap_rearm": 3.0}, "snap_rearm"),
 ])
 def test_bad_input_names_the_argument(kw: dict[str, object], arg: str) -> None:
     with pytest.raises(DomainError, match=f"argument {arg}"):

@@ -1,8 +1,8 @@
 """The dynamic dispatch of the scene layer, checked against the agreed interface of
 ``snaprs.dynamics.simulate_rod`` (docs of the rod, issue 14) with a recording double in
 its place: what a scene with inertia passes (core units, only the effects named, the
-exact start of the path) and how the history comes back (the scene's units, the snaps
-from the kinetic energy beside the quasi-static ones). The rod itself is tested in
+exact start of the path) and how the history comes back (the scene's units, the rod's
+snaps beside the quasi-static ones). The rod itself is tested in
 ``tests/test_scenes_dynamic.py`` and ``tests/test_dynamics.py``; the snap and shape records
 are the real :class:`snaprs.dynamics.DynamicSnap` and :class:`snaprs.dynamics.RodShape`."""
 
@@ -22,7 +22,6 @@ import snaprs
 from snaprs.dynamics import DynamicSnap as Snap
 from snaprs.dynamics import RodShape as Shape
 from snaprs.scenes import engines
-from snaprs.scenes.dynamic import REARM, REARM_WINDOW
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENES = ROOT / "scenes"
@@ -38,7 +37,7 @@ class History:
     theta_0: np.ndarray
     theta_l: np.ndarray
     kinetic: np.ndarray
-    snap: Snap | None
+    snaps: tuple[Snap, ...]
     shapes: list[Shape]
     theta_A: np.ndarray = field(init=False)
     theta_S: np.ndarray = field(init=False)
@@ -54,6 +53,10 @@ class History:
     elements: int = 8
     dt: float = 0.01
 
+    @property
+    def snap(self) -> Snap | None:
+        return self.snaps[0] if self.snaps else None
+
     def __post_init__(self) -> None:
         self.theta_A = 0.5 * (self.theta_0 + self.theta_l)
         self.theta_S = 0.5 * (self.theta_l - self.theta_0)
@@ -63,9 +66,11 @@ class History:
         self.work = self.elastic + self.kinetic + self.dissipated - 10.0
 
 
-def recorder(kinetic: Any) -> tuple[types.ModuleType, list[dict[str, Any]]]:
+def recorder(kinetic: Any, snap_at: tuple[float, ...] | None = None
+             ) -> tuple[types.ModuleType, list[dict[str, Any]]]:
     """A module ``snaprs.dynamics`` whose ``simulate_rod`` records its arguments and
-    returns a :class:`History` sampled every 0.01 with the kinetic energy ``kinetic(t)``."""
+    returns a :class:`History` sampled every 0.01 with the kinetic energy ``kinetic(t)``
+    and snaps at the first sample above the threshold (or at the times ``snap_at``)."""
     calls: list[dict[str, Any]] = []
 
     def simulate_rod(t: Any, d: Any, theta_0: Any, theta_l: Any, start: Any, **kw: Any
@@ -75,16 +80,16 @@ def recorder(kinetic: Any) -> tuple[types.ModuleType, list[dict[str, Any]]]:
         ts = np.arange(0.0, float(t[-1]) + 1e-12, 0.01)
         ke = kinetic(ts)
         limit = kw["snap_kinetic_energy"]
-        i = int(np.argmax(ke > limit)) if np.any(ke > limit) else None
-        snap = None
-        if i is not None:
-            snap = Snap(float(ts[i]), float(np.interp(ts[i], t, d)),
-                        float(np.interp(ts[i], t, theta_0)),
-                        float(np.interp(ts[i], t, theta_l)), 0.0, 0.0, float(ke[i]))
+        times = snap_at
+        if times is None:
+            times = (float(ts[int(np.argmax(ke > limit))]),) if np.any(ke > limit) else ()
+        snaps = tuple(Snap(x, float(np.interp(x, t, d)), float(np.interp(x, t, theta_0)),
+                           float(np.interp(x, t, theta_l)), 0.0, 0.0, 0.5 + k, k + 1)
+                      for k, x in enumerate(times))
         shapes = [Shape(float(x), np.linspace(0, 1, 3), np.array([0.0, 0.2, 0.4]),
                         np.zeros(3), np.array([0.1, 0.2, 0.3])) for x in kw["shapes_at"]]
         return History(ts, np.interp(ts, t, d), np.interp(ts, t, theta_0),
-                       np.interp(ts, t, theta_l), ke, snap, shapes)
+                       np.interp(ts, t, theta_l), ke, snaps, shapes)
 
     mod = types.ModuleType("snaprs.dynamics")
     mod.simulate_rod = simulate_rod  # type: ignore[attr-defined]
@@ -158,27 +163,24 @@ def test_only_the_named_effects_reach_the_rod(monkeypatch: pytest.MonkeyPatch) -
     assert r.events == ()
 
 
-def test_later_snaps_rearm_below_a_tenth_of_the_threshold(
+def test_the_rods_snaps_pair_in_order_with_the_quasi_static_ones(
         monkeypatch: pytest.MonkeyPatch) -> None:
-    """Sim. I at Omega = 1 (two quasi-static snaps, at t = 0.845 and 3.99 T): kinetic
-    bumps at t = 1.0, 1.25, 1.5, 1.75 (a transient swinging through zero: not re-armed, one
-    snap) and 4.2 (after a quiet 2.4 T) give two dynamic snaps, paired in order with the
-    quasi-static ones; a bump 0.9 T after a quiet start does not re-arm."""
-    mod, _ = recorder(bumps(1.0, 1.25, 1.5, 1.75, 4.2))
+    """Sim. I at Omega = 1 (two quasi-static snaps, at t = 0.845 and 3.99 T): the rod's
+    snaps (found by the rod, ``RodHistory.snaps``) come back in the scene's units, each
+    with its kinetic energy, paired in order with the quasi-static ones; a third has
+    none beside it."""
+    mod, calls = recorder(bumps(), snap_at=(1.0, 4.2, 5.5))
     monkeypatch.setitem(sys.modules, "snaprs.dynamics", mod)
     r = engines.run(snaprs.scenes.load(SCENES / "sim1_d0.4_omega1.toml"))
-    assert (REARM, REARM_WINDOW) == (0.1, 1.0)
-    assert [round(e.t, 1) for e in r.snaps] == [1.0, 4.2]
-    assert [e.quasi_static.theta_S for e in r.snaps if e.quasi_static] == pytest.approx(
+    assert "snap_rearm" not in calls[0]  # the rod's default rule
+    assert [e.t for e in r.snaps] == pytest.approx([1.0, 4.2, 5.5])
+    assert [e.kinetic for e in r.snaps] == [0.5, 1.5, 2.5]
+    assert [e.quasi_static.theta_S for e in r.snaps[:2] if e.quasi_static] == pytest.approx(
         [0.8448215529, -0.8448215527], abs=1e-8)
+    assert r.snaps[2].quasi_static is None
     for e in r.snaps:
-        assert e.kinetic is not None and e.kinetic > 0.5
         assert e.theta_A == pytest.approx(0.16 * math.pi)
-    # a second burst only 0.8 T after the first transient has died out: the same snap
-    mod, _ = recorder(bumps(1.0, 2.0))
-    monkeypatch.setitem(sys.modules, "snaprs.dynamics", mod)
-    r = engines.run(snaprs.scenes.load(SCENES / "sim1_d0.4_omega1.toml"))
-    assert [round(e.t, 1) for e in r.snaps] == [1.0]
+    assert r.snaps[0].theta_S == pytest.approx(1.0)  # theta_S = Omega t up to pi/2
 
 
 def test_dynamic_outputs_carry_the_quasi_static_curves(tmp_path: Path,

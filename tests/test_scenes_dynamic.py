@@ -85,3 +85,18 @@ def test_ctrl_c_stops_a_long_dynamic_scene_and_writes_nothing(tmp_path: Path) ->
     assert proc.returncode == 130, err
     assert time.perf_counter() - start < 5.0
     assert "interrupted, nothing written" in err and not out.exists()
+
+
+def test_sim1_omega_1_whole_cycle_snaps_twice_each_beside_its_quasi_static_snap() -> None:
+    """The whole Sim. I cycle at Omega = 1 (6.3 T, 40 elements): the rod's two snaps, each
+    after the quasi-static snap it is paired with (theta_S = +0.8448 on the way up,
+    -0.8448 on the way down)."""
+    s = snaprs.scenes.load(SCENES / "sim1_d0.4_omega1.toml")
+    r = snaprs.run_scene(dataclasses.replace(s, elements=40, outputs=Outputs(summary=None)))
+    up, down = r.snaps
+    assert up.quasi_static is not None and down.quasi_static is not None
+    assert up.quasi_static.theta_S == pytest.approx(0.8448215529, abs=1e-8)
+    assert down.quasi_static.theta_S == pytest.approx(-0.8448215527, abs=1e-8)
+    assert up.t > up.quasi_static.t and up.theta_S > up.quasi_static.theta_S
+    assert down.t > down.quasi_static.t and down.theta_S < down.quasi_static.theta_S
+    assert r.history is not None and len(r.history.snaps) == 2

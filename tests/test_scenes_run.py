@@ -172,11 +172,30 @@ def test_progress_is_reported() -> None:
     assert seen[0] == 0.0 and seen[-1] == 1.0
 
 
-def test_results_pickle_without_the_branch() -> None:
+def same_branch(a: snaprs.Branch, b: snaprs.Branch) -> None:
+    """The same arrays and the same equilibria, bit for bit (every parameter and a field
+    along the strip)."""
+    for k in ("tau", "d", "theta_0", "theta_l", "beta", "modulus", "M_0", "M_l", "R_x",
+              "R_y", "energy", "stable", "segment"):
+        assert np.array_equal(getattr(a, k), getattr(b, k)), k
+    assert len(a.states) == len(b.states) and a.end == b.end
+    s = np.linspace(0.0, 1.0, 7)
+    for x, y in zip(a.states, b.states, strict=True):
+        assert repr(x) == repr(y)
+        for name in ("family", "m", "p", "beta", "eta", "xi", "k_complement", "continuum",
+                     "gamma_l", "M_0", "M_l", "R_x", "R_y", "energy", "d", "theta_0",
+                     "theta_l", "residual"):
+            assert getattr(x, name) == getattr(y, name), name
+        assert np.array_equal(x.theta(s), y.theta(s)) and np.array_equal(x.y(s), y.y(s))
+    assert [e.kind for e in a.events] == [e.kind for e in b.events]
+
+
+def test_results_pickle_with_the_branch() -> None:
     r = engines.run(snaprs.scenes.load(SMALL))
     s = pickle.loads(pickle.dumps(r))
     same(r, s)
-    assert s.branch is None and r.branch is not None
+    assert s.branch is not None and r.branch is not None
+    same_branch(r.branch, s.branch)
     assert s.snaps[0].quasi_static is s.snaps[0]
 
 
@@ -200,6 +219,8 @@ def test_run_scenes_on_thread_and_process_pools_is_serial(tmp_path: Path) -> Non
     for a, b, c in zip(serial, threads, processes, strict=True):
         same(a, b)
         same(a, c)
+        assert a.branch is not None and c.branch is not None
+        same_branch(a.branch, c.branch)
     assert [r.scene.name for r in processes] == ["small_0.4", "small_0.6"]
     assert (tmp_path / "small_0.6" / "events.json").exists()
 

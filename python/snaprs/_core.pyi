@@ -113,6 +113,17 @@ class Stability:
     def steps(self) -> int: ...
 
 @final
+def _equilibrium_from_parts(
+    family: tuple[int, int],
+    ends: tuple[float, float, float],
+    beta: float,
+    modulus: tuple[float, float, float, float],
+    v: float,
+    separatrix_k: float | None,
+    straight: bool,
+    continuum: bool,
+) -> Equilibrium: ...
+
 class Equilibrium:
     @property
     def family(self) -> str: ...
@@ -150,6 +161,7 @@ class Equilibrium:
     def theta_l(self) -> float: ...
     @property
     def residual(self) -> tuple[float, float]: ...
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]: ...
     def stability(
         self, cross_check: bool = True, samples: int = 32, steps: int | None = None
     ) -> Stability: ...
@@ -574,6 +586,7 @@ def simulate_rod(
     tolerance: float | None = None,
     rho_inf: float = 0.8,
     snap_kinetic_energy: float = 0.5,
+    snap_rearm: tuple[float, float] | None = ...,
     sample_every: float | None = None,
     shapes_at: Sequence[float] = ...,
     progress: Callable[[float], None] | None = None,

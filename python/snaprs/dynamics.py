@@ -40,7 +40,7 @@ from snaprs import _core
 from snaprs._core import Equilibrium
 from snaprs.errors import DomainError
 
-__all__ = ["EFFECTS", "DynamicSnap", "RodHistory", "RodShape", "simulate_rod"]
+__all__ = ["DEFAULT_SNAP_REARM", "EFFECTS", "DynamicSnap", "RodHistory", "RodShape", "simulate_rod"]
 
 #: the effects a scene may name; the dynamic engine needs ``inertia``
 EFFECTS = frozenset({"inertia", "damping", "extensibility", "gravity", "self_contact"})
@@ -50,12 +50,18 @@ DEFAULT_DT = 0.02
 DEFAULT_TOLERANCE = 1e-6
 
 
+#: the default re-arm rule of the later snaps: the kinetic energy below this fraction of
+#: the threshold for this long (T); see :func:`simulate_rod`
+DEFAULT_SNAP_REARM = (0.1, 1.0)
+
+
 @dataclass(frozen=True)
 class DynamicSnap:
-    """The dynamic snap: the first time the kinetic energy exceeds the threshold
-    (``t`` in ``T``, interpolated between the two steps around the crossing), the end
-    conditions there (``d`` in ``l``, rotations in rad, eqn thetasymeasym) and the first
-    sampled kinetic energy above the threshold (``B/l``)."""
+    """A dynamic snap: the kinetic energy crosses the threshold upwards (``t`` in ``T``,
+    interpolated between the two integrator steps around the crossing), the end
+    conditions there (``d`` in ``l``, rotations in rad, eqn thetasymeasym), the kinetic
+    energy at the end of the step that crossed (``B/l``) and that step's number
+    (``step``, 1 for the first accepted step; 0 where unknown)."""
 
     t: float
     d: float
@@ -64,6 +70,7 @@ class DynamicSnap:
     theta_A: float
     theta_S: float
     kinetic: float
+    step: int = 0
 
 
 @dataclass(frozen=True)
@@ -91,8 +98,11 @@ class RodHistory:
     the damping since ``t = 0``) and ``work`` (of the clamps since ``t = 0``); with
     self-contact ``least_distance``, the least distance between non-neighbouring segments
     (``l``; NaN without it) and ``first_contact``, the first recorded time (T) it fell below
-    the thickness. Energy balance: ``elastic + kinetic + potential + contact + dissipated -
-    work`` stays at its ``t = 0`` value up to the integration error (:meth:`balance_error`).
+    the thickness. ``snaps``: every dynamic snap in time order (:func:`simulate_rod`'s
+    ``snap_rearm``), found at the integrator's steps (so the same for any
+    ``sample_every``); ``snap`` is the first (``snaps[0]``) or None. Energy balance:
+    ``elastic + kinetic + potential + contact + dissipated - work`` stays at its ``t = 0``
+    value up to the integration error (:meth:`balance_error`).
     """
 
     t: NDArray[np.float64]
@@ -116,6 +126,7 @@ class RodHistory:
     work: NDArray[np.float64]
     snap: DynamicSnap | None
     first_contact: float | None = None
+    snaps: tuple[DynamicSnap, ...] = ()
     shapes: list[RodShape] = field(default_factory=list)
     steps: int = 0
     rejected: int = 0
@@ -170,6 +181,7 @@ def simulate_rod(
     elements: int = 100,
     dt: float | None = None,
     snap_kinetic_energy: float = 0.5,
+    snap_rearm: tuple[float, float] | None = DEFAULT_SNAP_REARM,
     sample_every: float | None = None,
     shapes_at: Sequence[float] = (),
     progress: Callable[[float], None] | None = None,
@@ -200,8 +212,15 @@ def simulate_rod(
         elements: number of elements (``[4, 100000]``; the paper's 100).
         dt: the largest time step (T); ``None``: 0.02 T. With ``adaptive=False``, the fixed
             step (steps are cut to end on every keyframe and ``shapes_at`` time).
-        snap_kinetic_energy: kinetic energy (``B/l``) whose first crossing is the dynamic
-            snap.
+        snap_kinetic_energy: kinetic energy (``B/l``) whose first upward crossing (at the
+            integrator's steps, interpolated between them) is the first dynamic snap.
+        snap_rearm: ``(fraction, window)``: a later upward crossing is a new snap once the
+            kinetic energy has stayed below ``fraction * snap_kinetic_energy`` for
+            ``window`` (T) since the last snap (default ``(0.1, 1.0)``: the strip at rest
+            again; within a snap's transient the kinetic energy swings through zero twice a
+            period of the lowest modes, about 0.2-0.3 T in Sim. I and II, which must not
+            count, and the two snaps of a Sim. I cycle are 3.1 T apart at ``Omega = 1``);
+            ``None``: only the first snap. ``fraction`` in ``(0, 1)``, ``window >= 0``.
         sample_every: record the first step at least this long (T) after the last record;
             ``None``: every step.
         shapes_at: times (T) at which to store the shape (:class:`RodShape`).
@@ -214,7 +233,8 @@ def simulate_rod(
             of ``1 B/l^2`` per pair presses in by ``1e-5 l``).
 
     Returns:
-        The :class:`RodHistory` with the dynamic snap (or ``None``) and the shapes.
+        The :class:`RodHistory` with the dynamic snaps (``snaps``; ``snap`` the first, or
+        ``None``) and the shapes.
 
     Raises:
         DomainError: a bad argument (named), an unknown effect, an effect missing its
@@ -261,9 +281,31 @@ def simulate_rod(
         tolerance=None if tolerance is None else _positive("tolerance", tolerance),
         rho_inf=float(rho_inf),
         snap_kinetic_energy=_positive("snap_kinetic_energy", snap_kinetic_energy),
+        snap_rearm=_rearm(snap_rearm),
         sample_every=None if sample_every is None else _positive("sample_every", sample_every),
         shapes_at=[float(x) for x in shapes_at], progress=progress)
     return _history(raw)
+
+
+def _rearm(rule: tuple[float, float] | None) -> tuple[float, float] | None:
+    """``snap_rearm`` checked: ``(fraction in (0, 1), window >= 0)`` or None."""
+    if rule is None:
+        return None
+    try:
+        fraction, window = (float(x) for x in rule)
+    except (TypeError, ValueError):
+        raise DomainError(f"simulate_rod: argument snap_rearm: {rule!r} must be "
+                          "(fraction, window) or None") from None
+    if not (0.0 < fraction < 1.0):
+        raise DomainError(f"simulate_rod: argument snap_rearm: fraction {fraction!r} must be "
+                          "in (0, 1)")
+    return fraction, _positive("snap_rearm", window, zero=True)
+
+
+def _snap(raw: tuple[float, float, float, float, float, int]) -> DynamicSnap:
+    ts, ds, a, b, ke, step = raw
+    return DynamicSnap(t=ts, d=ds, theta_0=a, theta_l=b, theta_A=0.5 * (a + b),
+                       theta_S=0.5 * (b - a), kinetic=ke, step=step)
 
 
 def _history(raw: dict[str, Any]) -> RodHistory:
@@ -271,17 +313,14 @@ def _history(raw: dict[str, Any]) -> RodHistory:
     arr = {k: raw[k] for k in ("t", "d", "theta_0", "theta_l", "M_0", "M_l", "R_x", "R_y",
                                "R_x_0", "R_y_0", "kinetic", "elastic", "potential",
                                "contact", "least_distance", "dissipated", "work")}
-    snap = None
-    if raw["snap"] is not None:
-        ts, ds, a, b, ke = raw["snap"]
-        snap = DynamicSnap(t=ts, d=ds, theta_0=a, theta_l=b, theta_A=0.5 * (a + b),
-                           theta_S=0.5 * (b - a), kinetic=ke)
+    snaps = tuple(_snap(x) for x in raw["snaps"])
     shapes = [RodShape(t=st, s=s, x=x, y=y, theta=th) for st, s, x, y, th in raw["shapes"]]
     return RodHistory(
         **arr,
         theta_A=0.5 * (arr["theta_0"] + arr["theta_l"]),
         theta_S=0.5 * (arr["theta_l"] - arr["theta_0"]),
-        snap=snap, first_contact=raw["first_contact"], shapes=shapes,
+        snap=snaps[0] if snaps else None, snaps=snaps, first_contact=raw["first_contact"],
+        shapes=shapes,
         steps=raw["steps"], rejected=raw["rejected"],
         newton_iterations=raw["newton_iterations"], start_iterations=raw["start_iterations"],
         elements=raw["elements"], dt=raw["dt"], dt_min=raw["dt_min"])

@@ -5,12 +5,12 @@ equilibrium the quasi-static engine holds at the path's start. Only the effects 
 names are passed on (``damping``: Rayleigh ``alpha M + beta K``; ``extensibility``: the
 axial stiffness; ``gravity``: the weight per length; ``self_contact``: the thickness).
 
-A dynamic snap is where the kinetic energy first exceeds ``snap_kinetic_energy`` (the
-rod's ``snap``); a later one where it exceeds it again after staying below a tenth of it
-for one ``T`` (:data:`REARM`, :data:`REARM_WINDOW`; the sampled kinetic energy, the
-crossing interpolated linearly), so the two snaps of a Sim. I cycle are both reported and
-the swings of a snap's transient are not. Each is paired, in order along the path,
-with the quasi-static snap of the same path."""
+The dynamic snaps are the rod's own (``RodHistory.snaps``, found at the integrator's steps:
+the kinetic energy first exceeds ``snap_kinetic_energy``; a later snap where it exceeds it
+again after staying below a tenth of it for one ``T``, the rod's default ``snap_rearm``), so
+the two snaps of a Sim. I cycle are both reported and the swings of a snap's transient are
+not. Each is paired, in order along the path, with the quasi-static snap of the same
+path."""
 
 from __future__ import annotations
 
@@ -25,16 +25,7 @@ from snaprs.scenes.quasistatic import QuasiStatic
 from snaprs.scenes.result import SceneEvent, SceneShape, event_in_units
 from snaprs.scenes.scene import Scene
 
-__all__ = ["REARM", "REARM_WINDOW", "dynamic", "snap_times"]
-
-#: a later dynamic snap is armed once the kinetic energy has stayed below this fraction
-#: of the threshold for :data:`REARM_WINDOW`
-REARM = 0.1
-#: how long (``T``) the kinetic energy stays below ``REARM`` of the threshold before a
-#: later snap is armed: several periods of the strip's lowest modes (about 0.2-0.3 T in
-#: Sim. I and II), shorter than the time between the snaps of a Sim. I cycle (3.1 T at
-#: Omega = 1)
-REARM_WINDOW = 1.0
+__all__ = ["dynamic"]
 
 
 def dynamic(scene: Scene, qs: QuasiStatic, progress: Callable[[float], None] | None
@@ -72,9 +63,11 @@ def dynamic(scene: Scene, qs: QuasiStatic, progress: Callable[[float], None] | N
     }
     qs_snaps = [e for e in qs.events if e.kind == "snap"]
     events = []
-    for k, (t, kinetic) in enumerate(snap_times(scene, core, h.snap)):
+    for k, snap in enumerate(h.snaps):
+        t = float(snap.t) + t0
         d, a, b = (float(x) for x in kinematics.ends_at(scene, t))
-        events.append(event_in_units(scene, "dynamic", "snap", t, d, a, b, kinetic=kinetic,
+        events.append(event_in_units(scene, "dynamic", "snap", t, d, a, b,
+                                     kinetic=float(snap.kinetic),
                                      qs=qs_snaps[k] if k < len(qs_snaps) else None))
     u = scene.units
     shapes = tuple(
@@ -86,31 +79,3 @@ def dynamic(scene: Scene, qs: QuasiStatic, progress: Callable[[float], None] | N
         for r in h.shapes)
     return core, tuple(events), shapes, h
 
-
-def snap_times(scene: Scene, core: dict[str, np.ndarray], first: Any) -> list[tuple[float,
-                                                                                    float]]:
-    """``(t, kinetic)`` (core) of the dynamic snaps: the rod's own first snap, then each
-    later upward crossing of the threshold by the sampled kinetic energy once it has
-    stayed below :data:`REARM` of the threshold for :data:`REARM_WINDOW` (the strip at
-    rest again: within a snap's transient the kinetic energy swings through zero twice a
-    period as it trades with the elastic energy, which must not count as new snaps)."""
-    if first is None:
-        return []
-    t0 = scene.t[0]
-    out = [(float(first.t) + t0, float(first.kinetic))]
-    t, ke = core["t"], core["kinetic"]
-    limit = scene.snap_kinetic_energy
-    quiet_since: float | None = None
-    armed = False
-    for i in range(int(np.searchsorted(t, out[0][0], side="right")), len(t)):
-        if armed:
-            if ke[i] > limit:
-                f = (limit - ke[i - 1]) / (ke[i] - ke[i - 1])
-                out.append((float(t[i - 1] + f * (t[i] - t[i - 1])), float(ke[i])))
-                armed, quiet_since = False, None
-        elif ke[i] < REARM * limit:
-            quiet_since = float(t[i]) if quiet_since is None else quiet_since
-            armed = t[i] - quiet_since >= REARM_WINDOW
-        else:
-            quiet_since = None
-    return out

@@ -2,9 +2,9 @@
 and the shapes, in the scene's own units (those its file states; the core's ``l``,
 ``B/l``, ``T`` for a dimensionless scene), with the core values a call away.
 
-Picklable (a process executor sends it back): the quasi-static :class:`snaprs.Branch`
-(its equilibria are native objects without pickling) stays behind as ``branch = None``
-in the copy; everything else travels."""
+Picklable whole (a process executor sends it back): the quasi-static :class:`snaprs.Branch`
+travels too, its equilibria rebuilt bit for bit from their exact parameters
+(``Equilibrium.__reduce__``, no new solve)."""
 
 from __future__ import annotations
 
@@ -92,7 +92,7 @@ class SceneResult:
     a dict like ``curves``: for the quasi-static engine, ``curves`` itself) and
     ``quasi_static_events`` (every event of that run, ``events`` itself for the
     quasi-static engine; the dynamic engine's ``events`` are its snaps), ``branch``
-    (the :class:`snaprs.Branch` followed, core units; None after pickling), ``history``
+    (the :class:`snaprs.Branch` followed, core units), ``history``
     (the dynamic engine's ``RodHistory``, core units), ``seconds`` (wall time of the run)
     and ``files`` (written, absolute paths)."""
 
@@ -122,14 +122,6 @@ class SceneResult:
         if curves is not None and name in curves:
             return np.asarray(curves[name])
         raise AttributeError(f"SceneResult has no attribute {name!r}")
-
-    def __getstate__(self) -> dict[str, Any]:
-        state = dict(self.__dict__)
-        state["branch"] = None
-        return state
-
-    def __setstate__(self, state: dict[str, Any]) -> None:
-        self.__dict__.update(state)
 
     def core(self, name: str) -> np.ndarray:
         """The response ``name`` in core units (``l``, radians, ``B/l``, ``B/l^2``, ``T``)."""

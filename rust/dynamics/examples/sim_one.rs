@@ -63,13 +63,13 @@ fn main() {
         "balance max={maxbal:.3e} (max |work| {maxw:.3e}, dissipated {:.4e})",
         h.dissipated.last().unwrap()
     );
-    if let Some(s) = h.snap {
-        let th_s = 0.5 * (s.theta_l - s.theta_0);
+    for s in &h.snaps {
         println!(
-            "snap t={:.6} theta_S={:.6} kinetic={:.4}",
-            s.t, th_s, s.kinetic
+            "snap t={:.6} theta_S={:.6} kinetic={:.4} step={}",
+            s.t, s.theta_s, s.kinetic, s.step
         );
-    } else {
+    }
+    if h.snaps.is_empty() {
         println!("no snap");
     }
 }

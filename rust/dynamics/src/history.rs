@@ -1,6 +1,8 @@
 //! What a run returns: the clamp reactions in the analytical model's conventions (paper
-//! eqn `eptSP`, Fig. 1), the energy accounts, the dynamic snap (the first time the kinetic
-//! energy exceeds a threshold, paper Sect. 5.2) and the shapes at requested times.
+//! eqn `eptSP`, Fig. 1), the energy accounts, the dynamic snaps (paper Sect. 5.2: the
+//! kinetic energy exceeds a threshold; a later snap once the strip has come to rest again,
+//! [`Rearm`], found by [`SnapDetector`] at the integrator's own steps) and the shapes at
+//! requested times.
 
 /// One sampled history; all arrays have one entry per recorded time.
 ///
@@ -36,7 +38,11 @@ pub struct History {
     pub dissipated: Vec<f64>,
     /// work done by the clamps since `t = 0` (B/l)
     pub work: Vec<f64>,
+    /// the first dynamic snap (`snaps[0]`)
     pub snap: Option<Snap>,
+    /// every dynamic snap, in time order: the first crossing of the threshold, then each
+    /// crossing after the strip has come to rest again ([`Rearm`])
+    pub snaps: Vec<Snap>,
     /// the first recorded time (T) at which two non-neighbouring segments are closer than
     /// the thickness (only with self-contact)
     pub first_contact: Option<f64>,
@@ -55,16 +61,106 @@ pub struct History {
     pub dt_min: f64,
 }
 
-/// The dynamic snap: the kinetic energy first exceeds the threshold (time interpolated
-/// linearly between the two steps around the crossing).
+/// A dynamic snap: the kinetic energy crosses the threshold upwards (time interpolated
+/// linearly between the two steps around the crossing; the ends there, eqn
+/// `thetasymeasym` for `theta_a`, `theta_s`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Snap {
     pub t: f64,
     pub d: f64,
     pub theta_0: f64,
     pub theta_l: f64,
-    /// the first sampled kinetic energy above the threshold (B/l)
+    /// `(theta_0 + theta_l) / 2`
+    pub theta_a: f64,
+    /// `(theta_l - theta_0) / 2`
+    pub theta_s: f64,
+    /// the kinetic energy at the end of the step that crossed the threshold (B/l)
     pub kinetic: f64,
+    /// that step's number (1 = the first accepted step)
+    pub step: usize,
+}
+
+impl Snap {
+    pub(crate) fn new(t: f64, [d, theta_0, theta_l]: [f64; 3], kinetic: f64, step: usize) -> Snap {
+        Snap {
+            t,
+            d,
+            theta_0,
+            theta_l,
+            theta_a: 0.5 * (theta_0 + theta_l),
+            theta_s: 0.5 * (theta_l - theta_0),
+            kinetic,
+            step,
+        }
+    }
+}
+
+/// When a later snap counts: after a snap, the kinetic energy must stay below
+/// `fraction` times the threshold for `window` (T) of the integrator's steps before a
+/// new crossing is a new snap. Within a snap's transient the kinetic energy swings
+/// through zero twice a period of the lowest modes (about 0.2-0.3 T in Sim. I and II) as
+/// it trades with the elastic energy; those swings must not count. The default
+/// (`0.1`, `1 T`) is several such periods and shorter than the time between the two snaps
+/// of a Sim. I cycle (3.1 T at `Omega = 1`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rearm {
+    pub fraction: f64,
+    /// T
+    pub window: f64,
+}
+
+impl Default for Rearm {
+    fn default() -> Rearm {
+        Rearm {
+            fraction: 0.1,
+            window: 1.0,
+        }
+    }
+}
+
+/// Finds the dynamic snaps step by step: the first upward crossing of `threshold` by the
+/// kinetic energy, then (with a [`Rearm`] rule) each upward crossing once it has stayed
+/// below `fraction * threshold` for `window`; without one, only the first.
+#[derive(Debug, Clone)]
+pub struct SnapDetector {
+    threshold: f64,
+    rearm: Option<Rearm>,
+    armed: bool,
+    /// the time the kinetic energy last fell below the re-arm level (None: above it)
+    quiet_since: Option<f64>,
+}
+
+impl SnapDetector {
+    pub fn new(threshold: f64, rearm: Option<Rearm>) -> SnapDetector {
+        SnapDetector {
+            threshold,
+            rearm,
+            armed: true,
+            quiet_since: None,
+        }
+    }
+
+    /// One accepted step from `(t0, k0)` to `(t1, k1)` (T, B/l): the time of the crossing
+    /// if the step makes a snap.
+    pub fn step(&mut self, t0: f64, k0: f64, t1: f64, k1: f64) -> Option<f64> {
+        if self.armed {
+            if k1 > self.threshold {
+                self.armed = false;
+                self.quiet_since = None;
+                let w = ((self.threshold - k0) / (k1 - k0)).clamp(0.0, 1.0);
+                return Some(t0 + w * (t1 - t0));
+            }
+            return None;
+        }
+        let r = self.rearm?;
+        if k1 < r.fraction * self.threshold {
+            let since = *self.quiet_since.get_or_insert(t1);
+            self.armed = t1 - since >= r.window;
+        } else {
+            self.quiet_since = None;
+        }
+        None
+    }
 }
 
 /// The centreline and rotations at the nodes at time `t`.
@@ -137,5 +233,52 @@ pub(crate) fn shape_sample(t: f64, q: &[f64], elements: usize) -> ShapeSample {
         x: (0..n).map(|i| q[3 * i]).collect(),
         y: (0..n).map(|i| q[3 * i + 1]).collect(),
         theta: (0..n).map(|i| q[3 * i + 2]).collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The snap times of a kinetic energy `k(t)` sampled every `dt` up to `end`.
+    fn detect(k: impl Fn(f64) -> f64, dt: f64, end: f64, rearm: Option<Rearm>) -> Vec<f64> {
+        let mut det = SnapDetector::new(0.5, rearm);
+        let n = (end / dt).round() as usize;
+        (1..=n)
+            .filter_map(|i| {
+                let (t0, t1) = ((i - 1) as f64 * dt, i as f64 * dt);
+                det.step(t0, k(t0), t1, k(t1))
+            })
+            .collect()
+    }
+
+    /// Unit bumps of width 0.05 at the centres.
+    fn bumps(centres: &'static [f64]) -> impl Fn(f64) -> f64 {
+        move |t| {
+            centres
+                .iter()
+                .map(|c| (-((t - c) / 0.05).powi(2)).exp())
+                .sum()
+        }
+    }
+
+    /// A transient swinging through zero (bumps 0.25 T apart) is one snap; a burst after a
+    /// quiet 2.4 T another; a burst 0.8 T after the transient died is not; without a
+    /// re-arm rule only the first counts. The crossing is interpolated between the steps.
+    #[test]
+    fn later_snaps_need_the_strip_at_rest_for_the_window() {
+        let r = Some(Rearm::default());
+        let got = detect(bumps(&[1.0, 1.25, 1.5, 1.75, 4.2]), 0.01, 6.0, r);
+        assert_eq!(got.len(), 2, "{got:?}");
+        // exp(-((t - c) / 0.05)^2) = 0.5 at t = c - 0.05 sqrt(ln 2)
+        let lead = 0.05 * 2f64.ln().sqrt();
+        assert!((got[0] - (1.0 - lead)).abs() < 2e-4 && (got[1] - (4.2 - lead)).abs() < 2e-4);
+        assert_eq!(detect(bumps(&[1.0, 2.0]), 0.01, 3.0, r).len(), 1);
+        assert_eq!(detect(bumps(&[1.0, 2.3]), 0.01, 3.0, r).len(), 2);
+        let once = detect(bumps(&[1.0, 4.2]), 0.01, 6.0, None);
+        assert_eq!(once.len(), 1);
+        // the same snaps on a finer step
+        let fine = detect(bumps(&[1.0, 1.25, 1.5, 1.75, 4.2]), 0.001, 6.0, r);
+        assert!(fine.len() == 2 && (fine[1] - got[1]).abs() < 2e-4);
     }
 }

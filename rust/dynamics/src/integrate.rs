@@ -2,18 +2,16 @@
 //! `M a + C v + f_int(q) = f_ext + f_clamps`, the clamp DOFs prescribed by the keyframes
 //! (each step inside one keyframe segment, so the clamp velocities are constant over it),
 //! Newton on the free DOFs each step, adaptive steps from the local error estimate, the
-//! energy accounts and the dynamic snap (paper Sect. 5.2).
+//! energy accounts and the dynamic snaps (paper Sect. 5.2).
 
 use crate::clamps::Keyframes;
 use crate::element::Section;
-use crate::history::{shape_sample, History, Record, Snap};
+use crate::history::{shape_sample, History, Record, Snap, SnapDetector};
 use crate::model::{Pattern, Rod, Solver};
 use crate::start::{polish, sample};
 use crate::{DynamicsError, Effects, Options, INEXTENSIBLE_EA};
 use snaprs_elastica::Shape;
 
-/// Newton stops when the largest correction is below this (l, rad).
-const NEWTON_TOL: f64 = 1e-10;
 const NEWTON_MAX: usize = 12;
 /// The step floor (T).
 const DT_FLOOR: f64 = 1e-9;
@@ -58,6 +56,7 @@ struct Run<'a> {
     pat: Pattern,
     solver: Solver,
     kf: &'a Keyframes,
+    newton_tol: f64,
 }
 
 fn check(opts: &Options, effects: &Effects) -> Result<(), DynamicsError> {
@@ -77,6 +76,12 @@ fn check(opts: &Options, effects: &Effects) -> Result<(), DynamicsError> {
             format!("{} must be finite and > 0", opts.tolerance),
         );
     }
+    if !(opts.newton_tolerance.is_finite() && opts.newton_tolerance > 0.0) {
+        return arg(
+            "newton_tolerance",
+            format!("{} must be finite and > 0", opts.newton_tolerance),
+        );
+    }
     if !(0.0..=1.0).contains(&opts.rho_inf) {
         return arg("rho_inf", format!("{} outside [0, 1]", opts.rho_inf));
     }
@@ -85,6 +90,20 @@ fn check(opts: &Options, effects: &Effects) -> Result<(), DynamicsError> {
             "snap_kinetic_energy",
             format!("{} must be finite and > 0", opts.snap_kinetic_energy),
         );
+    }
+    if let Some(r) = opts.snap_rearm {
+        if !(r.fraction.is_finite() && r.fraction > 0.0 && r.fraction < 1.0) {
+            return arg(
+                "snap_rearm",
+                format!("fraction {} must be in (0, 1)", r.fraction),
+            );
+        }
+        if !(r.window.is_finite() && r.window >= 0.0) {
+            return arg(
+                "snap_rearm",
+                format!("window {} must be finite and >= 0 T", r.window),
+            );
+        }
     }
     if let Some(s) = opts.sample_every {
         if !(s.is_finite() && s > 0.0) {
@@ -176,6 +195,7 @@ pub fn simulate(
         solver: Solver::new(&pat),
         pat,
         kf,
+        newton_tol: opts.newton_tolerance,
     };
     let mut hist = History {
         elements: opts.elements,
@@ -342,7 +362,7 @@ impl Run<'_> {
             if !big.is_finite() {
                 return None;
             }
-            if big < NEWTON_TOL {
+            if big < self.newton_tol {
                 for g in 3..n {
                     s.a[g] = (s.q[g] - s0.q[g] - h * s0.v[g] - h * h * (0.5 - beta) * s0.a[g])
                         / (beta * h * h);
@@ -429,6 +449,7 @@ impl Run<'_> {
             opts.dt
         };
         let mut bi = 0;
+        let mut snaps = SnapDetector::new(opts.snap_kinetic_energy, opts.snap_rearm);
         while s.t < end {
             while bi < breaks.len() && breaks[bi] <= s.t {
                 bi += 1;
@@ -482,18 +503,10 @@ impl Run<'_> {
             }
             work += dw;
             dissipated += 0.5 * (acc.power + acc1.power) * h;
-            if hist.snap.is_none() && acc1.kinetic > opts.snap_kinetic_energy {
-                let thr = opts.snap_kinetic_energy;
-                let w = ((thr - acc.kinetic) / (acc1.kinetic - acc.kinetic)).clamp(0.0, 1.0);
-                let ts = s.t + w * h;
-                let [d, t0, tl] = kf.ends_at(ts);
-                hist.snap = Some(Snap {
-                    t: ts,
-                    d,
-                    theta_0: t0,
-                    theta_l: tl,
-                    kinetic: acc1.kinetic,
-                });
+            if let Some(ts) = snaps.step(s.t, acc.kinetic, s1.t, acc1.kinetic) {
+                let snap = Snap::new(ts, kf.ends_at(ts), acc1.kinetic, hist.steps + 1);
+                hist.snap.get_or_insert(snap);
+                hist.snaps.push(snap);
             }
             if let Some(c) = effects_contact {
                 if hist.first_contact.is_none() && acc1.least < c.thickness {

@@ -38,6 +38,9 @@
 //! - Only the named effects are assembled: without damping no damping force, matrix term
 //!   or dissipation; without gravity no load vector; without self-contact no pair search;
 //!   the inertia always.
+//! - Dynamic snaps ([`SnapDetector`], at the integrator's own steps, so independent of
+//!   the sampling): the kinetic energy first exceeds `snap_kinetic_energy`; a later snap
+//!   once it has stayed below a tenth of it for `1 T` ([`Rearm`], an option).
 //! - Energy accounting each step ([`History`]): elastic, kinetic, potential of the weight,
 //!   dissipated (trapezoidal rule of the damping power), and the work of the clamps
 //!   (trapezoidal rule of their reactions times their displacements).
@@ -52,7 +55,7 @@ pub mod start;
 
 pub use clamps::Keyframes;
 pub use contact::{Contact, CONTACT_STIFFNESS};
-pub use history::{History, ShapeSample, Snap};
+pub use history::{History, Rearm, ShapeSample, Snap, SnapDetector};
 pub use integrate::simulate;
 
 use std::fmt;
@@ -88,10 +91,14 @@ pub struct Options {
     pub adaptive: bool,
     /// local error allowed per step (units of l) when `adaptive`
     pub tolerance: f64,
+    /// Newton stops when the largest correction is below this (l, rad)
+    pub newton_tolerance: f64,
     /// spectral radius at infinite frequency of the generalised-alpha scheme, in `[0, 1]`
     pub rho_inf: f64,
     /// kinetic energy (B/l) above which the strip has snapped
     pub snap_kinetic_energy: f64,
+    /// when a later crossing is a new snap ([`Rearm`]); `None`: only the first
+    pub snap_rearm: Option<Rearm>,
     /// record every step (`None`) or the first step at least this long (T) after the last
     pub sample_every: Option<f64>,
     /// times (T) at which to store the shape (the steps end there)
@@ -100,6 +107,8 @@ pub struct Options {
 
 /// The documented default largest step (T).
 pub const DEFAULT_DT: f64 = 0.02;
+/// The default Newton tolerance: the largest correction of a converged step (l, rad).
+pub const DEFAULT_NEWTON_TOLERANCE: f64 = 1e-10;
 /// The documented default local error per step (l).
 pub const DEFAULT_TOLERANCE: f64 = 1e-6;
 
@@ -110,8 +119,10 @@ impl Default for Options {
             dt: DEFAULT_DT,
             adaptive: true,
             tolerance: DEFAULT_TOLERANCE,
+            newton_tolerance: DEFAULT_NEWTON_TOLERANCE,
             rho_inf: 0.8,
             snap_kinetic_energy: 0.5,
+            snap_rearm: Some(Rearm::default()),
             sample_every: None,
             shapes_at: Vec::new(),
         }

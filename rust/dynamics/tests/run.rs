@@ -123,3 +123,42 @@ fn cancel_stops_the_run() {
     });
     assert_eq!(r, Err(DynamicsError::Cancelled));
 }
+
+/// Two snaps in the first half of a Sim. I cycle at Omega = 1 would need 3 T; here a
+/// ramp through the first snap and back through the second (theta_S 0.8 -> 1.2 -> -1.2,
+/// 30 elements): both found at the rod's steps, the first also as `snap`, the same with
+/// any sampling, and only one without the re-arm rule.
+#[test]
+fn both_snaps_of_a_cycle_at_the_steps() {
+    let sh = start(0.4, 0.8);
+    let kf = Keyframes::new(
+        vec![0.0, 0.4, 3.6],
+        vec![0.4; 3],
+        vec![TA - 0.8, TA - 1.2, TA + 1.2],
+        vec![TA + 0.8, TA + 1.2, TA - 1.2],
+    )
+    .unwrap();
+    let opts = Options {
+        elements: 30,
+        ..Options::default()
+    };
+    let h = simulate(&kf, &sh, &paper(), &opts, &mut |_| true).unwrap();
+    assert_eq!(h.snaps.len(), 2, "{:?}", h.snaps);
+    assert_eq!(h.snap, Some(h.snaps[0]));
+    let (a, b) = (h.snaps[0], h.snaps[1]);
+    assert!(a.theta_s > 0.845 && b.theta_s < -0.845, "{a:?} {b:?}");
+    assert!(a.step < b.step && a.kinetic > 0.5 && b.kinetic > 0.5);
+    let sampled = Options {
+        sample_every: Some(0.3),
+        ..opts.clone()
+    };
+    let hs = simulate(&kf, &sh, &paper(), &sampled, &mut |_| true).unwrap();
+    assert_eq!(hs.snaps, h.snaps);
+    assert!(hs.t.len() < h.t.len() / 10);
+    let once = Options {
+        snap_rearm: None,
+        ..opts
+    };
+    let h1 = simulate(&kf, &sh, &paper(), &once, &mut |_| true).unwrap();
+    assert_eq!(h1.snaps, vec![a]);
+}

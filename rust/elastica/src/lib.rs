@@ -21,4 +21,4 @@ pub use ends::{Ends, EndsError};
 pub use enumerate::{equilibria, equilibria_framed, equilibria_with, families, seeded};
 pub use newton::{newton, shape_at, NewtonError};
 pub use roots::brent;
-pub use shape::{ContactPair, Family, SelfContact, Shape, ShapeError};
+pub use shape::{ContactPair, Family, SelfContact, Shape, ShapeError, ShapeParts};

@@ -9,7 +9,8 @@ use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use snaprs_dynamics::{
-    simulate, Contact, DynamicsError, Effects, Keyframes, Options, Rayleigh, CONTACT_STIFFNESS,
+    simulate, Contact, DynamicsError, Effects, Keyframes, Options, Rayleigh, Rearm, Snap,
+    CONTACT_STIFFNESS,
 };
 use std::sync::atomic::Ordering;
 
@@ -32,7 +33,7 @@ fn error(e: DynamicsError) -> PyErr {
 #[pyfunction]
 #[pyo3(signature = (t, d, theta_0, theta_l, start, *, damping=None, axial_stiffness=None,
     gravity=None, thickness=None, contact_stiffness=None, elements=100, dt=None, adaptive=true, tolerance=None, rho_inf=0.8,
-    snap_kinetic_energy=0.5, sample_every=None, shapes_at=Vec::new(), progress=None))]
+    snap_kinetic_energy=0.5, snap_rearm=Some((0.1, 1.0)), sample_every=None, shapes_at=Vec::new(), progress=None))]
 #[allow(clippy::too_many_arguments)] // the binding's arguments, checked in one place
 pub fn simulate_rod<'py>(
     py: Python<'py>,
@@ -52,6 +53,7 @@ pub fn simulate_rod<'py>(
     tolerance: Option<f64>,
     rho_inf: f64,
     snap_kinetic_energy: f64,
+    snap_rearm: Option<(f64, f64)>,
     sample_every: Option<f64>,
     shapes_at: Vec<f64>,
     progress: Option<Py<PyAny>>,
@@ -78,8 +80,10 @@ pub fn simulate_rod<'py>(
         dt: dt.unwrap_or(defaults.dt),
         adaptive,
         tolerance: tolerance.unwrap_or(defaults.tolerance),
+        newton_tolerance: defaults.newton_tolerance,
         rho_inf,
         snap_kinetic_energy,
+        snap_rearm: snap_rearm.map(|(fraction, window)| Rearm { fraction, window }),
         sample_every,
         shapes_at,
     };
@@ -114,10 +118,9 @@ pub fn simulate_rod<'py>(
     for (k, v) in arrays {
         out.set_item(k, PyArray1::from_slice(py, v))?;
     }
-    let snap = hist
-        .snap
-        .map(|s| (s.t, s.d, s.theta_0, s.theta_l, s.kinetic));
-    out.set_item("snap", snap)?;
+    let snap = |s: &Snap| (s.t, s.d, s.theta_0, s.theta_l, s.kinetic, s.step);
+    out.set_item("snap", hist.snap.as_ref().map(snap))?;
+    out.set_item("snaps", hist.snaps.iter().map(snap).collect::<Vec<_>>())?;
     out.set_item("first_contact", hist.first_contact)?;
     let shapes: Vec<_> = hist
         .shapes

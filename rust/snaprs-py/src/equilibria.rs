@@ -10,7 +10,8 @@ use crate::statics::{self_contact, PySelfContact};
 use numpy::ndarray::ArrayD;
 use numpy::{AllowTypeChange, PyArrayDyn, PyArrayLikeDyn, PyReadonlyArray1, PyUntypedArray};
 use pyo3::prelude::*;
-use snaprs_elastica::{equilibria_with, Ends, Family, Resolution, Shape, ShapeError};
+use snaprs_elastica::{equilibria_with, Ends, Family, Resolution, Shape, ShapeError, ShapeParts};
+use snaprs_elliptic::Modulus;
 use snaprs_stability::{stable_equilibria, ScanOptions, StabilityError, VerdictBy};
 
 /// One equilibrium of the strip (see `snaprs.equilibria`).
@@ -195,6 +196,14 @@ impl PyEquilibrium {
     fn y<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         self.map_s(py, "y", s, |sh, v| sh.xy(v).map(|p| p.1))
     }
+    /// Pickling: the exact parameters the shape is built from (`Shape::parts`), rebuilt
+    /// bit for bit by `_equilibrium_from_parts` (no new solve).
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, PartsTuple)> {
+        let f = py
+            .import("snaprs._core")?
+            .getattr("_equilibrium_from_parts")?;
+        Ok((f, parts_tuple(&self.shape.parts())))
+    }
     fn __repr__(&self) -> String {
         let k = match self.shape.family {
             Family::NonInflectional => format!("xi={:.12}", self.shape.k),
@@ -208,6 +217,89 @@ impl PyEquilibrium {
             self.shape.energy()
         )
     }
+}
+
+/// `((m, p), (d, theta_0, theta_l), beta, (k, k^2, k'^2, k'^2 low part), v, K of the
+/// separatrix regime or None, straight, continuum)`, `m = -1` for the non-inflectional
+/// family.
+type PartsTuple = (
+    (i64, u8),
+    (f64, f64, f64),
+    f64,
+    (f64, f64, f64, f64),
+    f64,
+    Option<f64>,
+    bool,
+    bool,
+);
+
+fn parts_tuple(p: &ShapeParts) -> PartsTuple {
+    let family = match p.family {
+        Family::NonInflectional => (-1, 0),
+        Family::Inflectional { m, p } => (i64::from(m), p),
+    };
+    let md = p.modulus;
+    (
+        family,
+        (p.ends.d, p.ends.theta_0, p.ends.theta_l),
+        p.beta,
+        (md.k, md.m, md.kc2, md.kc2_lo),
+        p.v,
+        p.separatrix_k,
+        p.straight,
+        p.continuum,
+    )
+}
+
+/// The `Equilibrium` of a pickled parts tuple (`Equilibrium.__reduce__`), rebuilt bit for
+/// bit; a tuple that describes no shape raises `DomainError`.
+#[pyfunction]
+#[pyo3(name = "_equilibrium_from_parts")]
+pub fn equilibrium_from_parts(
+    family: (i64, u8),
+    ends: (f64, f64, f64),
+    beta: f64,
+    modulus: (f64, f64, f64, f64),
+    v: f64,
+    separatrix_k: Option<f64>,
+    straight: bool,
+    continuum: bool,
+) -> PyResult<PyEquilibrium> {
+    let ((m, p), (d, theta_0, theta_l), (k, k2, kc2, kc2_lo)) = (family, ends, modulus);
+    let bad = |what: String| DomainError::new_err(format!("_equilibrium_from_parts: {what}"));
+    let family = if m < 0 {
+        Family::NonInflectional
+    } else {
+        Family::Inflectional {
+            m: u32::try_from(m).map_err(|_| bad(format!("argument m: {m} too large")))?,
+            p,
+        }
+    };
+    let parts = ShapeParts {
+        family,
+        ends: Ends::new(d, theta_0, theta_l).map_err(|e| bad(format!("ends: {e}")))?,
+        beta,
+        modulus: Modulus {
+            k,
+            m: k2,
+            kc2,
+            kc2_lo,
+        },
+        v,
+        separatrix_k,
+        straight,
+        continuum,
+    };
+    if !([beta, k, k2, kc2, kc2_lo, v].iter().all(|x| x.is_finite())
+        && (0.0..=1.0).contains(&k)
+        && separatrix_k.is_none_or(f64::is_finite))
+    {
+        return Err(bad(format!(
+            "parameters (beta, k, v) = ({beta}, {k}, {v}) not finite or k outside [0, 1]"
+        )));
+    }
+    let shape = Shape::from_parts(&parts).map_err(|e| bad(format!("no shape: {e}")))?;
+    Ok(PyEquilibrium { shape })
 }
 
 /// The equilibria at `ends`: all of them, or (`stable`) the stable ones by the full verdict

@@ -199,6 +199,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(jacobi_epsilon_into, m)?)?;
     m.add_function(wrap_pyfunction!(default_threads, m)?)?;
     m.add_class::<equilibria::PyEquilibrium>()?;
+    m.add_function(wrap_pyfunction!(equilibria::equilibrium_from_parts, m)?)?;
     m.add_function(wrap_pyfunction!(equilibria::equilibria, m)?)?;
     m.add_function(wrap_pyfunction!(equilibria::equilibria_batch, m)?)?;
     m.add_function(wrap_pyfunction!(equilibria::stability_batch, m)?)?;

@@ -214,7 +214,7 @@ impl Shape {
         Shape::build(family, ends, beta, md, v_of(&md), None)
     }
 
-    fn build(
+    pub(super) fn build(
         family: Family,
         ends: Ends,
         beta: f64,

@@ -23,15 +23,18 @@
 //! - `energy`: the load (eqn `gammasol`), energy (eqn `energyexplicit`), reactions and end
 //!   moments (eqn `eptSP`);
 //! - `fields`: `theta`, the curvature and `(x, y)` along `s` (eqns `rotasol`, `X1X2`, `ABAB`);
-//! - `contact`: the self-contact of the centreline (Sect. 3.4).
+//! - `contact`: the self-contact of the centreline (Sect. 3.4);
+//! - `parts`: the exact parameters of a shape and the shape rebuilt from them (pickling).
 
 mod build;
 mod contact;
 mod energy;
 mod fields;
+mod parts;
 mod residual;
 
 pub use contact::{ContactPair, SelfContact, TOUCH};
+pub use parts::ShapeParts;
 pub use residual::SMALL_K;
 
 use crate::ends::Ends;
