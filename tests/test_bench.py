@@ -42,5 +42,7 @@ def test_bench_scenes_smoke() -> None:
     r = bench.bench_scenes(quick=True)
     (row,) = r["grid"]
     assert row["s_per_T"] > 0 and row["steps"] > 0 and row["scipy_band_s"] > 0
+    assert r["ellipkinc_s"] > 0 and row["x_ellipkinc"] == row["cpu"] / r["ellipkinc_s"]
     (c,) = r["cycles"]
     assert c["seconds"] > 0 and c["qs_theta_S"] > 0
+    assert c["x_ellipkinc"] > 0 and c["follow_cpu_ms"] >= 0 and c["snaps"] == 2

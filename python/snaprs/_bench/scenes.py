@@ -6,8 +6,13 @@ adaptive scheme's largest step ``dt`` and local error ``tol``) on Sim. I at ``d 
 ``Omega = 0.1``, with the error of the dynamic snap angle against a converged answer
 (400 elements, ``tol = 1e-8``). ``cycles``: the whole Sim. I cycles (``d = 0.4, 0.8``,
 ``Omega = 0.1, 0.01``) with 100 elements, next to the quasi-static ``follow`` of the same
-path. The yardstick: ``scipy.linalg.solve_banded`` on a band of the same size and width,
-timed once per Newton iteration the run made (the linear algebra alone, in scipy).
+path. Every figure has its wall time, its CPU time (``time.process_time``: the process's own
+threads; the rod and ``follow`` run on one) and two yardsticks: the CPU time over that of
+one ``scipy.special.ellipkinc`` batch of 1e6 points (``x ellipkinc``,
+:func:`snaprs._bench.common.ellipkinc_yardstick`; it makes figures from shared or other
+machines compare, as wall times do not) and the wall time over that of
+``scipy.linalg.solve_banded`` on a band of the same size and width, timed once per Newton
+iteration the run made (``x scipy band``: the linear algebra alone, in scipy).
 """
 
 from __future__ import annotations
@@ -17,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from snaprs._bench.common import machine
+from snaprs._bench.common import YARDSTICK_POINTS, ellipkinc_yardstick, machine
 
 __all__ = ["bench_scenes", "print_scenes"]
 
@@ -67,6 +72,7 @@ def bench_scenes(quick: bool = False) -> dict[str, Any]:
         h = simulate_rod(tt, dd, t0, tl, s, effects=EFFECTS, sample_every=0.5, **PAPER, **kw)
         return time.perf_counter() - t, time.process_time() - cpu, h
 
+    yard = ellipkinc_yardstick()
     omega = 0.1
     duration = 2 * np.pi / omega
     if quick:
@@ -82,7 +88,8 @@ def bench_scenes(quick: bool = False) -> dict[str, Any]:
         secs, cpu, h = run(0.4, omega, elements=n, dt=dt, tolerance=tol)
         snap = h.snap.theta_S if h.snap is not None else float("nan")
         grid.append({"elements": n, "dt": dt, "tol": tol, "s_per_T": secs / duration,
-                     "seconds": secs, "cpu_s_per_T": cpu / duration, "steps": h.steps,
+                     "seconds": secs, "cpu": cpu, "cpu_s_per_T": cpu / duration,
+                     "x_ellipkinc": cpu / yard, "steps": h.steps,
                      "newton": h.newton_iterations,
                      "snap_theta_S": snap,
                      "snap_error": abs(snap / ref - 1) if ref else float("nan"),
@@ -93,17 +100,20 @@ def bench_scenes(quick: bool = False) -> dict[str, Any]:
         secs, cpu, h = run(d, om, **({"elements": 20} if quick else {}))
         path = Path.AS([(d, THETA_A, 0.0), (d, THETA_A, np.pi / 2), (d, THETA_A, -np.pi / 2),
                         (d, THETA_A, 0.0)])
-        t = time.perf_counter()
+        t, c0 = time.perf_counter(), time.process_time()
         b = follow(path, "buckled", p=0)
-        qs_secs = time.perf_counter() - t
+        qs_secs, qs_cpu = time.perf_counter() - t, time.process_time() - c0
         qs = next((e.theta_S for e in b.events if e.kind == "snap"), float("nan"))
         dyn = h.snap.theta_S if h.snap is not None else float("nan")
         cycles.append({"d": d, "omega": om, "T": 2 * np.pi / om, "seconds": secs,
-                       "cpu": cpu,
-                       "steps": h.steps, "snap_theta_S": dyn, "qs_theta_S": qs,
+                       "cpu": cpu, "x_ellipkinc": cpu / yard,
+                       "steps": h.steps, "snaps": len(h.snaps), "snap_theta_S": dyn,
+                       "qs_theta_S": qs,
                        "delay": dyn / qs - 1, "follow_ms": 1e3 * qs_secs,
+                       "follow_cpu_ms": 1e3 * qs_cpu, "follow_x_ellipkinc": qs_cpu / yard,
                        "scipy_band_s": _banded_seconds(h.elements, h.newton_iterations)})
-    return {"grid": grid, "cycles": cycles, "reference_theta_S": ref, "machine": machine()}
+    return {"grid": grid, "cycles": cycles, "reference_theta_S": ref, "machine": machine(),
+            "ellipkinc_s": yard}
 
 
 def print_scenes(r: dict[str, Any]) -> None:
@@ -111,21 +121,26 @@ def print_scenes(r: dict[str, Any]) -> None:
           f"paper damping, EA = 1e6; 1 core; {r['machine']}")
     print(f"snap angle error against 400 elements, tol 1e-8 (theta_S = "
           f"{r['reference_theta_S']})")
-    print("wall and CPU seconds (the CPU of all the process's threads: the machine may be shared)")
-    print(f"{'N':>4} {'dt':>6} {'tol':>8} {'s/T':>8} {'cpu s/T':>8} {'steps':>7} {'newton':>7} "
-          f"{'theta_S snap':>13} {'error':>9} {'balance':>9} {'x scipy band':>12}")
+    print("wall and CPU seconds (CPU: the process's own threads; the machine may be shared, "
+          "so wall times are noisy); x ellipkinc: CPU over that of scipy.special.ellipkinc "
+          f"on {YARDSTICK_POINTS:,} points ({r['ellipkinc_s'] * 1e3:.1f} ms CPU here)")
+    print(f"{'N':>4} {'dt':>6} {'tol':>8} {'s/T':>8} {'cpu s/T':>8} {'x ellipkinc':>11} "
+          f"{'steps':>7} {'newton':>7} {'theta_S snap':>13} {'error':>9} {'balance':>9} "
+          f"{'x scipy band':>12}")
     for w in r["grid"]:
         print(f"{w['elements']:>4} {w['dt']:>6.3f} {w['tol']:>8.1e} {w['s_per_T']:>8.4f} "
-              f"{w['cpu_s_per_T']:>8.4f} "
+              f"{w['cpu_s_per_T']:>8.4f} {w['x_ellipkinc']:>11.1f} "
               f"{w['steps']:>7} {w['newton']:>7} {w['snap_theta_S']:>13.6f} "
               f"{w['snap_error']:>9.1e} {w['balance']:>9.1e} "
               f"{w['seconds'] / w['scipy_band_s']:>12.2f}")
     print("whole Sim. I cycles, 100 elements, defaults; the quasi-static follow of the path")
-    print(f"{'d':>4} {'Omega':>6} {'T':>7} {'s':>7} {'cpu s':>7} {'steps':>7} {'dyn snap':>9} "
-          f"{'qs snap':>9} {'delay':>7} {'follow ms':>9} {'x scipy band':>12}")
+    print(f"{'d':>4} {'Omega':>6} {'T':>7} {'s':>7} {'cpu s':>7} {'x ellipkinc':>11} "
+          f"{'steps':>7} {'snaps':>5} {'dyn snap':>9} {'qs snap':>9} {'delay':>7} "
+          f"{'follow ms':>9} {'cpu ms':>7} {'x ellipkinc':>11} {'x scipy band':>12}")
     for w in r["cycles"]:
         print(f"{w['d']:>4} {w['omega']:>6} {w['T']:>7.1f} {w['seconds']:>7.2f} "
-              f"{w['cpu']:>7.2f} "
-              f"{w['steps']:>7} {w['snap_theta_S']:>9.5f} {w['qs_theta_S']:>9.5f} "
-              f"{w['delay']:>7.2%} {w['follow_ms']:>9.1f} "
+              f"{w['cpu']:>7.2f} {w['x_ellipkinc']:>11.1f} "
+              f"{w['steps']:>7} {w['snaps']:>5} {w['snap_theta_S']:>9.5f} "
+              f"{w['qs_theta_S']:>9.5f} {w['delay']:>7.2%} {w['follow_ms']:>9.1f} "
+              f"{w['follow_cpu_ms']:>7.1f} {w['follow_x_ellipkinc']:>11.2f} "
               f"{w['seconds'] / w['scipy_band_s']:>12.2f}")
