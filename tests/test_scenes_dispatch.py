@@ -152,7 +152,9 @@ def test_only_the_named_effects_reach_the_rod(monkeypatch: pytest.MonkeyPatch) -
         "ends": {"segments": [{"t": 0.0, "d": 0.5, "theta_A": 0.0, "theta_S": 0.0},
                               {"t": 1.0, "d": 0.6}]},
         "discretisation": {"elements": 40, "dt": 1e-3}}
-    r = engines.run(snaprs.scenes.load(raw))
+    with pytest.warns(snaprs.SceneWarning, match="strip.axial_stiffness"):
+        scene = snaprs.scenes.load(raw)
+    r = engines.run(scene)
     (c,) = calls
     assert c["effects"] == ("inertia", "gravity", "self_contact")
     assert c["gravity"] == (0.0, -0.5) and c["thickness"] == 0.01

@@ -206,10 +206,55 @@ def test_scene_error_pickles() -> None:
 
 
 def test_unused_keys_are_listed() -> None:
-    s = load({"units": "dimensionless", "effects": [], "strip": {"axial_stiffness": 1e6},
-              "damping": {"mass": 0.1, "stiffness": 0.1}, "ends": {"segments": [
-                  {"t": 0, "d": 0.5, "theta_A": 0, "theta_S": 0}, {"t": 1, "theta_S": 1}]}})
+    with pytest.warns(snaprs.SceneWarning) as rec:
+        s = load({"units": "dimensionless", "effects": [], "strip": {"axial_stiffness": 1e6},
+                  "damping": {"mass": 0.1, "stiffness": 0.1}, "ends": {"segments": [
+                      {"t": 0, "d": 0.5, "theta_A": 0, "theta_S": 0}, {"t": 1, "theta_S": 1}]}})
     assert s.ignored == ("strip.axial_stiffness", "damping")
+    assert len(rec) == 1
+
+
+def test_axial_stiffness_without_extensibility_warns(tmp_path: Path,
+                                                     capsys: pytest.CaptureFixture[str]) -> None:
+    """A dynamic scene that gives ``axial_stiffness`` but does not name ``extensibility``:
+    one SceneWarning naming the key and what happens (the rod stays inextensible), the key
+    in ``Scene.ignored``, the rod given no EA; ``snaprs run`` prints it once to stderr. The
+    shipped scenes give no unused key (tests/test_scenes_shipped.py)."""
+    raw = {"units": "dimensionless", "effects": ["inertia", "damping"],
+           "strip": {"axial_stiffness": 1e6},
+           "damping": {"mass": 8.25e-3, "stiffness": 6.06e-3},
+           "discretisation": {"elements": 8},
+           "ends": {"segments": [{"t": 0, "d": 0.5, "theta_A": 0, "theta_S": 0},
+                                 {"t": 0.05, "theta_S": 0.01}]}}
+    with pytest.warns(snaprs.SceneWarning, match=r"strip\.axial_stiffness \(only with the "
+                      r"effect 'extensibility'.*inextensible\)") as rec:
+        s = load(raw)
+    assert len(rec) == 1 and s.ignored == ("strip.axial_stiffness",)
+    assert s.axial_stiffness is None
+    raw["effects"].append("extensibility")
+    assert load(raw).axial_stiffness == 1e6  # no warning (warnings are errors here)
+    raw["effects"].remove("extensibility")
+    f = tmp_path / "ea.toml"
+    f.write_text(textwrap.dedent("""\
+        units = "dimensionless"
+        effects = ["inertia", "damping"]
+        [strip]
+        axial_stiffness = 1e6
+        [damping]
+        mass = 8.25e-3
+        stiffness = 6.06e-3
+        [discretisation]
+        elements = 8
+        [ends]
+        segments = [{t = 0.0, d = 0.5, theta_A = 0.0, theta_S = 0.0},
+                    {t = 0.05, theta_S = 0.01}]
+        """), encoding="utf-8")
+    from snaprs.cli import main
+
+    assert main(["run", str(f)]) == 0
+    err = capsys.readouterr().err
+    assert err.count("warning:") == 1 and "strip.axial_stiffness" in err
+    assert "inextensible" in err
 
 
 def test_line_of_finds_keys_tables_and_inline_items() -> None:

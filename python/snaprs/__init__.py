@@ -66,6 +66,7 @@ if TYPE_CHECKING:
         NumericalError,
         ResolutionError,
         SceneError,
+        SceneWarning,
         SnaprsError,
     )
     from snaprs.maps import GreyLine, StableMap, grey_lines, stable_map
@@ -98,6 +99,7 @@ __all__ = [
     "RodShape",
     "SceneError",
     "SceneResult",
+    "SceneWarning",
     "SelfContact",
     "SnapCurve",
     "SnapCurves",
@@ -159,6 +161,7 @@ _HOME = {
     "NumericalError": "snaprs.errors",
     "ResolutionError": "snaprs.errors",
     "SceneError": "snaprs.errors",
+    "SceneWarning": "snaprs.errors",
     "SnaprsError": "snaprs.errors",
     "GreyLine": "snaprs.maps",
     "StableMap": "snaprs.maps",

@@ -13,6 +13,7 @@ __all__ = [
     "NumericalError",
     "ResolutionError",
     "SceneError",
+    "SceneWarning",
     "SnaprsError",
 ]
 
@@ -69,6 +70,14 @@ class SceneError(SnaprsError, ValueError):
 
     def __reduce__(self) -> tuple[object, ...]:
         return (_scene_error, (self.reason, self.key, self.line, self.source))
+
+
+class SceneWarning(UserWarning):
+    """A scene that runs but gives keys no named effect uses (for example
+    ``strip.axial_stiffness`` without the effect ``extensibility``: the rod stays
+    inextensible). Issued once per scene by :func:`snaprs.scenes.load` (and so by
+    :func:`snaprs.run_scene`), naming each key and the effect that would use it; the keys
+    are also in ``Scene.ignored``."""
 
 
 def _scene_error(message: str, key: str | None, line: int | None,

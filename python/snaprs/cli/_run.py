@@ -54,11 +54,23 @@ def _line(e: Any) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
+    import warnings
+
+    from snaprs.errors import SceneWarning
     from snaprs.scenes.outputs import summary, units_of
     from snaprs.scenes.run import run_scene
     from snaprs.scenes.validate import load
 
-    scenes = [load(f) for f in args.scene]  # every scene validated before any runs
+    # every scene validated before any runs; the keys a scene gives that no named effect
+    # uses (a SceneWarning) printed once each, to stderr
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", SceneWarning)
+        scenes = [load(f) for f in args.scene]
+    for w in caught:
+        if issubclass(w.category, SceneWarning):
+            print(f"snaprs run: warning: {w.message}", file=sys.stderr)
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
     several = len(scenes) > 1
     progress = not args.no_progress and sys.stderr.isatty()
     docs = []
@@ -84,9 +96,6 @@ def run(args: argparse.Namespace) -> int:
             print(_line(e))
         if not r.events:
             print("  no events")
-        if s.ignored:
-            print(f"  keys not used by the effects named: {', '.join(s.ignored)}",
-                  file=sys.stderr)
         for f in r.files:
             print(f"  wrote {f}", file=sys.stderr)
     if args.json:

@@ -12,11 +12,12 @@ import math
 import os
 import re
 import tomllib
+import warnings
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, NoReturn
 
-from snaprs.errors import SceneError
+from snaprs.errors import SceneError, SceneWarning
 from snaprs.scenes.keys import (
     CURVE_KINDS,
     DYNAMIC_ONLY,
@@ -56,8 +57,29 @@ def load(scene: str | os.PathLike[str] | Mapping[str, Any]) -> Scene:
 def scene_from(data: Mapping[str, Any], *, text: str | None = None,
                source: str | None = None) -> Scene:
     """The validated :class:`Scene` of a scene's content (``text``: its TOML, for line
-    numbers; ``source``: its file)."""
-    return _Check(data, text, source).scene()
+    numbers; ``source``: its file); a :class:`snaprs.SceneWarning` where it gives keys no
+    named effect uses."""
+    s = _Check(data, text, source).scene()
+    if s.ignored:
+        notes = ", ".join(f"{k} ({_UNUSED.get(k, _UNUSED_DEFAULT)})" for k in s.ignored)
+        warnings.warn(SceneWarning(f"{source or s.name}: keys not used by the effects named "
+                                   f"{list(s.effects)}: {notes}"), stacklevel=3)
+    return s
+
+
+#: why a key given is not used: the effect that would use it
+_UNUSED = {
+    "strip.axial_stiffness": "only with the effect 'extensibility' on the dynamic rod; "
+                             "without it the strip is inextensible",
+    "strip.weight_per_length": "only with the effect 'gravity'",
+    "strip.thickness": "only with the effect 'self_contact' on the dynamic rod",
+    "damping": "only with the effect 'damping'",
+    "discretisation.elements": "only for the dynamic rod, 'inertia'",
+    "discretisation.dt": "only for the dynamic rod, 'inertia'",
+    "discretisation.sample_every": "only for the dynamic rod, 'inertia'",
+    "snap_kinetic_energy": "only for the dynamic rod, 'inertia'",
+}
+_UNUSED_DEFAULT = "not used by the effects named"
 
 
 def _dotted(key: Key) -> str:
