@@ -143,9 +143,11 @@ def test_snap_is_delayed_at_omega_1_and_near_quasi_static_when_slow(
 def test_snap_at_omega_001_is_close_to_the_quasi_static_one(d: float) -> None:
     """Omega = 0.01 (630 T): the dynamic snap (kinetic energy past 0.5 B/l) lies past the
     quasi-static one by less than 1 % of the cycle's theta_S amplitude pi/2 (measured 0.75 %
-    at d = 0.4 and 0.57 % at d = 0.8; relative to theta_S itself 1.4 % and 3.1 %), and the
-    delay is the slow passage through a fold: it shrinks like Omega^(2/3) (ratio 4.3 and
-    4.6 from Omega = 0.1, against 10^(2/3) = 4.64)."""
+    at d = 0.4 and 0.57 % at d = 0.8 with 100 elements). Relative to theta_S itself it is
+    not within 1 %: +1.400 % (d = 0.4) and +3.070 % (d = 0.8) at 100 elements, +1.240 %
+    and +2.865 % extrapolated to infinitely many elements: the slow passage through the
+    fold, not numerics (docs/dynamics.md; the tests below). From Omega = 0.1 the delay
+    shrinks by 4.3 and 4.6 (10^(2/3) = 4.64)."""
     qs = qs_snap(d)
     eq = start_at(d)
     slow, mid = (simulate_rod(*sim_one(d, om), eq, effects=ALL, sample_every=1.0, **PAPER)
@@ -154,6 +156,99 @@ def test_snap_at_omega_001_is_close_to_the_quasi_static_one(d: float) -> None:
     delay, delay_mid = slow.snap.theta_S - qs, mid.snap.theta_S - qs
     assert 0 < delay < 0.01 * np.pi / 2
     assert 3.5 < delay_mid / delay < 5.5
+
+
+def first_quarter(d: float, omega: float, theta_s: float, **kw: object) -> snaprs.RodHistory:
+    """Sim. I up to just past its first snap: theta_S from 0 to ``theta_s`` at Omega / T."""
+    return simulate_rod([0.0, theta_s / omega], d, [THETA_A, THETA_A - theta_s],
+                        [THETA_A, THETA_A + theta_s], start_at(d), effects=ALL,
+                        sample_every=1.0, **PAPER, **kw)  # type: ignore[arg-type]
+
+
+@pytest.mark.slow
+def test_omega_001_delay_is_not_numerical() -> None:
+    """Sim. I, d = 0.4, Omega = 0.01 (docs/dynamics.md, table (a)): the snap at
+    theta_S = 0.8566481 (+1.400 % past the exact fold 0.8448216, 100 elements) moves by less
+    than 2e-6 relative under halving the step (dt 0.01 T, tolerance / 8: +4e-7), a Newton
+    tolerance of 1e-12 (+0) and rho_inf = 1 (no numerical dissipation: +6e-7); doubling the
+    elements moves it as h^2 towards the fold's own h^2 shift (measured 0.8556330 at 200,
+    0.8553793 at 400: +1.240 % extrapolated), by -0.12 %, far less than the delay."""
+    base = first_quarter(0.4, 0.01, 0.9)
+    assert base.snap is not None
+    ref = base.snap.theta_S
+    assert ref == pytest.approx(0.8566481, abs=2e-7)
+    for kw in ({"dt": 0.01, "tolerance": 1.25e-7}, {"newton_tolerance": 1e-12},
+               {"rho_inf": 1.0}):
+        h = first_quarter(0.4, 0.01, 0.9, **kw)
+        assert h.snap is not None
+        assert abs(h.snap.theta_S / ref - 1) < 2e-6, kw
+    fine = first_quarter(0.4, 0.01, 0.9, elements=200)
+    assert fine.snap is not None
+    qs = qs_snap(0.4)
+    assert -1.5e-3 < fine.snap.theta_S / ref - 1 < -1e-3
+    assert fine.snap.theta_S / qs - 1 > 0.012
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("d", "theta_s"), [(0.4, 0.9), (0.8, 0.33)])
+def test_slow_passage_law_and_within_1_percent_at_omega_0001(d: float, theta_s: float
+                                                            ) -> None:
+    """Sim. I at Omega = 0.001, 0.003, 0.01 up to just past the first snap (100 elements;
+    docs/dynamics.md, table (b)): the snap angle follows the slow passage through a fold,
+    theta_snap = theta_f + C Omega^p, with p = 0.683 (d = 0.4) and 0.703 (d = 0.8) here
+    (the overdamped fold's 2/3 and the build-up of the kinetic energy to 0.5 B/l) and
+    theta_f the 100-element rod's own fold, 0.142 % (d = 0.4) and 0.157 % (d = 0.8) past
+    the exact one (its h^2 error); at Omega = 0.001 the dynamic snap is within 1 % of the quasi-static one (+0.403 %
+    and +0.734 %; +0.242 % and +0.528 % extrapolated in the elements)."""
+    qs = qs_snap(d)
+    snaps = []
+    for om in (0.001, 0.003, 0.01):
+        h = first_quarter(d, om, theta_s)
+        assert h.snap is not None and len(h.snaps) == 1
+        snaps.append(h.snap.theta_S)
+    assert 0 < snaps[0] / qs - 1 < 0.01
+    # theta_f + C Omega^p through the three points: p from the ratio of the differences
+    ratio = (snaps[2] - snaps[1]) / (snaps[1] - snaps[0])
+    ps = np.linspace(0.4, 1.0, 60001)
+    f = (0.01**ps - 0.003**ps) / (0.003**ps - 0.001**ps)
+    p = float(np.interp(ratio, f, ps))
+    assert 0.64 < p < 0.78
+    c = (snaps[1] - snaps[0]) / (0.003**p - 0.001**p)
+    fold = snaps[0] - c * 0.001**p
+    # the rod's fold lies past the exact one by its h^2 error (1e-3 relative at most)
+    assert 0 < fold / qs - 1 < 3e-3
+
+
+def sim_two(theta_s: float, stop: float, delta: float) -> tuple[float, float]:
+    """Sim. II (Sect. 5.2) from d = 0.336 at |dd/dt| = Delta l / T to ``stop``: the quasi-static
+    snap's d and the dynamic one's."""
+    b = snaprs.follow(Path.AS([(0.336, THETA_A, theta_s), (stop, THETA_A, theta_s)]),
+                      "buckled", p=0)
+    qs = next(e.d for e in b.events if e.kind == "snap")
+    h = simulate_rod([0.0, abs(stop - 0.336) / delta], [0.336, stop], THETA_A - theta_s,
+                     THETA_A + theta_s, b.states[0], effects=ALL, sample_every=1.0, **PAPER)
+    assert h.snap is not None
+    return qs, h.snap.d
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("theta_s", "stop", "qs_d"), [
+    (np.pi / 8, 0.776, 0.746132), (np.pi / 4, 0.500, 0.470157),
+    (np.pi / 8, 0.054, 0.084060), (np.pi / 4, 0.172, 0.201750)])
+def test_sim_two_at_delta_0001(theta_s: float, stop: float, qs_d: float) -> None:
+    """Sim. II at Delta = 0.001 (100 elements; docs/dynamics.md, table (e)): lengthening,
+    the dynamic snap is within 1 % of the quasi-static one in d (+0.237 % at
+    theta_S = pi/8, +0.679 % at pi/4; +0.184 % and +0.413 % extrapolated in the elements).
+    Shortening it is not, relative to its small d: -2.289 % (pi/8, d = 0.0841) and -1.326 %
+    (pi/4, d = 0.2017; -2.19 % and -1.03 % extrapolated; -1.05 % and -0.73 % at
+    Delta = 0.0003), a delay of less than 0.003 l (0.3 % of the length) in d."""
+    qs, dyn = sim_two(theta_s, stop, 0.001)
+    assert qs == pytest.approx(qs_d, abs=1e-6)
+    delay = dyn / qs - 1
+    if stop > 0.336:
+        assert 0 < delay < 0.01
+    else:
+        assert delay < 0 and abs(dyn - qs) < 0.003
 
 
 @pytest.mark.slow

@@ -584,6 +584,7 @@ def simulate_rod(
     dt: float | None = None,
     adaptive: bool = True,
     tolerance: float | None = None,
+    newton_tolerance: float | None = None,
     rho_inf: float = 0.8,
     snap_kinetic_energy: float = 0.5,
     snap_rearm: tuple[float, float] | None = ...,

@@ -188,6 +188,7 @@ def simulate_rod(
     adaptive: bool = True,
     tolerance: float | None = None,
     rho_inf: float = 0.8,
+    newton_tolerance: float | None = None,
     contact_stiffness: float = 1e5,
 ) -> RodHistory:
     """Runs the dynamic strip along piecewise-linear end histories (paper Sect. 5.2).
@@ -228,7 +229,10 @@ def simulate_rod(
         adaptive: adapt the step to the local error estimate of the scheme.
         tolerance: the local error allowed per step (``l``); ``None``: 1e-6 l.
         rho_inf: the generalised-alpha scheme's spectral radius at infinite frequency
-            (``[0, 1]``; lower damps the unresolved stiff modes more).
+            (``[0, 1]``; lower damps the unresolved stiff modes more; 1: no numerical
+            dissipation).
+        newton_tolerance: a step's Newton iteration stops when the largest correction is
+            below this (``l``, rad); ``None``: 1e-10.
         contact_stiffness: the self-contact penalty (``B/l^3`` per segment pair; a force
             of ``1 B/l^2`` per pair presses in by ``1e-5 l``).
 
@@ -279,6 +283,8 @@ def simulate_rod(
         elements=int(elements),
         dt=None if dt is None else _positive("dt", dt), adaptive=bool(adaptive),
         tolerance=None if tolerance is None else _positive("tolerance", tolerance),
+        newton_tolerance=(None if newton_tolerance is None
+                          else _positive("newton_tolerance", newton_tolerance)),
         rho_inf=float(rho_inf),
         snap_kinetic_energy=_positive("snap_kinetic_energy", snap_kinetic_energy),
         snap_rearm=_rearm(snap_rearm),

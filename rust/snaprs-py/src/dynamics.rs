@@ -32,7 +32,7 @@ fn error(e: DynamicsError) -> PyErr {
 /// The run; see `snaprs.dynamics.simulate_rod` for the arguments and units.
 #[pyfunction]
 #[pyo3(signature = (t, d, theta_0, theta_l, start, *, damping=None, axial_stiffness=None,
-    gravity=None, thickness=None, contact_stiffness=None, elements=100, dt=None, adaptive=true, tolerance=None, rho_inf=0.8,
+    gravity=None, thickness=None, contact_stiffness=None, elements=100, dt=None, adaptive=true, tolerance=None, newton_tolerance=None, rho_inf=0.8,
     snap_kinetic_energy=0.5, snap_rearm=Some((0.1, 1.0)), sample_every=None, shapes_at=Vec::new(), progress=None))]
 #[allow(clippy::too_many_arguments)] // the binding's arguments, checked in one place
 pub fn simulate_rod<'py>(
@@ -51,6 +51,7 @@ pub fn simulate_rod<'py>(
     dt: Option<f64>,
     adaptive: bool,
     tolerance: Option<f64>,
+    newton_tolerance: Option<f64>,
     rho_inf: f64,
     snap_kinetic_energy: f64,
     snap_rearm: Option<(f64, f64)>,
@@ -80,7 +81,7 @@ pub fn simulate_rod<'py>(
         dt: dt.unwrap_or(defaults.dt),
         adaptive,
         tolerance: tolerance.unwrap_or(defaults.tolerance),
-        newton_tolerance: defaults.newton_tolerance,
+        newton_tolerance: newton_tolerance.unwrap_or(defaults.newton_tolerance),
         rho_inf,
         snap_kinetic_energy,
         snap_rearm: snap_rearm.map(|(fraction, window)| Rearm { fraction, window }),
