@@ -23,9 +23,8 @@ for the blow-up.
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import solve_ivp
-
 import snaprs
+from scipy.integrate import solve_ivp
 from snaprs import Path
 
 THETA_A = 0.16 * np.pi

@@ -198,8 +198,9 @@ def test_slow_passage_law_and_within_1_percent_at_omega_0001(d: float, theta_s: 
     theta_snap = theta_f + C Omega^p, with p = 0.683 (d = 0.4) and 0.703 (d = 0.8) here
     (the overdamped fold's 2/3 and the build-up of the kinetic energy to 0.5 B/l) and
     theta_f the 100-element rod's own fold, 0.142 % (d = 0.4) and 0.157 % (d = 0.8) past
-    the exact one (its h^2 error); at Omega = 0.001 the dynamic snap is within 1 % of the quasi-static one (+0.403 %
-    and +0.734 %; +0.242 % and +0.528 % extrapolated in the elements)."""
+    the exact one (its h^2 error); at Omega = 0.001 the dynamic snap is within 1 % of the
+    quasi-static one (+0.403 % and +0.734 %; +0.242 % and +0.528 % extrapolated in the
+    elements)."""
     qs = qs_snap(d)
     snaps = []
     for om in (0.001, 0.003, 0.01):

@@ -23,6 +23,7 @@ __all__ = [
     "Stability",
     "SurfaceInterpolant",
     "__version__",
+    "_equilibrium_from_parts",
     "buckled_start",
     "default_threads",
     "domain_map",
@@ -112,7 +113,6 @@ class Stability:
     @property
     def steps(self) -> int: ...
 
-@final
 def _equilibrium_from_parts(
     family: tuple[int, int],
     ends: tuple[float, float, float],
@@ -124,6 +124,7 @@ def _equilibrium_from_parts(
     continuum: bool,
 ) -> Equilibrium: ...
 
+@final
 class Equilibrium:
     @property
     def family(self) -> str: ...
