@@ -196,3 +196,48 @@ def test_resolution_is_checked(res: tuple[int, int]) -> None:
 def test_coarse_resolution_still_finds_the_buckled_pair() -> None:
     eqs = snaprs.equilibria(0.6, 0.0, 0.0, resolution=(8, 8))
     assert sorted(e.p for e in eqs if e.m == 2 and abs(e.beta) < 1e-9) == [0, 1]
+
+
+FIELDS = ("family", "m", "p", "beta", "eta", "xi", "k_complement", "continuum", "gamma_l",
+          "energy", "R_x", "R_y", "M_0", "M_l", "d", "theta_0", "theta_l", "residual")
+
+
+def same_bits(a: snaprs.Equilibrium, b: snaprs.Equilibrium) -> bool:
+    """Every parameter and a field along the strip equal, bit for bit (NaN-safe)."""
+    s = np.linspace(0.0, 1.0, 9)
+    fields = [(getattr(a, k), getattr(b, k)) for k in FIELDS]
+    arrays = [(f(a)(s), f(b)(s)) for f in (lambda e: e.theta, lambda e: e.x, lambda e: e.y)]
+    return (repr(a) == repr(b) and all(repr(x) == repr(y) for x, y in fields)
+            and all(np.array_equal(x, y, equal_nan=True) for x, y in arrays))
+
+
+@pytest.mark.parametrize(("d", "t0", "tl"), [
+    (0.4, 0.5, 0.5), (0.3, -1.0, 2.0), (0.9, 0.1, 0.7), (0.999999, 0.5, 0.3), (1.0, 0.0, 0.0),
+    (0.0, 0.3, 0.3), (0.6, 7.0, 6.5)])
+def test_equilibria_pickle_bit_for_bit(d: float, t0: float, tl: float) -> None:
+    """An Equilibrium pickles by its exact parameters (``__reduce__``) and comes back the
+    same in every field, bit for bit, without a new solve: both families, high tension next
+    to the separatrix, the straight strip, the figure-eight continuum, a rotated copy."""
+    import copy
+    import pickle
+
+    eqs = snaprs.equilibria(d, t0, tl)
+    assert eqs
+    for e in eqs:
+        for back in (pickle.loads(pickle.dumps(e)), copy.deepcopy(e)):
+            assert type(back) is type(e) and same_bits(e, back)
+
+
+def test_an_unpicklable_parts_tuple_is_a_domain_error() -> None:
+    from snaprs import _core
+
+    f, args = snaprs.equilibria(0.4, 0.5, 0.5)[0].__reduce__()
+    assert f is _core._equilibrium_from_parts
+    bad = list(args)
+    bad[1] = (1.5, 0.0, 0.0)  # d outside [0, 1]
+    with pytest.raises(DomainError, match="ends"):
+        f(*bad)
+    bad = list(args)
+    bad[2] = float("nan")
+    with pytest.raises(DomainError, match="not finite"):
+        f(*bad)
