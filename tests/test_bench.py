@@ -46,3 +46,5 @@ def test_bench_scenes_smoke() -> None:
     (c,) = r["cycles"]
     assert c["seconds"] > 0 and c["qs_theta_S"] > 0
     assert c["x_ellipkinc"] > 0 and c["follow_cpu_ms"] >= 0 and c["snaps"] == 2
+    (q,) = r["quasi_static"]
+    assert q["scene"] == "exp_a_qs" and q["ms"] > 0 and q["x_ellipkinc"] > 0

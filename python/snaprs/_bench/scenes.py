@@ -1,7 +1,9 @@
 """``scenes``: the dynamic strip (``snaprs.simulate_rod``, paper Sect. 5.2) against the
 quasi-static engine on Sim. I, and what accuracy costs in time.
 
-``grid``: wall time per simulated ``T`` for 50/100/200 elements and several steps (the
+``quasi_static``: ``snaprs.run_scene`` on every shipped quasi-static scene
+(``scenes/*_qs.toml``) without its ``[outputs]``, best of 3 (target <= 50 ms). ``grid``: wall
+time per simulated ``T`` for 50/100/200 elements and several steps (the
 adaptive scheme's largest step ``dt`` and local error ``tol``) on Sim. I at ``d = 0.4``,
 ``Omega = 0.1``, with the error of the dynamic snap angle against a converged answer
 (400 elements, ``tol = 1e-8``). ``cycles``: the whole Sim. I cycles (``d = 0.4, 0.8``,
@@ -10,9 +12,9 @@ path. Every figure has its wall time, its CPU time (``time.process_time``: the p
 threads; the rod and ``follow`` run on one) and two yardsticks: the CPU time over that of
 one ``scipy.special.ellipkinc`` batch of 1e6 points (``x ellipkinc``,
 :func:`snaprs._bench.common.ellipkinc_yardstick`; it makes figures from shared or other
-machines compare, as wall times do not) and the wall time over that of
+machines compare, as wall times do not) and the CPU time over that of
 ``scipy.linalg.solve_banded`` on a band of the same size and width, timed once per Newton
-iteration the run made (``x scipy band``: the linear algebra alone, in scipy).
+iteration the run made (``x scipy band``, CPU over CPU: the linear algebra alone, in scipy).
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ import numpy as np
 
 from snaprs._bench.common import YARDSTICK_POINTS, ellipkinc_yardstick, machine
 
-__all__ = ["bench_scenes", "print_scenes"]
+__all__ = ["bench_quasi_static", "bench_scenes", "print_scenes"]
 
 THETA_A = 0.16 * np.pi
 PAPER: dict[str, Any] = {"rayleigh_mass": 8.25e-3, "rayleigh_stiffness": 6.06e-3,
@@ -39,8 +41,9 @@ def _sim_one(d: float, omega: float) -> tuple[np.ndarray, np.ndarray, np.ndarray
 
 
 def _banded_seconds(elements: int, solves: int) -> float:
-    """scipy.linalg.solve_banded on a symmetric positive definite band of the rod's size
-    (3 (N - 1) unknowns, half-bandwidth 5), ``solves`` times (timed on 200 and scaled)."""
+    """CPU seconds of scipy.linalg.solve_banded on a symmetric positive definite band of the
+    rod's size (3 (N - 1) unknowns, half-bandwidth 5), ``solves`` times (timed on 200 and
+    scaled)."""
     from scipy.linalg import solve_banded
 
     n, w = 3 * (elements - 1), 5
@@ -49,10 +52,40 @@ def _banded_seconds(elements: int, solves: int) -> float:
     ab[w] = 4 * w + 10.0
     b = rng.standard_normal(n)
     reps = 200
-    t = time.perf_counter()
+    t = time.process_time()
     for _ in range(reps):
         solve_banded((w, w), ab, b)
-    return (time.perf_counter() - t) / reps * solves
+    return (time.process_time() - t) / reps * solves
+
+
+def bench_quasi_static(quick: bool = False, repeat: int = 3) -> list[dict[str, Any]]:
+    """The shipped quasi-static scenes without their outputs: best wall and CPU time of
+    ``repeat`` runs each (after one warm-up run), and the CPU over the yardstick's; none
+    where the package runs outside its source tree (no ``scenes/``)."""
+    import dataclasses
+    from pathlib import Path
+
+    from snaprs.scenes import load
+    from snaprs.scenes.run import run_scene
+    from snaprs.scenes.scene import Outputs
+
+    root = Path(__file__).resolve().parents[3] / "scenes"
+    files = sorted(root.glob("*_qs.toml"))[: 1 if quick else None]
+    yard = ellipkinc_yardstick()
+    rows = []
+    for f in files:
+        scene = load(f)
+        scene = dataclasses.replace(scene, outputs=Outputs(summary=None))
+        run_scene(scene)
+        wall, cpu = float("inf"), float("inf")
+        for _ in range(repeat):
+            t, c = time.perf_counter(), time.process_time()
+            run_scene(scene)
+            wall = min(wall, time.perf_counter() - t)
+            cpu = min(cpu, time.process_time() - c)
+        rows.append({"scene": f.stem, "ms": 1e3 * wall, "cpu_ms": 1e3 * cpu,
+                     "x_ellipkinc": cpu / yard})
+    return rows
 
 
 def bench_scenes(quick: bool = False) -> dict[str, Any]:
@@ -113,7 +146,7 @@ def bench_scenes(quick: bool = False) -> dict[str, Any]:
                        "follow_cpu_ms": 1e3 * qs_cpu, "follow_x_ellipkinc": qs_cpu / yard,
                        "scipy_band_s": _banded_seconds(h.elements, h.newton_iterations)})
     return {"grid": grid, "cycles": cycles, "reference_theta_S": ref, "machine": machine(),
-            "ellipkinc_s": yard}
+            "ellipkinc_s": yard, "quasi_static": bench_quasi_static(quick)}
 
 
 def print_scenes(r: dict[str, Any]) -> None:
@@ -132,7 +165,7 @@ def print_scenes(r: dict[str, Any]) -> None:
               f"{w['cpu_s_per_T']:>8.4f} {w['x_ellipkinc']:>11.1f} "
               f"{w['steps']:>7} {w['newton']:>7} {w['snap_theta_S']:>13.6f} "
               f"{w['snap_error']:>9.1e} {w['balance']:>9.1e} "
-              f"{w['seconds'] / w['scipy_band_s']:>12.2f}")
+              f"{w['cpu'] / w['scipy_band_s']:>12.2f}")
     print("whole Sim. I cycles, 100 elements, defaults; the quasi-static follow of the path")
     print(f"{'d':>4} {'Omega':>6} {'T':>7} {'s':>7} {'cpu s':>7} {'x ellipkinc':>11} "
           f"{'steps':>7} {'snaps':>5} {'dyn snap':>9} {'qs snap':>9} {'delay':>7} "
@@ -143,4 +176,8 @@ def print_scenes(r: dict[str, Any]) -> None:
               f"{w['steps']:>7} {w['snaps']:>5} {w['snap_theta_S']:>9.5f} "
               f"{w['qs_theta_S']:>9.5f} {w['delay']:>7.2%} {w['follow_ms']:>9.1f} "
               f"{w['follow_cpu_ms']:>7.1f} {w['follow_x_ellipkinc']:>11.2f} "
-              f"{w['seconds'] / w['scipy_band_s']:>12.2f}")
+              f"{w['cpu'] / w['scipy_band_s']:>12.2f}")
+    print("shipped quasi-static scenes (run_scene without outputs, best of 3; target 50 ms)")
+    print(f"{'scene':<40} {'ms':>8} {'cpu ms':>8} {'x ellipkinc':>11}")
+    for w in r.get("quasi_static", []):
+        print(f"{w['scene']:<40} {w['ms']:>8.1f} {w['cpu_ms']:>8.1f} {w['x_ellipkinc']:>11.3f}")
