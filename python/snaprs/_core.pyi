@@ -120,8 +120,7 @@ def _equilibrium_from_parts(
     modulus: tuple[float, float, float, float],
     v: float,
     separatrix_k: float | None,
-    straight: bool,
-    continuum: bool,
+    flags: tuple[bool, bool],
 ) -> Equilibrium: ...
 
 @final

@@ -220,7 +220,7 @@ impl PyEquilibrium {
 }
 
 /// `((m, p), (d, theta_0, theta_l), beta, (k, k^2, k'^2, k'^2 low part), v, K of the
-/// separatrix regime or None, straight, continuum)`, `m = -1` for the non-inflectional
+/// separatrix regime or None, (straight, continuum))`, `m = -1` for the non-inflectional
 /// family.
 type PartsTuple = (
     (i64, u8),
@@ -229,8 +229,7 @@ type PartsTuple = (
     (f64, f64, f64, f64),
     f64,
     Option<f64>,
-    bool,
-    bool,
+    (bool, bool),
 );
 
 fn parts_tuple(p: &ShapeParts) -> PartsTuple {
@@ -246,8 +245,7 @@ fn parts_tuple(p: &ShapeParts) -> PartsTuple {
         (md.k, md.m, md.kc2, md.kc2_lo),
         p.v,
         p.separatrix_k,
-        p.straight,
-        p.continuum,
+        (p.straight, p.continuum),
     )
 }
 
@@ -262,10 +260,10 @@ pub fn equilibrium_from_parts(
     modulus: (f64, f64, f64, f64),
     v: f64,
     separatrix_k: Option<f64>,
-    straight: bool,
-    continuum: bool,
+    flags: (bool, bool),
 ) -> PyResult<PyEquilibrium> {
     let ((m, p), (d, theta_0, theta_l), (k, k2, kc2, kc2_lo)) = (family, ends, modulus);
+    let (straight, continuum) = flags;
     let bad = |what: String| DomainError::new_err(format!("_equilibrium_from_parts: {what}"));
     let family = if m < 0 {
         Family::NonInflectional
