@@ -124,10 +124,11 @@ fn cancel_stops_the_run() {
     assert_eq!(r, Err(DynamicsError::Cancelled));
 }
 
-/// Two snaps in the first half of a Sim. I cycle at Omega = 1 would need 3 T; here a
-/// ramp through the first snap and back through the second (theta_S 0.8 -> 1.2 -> -1.2,
-/// 30 elements): both found at the rod's steps, the first also as `snap`, the same with
-/// any sampling, and only one without the re-arm rule.
+/// A ramp through the first snap of Sim. I and back through the second (theta_S
+/// 0.8 -> 1.2 -> -1.2; 10 elements and a loose local error, whose folds lie some 10 %
+/// past the exact ones): both
+/// found at the rod's steps, the first also as `snap`, the same with any sampling, and
+/// only one without the re-arm rule.
 #[test]
 fn both_snaps_of_a_cycle_at_the_steps() {
     let sh = start(0.4, 0.8);
@@ -139,7 +140,8 @@ fn both_snaps_of_a_cycle_at_the_steps() {
     )
     .unwrap();
     let opts = Options {
-        elements: 30,
+        elements: 10,
+        tolerance: 1e-4,
         ..Options::default()
     };
     let h = simulate(&kf, &sh, &paper(), &opts, &mut |_| true).unwrap();
