@@ -23,6 +23,7 @@ __all__ = [
     "Stability",
     "SurfaceInterpolant",
     "__version__",
+    "_equilibrium_from_parts",
     "buckled_start",
     "default_threads",
     "domain_map",
@@ -112,6 +113,16 @@ class Stability:
     @property
     def steps(self) -> int: ...
 
+def _equilibrium_from_parts(
+    family: tuple[int, int],
+    ends: tuple[float, float, float],
+    beta: float,
+    modulus: tuple[float, float, float, float],
+    v: float,
+    separatrix_k: float | None,
+    flags: tuple[bool, bool],
+) -> Equilibrium: ...
+
 @final
 class Equilibrium:
     @property
@@ -150,6 +161,7 @@ class Equilibrium:
     def theta_l(self) -> float: ...
     @property
     def residual(self) -> tuple[float, float]: ...
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]: ...
     def stability(
         self, cross_check: bool = True, samples: int = 32, steps: int | None = None
     ) -> Stability: ...
@@ -572,8 +584,10 @@ def simulate_rod(
     dt: float | None = None,
     adaptive: bool = True,
     tolerance: float | None = None,
+    newton_tolerance: float | None = None,
     rho_inf: float = 0.8,
     snap_kinetic_energy: float = 0.5,
+    snap_rearm: tuple[float, float] | None = ...,
     sample_every: float | None = None,
     shapes_at: Sequence[float] = ...,
     progress: Callable[[float], None] | None = None,
