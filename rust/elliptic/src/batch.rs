@@ -7,7 +7,7 @@ use crate::carlson::{rf_rd_lanes, rf_x4};
 use crate::error::EllipticError;
 use crate::jacobi::{
     assemble, circular, duplicate_lanes, eps_assemble, eps_reciprocal_assemble, from_reciprocal,
-    hyperbolic, scaled, Quarter, Reduction, Series,
+    hyperbolic, scaled, Jacobi, Quarter, Reduction, Series,
 };
 use crate::legendre::{EPlan, FPlan};
 use crate::modulus::{complete_k_dd_x4, Modulus};
@@ -338,6 +338,30 @@ fn jacobi_chunk(
     first
 }
 
+/// `(sn, cn, dn, am)` at four arguments of one modulus `md` (`|k| <= 1`) with its
+/// [`Series`] and `K(k)` as a double-double known, the four duplications side by side
+/// ([`duplicate_lanes`]): each lane bitwise equal to [`crate::ellipj_with`] at the same
+/// `u` (the caller of a sampled field, `snaprs_stability::Profile`, computes `K` once
+/// instead of once a point).
+pub fn ellipj_with_x4(u: [f64; 4], md: &Modulus, ser: &Series, kdd: (f64, f64)) -> [Jacobi; 4] {
+    if md.m == 0.0 {
+        return u.map(circular);
+    }
+    if md.kc2 == 0.0 {
+        return u.map(hyperbolic);
+    }
+    let reds = u.map(|ui| {
+        let kk = if Reduction::needs_k(ui) {
+            kdd
+        } else {
+            (f64::INFINITY, 0.0)
+        };
+        Reduction::new(ui, 0.0, kk)
+    });
+    let dups = duplicate_lanes(reds.map(|r| r.t), [ser; 4]);
+    std::array::from_fn(|l| assemble(u[l], &reds[l].quarter(md, dups[l])))
+}
+
 /// `(sn, cn, dn, am)(u[i], k[i])` into four output slices `[sn, cn, dn, am]`.
 pub fn ellipj_batch(
     u: &[f64],
@@ -509,5 +533,27 @@ mod tests {
         let err = ellipf_batch(&[0.1, f64::NAN], &[0.5, 0.5], &mut [0.0; 2], 1).unwrap_err();
         assert_eq!(err.0, 1);
         assert_eq!(err.1.arg(), "phi");
+    }
+
+    #[test]
+    fn four_lanes_of_one_modulus_equal_ellipj_with_bitwise() {
+        for k in [0.0, 0.3, 0.8, 0.999_999, 1.0] {
+            let md = Modulus::new(k).unwrap();
+            let ser = Series::new(&md);
+            let kdd = if md.kc2 > 0.0 {
+                md.complete_k_dd()
+            } else {
+                (f64::INFINITY, 0.0)
+            };
+            for g in 0..200 {
+                let u = [0, 1, 2, 3].map(|l| (4 * g + l) as f64 * 0.037 - 14.0);
+                let four = ellipj_with_x4(u, &md, &ser, kdd);
+                for l in 0..4 {
+                    let one = crate::ellipj_with(u[l], &md, &ser, || md.complete_k_dd());
+                    let bits = |j: Jacobi| [j.sn, j.cn, j.dn, j.am].map(f64::to_bits);
+                    assert_eq!(bits(four[l]), bits(one), "k={k} u={}", u[l]);
+                }
+            }
+        }
     }
 }

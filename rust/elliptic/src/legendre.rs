@@ -134,6 +134,14 @@ impl FPlan {
         self.n != 0.0 && self.kind != FKind::Infinite
     }
 
+    /// The reduced amplitude `phi = sign (n pi + r)`: `(sin r, sign, n)` (`k <= 1`), for
+    /// callers that form other integrals of the same amplitude from the same Carlson
+    /// arguments (`D = s^3 R_D(x, y, 1) / 3` of the elastica's chord).
+    #[inline]
+    pub fn reduced(&self) -> (f64, f64, f64) {
+        (self.s, self.sign, self.n)
+    }
+
     /// Whether [`FPlan::finish`] needs `R_F(x, y, 1)`.
     #[inline]
     pub fn needs_carlson(&self) -> bool {

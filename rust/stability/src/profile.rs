@@ -95,10 +95,12 @@ impl Profile {
             kappa0: shape.curvature(0.0)?,
         };
         let (sb0, cb0) = beta.sin_cos();
-        for i in 0..=n {
-            let s = if i == n { 1.0 } else { i as f64 * h };
-            // psi = theta - beta from sn, cn, dn (no atan2, no sin/cos of theta)
-            let (sb, cb) = shape.psi_sin_cos(s);
+        let nodes: Vec<f64> = (0..=n)
+            .map(|i| if i == n { 1.0 } else { i as f64 * h })
+            .collect();
+        // psi = theta - beta from sn, cn, dn (no atan2, no sin/cos of theta), all nodes in
+        // one call: K(k) once, the Jacobi functions four nodes at a time
+        for (sb, cb) in shape.psi_sin_cos_many(&nodes) {
             let st = sb0.mul_add(cb, cb0 * sb);
             let ct = cb0.mul_add(cb, -sb0 * sb);
             p.w.push(p.gamma2 * cb);

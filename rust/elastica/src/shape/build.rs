@@ -7,7 +7,9 @@
 use super::{Family, Sep, Shape, ShapeError};
 use crate::ends::Ends;
 use crate::separatrix::{self, V_SEPARATRIX};
-use snaprs_elliptic::{e_with, f_with, reduce_pi, rf_rd, Modulus, Series};
+use snaprs_elliptic::{
+    e_with, f_with, reduce_pi, rf_lanes, rf_rd, rf_rd_lanes, EPlan, FPlan, Modulus, Series,
+};
 use std::f64::consts::PI;
 
 /// `D(phi, k) = (F - E)/k^2 = int_0^phi sin^2 / Delta` (DLMF 19.2.6) without the
@@ -93,27 +95,131 @@ fn omega_of(chi: f64, q: f64, md: &Modulus) -> f64 {
     q.atan2(cw2.sqrt() / md.k)
 }
 
-/// `(u_0, u_l, E(amp0), E(ampl))` and, next to the separatrix (`sep_k = Some(K)`), the
-/// end phases.
+/// The end integrals of a shape: `u_0 = F(amp0)`, `u_l = F(ampl)`, `E` at both, and (away
+/// from the separatrix) `D = (F - E)/k^2` at both ([`d_integral`]); next to the separatrix
+/// the end phases.
+struct EndIntegrals {
+    u0: f64,
+    ul: f64,
+    e0: f64,
+    el: f64,
+    /// `(D(amp0), D(ampl))`, `None` next to the separatrix
+    d: Option<(f64, f64)>,
+    sep: Option<Sep>,
+}
+
+/// `F`, `E` and `D` at both end amplitudes. Away from the separatrix (`0 < k < 1`) the
+/// Carlson integrals of both ends run side by side: `R_F` of the two `F` on two lanes, the
+/// pairs `R_F, R_D` of the two `E` and the two `D` on four (and the complete `E(k)` and
+/// `D(K)` on two more lanes where an amplitude passes `pi/2`, `K(k)` once), each lane
+/// bitwise the one-point call, so the values are exactly those of [`f_with`], [`e_with`]
+/// and [`d_integral`] (tested) at about a fifth of their cost.
 fn end_integrals(
     md: &Modulus,
     sep_k: Option<f64>,
     amp0: f64,
     ampl: f64,
-) -> Result<(f64, f64, f64, f64, Option<Sep>), ShapeError> {
+) -> Result<EndIntegrals, ShapeError> {
+    if let Some(big_k) = sep_k {
+        let ((p0, e0), (pl, el)) = (separatrix::f_e(amp0), separatrix::f_e(ampl));
+        let sep = Sep {
+            big_k,
+            u0: p0,
+            ul: pl,
+        };
+        return Ok(EndIntegrals {
+            u0: p0.u(big_k),
+            ul: pl.u(big_k),
+            e0,
+            el,
+            d: None,
+            sep: Some(sep),
+        });
+    }
+    if !(md.is_ordinary() && md.kc2 > 0.0) {
+        return end_integrals_one_by_one(md, amp0, ampl);
+    }
+    let fp = [FPlan::new(amp0, md)?, FPlan::new(ampl, md)?];
+    let ep = [EPlan::new(amp0, md)?, EPlan::new(ampl, md)?];
+    let rf2 = rf_lanes([fp[0].x, fp[1].x], [fp[0].y, fp[1].y], [1.0; 2]);
+    let e_args = |p: &EPlan| {
+        if p.needs_carlson() {
+            (p.x, p.y, p.z)
+        } else {
+            (1.0, 1.0, 1.0)
+        }
+    };
+    let (a0, al) = (e_args(&ep[0]), e_args(&ep[1]));
+    let (rf4, rd4) = rf_rd_lanes(
+        [a0.0, al.0, fp[0].x, fp[1].x],
+        [a0.1, al.1, fp[0].y, fp[1].y],
+        [a0.2, al.2, 1.0, 1.0],
+    );
+    let red = [fp[0].reduced(), fp[1].reduced()];
+    let far = red[0].2 != 0.0 || red[1].2 != 0.0;
+    // the complete integrals, only where an amplitude passes pi/2: E(k) from
+    // R_D(0, 1, k'^2) as Modulus::complete_ke forms it, D(K) = R_D(0, k'^2, 1) / 3
+    let (kdd, big_e, full_d) = if far {
+        let (cf, cd) = rf_rd_lanes([0.0; 2], [1.0, md.kc2], [md.kc2, 1.0]);
+        (
+            md.complete_k_dd(),
+            md.kc2 * cf[0] + md.m * md.kc2 / 3.0 * cd[0],
+            cd[1] / 3.0,
+        )
+    } else {
+        ((f64::NAN, f64::NAN), f64::NAN, f64::NAN)
+    };
+    let f = |i: usize| {
+        let rf = if fp[i].needs_carlson() { rf2[i] } else { 0.0 };
+        fp[i].finish(rf, || kdd)
+    };
+    let e = |i: usize| {
+        let (rf, rd) = if ep[i].needs_carlson() {
+            (rf4[i], rd4[i])
+        } else {
+            (0.0, 0.0)
+        };
+        ep[i].finish(rf, rd, || big_e)
+    };
+    let d = |i: usize| {
+        let (s, sign, n) = red[i];
+        let part = if s == 0.0 {
+            0.0
+        } else {
+            s * s * s / 3.0 * rd4[2 + i]
+        };
+        if n == 0.0 {
+            sign * part
+        } else {
+            (2.0 * n).mul_add(full_d, sign * part)
+        }
+    };
+    Ok(EndIntegrals {
+        u0: f(0),
+        ul: f(1),
+        e0: e(0),
+        el: e(1),
+        d: Some((d(0), d(1))),
+        sep: None,
+    })
+}
+
+/// [`end_integrals`] away from the separatrix by the one-point functions (`k = 1`, or a
+/// modulus outside `[0, 1)`, where they decide the domain).
+fn end_integrals_one_by_one(
+    md: &Modulus,
+    amp0: f64,
+    ampl: f64,
+) -> Result<EndIntegrals, ShapeError> {
     let f = |phi: f64| f_with(phi, md, || md.complete_k_dd());
     let e = |phi: f64| e_with(phi, md, || md.complete_ke().1);
-    Ok(match sep_k {
-        None => (f(amp0)?, f(ampl)?, e(amp0)?, e(ampl)?, None),
-        Some(big_k) => {
-            let ((p0, e0), (pl, el)) = (separatrix::f_e(amp0), separatrix::f_e(ampl));
-            let sep = Sep {
-                big_k,
-                u0: p0,
-                ul: pl,
-            };
-            (p0.u(big_k), pl.u(big_k), e0, el, Some(sep))
-        }
+    Ok(EndIntegrals {
+        u0: f(amp0)?,
+        ul: f(ampl)?,
+        e0: e(amp0)?,
+        el: e(ampl)?,
+        d: Some((d_integral(amp0, md), d_integral(ampl, md))),
+        sep: None,
     })
 }
 
@@ -121,12 +227,12 @@ fn end_integrals(
 fn chord_forms(
     family: Family,
     md: &Modulus,
-    sep: Option<Sep>,
+    ints: &EndIntegrals,
     (chi0, chil): (f64, f64),
     (amp0, ampl): (f64, f64),
-    (e0, el): (f64, f64),
     len: f64,
 ) -> (f64, f64, f64) {
+    let (sep, e0, el, d) = (ints.sep, ints.e0, ints.el, ints.d);
     let k = md.k;
     // A_m(l) as A + 1 and A - 1, each free of cancellation where it is small (A -> -1:
     // tension along the chord; A -> +1: compression), so that r_0 = A - d cos beta
@@ -149,7 +255,8 @@ fn chord_forms(
                 (md.kc2 * s).mul_add(s, c * c).max(0.0).sqrt()
             };
             let dsin2 = (chi0 - chil).sin() * (chi0 + chil).sin();
-            let dd = d_integral(chil, md) - d_integral(chi0, md);
+            let (d0, dl) = d.unwrap_or_else(|| (d_integral(chi0, md), d_integral(chil, md)));
+            let dd = dl - d0;
             let minus = -2.0 * dd / len;
             (
                 // (E - k'^2 F)/k^2 cancels by 1/k^2: only where A -> -1 (tension, k
@@ -167,7 +274,8 @@ fn chord_forms(
             let minus = if sep.is_some() {
                 -2.0 * (len - de) / len
             } else {
-                -2.0 * k * k * (d_integral(ampl, md) - d_integral(amp0, md)) / len
+                let (d0, dl) = d.unwrap_or_else(|| (d_integral(amp0, md), d_integral(ampl, md)));
+                -2.0 * k * k * (dl - d0) / len
             };
             (
                 2.0 * de / len,
@@ -227,7 +335,8 @@ impl Shape {
         let chil = 0.5 * (ends.theta_l - beta);
         // end amplitudes: chi (non-inflectional) or omega (inflectional)
         let (amp0, ampl) = end_amplitudes(family, ends, beta, &md, sep_k, (chi0, chil))?;
-        let (u0, ul, e0, el, sep) = end_integrals(&md, sep_k, amp0, ampl)?;
+        let ints = end_integrals(&md, sep_k, amp0, ampl)?;
+        let (u0, ul, e0, el, sep) = (ints.u0, ints.ul, ints.e0, ints.el, ints.sep);
         let len = match sep {
             None => ul - u0,
             // exact where u_0, u_l sit in the same half period far out (2 n K >> w)
@@ -237,7 +346,7 @@ impl Shape {
             return Err(ShapeError::Degenerate);
         }
         let (a_plus, a_minus, b_l) =
-            chord_forms(family, &md, sep, (chi0, chil), (amp0, ampl), (e0, el), len);
+            chord_forms(family, &md, &ints, (chi0, chil), (amp0, ampl), len);
         let a_l = if a_plus.abs() < a_minus.abs() {
             a_plus - 1.0
         } else {
@@ -327,5 +436,44 @@ impl Shape {
         }
         let md = Modulus::from_parts(0.0, 1.0).ok()?;
         Shape::build(Family::NonInflectional, ends, 0.0, md, 0.0, None).ok()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The side-by-side end integrals equal the one-point functions bitwise.
+    #[test]
+    fn lanes_equal_the_one_point_integrals_bitwise() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for i in 0..20_000 {
+            let v = match i % 4 {
+                0 => next() * 0.1,
+                1 => next() * 3.0,
+                2 => 3.0 + next() * 30.0,
+                _ => 1e-9 * next(),
+            };
+            let md = Modulus::from_parts(v.tanh(), 1.0 / v.cosh()).unwrap();
+            let amp = |x: f64| match i % 3 {
+                0 => (x - 0.5) * PI,
+                1 => (x - 0.5) * 9.0 * PI,
+                _ => (x - 0.5) * 1e-6,
+            };
+            let (a0, al) = (amp(next()), amp(next()));
+            let fast = end_integrals(&md, None, a0, al).unwrap();
+            let slow = end_integrals_one_by_one(&md, a0, al).unwrap();
+            let bits = |x: &EndIntegrals| {
+                let (d0, dl) = x.d.unwrap();
+                [x.u0, x.ul, x.e0, x.el, d0, dl].map(f64::to_bits)
+            };
+            assert_eq!(bits(&fast), bits(&slow), "v={v} amps={a0} {al}");
+        }
     }
 }

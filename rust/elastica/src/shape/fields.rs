@@ -4,6 +4,7 @@
 
 use super::build::d_integral;
 use super::{Family, Shape, ShapeError};
+use snaprs_elliptic::batch::ellipj_with_x4;
 use snaprs_elliptic::{ellipj_with, epsilon_with, Jacobi};
 
 impl Shape {
@@ -66,6 +67,37 @@ impl Shape {
             return (0.0, 1.0);
         }
         let (j, _) = self.point(s, false);
+        self.psi_of(&j)
+    }
+
+    /// [`Shape::psi_sin_cos`] at every `s` of `ss`, bitwise the same values: away from the
+    /// separatrix `K(k)` is computed once for all points and the Jacobi functions four
+    /// points at a time ([`snaprs_elliptic::batch::ellipj_with_x4`]), as a sampled profile
+    /// of the stability scan wants them.
+    pub fn psi_sin_cos_many(&self, ss: &[f64]) -> Vec<(f64, f64)> {
+        if self.len == 0.0 || self.sep.is_some() {
+            return ss.iter().map(|&s| self.psi_sin_cos(s)).collect();
+        }
+        let md = &self.modulus;
+        let kdd = if md.m != 0.0 && md.kc2 != 0.0 {
+            md.complete_k_dd()
+        } else {
+            (f64::INFINITY, 0.0)
+        };
+        let span = self.span();
+        let mut out = Vec::with_capacity(ss.len());
+        for chunk in ss.chunks(4) {
+            let mut u = [self.u0; 4];
+            for (ul, &s) in u.iter_mut().zip(chunk) {
+                *ul = self.u0 + s * span;
+            }
+            let js = ellipj_with_x4(u, md, &self.series, kdd);
+            out.extend(js.iter().take(chunk.len()).map(|j| self.psi_of(j)));
+        }
+        out
+    }
+
+    fn psi_of(&self, j: &Jacobi) -> (f64, f64) {
         match self.family {
             Family::NonInflectional => (2.0 * j.sn * j.cn, (j.cn - j.sn) * (j.cn + j.sn)),
             Family::Inflectional { .. } => {
@@ -127,5 +159,36 @@ impl Shape {
         };
         let (sb, cb) = self.beta.sin_cos();
         Ok((cb * a + sb * b, sb * a - cb * b))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::shape::{Family, Shape};
+    use crate::Ends;
+
+    /// The profile's batch of `(sin, cos)(psi)` is the one-point value bitwise.
+    #[test]
+    fn psi_sin_cos_many_equals_one_by_one_bitwise() {
+        let ends = Ends::new(0.6, -0.4, 0.9).unwrap();
+        let ss: Vec<f64> = (0..=257).map(|i| i as f64 / 257.0).collect();
+        for family in [Family::NonInflectional, Family::Inflectional { m: 2, p: 1 }] {
+            for v in [1e-6, 0.4, 2.0, 15.0, 400.0] {
+                for beta in [-2.5, -0.2, 0.3, 1.1] {
+                    let Ok(sh) = Shape::at(family, ends, beta, v) else {
+                        continue;
+                    };
+                    let many = sh.psi_sin_cos_many(&ss);
+                    for (&s, m) in ss.iter().zip(&many) {
+                        let one = sh.psi_sin_cos(s);
+                        assert_eq!(
+                            (m.0.to_bits(), m.1.to_bits()),
+                            (one.0.to_bits(), one.1.to_bits()),
+                            "{family:?} v={v} beta={beta} s={s}"
+                        );
+                    }
+                }
+            }
+        }
     }
 }
