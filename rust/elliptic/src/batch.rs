@@ -3,7 +3,7 @@
 //! integrals are then computed once) or one modulus per point. On a domain error the
 //! smallest failing index is returned with the error.
 
-use crate::carlson::{rf_rd_lanes, rf_x4};
+use crate::carlson::{rf_rd_x4, rf_x4};
 use crate::error::EllipticError;
 use crate::jacobi::{
     assemble, circular, duplicate_lanes, eps_assemble, eps_reciprocal_assemble, from_reciprocal,
@@ -204,7 +204,7 @@ pub fn ellipeinc_batch(
                 Ok((EPlan::new(p, &md)?, md))
             },
             |pl: &EPlan| pl.needs_carlson().then_some((pl.x, pl.y, pl.z)),
-            rf_rd_lanes,
+            rf_rd_x4,
             |plans, f, d, out| {
                 for (l, slot) in out.iter_mut().enumerate() {
                     if let Some((pl, md)) = &plans[l] {

@@ -203,21 +203,87 @@ pub fn rf_rd_lanes<const L: usize>(x: [f64; L], y: [f64; L], z: [f64; L]) -> ([f
     let mut rd = [0.0; L];
     for l in 0..L {
         rf[l] = rf_series(af0[l], x0[l], y0[l], af[l] * f[l]) / af[l].sqrt();
-        // R_D, 5th order (DLMF 19.36.2): X + Y + 3Z = 0
-        let fa = ad[l] * f[l];
-        let xx = (ad0[l] - x0[l]) / fa;
-        let yy = (ad0[l] - y0[l]) / fa;
-        let zz = -(xx + yy) / 3.0;
-        let ea = xx * yy;
-        let eb = zz * zz;
-        let ec = ea - eb;
-        let ed = ea - 6.0 * eb;
-        let ee = ed + ec + ec;
-        let s1 = ed * (ed * (9.0 / 88.0) - zz * ee * (9.0 / 52.0) - 3.0 / 14.0);
-        let s2 = zz * (ee / 6.0 + zz * (-ec * (9.0 / 22.0) + zz * ea * (3.0 / 26.0)));
-        rd[l] = 3.0 * sum[l] + (1.0 + s1 + s2) / (fa * ad[l].sqrt());
+        rd[l] = 3.0 * sum[l] + rd_series(ad0[l], x0[l], y0[l], ad[l], f[l]);
     }
     (rf, rd)
+}
+
+/// [`rf_rd_lanes`] for four lanes in one SIMD register ([`wide::f64x4`]): the duplication
+/// of all four lanes at once with the same IEEE operations lane by lane (no fused
+/// operations; a finished lane keeps its values), then the series lane by lane as in
+/// [`rf_rd_lanes`], so bitwise equal to four one-lane calls (tested).
+#[inline]
+pub fn rf_rd_x4(x: [f64; 4], y: [f64; 4], z: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+    use wide::f64x4;
+    let (x0, y0) = (x, y);
+    let (mut af0, mut ad0, mut qf, mut qd) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
+    for l in 0..4 {
+        af0[l] = (x[l] + y[l] + z[l]) / 3.0;
+        ad0[l] = (x[l] + y[l] + 3.0 * z[l]) / 5.0;
+        qf[l] = RF_Q
+            * max3(
+                (af0[l] - x[l]).abs(),
+                (af0[l] - y[l]).abs(),
+                (af0[l] - z[l]).abs(),
+            );
+        qd[l] = RD_Q
+            * max3(
+                (ad0[l] - x[l]).abs(),
+                (ad0[l] - y[l]).abs(),
+                (ad0[l] - z[l]).abs(),
+            );
+    }
+    let (mut xv, mut yv, mut zv) = (f64x4::new(x), f64x4::new(y), f64x4::new(z));
+    let (mut af, mut ad) = (f64x4::new(af0), f64x4::new(ad0));
+    let (mut qfv, mut qdv) = (f64x4::new(qf), f64x4::new(qd));
+    let mut f = f64x4::splat(1.0);
+    let mut sum = f64x4::splat(0.0);
+    let quarter = f64x4::splat(0.25);
+    let four = f64x4::splat(4.0);
+    let one = f64x4::splat(1.0);
+    for _ in 0..MAX_STEPS {
+        // a lane is done once both q < A (NaN lanes never finish, as in the one-lane loop)
+        let done = qfv.simd_lt(af) & qdv.simd_lt(ad);
+        if done.all() {
+            break;
+        }
+        let (sx, sy, sz) = (xv.sqrt(), yv.sqrt(), zv.sqrt());
+        let lam = sx * (sy + sz) + sy * sz;
+        sum = done.bitselect(sum, sum + one / (f * sz * (zv + lam)));
+        af = done.bitselect(af, (af + lam) * quarter);
+        ad = done.bitselect(ad, (ad + lam) * quarter);
+        xv = done.bitselect(xv, (xv + lam) * quarter);
+        yv = done.bitselect(yv, (yv + lam) * quarter);
+        zv = done.bitselect(zv, (zv + lam) * quarter);
+        qfv = done.bitselect(qfv, qfv * quarter);
+        qdv = done.bitselect(qdv, qdv * quarter);
+        f = done.bitselect(f, f * four);
+    }
+    let (af, ad, f, sum) = (af.to_array(), ad.to_array(), f.to_array(), sum.to_array());
+    let mut rf = [0.0; 4];
+    let mut rd = [0.0; 4];
+    for l in 0..4 {
+        rf[l] = rf_series(af0[l], x0[l], y0[l], af[l] * f[l]) / af[l].sqrt();
+        rd[l] = 3.0 * sum[l] + rd_series(ad0[l], x0[l], y0[l], ad[l], f[l]);
+    }
+    (rf, rd)
+}
+
+/// The 5th-order `R_D` series (DLMF 19.36.2, `X + Y + 3Z = 0`) over `4^n A_n^(3/2)`.
+#[inline]
+fn rd_series(ad0: f64, x0: f64, y0: f64, ad: f64, f: f64) -> f64 {
+    let fa = ad * f;
+    let xx = (ad0 - x0) / fa;
+    let yy = (ad0 - y0) / fa;
+    let zz = -(xx + yy) / 3.0;
+    let ea = xx * yy;
+    let eb = zz * zz;
+    let ec = ea - eb;
+    let ed = ea - 6.0 * eb;
+    let ee = ed + ec + ec;
+    let s1 = ed * (ed * (9.0 / 88.0) - zz * ee * (9.0 / 52.0) - 3.0 / 14.0);
+    let s2 = zz * (ee / 6.0 + zz * (-ec * (9.0 / 22.0) + zz * ea * (3.0 / 26.0)));
+    (1.0 + s1 + s2) / (fa * ad.sqrt())
 }
 
 #[cfg(test)]
@@ -285,6 +351,44 @@ mod tests {
                 assert_eq!(
                     v[l].to_bits(),
                     rf(x[l], y[l], z[l]).to_bits(),
+                    "{:?}",
+                    (x[l], y[l], z[l])
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn simd_pairs_equal_one_lane_calls() {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for i in 0..20_000 {
+            let x = [0, 1, 2, 3].map(|j| {
+                if j == 0 {
+                    0.0
+                } else {
+                    next() * 10f64.powi(-((i + j) % 7 * 3))
+                }
+            });
+            let y = [0; 4].map(|_| next());
+            let z = [0; 4].map(|_| {
+                if i % 3 == 0 {
+                    1.0
+                } else {
+                    next() * 1e3 + 1e-12
+                }
+            });
+            let (f, d) = rf_rd_x4(x, y, z);
+            for l in 0..4 {
+                let (g, e) = rf_rd(x[l], y[l], z[l]);
+                assert_eq!(
+                    (f[l].to_bits(), d[l].to_bits()),
+                    (g.to_bits(), e.to_bits()),
                     "{:?}",
                     (x[l], y[l], z[l])
                 );

@@ -6,7 +6,7 @@
 
 use crate::ends::Ends;
 use crate::separatrix::{self, V_SEPARATRIX};
-use snaprs_elliptic::{reduce_pi, rf_rd_lanes, Modulus};
+use snaprs_elliptic::{reduce_pi, rf_rd_x4, Modulus};
 
 /// `K`, `E` and `D = (K - E)/k^2` of one modulus from one Carlson pair (DLMF 19.25.1);
 /// next to the separatrix `K = v + ln 2`, `E = 1`.
@@ -39,7 +39,7 @@ pub(super) fn complete_batch(vs: &[f64]) -> Vec<Option<Complete>> {
                 z[l] = md.kc2.max(f64::MIN_POSITIVE);
             }
         }
-        let (rf, rd) = rf_rd_lanes([0.0; LANES], [1.0; LANES], z);
+        let (rf, rd) = rf_rd_x4([0.0; LANES], [1.0; LANES], z);
         for (l, (&v, md)) in vc.iter().zip(mc).enumerate() {
             out.push(md.map(|md| {
                 if v >= V_SEPARATRIX {
@@ -83,7 +83,7 @@ pub(super) fn fed_batch(items: &[(&Complete, f64)]) -> Vec<(f64, f64, f64)> {
             x[l] = c2;
             y[l] = (cp.md.kc2 * s).mul_add(s, c2);
         }
-        let (rf, rd) = rf_rd_lanes(x, y, [1.0; LANES]);
+        let (rf, rd) = rf_rd_x4(x, y, [1.0; LANES]);
         for (l, &(cp, _)) in chunk.iter().enumerate() {
             let r = red[l];
             let s = r.s;

@@ -8,7 +8,8 @@ use super::{Family, Sep, Shape, ShapeError};
 use crate::ends::Ends;
 use crate::separatrix::{self, V_SEPARATRIX};
 use snaprs_elliptic::{
-    e_with, f_with, reduce_pi, rf_lanes, rf_rd, rf_rd_lanes, EPlan, FPlan, Modulus, Series,
+    e_with, f_with, reduce_pi, rf_lanes, rf_rd, rf_rd_lanes, rf_rd_x4, EPlan, FPlan, Modulus,
+    Series,
 };
 use std::f64::consts::PI;
 
@@ -150,7 +151,7 @@ fn end_integrals(
         }
     };
     let (a0, al) = (e_args(&ep[0]), e_args(&ep[1]));
-    let (rf4, rd4) = rf_rd_lanes(
+    let (rf4, rd4) = rf_rd_x4(
         [a0.0, al.0, fp[0].x, fp[1].x],
         [a0.1, al.1, fp[0].y, fp[1].y],
         [a0.2, al.2, 1.0, 1.0],
