@@ -32,25 +32,30 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     a = _parser().parse_args(argv)
-    from snaprs._bench.common import machine
+    from snaprs._bench.common import machine, print_yardstick, yardstick_ns
+
+    yardstick_ns()  # timed first, on the same machine and in the same run as the figures
 
     if a.what == "special":
         from snaprs._bench.special import bench_special, print_special
 
         rows = bench_special(a.n, a.ref, a.threads)
         if a.json:
-            print(json.dumps({"machine": machine(), "rows": rows}))
+            print(json.dumps({"machine": machine(), "yardstick_ns": yardstick_ns(),
+                              "rows": rows}))
         else:
             print_special(rows, a.threads)
+            print_yardstick(rows)
         return 0
     if a.what == "import":
         from snaprs._bench.startup import bench_import, print_import
 
         res = bench_import(a.repeat)
         if a.json:
-            print(json.dumps({"machine": machine(), **res}))
+            print(json.dumps({"machine": machine(), "yardstick_ns": yardstick_ns(), **res}))
         else:
             print_import(res, a.repeat)
+            print_yardstick(res)
         return 0
     r: dict[str, Any]
     show: Callable[[dict[str, Any]], None]
@@ -79,7 +84,8 @@ def main(argv: list[str] | None = None) -> int:
 
         r, show = bench_paths(threads=a.threads if a.threads > 1 else 2), print_paths
     if a.json:
-        print(json.dumps({"machine": machine(), **r}))
+        print(json.dumps({"machine": machine(), "yardstick_ns": yardstick_ns(), **r}))
     else:
         show(r)
+        print_yardstick(r)
     return 0

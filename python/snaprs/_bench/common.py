@@ -1,5 +1,8 @@
-"""What every benchmark stage shares: a best-of timer, the machine's description and the
-table cell of an optional figure."""
+"""What every benchmark stage shares: best-of timers (wall and CPU), the machine's
+description, the table cell of an optional figure, and the yardstick every figure is also
+printed against: scipy's ``ellipkinc`` with a modulus per point, timed in the same run
+(issue 15: machines differ several-fold on this code; a ratio to scipy on the same machine
+travels better than a time)."""
 
 from __future__ import annotations
 
@@ -9,7 +12,8 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-__all__ = ["cell", "machine", "time_best"]
+__all__ = ["cell", "cpu_best", "in_yardstick", "machine", "print_yardstick", "time_best",
+           "yardstick_ns"]
 
 
 def time_best(f: Callable[..., object], *args: Any, repeat: int = 3) -> float:
@@ -21,6 +25,90 @@ def time_best(f: Callable[..., object], *args: Any, repeat: int = 3) -> float:
         f(*args)
         best = min(best, time.perf_counter() - t0)
     return best
+
+
+def cpu_best(f: Callable[..., object], *args: Any, repeat: int = 3) -> float:
+    """Best of ``repeat`` CPU times of ``f(*args)`` (``time.process_time``: every thread of
+    the process, so a one-thread call is timed on one core whatever else the machine runs),
+    in seconds, after one warm-up call."""
+    f(*args)
+    best = math.inf
+    for _ in range(repeat):
+        t0 = time.process_time()
+        f(*args)
+        best = min(best, time.process_time() - t0)
+    return best
+
+
+_YARDSTICK: list[float] = []
+
+
+def yardstick_ns(n: int = 1_000_000, seed: int = 20261217) -> float:
+    """CPU nanoseconds a point of ``scipy.special.ellipkinc(phi, m)`` on ``n`` random
+    points, ``phi ~ U(-pi, pi)``, a parameter ``m = k^2``, ``k ~ U(0, 1)``, per point (best
+    of 3, one thread), measured once per run; NaN without scipy."""
+    if _YARDSTICK:
+        return _YARDSTICK[0]
+    try:
+        import numpy as np
+        import scipy.special as ss
+    except ImportError:  # pragma: no cover - bench extra not installed
+        return math.nan
+    rng = np.random.default_rng(seed)
+    phi = rng.uniform(-math.pi, math.pi, n)
+    m = rng.uniform(0.0, 1.0, n) ** 2
+    _YARDSTICK.append(cpu_best(ss.ellipkinc, phi, m) / n * 1e9)
+    return _YARDSTICK[0]
+
+
+def in_yardstick(seconds: float) -> float:
+    """``seconds`` in units of one scipy ``ellipkinc`` evaluation on this machine
+    ([`yardstick_ns`])."""
+    return seconds * 1e9 / yardstick_ns()
+
+
+# units of the timing figures in the stages' results, by the last word of their keys
+# that names one (``median_us_per_point``: microseconds; ``points_per_s``: a rate)
+_UNITS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0, "seconds": 1.0, "secs": 1.0}
+
+
+def _timings(r: Any, path: str = "") -> list[tuple[str, float]]:
+    out: list[tuple[str, float]] = []
+    if isinstance(r, dict):
+        label = ", ".join(f"{k}={v}" for k, v in r.items()
+                          if k in ("resolution", "ds", "tol", "spacing", "function", "d",
+                                   "omega", "elements", "dt", "scene", "steps_per_gamma_l",
+                                   "samples")
+                          and isinstance(v, int | float | str))
+        here = f"{path}[{label}]" if label else path
+        for k, v in r.items():
+            if isinstance(v, dict | list):
+                out += _timings(v, f"{here}.{k}" if here else k)
+                continue
+            if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+                continue
+            words = k.split("_")
+            if "per" in words and words[-1] == "s" and words.index("per") == len(words) - 2:
+                out.append((f"{here} {k}" if here else k, 1.0 / v if v else math.nan))
+                continue
+            unit = next((_UNITS[w] for w in words if w in _UNITS), None)
+            if unit is not None and "scipy" not in words:
+                out.append((f"{here} {k}" if here else k, v * unit))
+    elif isinstance(r, list):
+        for x in r:
+            out += _timings(x, path)
+    return out
+
+
+def print_yardstick(r: Any) -> None:
+    """Every timing figure of a stage's result ``r`` again, in units of one scipy
+    ``ellipkinc`` evaluation with a modulus per point timed in this run (rates as the time
+    of one item)."""
+    ns = yardstick_ns()
+    print(f"the same figures in scipy ellipkinc evaluations (per-point modulus, "
+          f"{ns:.1f} ns each on this machine, CPU time, this run):")
+    for name, secs in _timings(r):
+        print(f"  {name:<70} {secs * 1e9 / ns:>14.4g}")
 
 
 def machine() -> str:

@@ -44,6 +44,15 @@ def bench_equilibria(n_single: int = 200, n_batch: int = 10_000, threads: int = 
         times.append(time.perf_counter() - t)
         for e in eqs:
             worst = max(worst, *(abs(r) for r in e.residual))
+    # the new user: equilibria_batch of n_single random points on one thread, CPU
+    cpu = time.process_time()
+    snaprs.equilibria_batch(d, t0, tl, threads=1)
+    cpu_batch = (time.process_time() - cpu) / n_single
+    cpu_each = []
+    for i in range(n_single):
+        c = time.process_time()
+        snaprs.equilibria(float(d[i]), float(t0[i]), float(tl[i]))
+        cpu_each.append(time.process_time() - c)
     d, t0, tl = points(n_batch)
     t = time.perf_counter()
     found = snaprs.equilibria_batch(d, t0, tl, threads=threads)
@@ -78,6 +87,9 @@ def bench_equilibria(n_single: int = 200, n_batch: int = 10_000, threads: int = 
                       "found": sum(len(g) for g in got)})
     return {
         "median_us_per_point": statistics.median(times) * 1e6,
+        "cpu_median_us_per_point": statistics.median(cpu_each) * 1e6,
+        "cpu_mean_us_per_point": statistics.fmean(cpu_each) * 1e6,
+        "cpu_batch_1t_us_per_point": cpu_batch * 1e6,
         "batch_points": n_batch,
         "batch_threads": threads,
         "batch_points_per_s": n_batch / batch,
@@ -91,7 +103,7 @@ def print_equilibria(eq: dict[str, Any]) -> None:
     print(f"snaprs.equilibria (m <= 2), random (d, theta_A, theta_S); {machine()}")
     for key, v in eq.items():
         if key != "sweep":
-            print(f"{key:<22} {v:12.4g}")
+            print(f"{key:<26} {v:12.4g}")
     print(f"resolution sweep on {eq['sweep_points']} points (1 thread):")
     print(f"{'resolution':>10} {'us/point':>10} {'found':>7} {'missed vs 2x':>13}")
     for r in eq["sweep"]:

@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from snaprs._bench.common import machine
+from snaprs._bench.common import cpu_best, machine
 
 __all__ = ["bench_paths", "print_paths"]
 
@@ -78,7 +78,35 @@ def bench_paths(repeat: int = 5, curves_d: float = 0.5, curve_points: int = 500,
                        "points": sum(len(x.theta_A) for x in c.curves),
                        "max_distance": worst if len(traces) > len(spacings) else math.nan})
     return {"rows": rows, "curves": curves, "curves_d": curves_d, "threads": threads,
-            "curve_points": curve_points}
+            "curve_points": curve_points, "follow_steps": follow_steps(repeat=3)}
+
+
+# the shipped quasi-static scenes whose follow is slowest (issue 14's target: 50 ms)
+FOLLOW_SCENES = ("sim1_d0.8_qs", "sim2_thetaS_pi4_lengthening_qs", "sim1_d0.4_qs")
+
+
+def follow_steps(repeat: int = 3) -> list[dict[str, Any]]:
+    """The cost of one ``follow`` step (issue 15): the CPU time of the quasi-static engine's
+    ``follow`` of a shipped scene (:data:`FOLLOW_SCENES`, no outputs), best of ``repeat``,
+    over its accepted steps."""
+    from pathlib import Path as FsPath
+
+    from snaprs.scenes import load
+    from snaprs.scenes.quasistatic import quasi_static
+
+    root = FsPath(__file__).resolve().parents[3] / "scenes"
+    out = []
+    for name in FOLLOW_SCENES:
+        f = root / f"{name}.toml"
+        if not f.exists():  # an installed wheel has no scenes/ directory
+            continue
+        scene = load(f)
+        qs = quasi_static(scene)
+        cpu = cpu_best(quasi_static, scene, repeat=repeat)
+        steps = len(qs.branch.tau)
+        out.append({"scene": name, "follow_ms": 1e3 * cpu, "steps": steps,
+                    "events": len(qs.events), "ms_per_step": 1e3 * cpu / steps})
+    return out
 
 
 def print_paths(r: dict[str, Any]) -> None:
@@ -96,3 +124,8 @@ def print_paths(r: dict[str, Any]) -> None:
     for w in r["curves"]:
         print(f"{w['spacing']:>8.4f} {w['seconds']:>8.3f} {w['curves']:>7} "
               f"{w['points']:>7} {w['max_distance']:>13.2e}")
+    print("one follow step: the quasi-static engine's follow of a shipped scene, CPU time")
+    print(f"{'scene':<34} {'follow ms':>10} {'steps':>6} {'events':>7} {'ms/step':>8}")
+    for w in r.get("follow_steps", []):
+        print(f"{w['scene']:<34} {w['follow_ms']:>10.1f} {w['steps']:>6} {w['events']:>7} "
+              f"{w['ms_per_step']:>8.3f}")

@@ -69,9 +69,13 @@ def bench_stability(n_points: int = 150, seed: int = 20261215) -> dict[str, Any]
     us_default, got = run(None, 32)
     each = []
     for e in eqs:
-        t = time.perf_counter()
-        e.stability(cross_check=False)
-        each.append((time.perf_counter() - t) * 1e6)
+        # CPU time, best of 3 (the machine may be shared)
+        best = math.inf
+        for _ in range(3):
+            t = time.process_time()
+            e.stability(cross_check=False)
+            best = min(best, time.process_time() - t)
+        each.append(best * 1e6)
     stable_each = [u for u, (v, _) in zip(each, got, strict=True) if v == "stable"]
     default_bad, default_undecided = wrong(got)
     default_wrong = len(default_bad)
