@@ -49,7 +49,7 @@ mod modulus;
 mod reduce;
 mod trig;
 
-pub use carlson::{rf, rf_lanes, rf_rd, rf_rd_lanes, rf_rd_x4};
+pub use carlson::{rf, rf_lanes, rf_rd, rf_rd_lanes, rf_rd_x4, rf_x4};
 pub use error::EllipticError;
 pub use jacobi::{
     ellipj, ellipj_reciprocal, ellipj_with, epsilon_reciprocal, epsilon_with, jacobi_epsilon,

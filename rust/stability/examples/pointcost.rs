@@ -63,6 +63,33 @@ fn main() {
         1e6 * cold / n as f64,
         eqs.len() as f64 / n as f64
     );
+    // one Shape::at (what Newton, the cell splits and follow build at every iterate):
+    // each equilibrium's parameters, perturbed
+    let params: Vec<_> = eqs
+        .iter()
+        .flat_map(|sh| {
+            (0..50).map(move |j| {
+                (
+                    sh.family,
+                    sh.ends,
+                    sh.beta + 1e-4 * j as f64,
+                    sh.v * (1.0 + 1e-4 * j as f64),
+                )
+            })
+        })
+        .collect();
+    let mut ok = 0usize;
+    let at = best(repeat, true, || {
+        ok = params
+            .iter()
+            .filter(|&&(f, e, b, v)| Shape::at(f, e, b, v).is_ok())
+            .count();
+    });
+    println!(
+        "Shape::at: {:.1} ns a call ({} calls, {ok} valid)",
+        1e9 * at / params.len() as f64,
+        params.len()
+    );
     let mut each: Vec<(f64, bool)> = Vec::new();
     let mut judged = Vec::new();
     for sh in &eqs {

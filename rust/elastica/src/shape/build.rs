@@ -8,8 +8,7 @@ use super::{Family, Sep, Shape, ShapeError};
 use crate::ends::Ends;
 use crate::separatrix::{self, V_SEPARATRIX};
 use snaprs_elliptic::{
-    e_with, f_with, reduce_pi, rf_lanes, rf_rd, rf_rd_lanes, rf_rd_x4, EPlan, FPlan, Modulus,
-    Series,
+    e_with, f_with, reduce_pi, rf_rd, rf_rd_lanes, rf_rd_x4, rf_x4, EPlan, FPlan, Modulus, Series,
 };
 use std::f64::consts::PI;
 
@@ -110,7 +109,7 @@ struct EndIntegrals {
 }
 
 /// `F`, `E` and `D` at both end amplitudes. Away from the separatrix (`0 < k < 1`) the
-/// Carlson integrals of both ends run side by side: `R_F` of the two `F` on two lanes, the
+/// Carlson integrals of both ends run side by side: `R_F` of the two `F` on SIMD lanes, the
 /// pairs `R_F, R_D` of the two `E` and the two `D` on four (and the complete `E(k)` and
 /// `D(K)` on two more lanes where an amplitude passes `pi/2`, `K(k)` once), each lane
 /// bitwise the one-point call, so the values are exactly those of [`f_with`], [`e_with`]
@@ -142,7 +141,11 @@ fn end_integrals(
     }
     let fp = [FPlan::new(amp0, md)?, FPlan::new(ampl, md)?];
     let ep = [EPlan::new(amp0, md)?, EPlan::new(ampl, md)?];
-    let rf2 = rf_lanes([fp[0].x, fp[1].x], [fp[0].y, fp[1].y], [1.0; 2]);
+    let rf2 = rf_x4(
+        [fp[0].x, fp[1].x, 1.0, 1.0],
+        [fp[0].y, fp[1].y, 1.0, 1.0],
+        [1.0; 4],
+    );
     let e_args = |p: &EPlan| {
         if p.needs_carlson() {
             (p.x, p.y, p.z)
