@@ -98,7 +98,13 @@ impl FPlan {
     /// Reduces `phi` (finite) and checks the real branch for `k > 1`.
     #[inline]
     pub fn new(phi: f64, md: &Modulus) -> Result<FPlan, EllipticError> {
-        let red = reduce_pi(phi);
+        FPlan::with_reduced(phi, md, reduce_pi(phi))
+    }
+
+    /// [`FPlan::new`] with `red = reduce_pi(phi)` already known (an [`EPlan`] of the same
+    /// amplitude shares it).
+    #[inline]
+    pub fn with_reduced(phi: f64, md: &Modulus, red: Reduced) -> Result<FPlan, EllipticError> {
         let c2 = red.c * red.c;
         if !md.is_ordinary() {
             let d2 = real_branch(phi, md, &red)?;
@@ -225,7 +231,12 @@ impl EPlan {
     /// Reduces `phi` (finite), checks the real branch for `k > 1`, picks the form of `E`.
     #[inline]
     pub fn new(phi: f64, md: &Modulus) -> Result<EPlan, EllipticError> {
-        let red = reduce_pi(phi);
+        EPlan::with_reduced(phi, md, reduce_pi(phi))
+    }
+
+    /// [`EPlan::new`] with `red = reduce_pi(phi)` already known.
+    #[inline]
+    pub fn with_reduced(phi: f64, md: &Modulus, red: Reduced) -> Result<EPlan, EllipticError> {
         let (s, c) = (red.s, red.c);
         let c2 = c * c;
         let (d2, n) = if md.is_ordinary() {

@@ -139,8 +139,15 @@ fn end_integrals(
     if !(md.is_ordinary() && md.kc2 > 0.0) {
         return end_integrals_one_by_one(md, amp0, ampl);
     }
-    let fp = [FPlan::new(amp0, md)?, FPlan::new(ampl, md)?];
-    let ep = [EPlan::new(amp0, md)?, EPlan::new(ampl, md)?];
+    let (r0, rl) = (reduce_pi(amp0), reduce_pi(ampl));
+    let fp = [
+        FPlan::with_reduced(amp0, md, r0)?,
+        FPlan::with_reduced(ampl, md, rl)?,
+    ];
+    let ep = [
+        EPlan::with_reduced(amp0, md, r0)?,
+        EPlan::with_reduced(ampl, md, rl)?,
+    ];
     let rf2 = rf_x4(
         [fp[0].x, fp[1].x, 1.0, 1.0],
         [fp[0].y, fp[1].y, 1.0, 1.0],
