@@ -1,7 +1,8 @@
 """``special``: the elliptic functions against scipy.special, in ns a point and ulp.
 
 For each elliptic function, nanoseconds per evaluation over ``N`` random points through the
-vectorised API on ``--threads`` threads (default 1, i.e. one core), with one modulus shared
+vectorised API on ``--threads`` threads (default 1, i.e. one core; CPU time on one thread,
+wall time on more), with one modulus shared
 by all points and with a modulus per point, and the worst error in ulp (divided by the
 condition number, as in the test suite) on a random subsample checked against mpmath;
 scipy.special on the same points, called as its users call it (with ``m = k*k``), side by
@@ -18,8 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from snaprs import special as sp
-from snaprs._bench.common import cell, machine
-from snaprs._bench.common import time_best as _time
+from snaprs._bench.common import cell, cpu_best, machine, time_best
 
 __all__ = ["bench_special", "print_special"]
 
@@ -67,6 +67,8 @@ def _ulp_errors(func: str, y: Arr, x: Arr, k: Arr) -> float:
 def bench_special(n: int = 1_000_000, n_ref: int = 1000, threads: int = 1,
                   seed: int = 20261214) -> list[dict[str, Any]]:
     """Times every function on ``n`` random points; returns one row per function."""
+    # one thread: CPU time (the machine may be shared); more: wall time
+    _time = cpu_best if threads == 1 else time_best
     rng = np.random.default_rng(seed)
     k_pt = rng.uniform(0.0, 1.0, n)
     k_sh = 0.8
