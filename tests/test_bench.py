@@ -36,6 +36,22 @@ def test_bench_paths_smoke() -> None:
     assert row["energy_release"] > 1.0
     (c,) = r["curves"]
     assert c["seconds"] > 0 and c["curves"] >= 2 and c["points"] == 50 * c["curves"]
+    for f in r["follow_steps"]:  # none from an installed wheel (no scenes/ directory)
+        assert f["steps"] > 2 and f["ms_per_step"] > 0
+
+
+def test_every_timing_figure_is_found_in_its_unit() -> None:
+    # the yardstick table (issue 15) converts each timing of a stage's result by the unit
+    # its key names; counts, errors and scipy's own figures are not timings
+    from snaprs._bench.common import _timings
+
+    r = {"median_us_per_point": 2.0, "batch_points_per_s": 4.0, "scipy_ns": 5.0,
+         "max_residual": 1e-13, "rows": [{"resolution": 8, "seconds_1t": 1.5, "found": 3,
+                                          "s_per_T": 0.25, "follow_ms": 7.0}]}
+    assert dict(_timings(r)) == {
+        "median_us_per_point": 2e-6, "batch_points_per_s": 0.25,
+        "rows[resolution=8] seconds_1t": 1.5, "rows[resolution=8] s_per_T": 0.25,
+        "rows[resolution=8] follow_ms": 7e-3}
 
 
 def test_bench_scenes_smoke() -> None:

@@ -78,17 +78,19 @@ def bench_paths(repeat: int = 5, curves_d: float = 0.5, curve_points: int = 500,
                        "points": sum(len(x.theta_A) for x in c.curves),
                        "max_distance": worst if len(traces) > len(spacings) else math.nan})
     return {"rows": rows, "curves": curves, "curves_d": curves_d, "threads": threads,
-            "curve_points": curve_points, "follow_steps": follow_steps(repeat=3)}
+            "curve_points": curve_points,
+            "follow_steps": follow_steps(*((1, FOLLOW_SCENES[:1]) if quick else (3,)))}
 
 
 # the shipped quasi-static scenes whose follow is slowest (issue 14's target: 50 ms)
 FOLLOW_SCENES = ("sim1_d0.8_qs", "sim2_thetaS_pi4_lengthening_qs", "sim1_d0.4_qs")
 
 
-def follow_steps(repeat: int = 3) -> list[dict[str, Any]]:
+def follow_steps(repeat: int = 3,
+                 names: tuple[str, ...] = FOLLOW_SCENES) -> list[dict[str, Any]]:
     """The cost of one ``follow`` step (issue 15): the CPU time of the quasi-static engine's
-    ``follow`` of a shipped scene (:data:`FOLLOW_SCENES`, no outputs), best of ``repeat``,
-    over its accepted steps."""
+    ``follow`` of shipped scenes (``names``, no outputs), best of ``repeat``, over its
+    accepted steps (milliseconds)."""
     from pathlib import Path as FsPath
 
     from snaprs.scenes import load
@@ -96,7 +98,7 @@ def follow_steps(repeat: int = 3) -> list[dict[str, Any]]:
 
     root = FsPath(__file__).resolve().parents[3] / "scenes"
     out = []
-    for name in FOLLOW_SCENES:
+    for name in names:
         f = root / f"{name}.toml"
         if not f.exists():  # an installed wheel has no scenes/ directory
             continue
