@@ -256,22 +256,21 @@ impl Frame {
         out
     }
 
-    /// A column rotated to `theta_A`: `beta` and the residual of every row and family.
-    fn rotated(&self, ta: f64, col: &Column) -> (f64, Vec<Vec<Sample>>) {
+    /// A column rotated to `theta_A`: `beta` and the residual of every row and family, row
+    /// after row in one vector (every row of a column holds one sample per family, so row
+    /// `j`, family `f` is at `j * families + f`: one allocation a column, not one a row).
+    fn rotated(&self, ta: f64, col: &Column) -> (f64, Vec<Sample>) {
         let beta = ta + col.beta_p;
         let (sb, cb) = beta.sin_cos();
         let rows = col
             .rows
             .iter()
-            .map(|row| {
-                row.iter()
-                    .map(|pre| {
-                        pre.and_then(|[a, b]| {
-                            let r = [a - self.d * cb, b - self.d * sb];
-                            (r[0].is_finite() && r[1].is_finite()).then_some(r)
-                        })
-                    })
-                    .collect()
+            .flatten()
+            .map(|pre| {
+                pre.and_then(|[a, b]| {
+                    let r = [a - self.d * cb, b - self.d * sb];
+                    (r[0].is_finite() && r[1].is_finite()).then_some(r)
+                })
             })
             .collect();
         (beta, rows)
@@ -294,12 +293,14 @@ impl Frame {
         infl.sort_by(|a, b| a.beta_p.total_cmp(&b.beta_p));
         let fams = infl_families(self.m_max);
         let rows = self.infl_offsets.len();
-        let infl: Vec<(f64, Vec<Vec<Sample>>)> = infl.iter().map(|c| self.rotated(ta, c)).collect();
+        let nf = fams.len();
+        let infl: Vec<(f64, Vec<Sample>)> = infl.iter().map(|c| self.rotated(ta, c)).collect();
         for w in infl.windows(2) {
             let ((b0, c0), (b1, c1)) = (&w[0], &w[1]);
             for j in 0..rows.saturating_sub(1) {
                 for (f, &(m, p)) in fams.iter().enumerate() {
-                    let corners = [c0[j][f], c1[j][f], c1[j + 1][f], c0[j + 1][f]];
+                    let (lo, hi) = (j * nf + f, (j + 1) * nf + f);
+                    let corners = [c0[lo], c1[lo], c1[hi], c0[hi]];
                     if let [Some(a), Some(b), Some(c), Some(dd)] = corners {
                         if may_hold(corners) {
                             let (v0, v1) = (self.infl_offsets[j], self.infl_offsets[j + 1]);
@@ -340,14 +341,15 @@ impl Frame {
             }
         }
         non.sort_by(|a, b| a.beta_p.total_cmp(&b.beta_p));
-        let non: Vec<(f64, Vec<Vec<Sample>>)> = non.iter().map(|c| self.rotated(ta, c)).collect();
+        let non: Vec<(f64, Vec<Sample>)> = non.iter().map(|c| self.rotated(ta, c)).collect();
         let nb = non.len();
         for i in 0..nb {
             let ((b0, c0), (b1, c1)) = (&non[i], &non[(i + 1) % nb]);
             // the cell that closes the period: its far side one period on
             let b1 = if i + 1 == nb { b1 + 2.0 * PI } else { *b1 };
             for j in 0..self.non_rows.len().saturating_sub(1) {
-                let corners = [c0[j][0], c1[j][0], c1[j + 1][0], c0[j + 1][0]];
+                // one family: row j is sample j
+                let corners = [c0[j], c1[j], c1[j + 1], c0[j + 1]];
                 let (v0, v1) = (self.non_rows[j], self.non_rows[j + 1]);
                 if let [Some(a), Some(b), Some(c), Some(dd)] = corners {
                     if may_hold(corners) {
