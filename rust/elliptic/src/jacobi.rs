@@ -30,6 +30,7 @@ use crate::carlson::rf_rd;
 use crate::error::{finite, EllipticError};
 use crate::legendre::SMALL_AMPLITUDE;
 use crate::modulus::Modulus;
+use crate::pulse::{self, NEAR_ONE};
 use crate::reduce::{PI_HI, PI_LO};
 
 /// Values of the Jacobi functions at one point.
@@ -288,6 +289,21 @@ pub(crate) struct Quarter {
     d: f64,
     /// `am(|r|)` in `[0, pi/2]`
     am: f64,
+    /// `cd = cn / dn` next to `k = 1` (`k'^2 <= NEAR_ONE`, else NaN: `c / d` serves)
+    cd: f64,
+}
+
+impl Quarter {
+    /// `cn / dn` at the reduced point: next to `k = 1` from [`Quarter::cd`] (`cn` and `dn`
+    /// nearly equal there, each with its own rounding).
+    #[inline]
+    fn cd_ratio(&self) -> f64 {
+        if self.cd.is_nan() {
+            self.c / self.d
+        } else {
+            self.cd
+        }
+    }
 }
 
 /// Step 1 of the method: `u + u_lo` (with `u_lo` a tiny correction, 0 unless `u` is a
@@ -343,11 +359,28 @@ impl Reduction {
     /// `(sn, cn, dn, am)` at `|r|` from `(sn, cn, dn)(t)`.
     #[inline]
     pub(crate) fn quarter(&self, md: &Modulus, dup: (f64, f64, f64)) -> Quarter {
-        let (s, c, d, am) = if !self.reflect {
+        let near_one = md.kc2 <= NEAR_ONE;
+        let (s, c, d, am, cd) = if !self.reflect {
             let (s, c, d) = dup;
-            (s, c, d, atan2_first_quadrant(s, c))
+            let (c, d, cd) = if near_one {
+                // next to k = 1 the doublings double the error of cn ~ sech r at every
+                // step: the pulse sums instead, and cd = 1 - k'^2 sn^2 / (dn (dn + cn))
+                // (from dn^2 - cn^2 = k'^2 sn^2), whose correction is at most k'
+                let (c, d) = pulse::cn_dn(self.r, md);
+                (c, d, 1.0 - md.kc2 * s * s / (d * (d + c)))
+            } else {
+                (c, d, f64::NAN)
+            };
+            (s, c, d, atan2_first_quadrant(s, c), cd)
         } else {
             let (st, ct, dt) = dup;
+            // next to k = 1, cn(t) and dn(t) from the pulses as above: 1/dn(t) carries
+            // their error into cn and dn at r
+            let (ct, dt) = if near_one {
+                pulse::cn_dn(self.t, md)
+            } else {
+                (ct, dt)
+            };
             let kc = md.kc();
             let inv = 1.0 / dt;
             // sn = cd(t) = 1 - k'^2 sn^2(t) / (dn(t) (dn(t) + cn(t))): the correction is
@@ -358,6 +391,8 @@ impl Reduction {
                 kc * st * inv,
                 kc * inv,
                 atan2_first_quadrant(ct, kc * st),
+                // cd(r) = sn(K - r), without the roundings of k' and 1 / dn(t)
+                if near_one { st } else { f64::NAN },
             )
         };
         Quarter {
@@ -368,6 +403,7 @@ impl Reduction {
             c,
             d,
             am,
+            cd,
         }
     }
 }
@@ -535,7 +571,7 @@ pub(crate) fn eps_assemble(u: f64, q: &Quarter, md: &Modulus, ee: f64) -> f64 {
     } else {
         let (_, rd) = rf_rd(q.c * q.c, 1.0, q.d * q.d);
         let s3 = q.s * q.s * q.s;
-        md.kc2 * q.r + md.m * md.kc2 / 3.0 * s3 * rd + md.m * q.s * q.c / q.d
+        md.kc2 * q.r + md.m * md.kc2 / 3.0 * s3 * rd + md.m * q.s * q.cd_ratio()
     };
     let su = if u < 0.0 { -1.0 } else { 1.0 };
     if q.n == 0.0 {
@@ -578,7 +614,7 @@ pub(crate) fn eps_reciprocal_assemble(v: f64, q: &Quarter, rm: &Modulus, bb: f64
         q.r - q.s * q.s * q.s / 3.0 * rd
     } else {
         let (_, rd) = rf_rd(q.c * q.c, 1.0, q.d * q.d);
-        rm.kc2 / 3.0 * q.s * q.s * q.s * rd + q.s * q.c / q.d
+        rm.kc2 / 3.0 * q.s * q.s * q.s * rd + q.s * q.cd_ratio()
     };
     let sv = if v < 0.0 { -1.0 } else { 1.0 };
     let total = if q.n == 0.0 {

@@ -46,6 +46,7 @@ mod error;
 mod jacobi;
 mod legendre;
 mod modulus;
+mod pulse;
 mod reduce;
 mod trig;
 
