@@ -109,7 +109,7 @@ def snap_curves(
         spacing: target step of the trace in the plane (radians).
         points: points per curve, equally spaced in arclength and each solved again
             (0: the traced points).
-        m_max: largest inflection number considered.
+        m_max: largest inflection number considered, ``0 <= m_max <= 1000``.
         threads: Rust threads (default: all cores); the result does not depend on it.
         type2: also trace the type 2 curves.
 

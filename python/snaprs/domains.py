@@ -108,7 +108,7 @@ def domain_map(
         shape: points along ``theta_A`` and ``theta_S``.
         extent: ``(theta_A lo, hi, theta_S lo, hi)`` in radians, containing the origin
             (default ``(-2 pi, 2 pi, -2 pi, 2 pi)``).
-        m_max: largest inflection number a state may pass into.
+        m_max: largest inflection number a state may pass into, ``0 <= m_max <= 1000``.
         threads: Rust threads (default: all cores).
 
     Returns:

@@ -38,7 +38,7 @@ def landing(critical: Equilibrium, *, segments: int = 128, direction: int = 1,
         direction: +1 or -1, the side pushed to where both sides of the unstable mode
             descend alike (the symmetric bifurcation at ``theta_A = 0``, whose landings are
             mirror images): +1 a larger mean rotation ``int theta ds``.
-        m_max: largest inflection number of the landing.
+        m_max: largest inflection number of the landing, ``0 <= m_max <= 1000``.
         enumerate: polish the discrete minimum by enumeration first (slower; the same
             landing).
 

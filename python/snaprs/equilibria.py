@@ -45,7 +45,9 @@ def equilibria(
         theta_0: rotation of the end ``s = 0`` (radians, unbounded).
         theta_l: rotation of the end ``s = l`` (radians, unbounded).
         m_max: largest number of interior inflection points searched (only ``m <= 2`` can
-            be stable, paper Sect. 4).
+            be stable, paper Sect. 4), ``0 <= m_max <= 1000``; with a fine ``resolution``
+            the frame of samples ``(2 m_max + 2) (n_beta + 16) (n_v + 4)`` is at most
+            ``2**24`` (e.g. ``m_max <= 6`` at ``(1024, 1024)``).
         resolution: samples ``(n_beta, n_v)`` of each family's window, each in
             ``[4, 1024]``. Coarser is faster and may miss close pairs of roots
             (``python -m snaprs.bench equilibria`` prints the trade-off).
@@ -74,8 +76,8 @@ def equilibria(
         balance of moments reads ``M_l - M_0 = d R_y``.
 
     Raises:
-        DomainError: NaN/inf input, ``d`` outside ``[0, 1]`` or ``resolution`` outside
-            its range.
+        DomainError: NaN/inf input, ``d`` outside ``[0, 1]``, or ``m_max`` or
+            ``resolution`` outside its range.
     """
     return at_ends(d, theta_0, theta_l, m_max, resolution, stable=False)
 
@@ -132,7 +134,9 @@ def equilibria_batch(
     Args:
         d, theta_0, theta_l: arrays broadcast against each other (units as in
             :func:`equilibria`); the result is flattened in C order.
-        m_max: largest number of interior inflection points searched.
+        m_max: largest number of interior inflection points searched (as in
+            :func:`equilibria`); ``len(d) * (m_max + 1) <= 2**23`` per call (split a
+            larger batch).
         threads: Rust threads (default: all cores); the result does not depend on it.
         resolution: as in :func:`equilibria`.
 

@@ -341,7 +341,8 @@ def stable_map(
             b1, nb)``, both ends included. Default: ``(0, pi, 0, pi)`` (the paper's
             ``|theta_A| - |theta_S|`` quadrant) or ``(-2 pi, 2 pi, -2 pi, 2 pi)``.
         shape: ``(na, nb)`` points.
-        m_max: largest inflection number enumerated (only ``m <= 2`` can be stable).
+        m_max: largest inflection number enumerated (only ``m <= 2`` can be stable),
+            ``0 <= m_max <= 1000``.
         threads: Rust threads per job (default: all cores; 1 per job with an executor).
         executor: any ``concurrent.futures.Executor`` (a process pool, a Dask client's
             ``get_executor()``): each tile is one job. The result does not depend on it.
@@ -450,7 +451,7 @@ def grey_lines(
         d: end distance, units of ``l``.
         plane: the plane of the returned coordinates.
         extent: ``(a0, a1, b0, b1)`` in that plane (radians).
-        m_max: largest inflection number.
+        m_max: largest inflection number, ``0 <= m_max <= 1000``.
         stable_only: keep only the parts where the state on the line is stable (what the
             paper draws); the others are NaN-separated gaps.
     """

@@ -35,6 +35,10 @@ from snaprs.errors import DomainError
 
 __all__ = ["EVENT_KINDS", "Branch", "Event", "Path", "buckled_start", "follow"]
 
+#: most samples of :meth:`Path.sampled` (a polyline of a million vertices is already
+#: within 1e-12 of a smooth path)
+_SAMPLES_MAX = 1_000_000
+
 
 class Path:
     """A piecewise-linear evolution ``tau in [0, 1] -> (d, theta_0, theta_l)`` through the
@@ -66,8 +70,9 @@ class Path:
         theta_S)`` with ``AS=True``) sampled at ``n`` evenly spaced ``tau``: the path is
         the polyline through the samples (within ``O(1/n^2)`` of a smooth curve; the
         events are located on the polyline)."""
-        if not (isinstance(n, int) and n >= 2):
-            raise DomainError(f"Path.sampled: argument n: {n!r} must be an integer >= 2")
+        if not (isinstance(n, int) and 2 <= n <= _SAMPLES_MAX):
+            raise DomainError(f"Path.sampled: argument n: {n!r} must be an integer in the "
+                              f"allowed range [2, {_SAMPLES_MAX}]")
         pts = [tuple(float(x) for x in f(k / (n - 1))) for k in range(n)]
         if any(len(v) != 3 or not all(math.isfinite(x) for x in v) for v in pts):
             raise DomainError("Path.sampled: argument f: must return three finite numbers")
@@ -299,7 +304,7 @@ def follow(
         p: with ``start="buckled"``: 0 or 1, the curvature sign at ``s = 0``.
         ds: largest step in ``tau``.
         tol: width in ``tau`` to which a loss of stability is located by bisection.
-        m_max: largest inflection number the state may pass into.
+        m_max: largest inflection number the state may pass into, ``0 <= m_max <= 1000``.
         branch: at a pitchfork, the index of the stable branch followed on (in the
             event's ``branches``, ordered by ``M_0`` then ``p``; clamped to the last).
         direction: at a snap where both sides of the unstable mode descend alike (the

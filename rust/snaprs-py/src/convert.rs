@@ -1,25 +1,76 @@
-//! Arguments checked and converted for the core: the enumerator's resolution and end
-//! conditions (one, or many from equal-length arrays), with errors naming the function,
+//! Arguments checked and converted for the core: the size-like arguments (`m_max`, the
+//! enumerator's resolution, batch lengths, `threads`: bounded by
+//! `snaprs_elastica::limits` before anything is allocated), the end conditions (one, or many from equal-length arrays), with errors naming the function,
 //! the argument and (for arrays) the index. The end conditions are the paper's `(d,
 //! theta_0, theta_l)` (Sect. 2, Fig. 1).
 
 use crate::errors::DomainError;
 use numpy::PyReadonlyArray1;
 use pyo3::prelude::*;
-use snaprs_elastica::{Ends, Resolution};
+use pyo3::PyErr;
+use snaprs_elastica::{limits, Ends, LimitError, Resolution};
 
 /// The sampling resolution `(n_beta, n_v)` of each family's window, checked.
 pub(crate) fn resolution(fname: &str, res: (usize, usize)) -> PyResult<Resolution> {
-    const RANGE: std::ops::RangeInclusive<usize> = 4..=1024;
-    if !RANGE.contains(&res.0) || !RANGE.contains(&res.1) {
-        return Err(DomainError::new_err(format!(
-            "{fname}: argument resolution: {res:?} outside the allowed range [4, 1024] x [4, 1024]"
-        )));
-    }
-    Ok(Resolution {
+    let res = Resolution {
         beta: res.0,
         v: res.1,
-    })
+    };
+    limits::check_resolution(res).map_err(|e| limit_error(fname, &e))?;
+    Ok(res)
+}
+
+/// `DomainError` for a size-like argument beyond what can be computed.
+pub(crate) fn limit_error(fname: &str, e: &LimitError) -> PyErr {
+    DomainError::new_err(format!("{fname}: argument {}: {e}", e.arg))
+}
+
+/// One search's `m_max` and `resolution`, checked together (the frame they make) before
+/// anything is allocated ([`snaprs_elastica::limits::check_search`]).
+pub(crate) fn search(fname: &str, m_max: i64, res: (usize, usize)) -> PyResult<(u32, Resolution)> {
+    let m = in_range(fname, m_max)?;
+    let res = resolution(fname, res)?;
+    limits::check_search(m, res).map_err(|e| limit_error(fname, &e))?;
+    Ok((m, res))
+}
+
+/// `m_max` of a call that searches at the default resolution.
+pub(crate) fn m_max(fname: &str, m_max: i64) -> PyResult<u32> {
+    let m = in_range(fname, m_max)?;
+    limits::check_search(m, snaprs_elastica::bracket::RESOLUTION)
+        .map_err(|e| limit_error(fname, &e))?;
+    Ok(m)
+}
+
+/// `m_max` (any Python integer that fits 64 bits) in `[0, M_MAX]`.
+fn in_range(fname: &str, m_max: i64) -> PyResult<u32> {
+    match u32::try_from(m_max) {
+        Ok(m) if m <= limits::M_MAX => Ok(m),
+        _ => Err(DomainError::new_err(format!(
+            "{fname}: argument m_max: {m_max} outside the allowed range [0, {}]",
+            limits::M_MAX
+        ))),
+    }
+}
+
+/// A batch of `points` searches with `m_max` ([`snaprs_elastica::limits::check_batch`]).
+pub(crate) fn batch(fname: &str, points: usize, m_max: u32) -> PyResult<()> {
+    limits::check_batch(points, m_max).map_err(|e| limit_error(fname, &e))
+}
+
+/// Largest `threads`: more than this many Rust threads per call is never useful, and
+/// spawning them could exhaust the process.
+pub(crate) const THREADS_MAX: usize = 1024;
+
+/// `threads` (`None` or 0: every core) checked and resolved.
+pub(crate) fn threads(fname: &str, threads: Option<usize>) -> PyResult<usize> {
+    if let Some(t) = threads.filter(|&t| t > THREADS_MAX) {
+        return Err(DomainError::new_err(format!(
+            "{fname}: argument threads: {t} outside the allowed range [0, {THREADS_MAX}] \
+             (0 or None: every core)"
+        )));
+    }
+    Ok(snaprs_parallel::resolve_threads(threads))
 }
 
 /// Checked end conditions `(d, theta_0, theta_l)`.

@@ -124,7 +124,7 @@ pub fn snap_curves<'py>(
     d: f64,
     spacing: f64,
     points: usize,
-    m_max: u32,
+    m_max: i64,
     threads: Option<usize>,
     type2: bool,
 ) -> PyResult<PySnapCurves> {
@@ -146,8 +146,8 @@ pub fn snap_curves<'py>(
     let opts = CurveOptions {
         spacing,
         points,
-        m_max,
-        threads: crate::n_threads(threads),
+        m_max: crate::convert::m_max("snap_curves", m_max)?,
+        threads: crate::n_threads("snap_curves", threads)?,
         type2,
         ..CurveOptions::default()
     };

@@ -101,7 +101,7 @@ pub fn domain_map<'py>(
     p: u8,
     shape: (usize, usize),
     extent: Option<[f64; 4]>,
-    m_max: u32,
+    m_max: i64,
     threads: Option<usize>,
 ) -> PyResult<PyDomainMap> {
     const MAX_POINTS: usize = 4096 * 4096;
@@ -112,8 +112,8 @@ pub fn domain_map<'py>(
     }
     let mut opts = DomainOptions {
         shape,
-        m_max,
-        threads: crate::n_threads(threads),
+        m_max: crate::convert::m_max("domain_map", m_max)?,
+        threads: crate::n_threads("domain_map", threads)?,
         ..DomainOptions::default()
     };
     if let Some(e) = extent {

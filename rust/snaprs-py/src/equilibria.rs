@@ -261,12 +261,12 @@ pub fn equilibria(
     d: f64,
     theta_0: f64,
     theta_l: f64,
-    m_max: u32,
+    m_max: i64,
     resolution: (usize, usize),
     stable: bool,
 ) -> PyResult<Vec<PyEquilibrium>> {
     let fname = name(stable, false);
-    let res = convert::resolution(fname, resolution)?;
+    let (m_max, res) = convert::search(fname, m_max, resolution)?;
     let ends = convert::ends(fname, d, theta_0, theta_l)?;
     let shapes = py
         .detach(|| found(ends, m_max, res, stable))
@@ -286,13 +286,14 @@ pub fn equilibria_batch(
     d: PyReadonlyArray1<'_, f64>,
     theta_0: PyReadonlyArray1<'_, f64>,
     theta_l: PyReadonlyArray1<'_, f64>,
-    m_max: u32,
+    m_max: i64,
     threads: Option<usize>,
     resolution: (usize, usize),
     stable: bool,
 ) -> PyResult<Vec<Vec<PyEquilibrium>>> {
     let fname = name(stable, true);
-    let res = convert::resolution(fname, resolution)?;
+    let (m_max, res) = convert::search(fname, m_max, resolution)?;
+    convert::batch(fname, d.as_array().len(), m_max)?;
     let ends = convert::ends_of(fname, &d, &theta_0, &theta_l)?;
     // one point per task: an enumeration is long enough to be worth a thread on its own
     let out = par_blocks(py, &ends, threads, |e| found(*e, m_max, res, stable))?;

@@ -23,8 +23,8 @@ mod statics;
 mod surface;
 use errors::domain_error;
 
-fn n_threads(t: Option<usize>) -> usize {
-    snaprs_parallel::resolve_threads(t)
+fn n_threads(fname: &str, t: Option<usize>) -> PyResult<usize> {
+    convert::threads(fname, t)
 }
 
 fn scalar(func: &str, r: Result<f64, EllipticError>) -> PyResult<f64> {
@@ -62,7 +62,7 @@ macro_rules! binary {
                 .as_slice_mut()
                 .map_err(|_| pyo3::exceptions::PyValueError::new_err("out must be contiguous"))?;
             let n = xs.len();
-            let t = n_threads(threads);
+            let t = n_threads($name, threads)?;
             batch_result($name, n, py.detach(|| $batch(xs, ks, os, t)))
         }
     };
@@ -110,7 +110,7 @@ macro_rules! unary {
                 .as_slice_mut()
                 .map_err(|_| pyo3::exceptions::PyValueError::new_err("out must be contiguous"))?;
             let n = ks.len();
-            let t = n_threads(threads);
+            let t = n_threads($name, threads)?;
             batch_result($name, n, py.detach(|| $batch(ks, os, t)))
         }
     };
@@ -156,7 +156,7 @@ fn ellipj_into(
 ) -> PyResult<()> {
     let (us, ks) = (slice("u", &u)?, slice("k", &k)?);
     let n = us.len();
-    let t = n_threads(threads);
+    let t = n_threads("ellipj", threads)?;
     let bad = |_| pyo3::exceptions::PyValueError::new_err("outputs must be contiguous");
     let outs = [
         sn.as_slice_mut().map_err(bad)?,
@@ -179,7 +179,7 @@ fn ellipj_into(
 /// Number of threads a call with `threads=None` uses.
 #[pyfunction]
 fn default_threads() -> usize {
-    n_threads(None)
+    snaprs_parallel::resolve_threads(None)
 }
 
 #[pymodule]

@@ -2,7 +2,6 @@
 //! the grey lines: thin wrappers of `snaprs_maps`, their results as the typed classes
 //! `MapTile` and `GreyLine` with numpy arrays as attributes.
 
-use crate::convert::resolution;
 use crate::errors::DomainError;
 use crate::pool::par_interruptible;
 use numpy::ndarray::{Array2, Array3};
@@ -25,6 +24,8 @@ fn plane_of(fname: &str, plane: &str) -> PyResult<Plane> {
 
 /// Largest cell of the adaptive scheme, in points.
 const COARSE_MAX: usize = 64;
+/// Largest axis of a map, in points (as `snaprs.stable_map` allows).
+const AXIS_MAX: usize = 1 << 14;
 
 #[allow(clippy::too_many_arguments)] // the binding's arguments, checked in one place
 fn spec_of(
@@ -33,7 +34,7 @@ fn spec_of(
     plane: &str,
     a: &PyReadonlyArray1<'_, f64>,
     b: &PyReadonlyArray1<'_, f64>,
-    m_max: u32,
+    m_max: i64,
     res: (usize, usize),
     coarse: usize,
 ) -> PyResult<MapSpec> {
@@ -45,9 +46,10 @@ fn spec_of(
     let plane = plane_of(fname, plane)?;
     let axis = |name: &str, x: &PyReadonlyArray1<'_, f64>| -> PyResult<Vec<f64>> {
         let v = x.as_array().to_vec();
-        if v.is_empty() {
+        if v.is_empty() || v.len() > AXIS_MAX {
             return Err(DomainError::new_err(format!(
-                "{fname}: argument {name}: empty axis"
+                "{fname}: argument {name}: {} points outside the allowed range [1, {AXIS_MAX}]",
+                v.len()
             )));
         }
         if let Some(i) = v.iter().position(|t| !t.is_finite()) {
@@ -63,6 +65,7 @@ fn spec_of(
             "{fname}: argument coarse: {coarse} outside the allowed range [1, {COARSE_MAX}]"
         )));
     }
+    let (m_max, resolution) = crate::convert::search(fname, m_max, res)?;
     Ok(MapSpec {
         grid: MapGrid {
             d,
@@ -72,7 +75,7 @@ fn spec_of(
         },
         opts: PointOptions {
             m_max,
-            resolution: resolution(fname, res)?,
+            resolution,
             ..PointOptions::default()
         },
         coarse,
@@ -88,11 +91,28 @@ pub fn map_tiling(
     nb: usize,
     coarse: usize,
     tile: usize,
-) -> Vec<(usize, usize, usize, usize)> {
-    grid::tiling(na, nb, coarse, tile)
+) -> PyResult<Vec<(usize, usize, usize, usize)>> {
+    for (name, n) in [("na", na), ("nb", nb)] {
+        if !(1..=AXIS_MAX).contains(&n) {
+            return Err(DomainError::new_err(format!(
+                "map_tiling: argument {name}: {n} outside the allowed range [1, {AXIS_MAX}]"
+            )));
+        }
+    }
+    if !(1..=COARSE_MAX).contains(&coarse) {
+        return Err(DomainError::new_err(format!(
+            "map_tiling: argument coarse: {coarse} outside the allowed range [1, {COARSE_MAX}]"
+        )));
+    }
+    if tile == 0 {
+        return Err(DomainError::new_err(
+            "map_tiling: argument tile: 0 outside the allowed range [1, inf)",
+        ));
+    }
+    Ok(grid::tiling(na, nb, coarse, tile)
         .into_iter()
         .map(|t| (t.ci.0, t.ci.1, t.cj.0, t.cj.1))
-        .collect()
+        .collect())
 }
 
 /// State slots per point in the arrays returned (more if a point has more stable states).
@@ -263,7 +283,7 @@ pub fn map_tiles<'py>(
     a: PyReadonlyArray1<'py, f64>,
     b: PyReadonlyArray1<'py, f64>,
     tiles: Vec<(usize, usize, usize, usize)>,
-    m_max: u32,
+    m_max: i64,
     resolution: (usize, usize),
     coarse: usize,
     threads: Option<usize>,
@@ -333,12 +353,13 @@ impl PyGreyLine {
 /// The grey lines at end distance `d` (null moment at one end, the clamped-hinged strip).
 #[pyfunction]
 #[pyo3(signature = (d, m_max=2))]
-pub fn grey_lines(py: Python<'_>, d: f64, m_max: u32) -> PyResult<Vec<PyGreyLine>> {
+pub fn grey_lines(py: Python<'_>, d: f64, m_max: i64) -> PyResult<Vec<PyGreyLine>> {
     if !(d.is_finite() && (0.0..=1.0).contains(&d)) {
         return Err(DomainError::new_err(format!(
             "grey_lines: argument d: {d} outside the allowed range [0, 1] (units of l)"
         )));
     }
+    let m_max = crate::convert::m_max("grey_lines", m_max)?;
     let lines =
         py.detach(|| snaprs_maps::grey_lines::grey_lines(d, m_max, GreyLineOptions::default()));
     Ok(lines

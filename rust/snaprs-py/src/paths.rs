@@ -87,7 +87,7 @@ pub enum Start<'py> {
 fn options(
     max_step: f64,
     tol: f64,
-    m_max: u32,
+    m_max: i64,
     branch: usize,
     direction: i8,
     contact: bool,
@@ -107,6 +107,7 @@ fn options(
             "follow: argument direction: {direction} must be +1 or -1"
         )));
     }
+    let m_max = crate::convert::m_max("follow", m_max)?;
     let opts = FollowOptions {
         max_step,
         tol,
@@ -195,7 +196,7 @@ pub fn follow(
     p: Option<i64>,
     max_step: f64,
     tol: f64,
-    m_max: u32,
+    m_max: i64,
     branch: usize,
     direction: i8,
     self_contact: bool,

@@ -21,7 +21,7 @@ pub(crate) fn par_interruptible<T: Sync, R: Send>(
     progress: Option<Py<PyAny>>,
     f: impl Fn(&T) -> R + Sync,
 ) -> PyResult<Vec<R>> {
-    let t = snaprs_parallel::resolve_threads(threads);
+    let t = crate::convert::threads("threads", threads)?;
     let cancel = AtomicBool::new(false);
     let done = AtomicUsize::new(0);
     let mut reported = 0;
@@ -81,7 +81,7 @@ pub(crate) fn par_blocks<T: Sync, R: Send>(
     threads: Option<usize>,
     f: impl Fn(&T) -> R + Sync,
 ) -> PyResult<Vec<R>> {
-    let t = snaprs_parallel::resolve_threads(threads);
+    let t = crate::convert::threads("threads", threads)?;
     let mut out = Vec::with_capacity(items.len());
     for block in items.chunks(BLOCK) {
         let done: Vec<R> = py.detach(|| {

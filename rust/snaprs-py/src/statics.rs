@@ -78,7 +78,7 @@ pub fn landing(
     critical: PyRef<'_, PyEquilibrium>,
     segments: usize,
     direction: i8,
-    m_max: u32,
+    m_max: i64,
     enumerate: bool,
 ) -> PyResult<PyLanding> {
     if !(16..=4096).contains(&segments) {
@@ -94,7 +94,7 @@ pub fn landing(
     let opts = LandingOptions {
         segments,
         direction,
-        m_max,
+        m_max: crate::convert::m_max("landing", m_max)?,
         enumerate,
         ..LandingOptions::default()
     };

@@ -136,7 +136,7 @@ pub fn surface_sections<'py>(
         spacing,
         ..SurfaceOptions::default()
     };
-    let threads = crate::n_threads(threads);
+    let threads = crate::n_threads(func, threads)?;
     let r = py.detach(|| sections(&ds, kind, &opts, threads));
     r.iter()
         .zip(&ds)
