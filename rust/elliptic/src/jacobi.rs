@@ -30,7 +30,7 @@ use crate::carlson::rf_rd;
 use crate::error::{finite, EllipticError};
 use crate::legendre::SMALL_AMPLITUDE;
 use crate::modulus::Modulus;
-use crate::pulse::{self, NEAR_ONE};
+use crate::pulse::{self, NEAR_ONE, PULSE_MIN};
 use crate::reduce::{PI_HI, PI_LO};
 
 /// Values of the Jacobi functions at one point.
@@ -364,9 +364,14 @@ impl Reduction {
             let (s, c, d) = dup;
             let (c, d, cd) = if near_one {
                 // next to k = 1 the doublings double the error of cn ~ sech r at every
-                // step: the pulse sums instead, and cd = 1 - k'^2 sn^2 / (dn (dn + cn))
+                // step: the pulse sums instead (for r >= PULSE_MIN; below, the doublings
+                // are few and more accurate), and cd = 1 - k'^2 sn^2 / (dn (dn + cn))
                 // (from dn^2 - cn^2 = k'^2 sn^2), whose correction is at most k'
-                let (c, d) = pulse::cn_dn(self.r, md);
+                let (c, d) = if self.r >= PULSE_MIN {
+                    pulse::cn_dn(self.r, md)
+                } else {
+                    (c, d)
+                };
                 (c, d, 1.0 - md.kc2 * s * s / (d * (d + c)))
             } else {
                 (c, d, f64::NAN)
@@ -376,7 +381,7 @@ impl Reduction {
             let (st, ct, dt) = dup;
             // next to k = 1, cn(t) and dn(t) from the pulses as above: 1/dn(t) carries
             // their error into cn and dn at r
-            let (ct, dt) = if near_one {
+            let (ct, dt) = if near_one && self.t >= PULSE_MIN {
                 pulse::cn_dn(self.t, md)
             } else {
                 (ct, dt)

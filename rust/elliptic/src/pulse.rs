@@ -1,5 +1,6 @@
 //! `cn` and `dn` next to `k = 1` as sums of hyperbolic pulses, for the Jacobi functions'
-//! reduced argument `0 <= r <= K/2` when `k'^2 <= 1/128` ([`NEAR_ONE`]).
+//! reduced argument `PULSE_MIN <= r <= K/2` (and `t = K - r` in the same range) when
+//! `k'^2 <= 1/128` ([`NEAR_ONE`]).
 //!
 //! There the duplication of [`crate::jacobi`] doubles the relative error of `cn ~ sech r`
 //! at every step (measured: 4.3 ulp after division by the condition number at
@@ -17,8 +18,12 @@
 
 use crate::modulus::Modulus;
 
-/// Largest `k'^2` for which `cn`, `dn` of the unreflected quarter come from the pulses.
+/// Largest `k'^2` for which `cn`, `dn` come from the pulses.
 pub(crate) const NEAR_ONE: f64 = 1.0 / 128.0;
+/// Smallest argument for the pulses: below it the few doublings are more accurate
+/// (measured against mpmath: ~0.5 ulp for `r < 0.5`, the pulses ~1.5-2 ulp at every `r`;
+/// the doublings' error grows past 4 ulp per unit of condition for `r > 1`).
+pub(crate) const PULSE_MIN: f64 = 0.5;
 
 /// `((2n)! / (2^2n n!^2))^2`, `n = 1..=10`: `2 K(k') / pi = 1 + sum c_n k'^2n` (DLMF
 /// 19.5.1); the first term left out is under `1e-20` for `k'^2 <= NEAR_ONE`.
