@@ -152,6 +152,18 @@ For each k in KS_HIGH (quarter period Kh = K(1/k)/k):
   ``u-near-K``         as above with Kh.
   ``random-k``         60 points, u uniform in [-50, 50].
   ``random-k-near-K``  100 points, u = (j + U(-0.5, 0.5)) K(k), |j| in 1..6.
+Next to k = 1, for sn, cn, dn, am, eps (issue 15), from a second stream
+``random.Random(SEED_NEAR_ONE)`` drawn after all of the above, so that the rows above
+stay byte for byte as they were: the moduli ``1 - 1e-12``, ``1 + 1e-4`` and
+``2 * NM_NEAR_ONE`` more, ``k = 1 -+ d`` alternately with ``d`` log-uniform in
+``[1e-16, 1e-3]`` (kept strictly on its side of 1); for each, with ``Kq`` its quarter
+period (``K(1/k)/k`` for ``k > 1``), the same points for all five functions:
+  ``k-near-1``         8 points u uniform in [-12 Kq, 12 Kq] (three periods each side)
+                       and 4 with |u| log-uniform in [1e-3, Kq], alternating signs.
+  ``k-near-1-K``       2 points u = fl(j Kq + delta), |j| in 1..6 with random sign,
+                       delta log-uniform in [1e-12, 1e-2] with random sign.
+  ``k-near-1``         4 more with |u| uniform in [1, Kq], alternating signs (the
+                       first quarter, where the doublings lose most).
 Duplicate (func, x, k) points are removed (first occurrence kept).
 """
 
@@ -165,6 +177,8 @@ import mpmath
 from mpmath import mp, mpf
 
 SEED = 20261214
+SEED_NEAR_ONE = 20261217
+NM_NEAR_ONE = 20
 DPS = 60
 DPS_CHECK = 80
 BASE_GUARD = 25
@@ -589,7 +603,42 @@ def gen_points():
                 Kr = to_double(complete_K_mp(kf))
             j = rng.choice((-6, -5, -4, -3, -2, -1, 1, 2, 3, 4, 5, 6))
             P.add(func, "random-k-near-K", (j + rng.uniform(-0.5, 0.5)) * Kr, kf)
+    add_near_one(P)
     return P
+
+
+def add_near_one(P):
+    """The Jacobi family next to k = 1 on both sides (its own random stream)."""
+    rng = random.Random(SEED_NEAR_ONE)
+    moduli = [1.0 - 1e-12, 1.0 + 1e-4]
+    for i in range(2 * NM_NEAR_ONE):
+        d = logu(rng, 1e-16, 1e-3)
+        if i % 2 == 0:
+            moduli.append(below_one(1.0 - d))
+        else:
+            k = 1.0 + d
+            moduli.append(k if k > 1.0 else math.nextafter(1.0, 2.0))
+    points = []
+    for kf in moduli:
+        with mp.workdps(60):
+            k = mpf(kf)
+            Kq = complete_K_mp(kf) if kf < 1.0 else mpmath.ellipk(1 / (k * k)) / k
+        Kqf = to_double(Kq)
+        for _ in range(8):
+            points.append(("k-near-1", rng.uniform(-12.0 * Kqf, 12.0 * Kqf), kf))
+        for i in range(4):
+            points.append(("k-near-1", alt(i) * logu(rng, 1e-3, Kqf), kf))
+        for _ in range(2):
+            j = rsign(rng) * rng.randint(1, 6)
+            d = rsign(rng) * logu(rng, 1e-12, 1e-2)
+            with mp.workdps(60):
+                u = fl(j * Kq + mpf(d))
+            points.append(("k-near-1-K", u, kf))
+        for i in range(4):
+            points.append(("k-near-1", alt(i) * rng.uniform(1.0, Kqf), kf))
+    for func in ("sn", "cn", "dn", "am", "eps"):
+        for region, u, kf in points:
+            P.add(func, region, u, kf)
 
 
 def add_near_K(P, rng, func, kf, Kmp):
