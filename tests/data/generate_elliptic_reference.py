@@ -6,9 +6,10 @@ precision.  Run from the repository root::
     python3 tests/data/generate_elliptic_reference.py
 
 The output is byte-for-byte reproducible: all sample points come from one
-``random.Random(20261214)`` stream drawn in a fixed order, and no timestamps or
+``random.Random(20261214)`` stream drawn in a fixed order (and, for the rows next to
+k = 1 appended after all others, ``random.Random(20261217)``), and no timestamps or
 host information are written.  With pure-Python mpmath (no gmpy) the run takes
-about 1-2 minutes.  It prints a summary (rows per function and region, points
+about 4 minutes of CPU.  It prints a summary (rows per function and region, points
 dropped, the largest dps-60 vs dps-80 discrepancy and the run time).
 
 Conventions
