@@ -9,6 +9,7 @@
 use crate::carlson::rf_rd;
 use crate::dd::Dd;
 use crate::error::{finite, EllipticError};
+use crate::pulse::{self, NEAR_ONE};
 
 /// A modulus `k` (its sign is irrelevant: every function depends on `k^2` only).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -93,11 +94,18 @@ impl Modulus {
     }
 
     /// `K(k)` and `E(k)` together: `E = k'^2 K + (k^2 k'^2 / 3) R_D(0, 1, k'^2)`
-    /// (DLMF 19.25.1, a sum of non-negative terms: no cancellation as `k -> 1`).
+    /// (DLMF 19.25.1, a sum of non-negative terms: no cancellation as `k -> 1`); for
+    /// `k'^2 <= 1/128` `K` in double-double and `E` from Legendre's relation
+    /// ([`crate::pulse::complete_e`]).
     #[inline]
     pub fn complete_ke(&self) -> (f64, f64) {
         if self.kc2 == 0.0 {
             return (f64::INFINITY, 1.0);
+        }
+        if self.kc2 <= NEAR_ONE {
+            // next to k = 1: E from Legendre's relation (~0.5 ulp instead of ~2.5)
+            let kk = self.complete_k_dd().0;
+            return (kk, pulse::complete_e(self.kc2, kk));
         }
         let (kk, rd) = rf_rd(0.0, 1.0, self.kc2);
         (kk, self.kc2 * kk + self.m * self.kc2 / 3.0 * rd)
@@ -109,6 +117,10 @@ impl Modulus {
     pub fn complete_b(&self) -> f64 {
         if self.kc2 == 0.0 {
             return 1.0;
+        }
+        if self.kc2 <= NEAR_ONE {
+            let kk = self.complete_k_dd().0;
+            return self.kc2.mul_add(-kk, pulse::complete_e(self.kc2, kk)) / self.m;
         }
         let (_, rd) = rf_rd(0.0, 1.0, self.kc2);
         self.kc2 / 3.0 * rd

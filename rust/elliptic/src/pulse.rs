@@ -1,4 +1,5 @@
-//! `cn` and `dn` next to `k = 1` as sums of hyperbolic pulses, for the Jacobi functions'
+//! Next to `k = 1`: `E(k)` from Legendre's relation ([`complete_e`]), and `cn`, `dn` as
+//! sums of hyperbolic pulses, for the Jacobi functions'
 //! reduced argument `PULSE_MIN <= r <= K/2` (and `t = K - r` in the same range) when
 //! `k'^2 <= 1/128` ([`NEAR_ONE`]).
 //!
@@ -54,6 +55,33 @@ const NOME_SERIES: [f64; 9] = [
     435_506_703.0,
 ];
 
+/// `c_n 2n / (2n - 1)`, `n = 1..=10`: `2 (K' - E') / pi = sum` of them times `k'^2n`
+/// (DLMF 19.5.1-2).
+const KE_SERIES: [f64; 10] = [
+    0.5,
+    0.1875,
+    0.117_187_5,
+    0.085_449_218_75,
+    0.067_291_259_765_625,
+    0.055_515_289_306_640_625,
+    0.047_254_085_540_771_484,
+    0.041_136_369_109_153_75,
+    0.036_422_826_815_396_55,
+    0.032_679_369_614_925_236,
+];
+
+/// `E(k)` for `0 < k'^2 <= NEAR_ONE` from Legendre's relation (DLMF 19.7.1),
+/// `E = (pi/2 + K (K' - E')) / K' = 1 + (K D - y) / (1 + y)` with `K' = (pi/2)(1 + y)` and
+/// `K' - E' = (pi/2) D` series in `k'^2` and `K = big_k` (its rounding enters only the
+/// small term `K D`): within ~0.5 ulp, where `k'^2 K + (k^2 k'^2 / 3) R_D` errs by ~2.5 ulp
+/// (and `eps = 2 n E + ...` carries it `2n` times).
+#[inline]
+pub(crate) fn complete_e(kc2: f64, big_k: f64) -> f64 {
+    let y = kc2 * poly(kc2, &K_SERIES);
+    let d = kc2 * poly(kc2, &KE_SERIES);
+    1.0 + big_k.mul_add(d, -y) / (1.0 + y)
+}
+
 #[inline]
 fn poly(x: f64, c: &[f64]) -> f64 {
     c.iter().rev().fold(0.0, |acc, &ci| acc.mul_add(x, ci))
@@ -101,6 +129,19 @@ pub(crate) fn cn_dn(r: f64, md: &Modulus) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn complete_e_matches_mpmath() {
+        // mpmath (50 digits): E(k) at k = 1 - 1e-12 and k = 0.997
+        for (k, e) in [
+            (1.0 - 1e-12, 1.000_000_000_014_355),
+            (0.997, 1.010_338_953_897_006_5),
+        ] {
+            let md = Modulus::new(k).unwrap();
+            let got = complete_e(md.kc2, md.complete_k_dd().0);
+            assert!((got - e).abs() <= f64::EPSILON, "{k}: {got} vs {e}");
+        }
+    }
 
     #[test]
     fn pulses_match_mpmath() {
