@@ -49,12 +49,23 @@ OUTSIDE = {
     "snap_curves m_max": ("snaprs.snap_curves(0.5, m_max=1001)", ["m_max"]),
     "follow m_max": ("snaprs.follow(snaprs.Path.AS([(0.5, 0, 0), (0.5, 0.1, 0)]), "
                      "'buckled', p=0, m_max=1001)", ["m_max"]),
+    "follow ds": ("snaprs.follow(snaprs.Path.AS([(0.5, 0, 0), (0.5, 0.1, 0)]), "
+                  "'buckled', p=0, ds=9e-8)", ["ds", "1e-7"]),
     "landing m_max": ("e = snaprs.equilibria(0.5, 0.0, 0.0)[0]; "
                       "snaprs.landing(e, m_max=1001)", ["m_max"]),
     "ellipf threads": ("sp.ellipf(np.zeros(4), k=0.5, threads=1025)", ["threads", "1024"]),
     "ellipj threads": ("sp.ellipj(np.zeros(4), k=0.5, threads=1025)", ["threads"]),
     "equilibria_batch threads": (
         "snaprs.equilibria_batch([0.5], [0.0], [0.0], threads=10**6)", ["threads"]),
+    "simulate_rod shapes_at": (
+        "e = snaprs.equilibria(0.5, 0.0, 0.0)[0]; "
+        "snaprs.simulate_rod([0.0, 1.0], [0.5, 0.5], [0.0, 0.0], [0.0, 0.0], e, "
+        "effects={'inertia'}, elements=100_000, shapes_at=[0.5] * 1000)",
+        ["shapes_at", "100000000"]),
+    "simulate_rod elements": (
+        "e = snaprs.equilibria(0.5, 0.0, 0.0)[0]; "
+        "snaprs.simulate_rod([0.0, 1.0], [0.5, 0.5], [0.0, 0.0], [0.0, 0.0], e, "
+        "effects={'inertia'}, elements=100_001)", ["elements", "100000"]),
     "Path.sampled n": ("snaprs.Path.sampled(lambda t: (0.5, t, 0.0), n=10**9)",
                        ["n", "1000000"]),
 }

@@ -302,7 +302,7 @@ def follow(
             along a straight leg in ``(theta_0, theta_l)``, kept as ``lead_in``, which
             must not snap).
         p: with ``start="buckled"``: 0 or 1, the curvature sign at ``s = 0``.
-        ds: largest step in ``tau``.
+        ds: largest step in ``tau``, ``1e-7 <= ds <= 1`` (every step is kept).
         tol: width in ``tau`` to which a loss of stability is located by bisection.
         m_max: largest inflection number the state may pass into, ``0 <= m_max <= 1000``.
         branch: at a pitchfork, the index of the stable branch followed on (in the

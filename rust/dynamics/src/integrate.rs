@@ -17,6 +17,8 @@ const NEWTON_TOL: f64 = 1e-10;
 const NEWTON_MAX: usize = 12;
 /// The step floor (T).
 const DT_FLOOR: f64 = 1e-9;
+/// Largest `len(shapes_at) (elements + 1)`: the stored shapes (~2.4 GB at the bound).
+const SHAPE_VALUES_MAX: usize = 100_000_000;
 
 /// The generalised-alpha parameters for `rho_inf`.
 #[derive(Debug, Clone, Copy)]
@@ -84,6 +86,18 @@ fn check(opts: &Options, effects: &Effects) -> Result<(), DynamicsError> {
         return arg(
             "snap_kinetic_energy",
             format!("{} must be finite and > 0", opts.snap_kinetic_energy),
+        );
+    }
+    // every stored shape holds ~3 (elements + 1) numbers, all of them kept to the end
+    if opts.shapes_at.len().saturating_mul(opts.elements + 1) > SHAPE_VALUES_MAX {
+        return arg(
+            "shapes_at",
+            format!(
+                "{} times with {} elements outside the allowed range: len(shapes_at) \
+                 (elements + 1) <= {SHAPE_VALUES_MAX}",
+                opts.shapes_at.len(),
+                opts.elements
+            ),
         );
     }
     if let Some(s) = opts.sample_every {

@@ -84,6 +84,9 @@ pub enum Start<'py> {
     Named(String),
 }
 
+/// Smallest `ds` (in `tau`): a branch keeps every step, at least `1 / ds` of them.
+const DS_MIN: f64 = 1e-7;
+
 fn options(
     max_step: f64,
     tol: f64,
@@ -92,9 +95,10 @@ fn options(
     direction: i8,
     contact: bool,
 ) -> PyResult<(FollowOptions, LandingOptions)> {
-    if !(max_step.is_finite() && max_step > 0.0 && max_step <= 1.0) {
+    // every accepted step is kept: at least 1 / ds of them along the path
+    if !(max_step.is_finite() && (DS_MIN..=1.0).contains(&max_step)) {
         return Err(DomainError::new_err(format!(
-            "follow: argument ds: {max_step} outside the allowed range (0, 1]"
+            "follow: argument ds: {max_step} outside the allowed range [{DS_MIN:e}, 1]"
         )));
     }
     if !(tol.is_finite() && (1e-14..=1e-2).contains(&tol)) {
