@@ -84,17 +84,21 @@ pub enum Start<'py> {
     Named(String),
 }
 
+/// Smallest `ds` (in `tau`): a branch keeps every step, at least `1 / ds` of them.
+const DS_MIN: f64 = 1e-7;
+
 fn options(
     max_step: f64,
     tol: f64,
-    m_max: u32,
+    m_max: i64,
     branch: usize,
     direction: i8,
     contact: bool,
 ) -> PyResult<(FollowOptions, LandingOptions)> {
-    if !(max_step.is_finite() && max_step > 0.0 && max_step <= 1.0) {
+    // every accepted step is kept: at least 1 / ds of them along the path
+    if !(max_step.is_finite() && (DS_MIN..=1.0).contains(&max_step)) {
         return Err(DomainError::new_err(format!(
-            "follow: argument ds: {max_step} outside the allowed range (0, 1]"
+            "follow: argument ds: {max_step} outside the allowed range [{DS_MIN:e}, 1]"
         )));
     }
     if !(tol.is_finite() && (1e-14..=1e-2).contains(&tol)) {
@@ -107,6 +111,7 @@ fn options(
             "follow: argument direction: {direction} must be +1 or -1"
         )));
     }
+    let m_max = crate::convert::m_max("follow", m_max)?;
     let opts = FollowOptions {
         max_step,
         tol,
@@ -195,7 +200,7 @@ pub fn follow(
     p: Option<i64>,
     max_step: f64,
     tol: f64,
-    m_max: u32,
+    m_max: i64,
     branch: usize,
     direction: i8,
     self_contact: bool,
