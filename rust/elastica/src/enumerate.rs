@@ -6,6 +6,7 @@
 //! the fast one with.
 
 use crate::bracket::{self, Frame, Resolution};
+use crate::corner::newton_corner;
 use crate::ends::Ends;
 use crate::newton::newton;
 use crate::shape::{Family, Shape};
@@ -209,7 +210,17 @@ impl Found {
                     self.shapes[i] = (sh, sig);
                 }
             }
-            None => self.shapes.push((sh, sig)),
+            None => match self.shapes.iter().position(|(o, os)| {
+                close_signature(os, &sig, DOUBLE_ROOT) && one_double_root(o, &sh)
+            }) {
+                // a double root: the copy with the smaller residual stands for it
+                Some(i) => {
+                    if residual_norm(&sh) < residual_norm(&self.shapes[i].0) {
+                        self.shapes[i] = (sh, sig);
+                    }
+                }
+                None => self.shapes.push((sh, sig)),
+            },
         }
     }
 
@@ -238,6 +249,40 @@ impl Found {
 /// is nearly singular at a bifurcation, does not keep copies apart), the energy against
 /// itself.
 fn same_signature(a: &[f64; 5], b: &[f64; 5]) -> bool {
+    close_signature(a, b, 1e-9)
+}
+
+/// Signatures of one family closer than this (relative, as [`same_signature`]) may be one
+/// double root ([`one_double_root`]).
+pub const DOUBLE_ROOT: f64 = 1e-5;
+
+/// `|r|_inf` of eqn `sistPOSnoflex` at `sh`.
+fn residual_norm(sh: &Shape) -> f64 {
+    let r = sh.residual();
+    r[0].abs().max(r[1].abs())
+}
+
+/// Whether two solutions of one family are copies of one double root (a fold of the
+/// end-condition system: the critical states of the snap curves, `det J = 0`). Newton
+/// converges only linearly there and stops anywhere along the fold's null direction
+/// within `~sqrt(residual)`, so the copies differ by far more than [`same_signature`]'s
+/// `1e-9`; what they share is the valley between them: along the segment joining them
+/// the residual stays at their own level, where two distinct roots that close would have
+/// it grow like the square of their distance.
+fn one_double_root(a: &Shape, b: &Shape) -> bool {
+    if a.family != b.family {
+        return false;
+    }
+    let bound = 4.0 * residual_norm(a).max(residual_norm(b)) + crate::newton::RESIDUAL_TOL;
+    [0.25, 0.5, 0.75].iter().all(|&t| {
+        let beta = a.beta + t * (b.beta - a.beta);
+        let v = a.v + t * (b.v - a.v);
+        Shape::at(a.family, a.ends, beta, v).is_ok_and(|m| residual_norm(&m) <= bound)
+    })
+}
+
+/// [`same_signature`] to `tol` relative.
+fn close_signature(a: &[f64; 5], b: &[f64; 5], tol: f64) -> bool {
     let scale = |i: usize, j: usize| {
         1.0 + [a[i], a[j], b[i], b[j]]
             .iter()
@@ -251,7 +296,7 @@ fn same_signature(a: &[f64; 5], b: &[f64; 5]) -> bool {
         reactions,
         1.0 + a[4].abs().max(b[4].abs()),
     ];
-    (0..5).all(|k| (a[k] - b[k]).abs() <= 1e-9 * scales[k])
+    (0..5).all(|k| (a[k] - b[k]).abs() <= tol * scales[k])
 }
 
 fn from_cells(ends: Ends, cells: Vec<bracket::Cell>, found: &mut Found) {
@@ -291,11 +336,43 @@ fn from_cells(ends: Ends, cells: Vec<bracket::Cell>, found: &mut Found) {
         // gave nothing: Newton from its centre
         if !explained && (cell.brackets() || cell.on_edge()) && !found.holds(ends, &cell) {
             let (b, v) = cell.centre(ends);
-            if let Ok(sh) = newton(cell.family, ends, b, v) {
+            let hit = newton(cell.family, ends, b, v).ok();
+            let inside = hit.is_some_and(|sh| cell.holds(ends, sh.beta, sh.v, 0.5));
+            if let Some(sh) = hit {
                 found.add(sh);
+            }
+            // next to the kink of the window's lower edge both ends are close to an
+            // inflection: Newton in the end amplitudes, where the shape is smooth
+            if !inside && cell.on_edge() && at_kink(ends, &cell) {
+                for (b, v) in std::iter::once((b, v)).chain(cell.corner_seeds(ends)) {
+                    if let Ok(sh) = newton_corner(cell.family, ends, b, v) {
+                        let inside = cell.holds(ends, sh.beta, sh.v, 0.5);
+                        found.add(sh);
+                        if inside {
+                            break;
+                        }
+                    }
+                }
             }
         }
     }
+}
+
+/// Whether an inflectional cell touches a kink of the window's lower edge, `beta =
+/// theta_A + j pi` (where both ends bind, [`crate::corner`]), or is within its own width
+/// of one.
+fn at_kink(ends: Ends, cell: &bracket::Cell) -> bool {
+    let (mut b0, mut b1) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (b, _) in cell.corners {
+        b0 = b0.min(b);
+        b1 = b1.max(b);
+    }
+    let w = b1 - b0;
+    let ta = ends.theta_a();
+    (-2..=2).any(|j| {
+        let kink = ta + j as f64 * PI;
+        kink >= b0 - w && kink <= b1 + w
+    })
 }
 
 fn sort(found: &mut [Shape]) {

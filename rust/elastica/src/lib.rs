@@ -8,6 +8,7 @@
 
 pub mod bracket;
 pub mod continuation;
+pub mod corner;
 pub mod ends;
 pub mod enumerate;
 pub mod newton;

@@ -17,6 +17,53 @@ pub const MAX_HALVINGS: usize = 12;
 /// residual, not a root: Newton from a bracketing cell converges in under ten).
 pub const SLOW_WINDOW: usize = 8;
 
+/// Floor of the accepted residual, in multiples of [`residual_floor`]: an iteration that
+/// stalls (no decrease found, a step below rounding, the iteration cap) keeps its shape
+/// when the residual is within this of what the shape's own `(beta, v)` can give.
+pub const FLOOR_FACTOR: f64 = 16.0;
+/// Largest residual accepted on a stall, whatever the floor (units of `l`): above it the
+/// state is reported ([`NewtonError::Stalled`]), not kept.
+pub const STALL_CAP: f64 = 1e-10;
+
+/// What the residual of eqn `sistPOSnoflex` can reach at `sh` in double precision: its
+/// largest change when `beta` or `v` moves by one ulp (the shape is stored by `(beta, v)`:
+/// no double pair lies closer to the root than that), plus the rounding of
+/// `A_m(l) - d cos beta`, `B_m(l) - d sin beta`. `~1e-16` for ordinary shapes; where an
+/// end is next to its inflection (`cos omega -> 0`, a null end moment) the end amplitude
+/// moves like `1/cos omega` per ulp of `beta` and the floor grows with it, to `~1e-11` at
+/// the loop hinged at both ends of the maps at `theta_A = +-pi` ([`crate::corner`]).
+pub fn residual_floor(sh: &Shape) -> f64 {
+    let r = sh.residual();
+    let rounding = f64::EPSILON * (1.0 + sh.a_l.abs() + sh.b_l.abs() + sh.ends.d);
+    let mut floor = rounding;
+    let moved = [
+        (sh.beta.next_up(), sh.v),
+        (sh.beta.next_down(), sh.v),
+        (sh.beta, sh.v.next_up()),
+        (sh.beta, sh.v.next_down()),
+    ];
+    for (b, v) in moved {
+        // a neighbour outside the window does not bound the floor
+        if let Some(nb) = shape_at(sh.family, sh.ends, b, v) {
+            let q = nb.residual();
+            let diff = (q[0] - r[0]).abs().max((q[1] - r[1]).abs());
+            if diff.is_finite() {
+                floor = floor.max(diff + rounding);
+            }
+        }
+    }
+    floor
+}
+
+/// The residual accepted where Newton stalls at `sh`: [`RESIDUAL_TOL`], or
+/// [`FLOOR_FACTOR`] times the [`residual_floor`] where that is larger, at most
+/// [`STALL_CAP`].
+pub fn accepted_residual(sh: &Shape) -> f64 {
+    RESIDUAL_TOL
+        .max(FLOOR_FACTOR * residual_floor(sh))
+        .min(STALL_CAP)
+}
+
 /// Why Newton stopped without an equilibrium.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum NewtonError {
@@ -88,7 +135,7 @@ pub fn newton(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, Ne
         }
         last = rn;
         let slot = it % SLOW_WINDOW;
-        if it >= 2 * SLOW_WINDOW && rn > 0.5 * history[slot] && rn > 1e3 * RESIDUAL_TOL {
+        if it >= 2 * SLOW_WINDOW && rn > 0.5 * history[slot] && rn > accepted_residual(&sh) {
             return Err(NewtonError::Stalled);
         }
         history[slot] = rn;
@@ -139,12 +186,12 @@ pub fn newton(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, Ne
                 sh = cand;
                 rn = cn;
                 y = yn;
-                if tiny_step && rn <= 1e3 * RESIDUAL_TOL {
+                if tiny_step && rn <= accepted_residual(&sh) {
                     return Ok(sh);
                 }
             }
             None => {
-                return if rn <= 1e3 * RESIDUAL_TOL || polish > 0 {
+                return if rn <= accepted_residual(&sh) || polish > 0 {
                     Ok(sh)
                 } else {
                     Err(NewtonError::Stalled)
@@ -152,7 +199,7 @@ pub fn newton(family: Family, ends: Ends, beta: f64, v: f64) -> Result<Shape, Ne
             }
         }
     }
-    if rn <= 1e3 * RESIDUAL_TOL {
+    if rn <= accepted_residual(&sh) {
         Ok(sh)
     } else {
         Err(NewtonError::MaxIter)
