@@ -59,9 +59,9 @@ CRITICAL = 2
 #: status flag: an equilibrium could not be judged (gamma l > 1024); the count may be low
 UNRESOLVED = 4
 
-#: status flag: no stable state found at 0 < d < l, where one must exist (the enumerator
-#: missed a root: seen within ~1e-3 of where the grey lines of the two ends meet at
-#: theta_A = +-pi, and at d = 0.9, theta_A = theta_S = pi)
+#: status flag: no stable state found at 0 < d < l, where one must exist, with every
+#: equilibrium judged (not UNRESOLVED): a missed root or a wrong verdict (still seen at
+#: theta_A = theta_S = pi for d = 0.9, 0.95: the loop found there is left critical)
 MISSED = 8
 
 #: the planes a map can span, with the names of their first and second axes

@@ -21,11 +21,15 @@ pub mod flags {
     /// An equilibrium could not be judged (a load beyond the resolved range, `gamma l >
     /// 1024`): it is not counted, so the count may be low.
     pub const UNRESOLVED: u8 = 4;
-    /// No stable state was found at `0 < d < l`, where the energy has a minimiser: the
-    /// enumerator missed a root. Seen within ~1e-3 of where the grey lines of the two ends
-    /// meet at `theta_A = +-pi` (a loop with null moments at both ends, `beta = pi`, at
-    /// the corner of its window), and at `d = 0.9`, `theta_A = theta_S = pi` (a loop on
-    /// the separatrix between the two families).
+    /// No stable state was found at `0 < d < l`, where the energy has a minimiser, and
+    /// every equilibrium found was judged ([`UNRESOLVED`] not set: an unjudged one may be
+    /// the minimiser): the enumerator missed a root, or the verdict on the minimiser is
+    /// wrong. The misses within ~1e-4 of where the grey lines of the two ends meet at
+    /// `theta_A = +-pi` (the loop hinged at both ends, at the kink of its window's edge)
+    /// are fixed (`snaprs_elastica::corner`). Still flagged: `theta_A = theta_S = pi` at
+    /// `d = 0.9, 0.95`, where the one equilibrium of `m <= 1` (a loop on the separatrix
+    /// with straight tails, `gamma l = 40`, found) has an eigenvalue `zeta = 1 - 3.5e-9`
+    /// (its sliding mode) and the verdict leaves it critical, undecided.
     pub const MISSED: u8 = 8;
 }
 
@@ -121,7 +125,12 @@ pub fn frame(d: f64, theta_s: f64, opts: &PointOptions) -> Frame {
 /// rounding, this `theta_S`).
 pub fn cold_framed(ends: Ends, frame: &Frame, opts: &PointOptions) -> Point {
     let mut p = point_of(stable_equilibria_framed(ends, frame, opts.scan, VERDICT));
-    if p.states.is_empty() && ends.d > 0.0 && ends.d < 1.0 && opts.m_max >= 2 {
+    if p.states.is_empty()
+        && p.flags & flags::UNRESOLVED == 0
+        && ends.d > 0.0
+        && ends.d < 1.0
+        && opts.m_max >= 2
+    {
         p.flags |= flags::MISSED;
     }
     p
