@@ -253,8 +253,10 @@ fn same_signature(a: &[f64; 5], b: &[f64; 5]) -> bool {
 }
 
 /// Signatures of one family closer than this (relative, as [`same_signature`]) may be one
-/// double root ([`one_double_root`]).
-pub const DOUBLE_ROOT: f64 = 1e-5;
+/// double root ([`one_double_root`]): at a pitchfork (the cusp of a snap curve on
+/// `theta_A = 0`, a triple root) the copies spread like the cube root of the residual,
+/// `~3e-5` in the end moments at `d = 0.5`.
+pub const DOUBLE_ROOT: f64 = 1e-3;
 
 /// `|r|_inf` of eqn `sistPOSnoflex` at `sh`.
 fn residual_norm(sh: &Shape) -> f64 {
@@ -265,7 +267,7 @@ fn residual_norm(sh: &Shape) -> f64 {
 /// Whether two solutions of one family are copies of one double root (a fold of the
 /// end-condition system: the critical states of the snap curves, `det J = 0`). Newton
 /// converges only linearly there and stops anywhere along the fold's null direction
-/// within `~sqrt(residual)`, so the copies differ by far more than [`same_signature`]'s
+/// within `~sqrt(residual)` (`~cbrt(residual)` at a pitchfork), so the copies differ by far more than [`same_signature`]'s
 /// `1e-9`; what they share is the valley between them: along the segment joining them
 /// the residual stays at their own level, where two distinct roots that close would have
 /// it grow like the square of their distance.
