@@ -213,9 +213,12 @@ impl Found {
             None => match self.shapes.iter().position(|(o, os)| {
                 close_signature(os, &sig, DOUBLE_ROOT) && one_double_root(o, &sh)
             }) {
-                // a double root: the copy with the smaller residual stands for it
+                // a double root: one copy stands for it, the one with the resultant
+                // nearest the chord's bisector `theta_A` (at a symmetric bifurcation,
+                // `theta_A = 0`, the symmetric state `beta = 0`)
                 Some(i) => {
-                    if residual_norm(&sh) < residual_norm(&self.shapes[i].0) {
+                    let ta = sh.ends.theta_a();
+                    if (sh.beta - ta).abs() < (self.shapes[i].0.beta - ta).abs() {
                         self.shapes[i] = (sh, sig);
                     }
                 }
@@ -253,10 +256,8 @@ fn same_signature(a: &[f64; 5], b: &[f64; 5]) -> bool {
 }
 
 /// Signatures of one family closer than this (relative, as [`same_signature`]) may be one
-/// double root ([`one_double_root`]): at a pitchfork (the cusp of a snap curve on
-/// `theta_A = 0`, a triple root) the copies spread like the cube root of the residual,
-/// `~3e-5` in the end moments at `d = 0.5`.
-pub const DOUBLE_ROOT: f64 = 1e-3;
+/// double root ([`one_double_root`]).
+pub const DOUBLE_ROOT: f64 = 1e-5;
 
 /// `|r|_inf` of eqn `sistPOSnoflex` at `sh`.
 fn residual_norm(sh: &Shape) -> f64 {
@@ -267,32 +268,23 @@ fn residual_norm(sh: &Shape) -> f64 {
 /// Whether two solutions of one family are copies of one double root (a fold of the
 /// end-condition system: the critical states of the snap curves, `det J = 0`). Newton
 /// converges only linearly there and stops anywhere along the fold's null direction
-/// within `~sqrt(residual)` (`~cbrt(residual)` at a pitchfork), so the copies differ by
-/// far more than [`same_signature`]'s `1e-9`. What tells them from two distinct roots is
-/// the residual between them: between two simple roots `h` apart it grows like
-/// `sigma_min h / 2`, with `sigma_min` no smaller than [`DEGENERATE_SLOPE`] of `|J|`,
-/// while along the valley of a double root it stays far below that (`~h^2`, `~h^3`).
+/// within `~sqrt(residual)`, so the copies differ by far more than [`same_signature`]'s
+/// `1e-9`; what they share is the valley between them: along the segment joining them the
+/// residual stays at their own level, where between two distinct roots that close (a pair
+/// next to a fold, `h` apart) it rises like `h^2`. At a pitchfork (a triple root: the cusp
+/// of a snap curve on `theta_A = 0`) the valley is curved and the segment leaves it: its
+/// copies are not merged (3 at `d = 0.5`, from 63).
 fn one_double_root(a: &Shape, b: &Shape) -> bool {
     if a.family != b.family {
         return false;
     }
-    let j = a.jacobian_v();
-    let jn = j.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-    let h = (b.beta - a.beta).abs().max((b.v - a.v).abs());
-    let bound = (DEGENERATE_SLOPE * jn * h)
-        .max(4.0 * residual_norm(a).max(residual_norm(b)) + crate::newton::RESIDUAL_TOL)
-        .min(crate::newton::STALL_CAP);
-    jn.is_finite()
-        && [0.25, 0.5, 0.75].iter().all(|&t| {
-            let beta = a.beta + t * (b.beta - a.beta);
-            let v = a.v + t * (b.v - a.v);
-            Shape::at(a.family, a.ends, beta, v).is_ok_and(|m| residual_norm(&m) <= bound)
-        })
+    let bound = 4.0 * residual_norm(a).max(residual_norm(b)) + crate::newton::RESIDUAL_TOL;
+    [0.25, 0.5, 0.75].iter().all(|&t| {
+        let beta = a.beta + t * (b.beta - a.beta);
+        let v = a.v + t * (b.v - a.v);
+        Shape::at(a.family, a.ends, beta, v).is_ok_and(|m| residual_norm(&m) <= bound)
+    })
 }
-
-/// The residual between two copies of one double root, relative to `|J| h` (their
-/// distance `h` in `(beta, v)`), stays below this ([`one_double_root`]).
-pub const DEGENERATE_SLOPE: f64 = 1e-5;
 
 /// [`same_signature`] to `tol` relative.
 fn close_signature(a: &[f64; 5], b: &[f64; 5], tol: f64) -> bool {
