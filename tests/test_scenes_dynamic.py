@@ -67,21 +67,29 @@ def test_sim1_omega_1_snaps_after_the_quasi_static_snap() -> None:
 
 
 def test_ctrl_c_stops_a_long_dynamic_scene_and_writes_nothing(tmp_path: Path) -> None:
-    """``snaprs run`` on Sim. I at Omega = 0.01 (628 T) stopped by SIGINT after a second:
-    exit code 130 well before the run would end, nothing written."""
+    """``snaprs run`` on Sim. I at Omega = 0.01 (628 T) stopped by SIGINT once its progress
+    bar is up (the run under way, however long the imports took): exit code 130 well
+    before the run would end, nothing written."""
     import signal
     import subprocess
     import sys
     import time
 
     out = tmp_path / "o"
-    proc = subprocess.Popen([sys.executable, "-m", "snaprs", "run",
+    proc = subprocess.Popen([sys.executable, "-m", "snaprs", "run", "--progress",
                              str(SCENES / "sim1_d0.4_omega0.01.toml"), "-o", str(out)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    time.sleep(1.5)
+    assert proc.stderr is not None
+    seen = ""
+    while "%" not in seen:  # the bar's first frame: validated, the run starting
+        c = proc.stderr.read(1)
+        assert c, f"snaprs run ended before its progress bar: {seen!r}"
+        seen += c
+    time.sleep(0.5)
     start = time.perf_counter()
     proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=60)
+    _, rest = proc.communicate(timeout=60)
+    err = seen + rest
     assert proc.returncode == 130, err
     assert time.perf_counter() - start < 5.0
     assert "interrupted, nothing written" in err and not out.exists()

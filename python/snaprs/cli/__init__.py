@@ -264,7 +264,11 @@ def _add_run(sub: _Subparsers) -> None:
     p.add_argument("-o", "--output", metavar="DIR",
                    help="output directory (default: the scene's outputs.dir; with several "
                         "scenes, DIR/<name> for each)")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    bar = p.add_mutually_exclusive_group()
+    bar.add_argument("--no-progress", action="store_true", help="no progress bar")
+    bar.add_argument("--progress", action="store_true",
+                     help="the progress bar on stderr even when it is not a terminal (a log "
+                          "file; default: only on a terminal)")
     p.add_argument("--json", action="store_true", help="print one JSON document")
 
 

@@ -72,7 +72,7 @@ def run(args: argparse.Namespace) -> int:
         else:
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
     several = len(scenes) > 1
-    progress = not args.no_progress and sys.stderr.isatty()
+    progress = args.progress or (not args.no_progress and sys.stderr.isatty())
     docs = []
     for s in scenes:
         out = None
