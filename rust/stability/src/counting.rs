@@ -18,6 +18,11 @@
 //! counts close pairs and tangencies exactly: it is what the scan relies on to know how
 //! many roots each interval holds.
 //!
+//! On a graded grid ([`crate::grid`]) the same form by linear elements with the mass
+//! lumped by the trapezoid rule: `T_ii = 1/h_{i-1} + 1/h_i - zeta m_i w_i`,
+//! `T_{i,i+1} = -1/h_i`, `G_i = m_i (sin theta_i, cos theta_i)`, `m_i = (h_{i-1} + h_i)/2`
+//! (on a uniform grid exactly the matrices above).
+//!
 //! The discretisation is second order: an eigenvalue `zeta_n` sits `O(h^2)` away from where
 //! `N` counts it, which matters only for a root within that distance of an interval end
 //! (the scan then subdivides).
@@ -32,6 +37,9 @@ pub fn count_below(p: &Profile, zeta: f64) -> Option<usize> {
     let n = p.n;
     if n < 3 {
         return None;
+    }
+    if let Some(s) = &p.s {
+        return count_graded(p, s, zeta);
     }
     let h = p.h;
     let inv_h = 1.0 / h;
@@ -50,4 +58,33 @@ pub fn count_below(p: &Profile, zeta: f64) -> Option<usize> {
     }
     let off = vec![-inv_h; m - 1];
     Kkt::new(diag, off, [gs, gc]).count_below(0.0)
+}
+
+/// The constrained form at `zeta` on the graded nodes `s`: `(diag, off, constraints)`.
+pub(crate) fn graded_form(p: &Profile, s: &[f64], zeta: f64) -> (Vec<f64>, Vec<f64>, [Vec<f64>; 2]) {
+    let n = p.n;
+    let m = n - 1;
+    let (mut diag, mut off, mut gs, mut gc) = (
+        Vec::with_capacity(m),
+        Vec::with_capacity(m - 1),
+        Vec::with_capacity(m),
+        Vec::with_capacity(m),
+    );
+    for i in 1..n {
+        let (hl, hr) = (s[i] - s[i - 1], s[i + 1] - s[i]);
+        let mi = 0.5 * (hl + hr);
+        diag.push(1.0 / hl + 1.0 / hr - zeta * mi * p.w[i]);
+        if i + 1 < n {
+            off.push(-1.0 / hr);
+        }
+        gs.push(mi * p.sin_t[i]);
+        gc.push(mi * p.cos_t[i]);
+    }
+    (diag, off, [gs, gc])
+}
+
+/// [`count_below`] on a graded grid.
+fn count_graded(p: &Profile, s: &[f64], zeta: f64) -> Option<usize> {
+    let (diag, off, g) = graded_form(p, s, zeta);
+    Kkt::new(diag, off, g).count_below(0.0)
 }

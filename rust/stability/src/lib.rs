@@ -10,6 +10,9 @@
 //! - [`detscan`]: `det A(zeta)` and its `zeta`-derivative by Numerov integration, the scan
 //!   of `[0, 1]` that brackets sign changes and detects near-tangencies, roots refined
 //!   to 1e-12;
+//! - [`grid`]: the graded grid of an equilibrium under high load (`gamma l > 1024`),
+//!   fine in its boundary layers; the verdict on it (`graded`: the counting function,
+//!   each eigenvalue extrapolated from the grid and its halving);
 //! - [`kkt`]: the algebra of a tridiagonal form under two constraints (the bordered
 //!   matrix's solves and inertia), for the counting function and the landing's discrete
 //!   strip;
@@ -25,6 +28,8 @@
 pub mod counting;
 pub mod detscan;
 pub mod galerkin;
+pub mod graded;
+pub mod grid;
 pub mod kkt;
 pub mod profile;
 pub mod reduced;

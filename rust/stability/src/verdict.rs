@@ -23,7 +23,9 @@
 
 use crate::detscan::{count_at, count_error, det_a, integrate, scan_profile, DetScan, ScanOptions};
 use crate::galerkin::{galerkin, Galerkin, GalerkinOptions};
-use crate::profile::{Profile, StabilityError, GAMMA_L_MAX, MAX_STEPS};
+use crate::graded::{judge_graded, stability_graded, variations_by_count};
+use crate::grid::is_graded_load;
+use crate::profile::{Profile, StabilityError, MAX_STEPS};
 use crate::reduced::sliding_quartic;
 use snaprs_elastica::Shape;
 
@@ -108,6 +110,9 @@ pub fn stability(
     cross: Option<GalerkinOptions>,
 ) -> Result<Stability, StabilityError> {
     let mut p = Profile::new(shape, opts.steps)?;
+    if p.is_graded() {
+        return stability_graded(shape, p, cross);
+    }
     let mut scan = scan_profile(&p, opts);
     // a root next to zeta = 1 decides by its side of 1: there the scan is repeated on
     // twice the steps, the root's discretisation error estimated (Numerov, error ~h^4:
@@ -133,6 +138,9 @@ pub fn stability(
     let mut double = Vec::new();
     let mut n_unstable = 0;
     let mut at_one = false;
+    // the root at 1 on this grid (the eigenfunction is taken there: a root exponentially
+    // close to 1 has det A(1) far from 0 and A(1) no null vector)
+    let mut zeta_one: Option<f64> = None;
     for r in &scan.roots {
         // the root the error was estimated for is judged by its extrapolated value
         let z = match extrapolated {
@@ -141,6 +149,7 @@ pub fn stability(
         };
         if z >= 1.0 - one_tol {
             at_one = true;
+            zeta_one.get_or_insert(r.zeta);
         } else if z > 0.0 {
             n_unstable += if r.double { 2 } else { 1 };
         }
@@ -150,6 +159,7 @@ pub fn stability(
     // a root just above 1 (outside the scan) within the tolerance
     if !at_one && d1 != 0.0 && (f1 / d1).abs() <= one_tol {
         at_one = true;
+        zeta_one = Some(1.0 - f1 / d1);
         zeta_roots.push(1.0 - f1 / d1);
         double.push(false);
     }
@@ -176,7 +186,9 @@ pub fn stability(
     let (variations, reduced_quartic, critical_stable) = if verdict == Verdict::Critical
         && !ambiguous
     {
-        let v = higher_variations(&p);
+        let v = higher_variations(&p, zeta_one.unwrap_or(1.0))
+            .or_else(|| variations_by_count(shape, p.n))
+            .unwrap_or([f64::NAN; 4]);
         match sliding_quartic(shape, Some(p.n))? {
             // a full period: the reduced energy decides
             Some(sq) => {
@@ -255,7 +267,7 @@ pub fn judge(shape: &Shape, opts: ScanOptions) -> Result<Judgement, StabilityErr
     // of 1, and the count needs no more
     if opts.steps.is_none() {
         let gl = shape.gamma_l();
-        if gl.is_finite() && gl <= GAMMA_L_MAX {
+        if gl.is_finite() && !is_graded_load(gl) {
             let n =
                 ((gl * COUNT_STEPS_PER_GAMMA).ceil() as usize).clamp(COUNT_MIN_STEPS, MAX_STEPS);
             if let Ok(stable) = by_counts(&Profile::new(shape, Some(n))?) {
@@ -264,6 +276,9 @@ pub fn judge(shape: &Shape, opts: ScanOptions) -> Result<Judgement, StabilityErr
         }
     }
     let p = Profile::new(shape, opts.steps)?;
+    if p.is_graded() {
+        return judge_graded(shape, p);
+    }
     let (below, above) = match by_counts(&p) {
         Ok(stable) => return Ok(clear(stable)),
         Err(counts) => counts,
@@ -301,11 +316,22 @@ pub fn judge(shape: &Shape, opts: ScanOptions) -> Result<Judgement, StabilityErr
     })
 }
 
-/// `delta^3 .. delta^6` of eqn (k-th variation) on the eigenfunction of `zeta = 1`:
-/// `phi = C_2 phi^(2) + C_3 phi^(3) + C_4 phi^(4)` with `C` the null vector of `A(1)`.
-fn higher_variations(p: &Profile) -> [f64; 4] {
-    let it = integrate(p, 1.0, true);
+/// `delta^3 .. delta^6` of eqn (k-th variation) on the eigenfunction of the root `zeta`
+/// at 1: `phi = C_2 phi^(2) + C_3 phi^(3) + C_4 phi^(4)` with `C` the null vector of
+/// `A(zeta)`. At the root itself, not at 1: a mode whose root is exponentially close to 1
+/// (a loop sliding between straight parts under tension) has `d det A / d zeta` as large,
+/// so that `A(1)` is regular and its "null vector" none of the modes.
+///
+/// `None` where `A(zeta)`, its columns scaled to unit norm, has no numerical null vector
+/// (smallest singular value above [`NULL_VECTOR_TOL`] of the largest): the shooting from
+/// `s = 0` cannot represent a mode that decays away from a loop between straight parts,
+/// which then comes from the counting form ([`variations_by_count`]).
+fn higher_variations(p: &Profile, zeta: f64) -> Option<[f64; 4]> {
+    let it = integrate(p, zeta, true);
     let a = it.a;
+    if !numerically_singular(&a) {
+        return None;
+    }
     // the null vector of a (numerically) singular 3 x 3 matrix: the largest cross product
     // of two of its rows
     let cross = |r: [f64; 3], s: [f64; 3]| {
@@ -322,14 +348,14 @@ fn higher_variations(p: &Profile) -> [f64; 4] {
         .max_by(|x, y| norm(*x).total_cmp(&norm(*y)))
         .unwrap_or([0.0; 3]);
     let Some(paths) = it.paths else {
-        return [f64::NAN; 4];
+        return Some([f64::NAN; 4]);
     };
     let phi: Vec<f64> = (0..=p.n)
         .map(|i| c[0] * paths[0][i] + c[1] * paths[1][i] + c[2] * paths[2][i])
         .collect();
     let top = phi.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if top == 0.0 {
-        return [f64::NAN; 4];
+        return Some([f64::NAN; 4]);
     }
     let phi: Vec<f64> = phi.iter().map(|x| x / top).collect();
     let mut out = [0.0; 4];
@@ -344,12 +370,30 @@ fn higher_variations(p: &Profile) -> [f64; 4] {
         };
         out[slot] = v;
     }
-    out
+    Some(out)
+}
+
+/// Smallest singular value of `A(zeta)` with unit columns, relative to its largest, below
+/// which it has a numerical null vector.
+pub const NULL_VECTOR_TOL: f64 = 1e-6;
+
+/// Whether `a` (columns scaled to unit norm) has a numerical null vector.
+fn numerically_singular(a: &[[f64; 3]; 3]) -> bool {
+    let mut m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
+    for mut c in m.column_iter_mut() {
+        let nrm = c.norm();
+        if nrm > 0.0 {
+            c /= nrm;
+        }
+    }
+    let sv = m.singular_values();
+    let (lo, hi) = (sv.min(), sv.max());
+    hi > 0.0 && lo <= NULL_VECTOR_TOL * hi
 }
 
 /// What the higher variations decide: the first non-null one, odd meaning unstable, even
 /// by its sign.
-fn decide(v: &[f64; 4], p: &Profile) -> Option<bool> {
+pub(crate) fn decide(v: &[f64; 4], p: &Profile) -> Option<bool> {
     for (slot, k) in (3u32..=6).enumerate() {
         let scale = p.gamma2.max(1.0);
         if v[slot].abs() > VARIATION_TOL * scale {

@@ -75,6 +75,7 @@ fn simpson_weight(i: usize, n: usize) -> f64 {
 /// `A(zeta) R_total^-1` with `det R_total > 0`: the same roots and signs as `det A`, and
 /// its exact derivative. The steps where it happens do not depend on `zeta`.
 pub fn integrate(p: &Profile, zeta: f64, keep: bool) -> Integration {
+    debug_assert!(!p.is_graded(), "Numerov integrates on the uniform grid");
     let n = p.n;
     let mut paths: Paths = keep.then(|| std::array::from_fn(|_| Vec::with_capacity(n + 1)));
     let (mut v, mut dv) = taylor_start(p, zeta, &mut paths);

@@ -59,7 +59,13 @@ pub fn zeta_grid(samples: usize) -> Vec<f64> {
 }
 
 /// Every root of `det A(zeta)` in `[0, 1]` for the equilibrium sampled in `p`.
+///
+/// On a graded profile ([`crate::grid`]) the roots come from the counting function alone
+/// (`det A` is integrated on the uniform grid only; its values are NaN).
 pub fn scan_profile(p: &Profile, opts: ScanOptions) -> DetScan {
+    if p.is_graded() {
+        return crate::graded::scan_graded(p);
+    }
     let zs = zeta_grid(opts.samples);
     let m = zs.len() - 1;
     let mut ev = Evaluator { p, count: 0 };
