@@ -173,7 +173,10 @@ class Branch:
     ``critical``, ``segment`` (0 up to the first snap, then 1 from its landing, ...);
     ``states`` the equilibria themselves; ``end`` (``"completed"``, ``"snap"``: a snap
     without a landing, or at the path's end, ``"lost"``: the branch could not be continued
-    and no snap is claimed, an unstable start or a continuation that kept failing),
+    and no snap is claimed, an unstable start or a continuation that kept failing,
+    ``"unresolved"``: a state beyond the last step could not be judged, its load beyond the
+    resolved range; every step and event up to there is kept) and ``end_reason`` (the same
+    in words, with its ``tau``),
     ``events`` and ``lead_in`` (the leg from the buckled shape to the path's start, if
     any)."""
 
@@ -197,6 +200,7 @@ class Branch:
     states: list[Equilibrium]
     end: str
     events: tuple[Event, ...] = field(default=())
+    end_reason: str = ""
     lead_in: Branch | None = None
 
     @property
@@ -271,7 +275,8 @@ def _branch(r: _core.FollowResult) -> Branch:
                   energy=r.energy, m=r.m, p=r.p, inflectional=r.inflectional,
                   stable=r.stable, critical=r.critical, segment=r.segment,
                   states=list(r.states), end=r.end,
-                  events=tuple(_event(e) for e in r.events), lead_in=lead_in)
+                  events=tuple(_event(e) for e in r.events), end_reason=r.end_reason,
+                  lead_in=lead_in)
 
 
 def follow(
@@ -313,8 +318,9 @@ def follow(
         A :class:`Branch`; its ``events`` by ``tau`` (kinds in :data:`EVENT_KINDS`).
 
     Raises:
-        DomainError: a bad path, start or option. ResolutionError: a state under a load
-            beyond the resolved range (``gamma l > 1024``).
+        DomainError: a bad path, start or option. ResolutionError: the start itself under
+            a load beyond the resolved range (a later such state ends the branch instead,
+            ``end == "unresolved"``).
     """
     r = _core.follow(path._path, start, None if p is None else int(p), float(ds), float(tol),
                      int(m_max), int(branch), int(direction), bool(self_contact))

@@ -29,8 +29,13 @@ three solutions re-orthonormalised every 8 steps so that tension does not drown 
 determinant in cancellation. A counting function, the number of eigenvalues below
 ``zeta`` from the inertia of the discretised constrained form (Sturm pivots minus the index
 of the 2 x 2 constraint matrix), says how many roots each interval of the scan holds, so
-close pairs and tangencies are isolated, not stepped over. Loads beyond
-``gamma l = 1024`` raise :class:`snaprs.ResolutionError`.
+close pairs and tangencies are isolated, not stepped over. Under high load
+(``gamma l > 64``, the strip next to taut) the shooting no longer resolves a loop between
+straight parts, and the equilibrium is judged on a graded grid, fine in its boundary layers
+(the ends and the loops), by the counting function alone: each eigenvalue next to 1
+extrapolated from the grid halved twice, the higher variations from the eigenfunction of
+the discrete form (``rust/stability/src/grid.rs``, ``graded.rs``); every equilibrium with
+``m <= 2`` up to ``gamma l ~ 1e7`` gets a verdict.
 """
 
 from __future__ import annotations
@@ -52,7 +57,9 @@ def stable_equilibria(d: float, theta_0: float, theta_l: float, *, m_max: int = 
 
     Raises:
         DomainError: bad input. ResolutionError: an equilibrium under a load beyond the
-            resolved range (``gamma l > 1024``).
+            resolved range (boundary layers finer than the graded grid holds: many loops
+            under high load; every equilibrium with ``m <= 2`` up to ``gamma l ~ 1e7`` is
+            judged).
     """
     return at_ends(d, theta_0, theta_l, m_max, resolution, stable=True)
 

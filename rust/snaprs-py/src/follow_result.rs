@@ -226,7 +226,9 @@ fn snap(py: Python<'_>, path: &Path, b: &Branch, s: &Snap) -> PyResult<PyFollowS
 /// A path followed through its snaps: per-step arrays over all branches (`segment`: the
 /// branch's index, which grows at each snap), the `states`, the `events` (each branch's,
 /// then its snap), the `end` of the last branch (`"completed"`, `"snap"`: a snap without
-/// landing, `"lost"`), and the `lead_in` followed from the buckled shape (or None).
+/// landing, `"lost"`, `"unresolved"`: a state beyond the last step could not be judged)
+/// with its `end_reason` in words, and the `lead_in` followed from the buckled shape (or
+/// None).
 #[pyclass(frozen, name = "FollowResult", module = "snaprs._core")]
 pub struct PyFollowResult {
     #[pyo3(get)]
@@ -270,7 +272,25 @@ pub struct PyFollowResult {
     #[pyo3(get)]
     end: &'static str,
     #[pyo3(get)]
+    end_reason: String,
+    #[pyo3(get)]
     lead_in: Option<Py<PyFollowResult>>,
+}
+
+/// Why a branch ended, in words (with the `tau` and, where a state could not be judged,
+/// its load).
+fn end_reason(end: &End) -> String {
+    match *end {
+        End::Completed => "the end of the path was reached".to_owned(),
+        End::Lost { tau } => format!("the branch could not be continued beyond tau = {tau}"),
+        End::Snap { tau, upper } => {
+            format!("the strip snaps between tau = {tau} and {upper} and no landing follows")
+        }
+        End::Unresolved { tau, gamma_l } => format!(
+            "a state beyond tau = {tau} could not be judged: gamma l = {gamma_l} is beyond \
+             the resolved range"
+        ),
+    }
 }
 
 fn events(py: Python<'_>, path: &Path, r: &FollowedPath) -> PyResult<Vec<Py<PyAny>>> {
@@ -340,7 +360,9 @@ impl PyFollowResult {
                 End::Completed => "completed",
                 End::Lost { .. } => "lost",
                 End::Snap { .. } => "snap",
+                End::Unresolved { .. } => "unresolved",
             },
+            end_reason: end_reason(&last.end),
             lead_in,
         })
     }

@@ -9,7 +9,10 @@ use snaprs_stability::{stability, Profile, ScanOptions};
 use std::f64::consts::PI;
 
 fn main() {
-    let a: Vec<f64> = std::env::args().skip(1).filter_map(|s| s.parse().ok()).collect();
+    let a: Vec<f64> = std::env::args()
+        .skip(1)
+        .filter_map(|s| s.parse().ok())
+        .collect();
     let d = a.first().copied().unwrap_or(0.99);
     let n = a.get(1).map_or(8, |x| *x as usize);
     let glmin = a.get(2).copied().unwrap_or(100.0);
@@ -36,7 +39,11 @@ fn main() {
                 match (reference, graded) {
                     (Ok(r), Ok(g)) => {
                         let agree = r.is_stable() == g.is_stable() && r.n_unstable == g.n_unstable;
-                        if agree { same += 1 } else { differ += 1 }
+                        if agree {
+                            same += 1
+                        } else {
+                            differ += 1
+                        }
                         if !agree || a.get(3).is_some() {
                             println!(
                                 "{} ta={ta:.3} ts={ts:.3} {:?} gl={gl:.1}: ref {:?} {:?} n={} cs={:?} | graded {:?} {:?} n={} cs={:?} var={:?} steps {}",
@@ -46,7 +53,11 @@ fn main() {
                             );
                         }
                     }
-                    (r, g) => println!("ERR ta={ta:.3} ts={ts:.3} gl={gl:.1} {:?} {:?}", r.err(), g.err()),
+                    (r, g) => println!(
+                        "ERR ta={ta:.3} ts={ts:.3} gl={gl:.1} {:?} {:?}",
+                        r.err(),
+                        g.err()
+                    ),
                 }
             }
         }

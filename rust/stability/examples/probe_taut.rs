@@ -5,7 +5,10 @@ use snaprs_stability::{stability, ScanOptions};
 use std::f64::consts::PI;
 
 fn main() {
-    let a: Vec<f64> = std::env::args().skip(1).filter_map(|s| s.parse().ok()).collect();
+    let a: Vec<f64> = std::env::args()
+        .skip(1)
+        .filter_map(|s| s.parse().ok())
+        .collect();
     let d = a.first().copied().unwrap_or(0.99);
     let n = a.get(1).map_or(12, |x| *x as usize);
     let glmin = a.get(2).copied().unwrap_or(100.0);

@@ -61,7 +61,11 @@ pub fn count_below(p: &Profile, zeta: f64) -> Option<usize> {
 }
 
 /// The constrained form at `zeta` on the graded nodes `s`: `(diag, off, constraints)`.
-pub(crate) fn graded_form(p: &Profile, s: &[f64], zeta: f64) -> (Vec<f64>, Vec<f64>, [Vec<f64>; 2]) {
+pub(crate) fn graded_form(
+    p: &Profile,
+    s: &[f64],
+    zeta: f64,
+) -> (Vec<f64>, Vec<f64>, [Vec<f64>; 2]) {
     let n = p.n;
     let m = n - 1;
     let (mut diag, mut off, mut gs, mut gc) = (

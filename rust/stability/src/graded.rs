@@ -15,6 +15,7 @@
 //! the discrete form at its eigenvalue (inverse iteration on the bordered system), each
 //! variation extrapolated from the two grids like the eigenvalue.
 
+use crate::count_below;
 use crate::counting::graded_form;
 use crate::detscan::{count_error, DetScan, Root};
 use crate::galerkin::{galerkin, GalerkinOptions};
@@ -23,7 +24,6 @@ use crate::kkt::Kkt;
 use crate::profile::{Profile, StabilityError};
 use crate::reduced::is_full_period;
 use crate::verdict::{decide, Judgement, Stability, Verdict, NEAR_ONE, ZETA_ONE_TOL};
-use crate::count_below;
 use snaprs_elastica::Shape;
 
 /// Relative width to which an eigenvalue is bisected.
@@ -92,7 +92,10 @@ pub fn eigenfunction(p: &Profile, z: f64) -> Option<Vec<f64>> {
         }
         x = sol.x.iter().map(|v| v / norm).collect();
     }
-    let top = x.iter().copied().fold(0.0f64, |a, v| if v.abs() > a.abs() { v } else { a });
+    let top = x
+        .iter()
+        .copied()
+        .fold(0.0f64, |a, v| if v.abs() > a.abs() { v } else { a });
     let sign = if top < 0.0 { -1.0 } else { 1.0 };
     let mut phi = Vec::with_capacity(p.n + 1);
     phi.push(0.0);
@@ -270,7 +273,12 @@ pub fn judge_graded(shape: &Shape, p: Profile) -> Result<Judgement, StabilityErr
 /// The scan's record on a graded grid, where `det A` is not integrated: `at_zero = 1` and
 /// `at_one = ((-1)^N(1), 0)`, the sign of the discrete characteristic function (which
 /// changes at every eigenvalue, as `det A` does at a simple root), `scale = 1`.
-fn parity_scan(roots: Vec<Root>, n_one: Option<usize>, evaluations: usize, steps: usize) -> DetScan {
+fn parity_scan(
+    roots: Vec<Root>,
+    n_one: Option<usize>,
+    evaluations: usize,
+    steps: usize,
+) -> DetScan {
     let sign = match n_one {
         Some(n) if n % 2 == 1 => -1.0,
         Some(_) => 1.0,

@@ -44,7 +44,7 @@ fn half_period(shape: &Shape) -> f64 {
 
 /// The layer centres in `s` (possibly just outside `[0, 1]`: a loop whose centre lies
 /// beyond an end still bends the strip next to it), with the two ends, increasing.
-fn centres(shape: &Shape) -> Option<Vec<f64>> {
+pub(crate) fn centres(shape: &Shape) -> Option<Vec<f64>> {
     let len = shape.span();
     let (u0, ul) = (shape.u0, shape.ul);
     let two_k = 2.0 * half_period(shape);

@@ -169,7 +169,11 @@ impl Profile {
         (0..=self.n)
             .map(|i| {
                 let lo = if i == 0 { node(0) } else { node(i - 1) };
-                let hi = if i == self.n { node(self.n) } else { node(i + 1) };
+                let hi = if i == self.n {
+                    node(self.n)
+                } else {
+                    node(i + 1)
+                };
                 0.5 * (hi - lo)
             })
             .collect()

@@ -17,7 +17,7 @@ use super::step::{bisect, near_root, smooth, step_at, to_edge, FollowError, Foll
 use crate::critical::{critical_point, regular_fold};
 use crate::path::Path;
 use snaprs_elastica::{continued, Shape};
-use snaprs_stability::judge;
+use snaprs_stability::{judge, StabilityError};
 
 /// How the following ended.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -31,6 +31,10 @@ pub enum End {
     /// start, or a stable branch whose continuation kept failing where only it goes on
     /// (more than 64 times).
     Lost { tau: f64 },
+    /// A state beyond `tau` (the last step kept) could not be judged: its load `gamma_l`
+    /// is beyond the resolved range ([`StabilityError::Unresolved`]). The steps and events
+    /// up to `tau` are kept.
+    Unresolved { tau: f64, gamma_l: f64 },
 }
 
 /// The states followed, the events met and how it ended.
@@ -77,13 +81,17 @@ pub fn follow_branch_from(
         if cur.tau >= 1.0 {
             return Ok(f.finish(End::Completed, None));
         }
-        let loss = match f.advance(&cur)? {
-            Advance::Stepped => continue,
-            Advance::Ended(end) => return Ok(f.finish(end, None)),
-            Advance::Lost(loss) => loss,
+        // a state that cannot be judged ends the branch there, its steps kept
+        let loss = match f.advance(&cur) {
+            Ok(Advance::Stepped) => continue,
+            Ok(Advance::Ended(end)) => return Ok(f.finish(end, None)),
+            Ok(Advance::Lost(loss)) => loss,
+            Err(e) => return f.unresolved(e),
         };
-        if let Some((end, critical)) = f.past_loss(loss)? {
-            return Ok(f.finish(end, critical));
+        match f.past_loss(loss) {
+            Ok(Some((end, critical))) => return Ok(f.finish(end, critical)),
+            Ok(None) => {}
+            Err(e) => return f.unresolved(e),
         }
     }
 }
@@ -122,6 +130,16 @@ type Loss = (Step, f64, Option<(f64, Shape)>);
 type Ended = (End, Option<(f64, Shape)>);
 
 impl Follower<'_> {
+    /// The branch ended by `e`: [`End::Unresolved`] after the last step kept (any other
+    /// error is returned).
+    fn unresolved(self, e: FollowError) -> Result<Branch, FollowError> {
+        let FollowError::Stability(StabilityError::Unresolved { gamma_l }) = e else {
+            return Err(e);
+        };
+        let tau = self.steps.last().expect("at least the start").tau;
+        Ok(self.finish(End::Unresolved { tau, gamma_l }, None))
+    }
+
     /// The branch as it ended: the `m` / `p` changes and the `theta_S` shifts along its
     /// steps added to its events, all by `tau`.
     fn finish(self, end: End, critical: Option<(f64, Shape)>) -> Branch {
