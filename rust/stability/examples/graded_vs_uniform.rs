@@ -4,7 +4,7 @@
 //! With `gamma l > 1024`, the graded grid against one twice as fine.
 use snaprs_elastica::{equilibria, Ends};
 use snaprs_stability::graded::stability_graded;
-use snaprs_stability::grid::graded_nodes_with;
+use snaprs_stability::grid::{graded_nodes, graded_nodes_with};
 use snaprs_stability::{stability, Profile, ScanOptions};
 use std::f64::consts::PI;
 
@@ -31,10 +31,10 @@ fn main() {
                 let reference = if gl <= 1024.0 {
                     stability(&sh, ScanOptions::default(), None)
                 } else {
-                    Profile::at_nodes(&sh, graded_nodes_with(&sh, 48.0).unwrap())
+                    Profile::at_nodes(&sh, graded_nodes_with(&sh, 24.0).unwrap())
                         .and_then(|p| stability_graded(&sh, p, None))
                 };
-                let graded = Profile::at_nodes(&sh, graded_nodes_with(&sh, 24.0).unwrap())
+                let graded = Profile::at_nodes(&sh, graded_nodes(&sh).unwrap())
                     .and_then(|p| stability_graded(&sh, p, None));
                 match (reference, graded) {
                     (Ok(r), Ok(g)) => {

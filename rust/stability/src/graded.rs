@@ -7,13 +7,15 @@
 //! error is second order and element-local, so each eigenvalue is found on the grid and
 //! on the grid with every element halved, and halved again, and extrapolated twice
 //! (Richardson: `x_12 = z_2 + (z_2 - z_1) / 3`, `x_23` alike, `z = x_23 + (x_23 - x_12) / 15`);
-//! `|x_23 - x_12| / 7` bounds the error, and a root within three such errors of 1 (at least
+//! `|x_23 - x_12| / 15` estimates the error (a root this puts next to 1 but not at it,
+//! or within `1e-6` of it, is found on a fourth grid, halved once more, and extrapolated from the last three), and a
+//! root within three such errors of 1 (at least
 //! [`ZETA_ONE_TOL`]) is at 1, as the uniform grid's verdict judges a root next to 1
 //! ([`crate::verdict`]). A critical equilibrium (a loop
 //! between straight parts: sliding it costs `~exp(-gamma dist)`, its `zeta` is 1 to all
 //! digits) is decided by the higher variations on the eigenfunction, the null vector of
 //! the discrete form at its eigenvalue (inverse iteration on the bordered system), each
-//! variation extrapolated from the two grids like the eigenvalue.
+//! variation extrapolated from the two finer grids like the eigenvalue.
 
 use crate::count_below;
 use crate::counting::graded_form;
@@ -25,6 +27,9 @@ use crate::profile::{Profile, StabilityError};
 use crate::reduced::is_full_period;
 use crate::verdict::{decide, Judgement, Stability, Verdict, NEAR_ONE, ZETA_ONE_TOL};
 use snaprs_elastica::Shape;
+
+/// A root this close to 1 (and not within [`ZETA_ONE_TOL`]) is found on a fourth grid.
+const REFINE_NEAR_ONE: f64 = 1e-6;
 
 /// Relative width to which an eigenvalue is bisected.
 const BISECT_TOL: f64 = 1e-13;
@@ -47,7 +52,13 @@ fn count(p: &Profile, zeta: f64, evals: &mut usize) -> Option<usize> {
 pub fn eigenvalues_below(p: &Profile, top: f64, evals: &mut usize) -> Option<Vec<f64>> {
     let total = count(p, top, evals)?;
     let mut out = Vec::with_capacity(total);
-    let mut lo = 0.0;
+    // none below the band next to 1 (the common case under tension): bisect from there
+    let low = 1.0 - band(p);
+    let mut lo = if total > 0 && low < top && count(p, low, evals) == Some(0) {
+        low
+    } else {
+        0.0
+    };
     for k in 1..=total {
         // the smallest zeta with N(zeta) >= k, above the previous one
         let (mut a, mut b) = (lo, top);
@@ -179,15 +190,29 @@ pub fn stability_graded(
     let z3 = eigenvalues_below(&finer, top, &mut evals).ok_or(unresolved)?;
     let mut zeta_roots = Vec::new();
     let mut n_unstable = 0;
-    let mut at_one: Option<(f64, f64)> = None; // (z1, z2) of the root at 1
+    let mut at_one: Option<(f64, f64)> = None; // (z2, z3) of the root at 1
     let mut one_tol = ZETA_ONE_TOL;
     let mut nearest = f64::INFINITY;
-    for ((&a, &b), &c) in z1.iter().zip(&z2).zip(&z3) {
-        // Richardson twice: the second-order term from each pair, then the error of the
-        // extrapolated value from their difference (fourth order; bounded as third)
+    // a fourth grid, for a root that the first three put next to 1 but not at it
+    let mut z4: Option<Vec<f64>> = None;
+    for (k, ((&a, &b), &c)) in z1.iter().zip(&z2).zip(&z3).enumerate() {
+        // Richardson twice: the second-order term from each pair, then the fourth-order
+        // one from their difference, which estimates the error of x_23
         let (x12, x23) = (b + (b - a) / 3.0, c + (c - b) / 3.0);
-        let zx = x23 + (x23 - x12) / 15.0;
-        let tol = ZETA_ONE_TOL.max(3.0 * (x23 - x12).abs() / 7.0);
+        let mut zx = x23 + (x23 - x12) / 15.0;
+        let mut tol = ZETA_ONE_TOL.max(3.0 * (x23 - x12).abs() / 15.0);
+        let off = (zx - 1.0).abs();
+        if off > ZETA_ONE_TOL && (off <= tol || off <= REFINE_NEAR_ONE) {
+            if z4.is_none() {
+                let finest = Profile::at_nodes(shape, halved(finer.s.as_ref().ok_or(unresolved)?))?;
+                z4 = Some(eigenvalues_below(&finest, top, &mut evals).ok_or(unresolved)?);
+            }
+            if let Some(&d) = z4.as_ref().and_then(|z| z.get(k)) {
+                let x34 = d + (d - c) / 3.0;
+                zx = x34 + (x34 - x23) / 15.0;
+                tol = ZETA_ONE_TOL.max(3.0 * (x34 - x23).abs() / 15.0);
+            }
+        }
         if (zx - 1.0).abs() < nearest {
             nearest = (zx - 1.0).abs();
             one_tol = tol;
@@ -198,7 +223,7 @@ pub fn stability_graded(
         } else if zx <= 1.0 + tol {
             zeta_roots.push(zx);
             if at_one.is_none() {
-                at_one = Some((a, b));
+                at_one = Some((b, c));
             }
         }
     }
@@ -216,8 +241,9 @@ pub fn stability_graded(
                 // grid only
                 return Err(unresolved);
             }
-            let v = variations_pair((&p, a), (&fine, b)).ok_or(unresolved)?;
-            (Some(v), decide(&v, &fine))
+            // on the two finer grids: the variations' nullity is judged to 1e-8
+            let v = variations_pair((&fine, a), (&finer, b)).ok_or(unresolved)?;
+            (Some(v), decide(&v, &finer))
         }
         _ => (None, None),
     };

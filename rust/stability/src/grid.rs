@@ -9,9 +9,9 @@
 //! from the layers like `exp(-sqrt(zeta) gamma dist)` onto a smooth plateau (the
 //! constraints' forcing), so the step may grow in proportion to the distance `x` from the
 //! nearest layer centre (in units of `u`, i.e. of `1/gamma`):
-//! `h(s) = min(H_MAX, (1 + GRADING x) / (STEPS_PER_GAMMA |u_l - u_0|))`. A layer then
-//! costs `(STEPS_PER_GAMMA / GRADING) ln(1 + GRADING x)` steps on each side instead of
-//! `STEPS_PER_GAMMA x`: about 1400 at `gamma l = 1e7`. The counting function
+//! `h(s) = min(H_MAX, (1 + GRADING x) / (c |u_l - u_0|))`, `c` = [`GRADED_STEPS_PER_GAMMA`].
+//! A layer then costs `(c / GRADING) ln(1 + GRADING x)` steps on each side instead of
+//! `c x`: about 360 at `gamma l = 1e7`. The counting function
 //! ([`crate::count_below`]) discretises the form by linear elements on it (second order
 //! on any grid, the error a sum of element-local terms `~ h_e^2`), so that halving every
 //! element ([`halved`]) divides the error by four: what the verdict's Richardson
@@ -21,9 +21,9 @@ use crate::profile::{StabilityError, STEPS_PER_GAMMA};
 use snaprs_elastica::Shape;
 
 /// Growth of the step with the distance from the nearest layer centre (in units of
-/// `1/gamma`): `h gamma sqrt(zeta)` stays below `~STEPS_PER_GAMMA^-1 + GRADING` wherever
+/// `1/gamma`): `h gamma sqrt(zeta)` stays below `~1/GRADED_STEPS_PER_GAMMA + GRADING` wherever
 /// a mode decaying like `exp(-sqrt(zeta) x)` is not negligible, for every `zeta`.
-pub const GRADING: f64 = 0.25;
+pub const GRADING: f64 = 0.5;
 /// Largest step (units of `l`), where the strip is straight and the modes are on their
 /// plateau.
 pub const H_MAX: f64 = 1.0 / 128.0;
@@ -69,8 +69,13 @@ pub(crate) fn centres(shape: &Shape) -> Option<Vec<f64>> {
 /// The graded nodes `0 = s_0 < .. < s_N = 1` of `shape` (`Unresolved` where they would be
 /// more than [`MAX_GRADED_NODES`]).
 pub fn graded_nodes(shape: &Shape) -> Result<Vec<f64>, StabilityError> {
-    graded_nodes_with(shape, STEPS_PER_GAMMA as f64)
+    graded_nodes_with(shape, GRADED_STEPS_PER_GAMMA)
 }
+
+/// Steps per unit of `u` in the layers of the graded grid: half the uniform grid's
+/// [`STEPS_PER_GAMMA`] (the counting form's eigenvalues are extrapolated from this grid
+/// halved twice, [`crate::graded`]).
+pub const GRADED_STEPS_PER_GAMMA: f64 = STEPS_PER_GAMMA as f64 / 2.0;
 
 /// [`graded_nodes`] with `per_gamma` steps per unit of `u` in the layers (instead of
 /// `STEPS_PER_GAMMA`): a finer grid for checks.

@@ -115,9 +115,9 @@ impl Profile {
     ) -> Result<Profile, StabilityError> {
         let h = match &nodes {
             None => 1.0 / n as f64,
-            // the step in the layers, `h gamma = 1 / STEPS_PER_GAMMA` (what the count's
-            // discretisation error scales with)
-            Some(_) => 1.0 / (STEPS_PER_GAMMA as f64 * shape.gamma_l()),
+            // the graded grid's step in the layers (what the count's discretisation error
+            // scales with)
+            Some(_) => 1.0 / (crate::grid::GRADED_STEPS_PER_GAMMA * shape.gamma_l()),
         };
         let gl = shape.gamma_l();
         let beta = shape.beta;
