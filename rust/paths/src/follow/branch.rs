@@ -343,3 +343,43 @@ pub fn critical_of(path: &Path, branch: &Branch) -> Option<(f64, Shape)> {
             critical_point(path, &s.shape, s.tau)
         })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::start::buckled_start;
+
+    /// A state that cannot be judged ends the branch with its reason, the steps kept; any
+    /// other error is still an error.
+    #[test]
+    fn an_unjudged_state_ends_the_branch_and_keeps_its_steps() {
+        let path = Path::from_as(&[(0.5, 0.0, 0.0), (0.6, 0.0, 0.0)]).unwrap();
+        let opts = FollowOptions::default();
+        let start = buckled_start(0.5, 0, opts.scan).unwrap();
+        let follower = |n: usize| Follower {
+            path: &path,
+            opts,
+            steps: (0..n)
+                .map(|k| step_at(0.1 * k as f64, start, opts).unwrap())
+                .collect(),
+            events: Vec::new(),
+            h: opts.max_step,
+            piece: 0,
+            recoveries: 0,
+        };
+        let e = FollowError::Stability(StabilityError::Unresolved { gamma_l: 3e9 });
+        let b = follower(3).unresolved(e).unwrap();
+        assert_eq!(b.steps.len(), 3);
+        assert_eq!(
+            b.end,
+            End::Unresolved {
+                tau: 0.2,
+                gamma_l: 3e9
+            }
+        );
+        assert!(matches!(
+            follower(1).unresolved(FollowError::Start),
+            Err(FollowError::Start)
+        ));
+    }
+}
