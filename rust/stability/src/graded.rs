@@ -31,8 +31,9 @@ use snaprs_elastica::Shape;
 /// A root this close to 1 (and not within [`ZETA_ONE_TOL`]) is found on a fourth grid.
 const REFINE_NEAR_ONE: f64 = 1e-6;
 
-/// Relative width to which an eigenvalue is bisected.
-const BISECT_TOL: f64 = 1e-13;
+/// Relative width to which an eigenvalue is bisected: a hundredth of [`ZETA_ONE_TOL`] (the
+/// extrapolation weights sum to less than 2 in absolute value).
+const BISECT_TOL: f64 = 1e-11;
 
 /// The band `1 -+ delta` the counts decide outside of (as [`crate::verdict::judge`]).
 fn band(p: &Profile) -> f64 {
