@@ -56,7 +56,7 @@ __all__ = [
 WARM = 1
 #: status flag: a stable state rests on the critical case (a root of det A at zeta = 1)
 CRITICAL = 2
-#: status flag: an equilibrium could not be judged (its load beyond the graded grid); the count may be low
+#: status flag: an equilibrium could not be judged (beyond the graded grid); the count may be low
 UNRESOLVED = 4
 
 #: status flag: no stable state found at 0 < d < l, where one must exist (the enumerator

@@ -4,7 +4,6 @@
 use snaprs_elastica::{equilibria, Ends};
 use snaprs_stability::detscan::integrate;
 use snaprs_stability::graded::{eigenfunction, eigenvalues_below};
-use snaprs_stability::grid::graded_nodes_with;
 use snaprs_stability::Profile;
 
 fn main() {
@@ -30,7 +29,7 @@ fn main() {
         .unwrap();
     let fe = eigenfunction(&pu, zfe).unwrap();
     let fetop = fe.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    let _ = graded_nodes_with;
+
     let m = it.a;
     let cross = |r: [f64; 3], s: [f64; 3]| {
         [
