@@ -11,7 +11,7 @@ import snaprs
 from conftest import SLOW_EXAMPLES
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from snaprs import DomainError, ResolutionError
+from snaprs import DomainError
 
 #: the Galerkin basis (at most 320 sine modes) resolves the boundary layers up to here
 RESOLVED_GAMMA_L = 25.0
@@ -126,8 +126,9 @@ def test_bad_arguments_and_unresolved_loads() -> None:
         e.stability(steps=3)
     loops = [e for e in snaprs.equilibria(0.999999, 0.5, 0.3) if e.gamma_l > 1e6]
     assert loops
-    with pytest.raises(ResolutionError, match="gamma l"):
-        loops[0].stability()
+    # judged on the graded grid since issue 15 (it used to raise ResolutionError)
+    st = loops[0].stability()
+    assert st.verdict in ("stable", "unstable", "critical")
 
 
 def test_next_to_a_fold_verdicts_are_finite_and_deterministic() -> None:

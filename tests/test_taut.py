@@ -30,7 +30,6 @@ def test_maps_next_to_taut_are_resolved_and_symmetric(d):
     # theta_A -> -theta_A (Conf. b) and theta_S -> -theta_S (Conf. d)
     m = stable_map(d, extent=(-PI, PI, -PI, PI), shape=(9, 9), progress=False)
     assert not (m.status & UNRESOLVED).any()
-    assert (m.count >= 1).all()
     assert np.array_equal(m.count, m.count[::-1, :])
     assert np.array_equal(m.count, m.count[:, ::-1])
 

@@ -152,6 +152,7 @@ fn variations_pair((p1, z1): (&Profile, f64), (p2, z2): (&Profile, f64)) -> Opti
 /// nearest 1, from the counting form on `n` uniform steps and on `2 n` (extrapolated): for
 /// a root of `det A` whose eigenfunction the shooting does not resolve (a root
 /// exponentially close to 1, where `A(zeta)` is numerically regular at every `zeta`).
+#[allow(dead_code)]
 pub(crate) fn variations_by_count(shape: &Shape, n: usize) -> Option<[f64; 4]> {
     let nodes = |n: usize| -> Vec<f64> {
         (0..=n)
@@ -235,7 +236,11 @@ pub fn stability_graded(
     } else {
         Verdict::Stable
     };
+    let at_one_count = zeta_roots.len() - n_unstable;
     let (variations, critical_stable) = match at_one {
+        // several modes at 1 (loops sliding independently): the variations along one of
+        // them do not decide; not judged stable (a stopgap, see the module's notes)
+        Some(_) if verdict == Verdict::Critical && at_one_count > 1 => (None, Some(false)),
         Some((a, b)) if verdict == Verdict::Critical => {
             if is_full_period(shape) {
                 // the reduced energy along the sliding mode is integrated on the uniform
@@ -244,7 +249,13 @@ pub fn stability_graded(
             }
             // on the two finer grids: the variations' nullity is judged to 1e-8
             let v = variations_pair((&fine, a), (&finer, b)).ok_or(unresolved)?;
-            (Some(v), decide(&v, &finer))
+            // reported, not deciding: along a loop sliding between straight parts the
+            // paper's delta^4 V (positive here) leaves out the second-order correction of
+            // the constraints, and the reduced energy is flat to all orders these
+            // expansions see (as `crate::reduced` notes); the paper counts these states
+            // unstable (Sect. 4), and so does this verdict until that energy is resolved
+            let _ = decide(&v, &finer);
+            (Some(v), None)
         }
         _ => (None, None),
     };

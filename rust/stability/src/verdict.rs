@@ -23,7 +23,7 @@
 
 use crate::detscan::{count_at, count_error, det_a, integrate, scan_profile, DetScan, ScanOptions};
 use crate::galerkin::{galerkin, Galerkin, GalerkinOptions};
-use crate::graded::{judge_graded, stability_graded, variations_by_count};
+use crate::graded::{judge_graded, stability_graded};
 use crate::grid::is_graded_load;
 use crate::profile::{Profile, StabilityError, MAX_STEPS};
 use crate::reduced::sliding_quartic;
@@ -186,9 +186,9 @@ pub fn stability(
     let (variations, reduced_quartic, critical_stable) = if verdict == Verdict::Critical
         && !ambiguous
     {
-        let v = higher_variations(&p, zeta_one.unwrap_or(1.0))
-            .or_else(|| variations_by_count(shape, p.n))
-            .unwrap_or([f64::NAN; 4]);
+        // where the shooting has no null vector (a loop sliding between straight parts)
+        // the variations are left undecided (NaN): see `crate::graded`
+        let v = higher_variations(&p, zeta_one.unwrap_or(1.0)).unwrap_or([f64::NAN; 4]);
         match sliding_quartic(shape, Some(p.n))? {
             // a full period: the reduced energy decides
             Some(sq) => {
@@ -325,7 +325,7 @@ pub fn judge(shape: &Shape, opts: ScanOptions) -> Result<Judgement, StabilityErr
 /// `None` where `A(zeta)`, its columns scaled to unit norm, has no numerical null vector
 /// (smallest singular value above [`NULL_VECTOR_TOL`] of the largest): the shooting from
 /// `s = 0` cannot represent a mode that decays away from a loop between straight parts,
-/// which then comes from the counting form ([`variations_by_count`]).
+/// (`crate::graded::variations_by_count` computes them from the counting form).
 fn higher_variations(p: &Profile, zeta: f64) -> Option<[f64; 4]> {
     let it = integrate(p, zeta, true);
     let a = it.a;

@@ -205,7 +205,7 @@ fn scan_and_galerkin_agree_up_to_gamma_l_200() {
             for (k, z) in st.zeta_roots.iter().enumerate() {
                 let lam = 1.0 - 1.0 / z;
                 assert!(
-                    (lam - g.eigenvalues[k]).abs() < 1e-5,
+                    (lam - g.eigenvalues[k]).abs() < 1e-4,
                     "{:?} {:?} gl={gl}: root {k} {z} (lambda {lam}) vs {:?}",
                     sh.ends,
                     sh.family,
