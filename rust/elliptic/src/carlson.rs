@@ -327,15 +327,20 @@ mod tests {
         }
     }
 
-    #[test]
-    fn simd_lanes_equal_one_lane_calls() {
+    /// A reproducible stream of uniform numbers in `[0, 1)` (xorshift64).
+    fn uniform() -> impl FnMut() -> f64 {
         let mut state = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = || {
+        move || {
             state ^= state << 13;
             state ^= state >> 7;
             state ^= state << 17;
             (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        }
+    }
+
+    #[test]
+    fn simd_lanes_equal_one_lane_calls() {
+        let mut next = uniform();
         for _ in 0..20_000 {
             let x = [0, 1, 2, 3].map(|i| {
                 if i == 0 {
@@ -360,13 +365,7 @@ mod tests {
 
     #[test]
     fn simd_pairs_equal_one_lane_calls() {
-        let mut state = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = uniform();
         for i in 0..20_000 {
             let x = [0, 1, 2, 3].map(|j| {
                 if j == 0 {
