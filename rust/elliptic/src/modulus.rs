@@ -108,7 +108,21 @@ impl Modulus {
             return (kk, pulse::complete_e(self.kc2, kk));
         }
         let (kk, rd) = rf_rd(0.0, 1.0, self.kc2);
-        (kk, self.kc2 * kk + self.m * self.kc2 / 3.0 * rd)
+        (kk, self.complete_e_from(kk, rd))
+    }
+
+    /// `E(k)` bitwise as [`Modulus::complete_ke`] forms it, from `R_F(0, 1, k'^2)` and
+    /// `R_D(0, 1, k'^2)` computed elsewhere (e.g. on SIMD lanes); next to `k = 1`
+    /// (`k'^2 <= 1/128`) from Legendre's relation instead, the two values unused.
+    #[inline]
+    pub fn complete_e_from(&self, rf: f64, rd: f64) -> f64 {
+        if self.kc2 == 0.0 {
+            return 1.0;
+        }
+        if self.kc2 <= NEAR_ONE {
+            return pulse::complete_e(self.kc2, self.complete_k_dd().0);
+        }
+        self.kc2 * rf + self.m * self.kc2 / 3.0 * rd
     }
 
     /// `B(k) = (E - k'^2 K) / k^2 = int_0^K cn^2 = (k'^2 / 3) R_D(0, 1, k'^2)`

@@ -169,12 +169,13 @@ fn end_integrals(
     let red = [fp[0].reduced(), fp[1].reduced()];
     let far = red[0].2 != 0.0 || red[1].2 != 0.0;
     // the complete integrals, only where an amplitude passes pi/2: E(k) from
-    // R_D(0, 1, k'^2) as Modulus::complete_ke forms it, D(K) = R_D(0, k'^2, 1) / 3
+    // R_F, R_D(0, 1, k'^2) as Modulus::complete_ke forms it (Legendre's relation next to
+    // k = 1), D(K) = R_D(0, k'^2, 1) / 3
     let (kdd, big_e, full_d) = if far {
         let (cf, cd) = rf_rd_lanes([0.0; 2], [1.0, md.kc2], [md.kc2, 1.0]);
         (
             md.complete_k_dd(),
-            md.kc2 * cf[0] + md.m * md.kc2 / 3.0 * cd[0],
+            md.complete_e_from(cf[0], cd[0]),
             cd[1] / 3.0,
         )
     } else {
