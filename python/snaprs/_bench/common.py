@@ -10,10 +10,11 @@ import math
 import platform
 import time
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 __all__ = ["YARDSTICK_POINTS", "cell", "cpu_best", "ellipkinc_yardstick", "in_yardstick",
-           "machine", "print_yardstick", "time_best", "yardstick_ns"]
+           "machine", "print_yardstick", "shipped_scenes", "time_best", "yardstick_ns"]
 
 #: points of the yardstick's batch
 YARDSTICK_POINTS = 1_000_000
@@ -139,3 +140,13 @@ def cell(row: dict[str, Any], key: str, fmt: str) -> str:
     """``row[key]`` formatted with ``fmt``, or ``-`` where the row has no such figure."""
     v = row.get(key)
     return "-" if v is None else format(v, fmt)
+
+
+def shipped_scenes() -> Path | None:
+    """The repository's ``scenes/`` directory: beside the package's source tree (an
+    editable install), else in the working directory (an installed wheel run from a
+    checkout, as the README's test command does); None where neither has it."""
+    for root in (Path(__file__).resolve().parents[3], Path.cwd()):
+        if (root / "scenes").is_dir():
+            return root / "scenes"
+    return None

@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from snaprs._bench.common import cpu_best, machine
+from snaprs._bench.common import cpu_best, machine, shipped_scenes
 
 __all__ = ["bench_paths", "print_paths"]
 
@@ -96,11 +96,11 @@ def follow_steps(repeat: int = 3,
     from snaprs.scenes import load
     from snaprs.scenes.quasistatic import quasi_static
 
-    root = FsPath(__file__).resolve().parents[3] / "scenes"
+    root = shipped_scenes()
     out = []
     for name in names:
-        f = root / f"{name}.toml"
-        if not f.exists():  # an installed wheel has no scenes/ directory
+        f = FsPath(root or ".") / f"{name}.toml"
+        if root is None or not f.exists():  # neither the source tree nor the cwd has it
             continue
         scene = load(f)
         qs = quasi_static(scene)

@@ -24,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from snaprs._bench.common import YARDSTICK_POINTS, ellipkinc_yardstick, machine
+from snaprs._bench.common import YARDSTICK_POINTS, ellipkinc_yardstick, machine, shipped_scenes
 
 __all__ = ["bench_quasi_static", "bench_scenes", "print_scenes"]
 
@@ -61,16 +61,15 @@ def _banded_seconds(elements: int, solves: int) -> float:
 def bench_quasi_static(quick: bool = False, repeat: int = 3) -> list[dict[str, Any]]:
     """The shipped quasi-static scenes without their outputs: best wall and CPU time of
     ``repeat`` runs each (after one warm-up run), and the CPU over the yardstick's; none
-    where the package runs outside its source tree (no ``scenes/``)."""
+    where no ``scenes/`` directory is found (:func:`snaprs._bench.common.shipped_scenes`)."""
     import dataclasses
-    from pathlib import Path
 
     from snaprs.scenes import load
     from snaprs.scenes.run import run_scene
     from snaprs.scenes.scene import Outputs
 
-    root = Path(__file__).resolve().parents[3] / "scenes"
-    files = sorted(root.glob("*_qs.toml"))[: 1 if quick else None]
+    root = shipped_scenes()
+    files = [] if root is None else sorted(root.glob("*_qs.toml"))[: 1 if quick else None]
     yard = ellipkinc_yardstick()
     rows = []
     for f in files:
