@@ -20,28 +20,29 @@ __all__ = ["YARDSTICK_POINTS", "cell", "cpu_best", "ellipkinc_yardstick", "in_ya
 YARDSTICK_POINTS = 1_000_000
 
 
-def time_best(f: Callable[..., object], *args: Any, repeat: int = 3) -> float:
-    """Best of ``repeat`` wall times of ``f(*args)``, in seconds, after one warm-up call."""
-    f(*args)  # warm-up (pool creation, page faults)
+def _best(clock: Callable[[], float], f: Callable[..., object], *args: Any,
+          repeat: int) -> float:
+    """Best of ``repeat`` differences of ``clock`` over ``f(*args)``, after one warm-up
+    call (pool creation, page faults)."""
+    f(*args)
     best = math.inf
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = clock()
         f(*args)
-        best = min(best, time.perf_counter() - t0)
+        best = min(best, clock() - t0)
     return best
+
+
+def time_best(f: Callable[..., object], *args: Any, repeat: int = 3) -> float:
+    """Best of ``repeat`` wall times of ``f(*args)``, in seconds, after one warm-up call."""
+    return _best(time.perf_counter, f, *args, repeat=repeat)
 
 
 def cpu_best(f: Callable[..., object], *args: Any, repeat: int = 3) -> float:
     """Best of ``repeat`` CPU times of ``f(*args)`` (``time.process_time``: every thread of
     the process, so a one-thread call is timed on one core whatever else the machine runs),
     in seconds, after one warm-up call."""
-    f(*args)
-    best = math.inf
-    for _ in range(repeat):
-        t0 = time.process_time()
-        f(*args)
-        best = min(best, time.process_time() - t0)
-    return best
+    return _best(time.process_time, f, *args, repeat=repeat)
 
 
 _YARDSTICK: list[float] = []
