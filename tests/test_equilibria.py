@@ -152,10 +152,11 @@ def test_balance_of_moments(d: float, theta_0: float, theta_l: float) -> None:
     eqs = snaprs.equilibria(d, theta_0, theta_l)
     assert eqs
     for e in eqs:
-        # under high tension beta sits 1e-7 from pi, where sin(beta), and so R_y, keeps
-        # only ~1e-9 of relative accuracy
+        # under high tension beta sits 1e-7 from pi: R_y from the rounded beta kept only
+        # ~1e-9 of this, R_y from the root inside beta's rounding (Shape::resultant_direction)
+        # keeps it to rounding
         scale = 1 + abs(e.M_0) + abs(e.M_l) + abs(d * e.R_y)
-        assert abs(e.M_l - e.M_0 - d * e.R_y) < 1e-8 * scale, e
+        assert abs(e.M_l - e.M_0 - d * e.R_y) < 1e-13 * scale, e
 
 
 def test_high_tension_next_to_d_equal_l() -> None:

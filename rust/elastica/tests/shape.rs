@@ -306,3 +306,35 @@ fn psi_sin_cos_is_the_rotation_relative_to_the_force() {
         }
     }
 }
+
+/// Under high tension with almost parallel clamps the resultant is within `1e-7 ..
+/// 1e-14` of `beta = pi`: the reactions satisfy the balance of moments `M_l - M_0 = d R_y`
+/// to the rounding of the moments (`~1e2` ulps of `gamma l` here; from the rounded `beta`, `R_y` was off by
+/// `(gamma l)^2` ulps of `pi`: `~1e-3` of itself at `d = 0.99998`; the 50-digit table is
+/// `tests/test_tension_reference.py`).
+#[test]
+fn reactions_balance_the_moments_next_to_beta_pi() {
+    let mut n = 0;
+    for d in [0.99, 0.9998, 0.99998] {
+        for dt in [1e-3, 1e-6, 1e-8] {
+            let ends = Ends::new(d, 0.5, 0.5 + dt).unwrap();
+            for sh in snaprs_elastica::equilibria(ends, 2) {
+                if sh.inflections() != 2 {
+                    continue;
+                }
+                let (m0, ml) = sh.end_moments().unwrap();
+                let (_, ry) = sh.reactions();
+                assert!((sh.beta - PI).abs() < 2e-6, "{}", sh.beta);
+                let scale = m0.abs() + ml.abs();
+                assert!(
+                    (ml - m0 - d * ry).abs() <= 512.0 * f64::EPSILON * scale,
+                    "d={d} dt={dt}: {} vs {}",
+                    ml - m0,
+                    d * ry
+                );
+                n += 1;
+            }
+        }
+    }
+    assert_eq!(n, 18);
+}
