@@ -19,7 +19,7 @@ def test_a_critical_state_is_one_equilibrium() -> None:
     curves = snaprs.snap_curves(0.5)
     c = curves.of(type=1, p=0)[0]
     checked = 0
-    # (not at theta_A = 0, the cusp of the curve: a triple root, 63 copies before, still 3)
+    # (theta_A = 0, the cusp of the curve, is the next test)
     for k in (len(c.theta_A) // 3, len(c.theta_A) // 4):
         ta, ts = float(c.theta_A[k]), float(c.theta_S[k])
         crit = c.states[k]
@@ -32,6 +32,24 @@ def test_a_critical_state_is_one_equilibrium() -> None:
         assert len(sig) == len(eqs), (ta, ts)
         checked += 1
     assert checked == 2
+
+
+def test_the_cusp_of_the_snap_curve_is_one_equilibrium() -> None:
+    # where the type 1 curve of (2, 0) meets theta_A = 0 the asymmetric pair merges with the
+    # symmetric state: a triple root, whose copies Newton leaves along a curved valley
+    # (v - v_c ~ beta^2) with beta up to ~3e-6 apart (63 copies, then 3, then 2)
+    c = snaprs.snap_curves(0.5).of(type=1, p=0)[0]
+    k = int(np.argmin(np.abs(c.theta_A)))
+    assert c.theta_A[k] == 0.0
+    ts = float(c.theta_S[k])
+    crit = c.states[k]
+    eqs = snaprs.equilibria_AS(0.5, 0.0, ts)
+    same = [e for e in eqs if (e.m, e.p) == (crit.m, crit.p)]
+    assert len(same) == 1, [e.beta for e in same]
+    assert abs(same[0].energy - crit.energy) < 1e-9 * crit.energy
+    assert abs(same[0].beta) < 1e-5
+    # a little inside the cusp the three roots (beta = 0, +-3.3e-5) stay three
+    assert sum((e.m, e.p) == (2, 0) for e in snaprs.equilibria_AS(0.5, 0.0, ts - 3.6e-9)) == 3
 
 
 def test_no_point_of_the_maps_next_to_the_hinged_loop_is_missed() -> None:

@@ -256,8 +256,10 @@ fn same_signature(a: &[f64; 5], b: &[f64; 5]) -> bool {
 }
 
 /// Signatures of one family closer than this (relative, as [`same_signature`]) may be one
-/// double root ([`one_double_root`]).
-pub const DOUBLE_ROOT: f64 = 1e-5;
+/// double root ([`one_double_root`]): Newton's copies of a triple root spread along its
+/// valley by `~cbrt(residual)` (`beta` over `6e-6` at the cusp of the snap curve at
+/// `d = 0.5`, the end moments over `~3e-5` of themselves).
+pub const DOUBLE_ROOT: f64 = 1e-4;
 
 /// `|r|_inf` of eqn `sistPOSnoflex` at `sh`.
 fn residual_norm(sh: &Shape) -> f64 {
@@ -272,8 +274,10 @@ fn residual_norm(sh: &Shape) -> f64 {
 /// `1e-9`; what they share is the valley between them: along the segment joining them the
 /// residual stays at their own level, where between two distinct roots that close (a pair
 /// next to a fold, `h` apart) it rises like `h^2`. At a pitchfork (a triple root: the cusp
-/// of a snap curve on `theta_A = 0`) the valley is curved and the segment leaves it: its
-/// copies are not merged (3 at `d = 0.5`, from 63).
+/// of a snap curve on `theta_A = 0`) the valley is curved (`v - v_c ~ beta^2`) and the
+/// segment leaves it, so each point of the segment is first brought back onto the valley
+/// ([`onto_valley`]): what stays is the residual along it, `~h^3` between the copies of a
+/// triple root and `~h^2` between two distinct roots.
 fn one_double_root(a: &Shape, b: &Shape) -> bool {
     if a.family != b.family {
         return false;
@@ -282,8 +286,47 @@ fn one_double_root(a: &Shape, b: &Shape) -> bool {
     [0.25, 0.5, 0.75].iter().all(|&t| {
         let beta = a.beta + t * (b.beta - a.beta);
         let v = a.v + t * (b.v - a.v);
-        Shape::at(a.family, a.ends, beta, v).is_ok_and(|m| residual_norm(&m) <= bound)
+        Shape::at(a.family, a.ends, beta, v).is_ok_and(|m| onto_valley(m, bound))
     })
+}
+
+/// Whether `sh`, a point between two solutions, is within `bound` of the residual's
+/// valley: its residual, or that after up to three Gauss-Newton steps along the
+/// Jacobian's larger singular direction only (the valley of a double root is the
+/// smaller's: those steps leave the position along it alone).
+fn onto_valley(mut sh: Shape, bound: f64) -> bool {
+    for _ in 0..3 {
+        if residual_norm(&sh) <= bound {
+            return true;
+        }
+        let r = sh.residual();
+        let j = sh.jacobian_v();
+        // the larger eigenpair of J^T J: (lambda, w), sigma = sqrt(lambda), u = J w / sigma
+        let (p, q, c) = (
+            j[0][0] * j[0][0] + j[1][0] * j[1][0],
+            j[0][0] * j[0][1] + j[1][0] * j[1][1],
+            j[0][1] * j[0][1] + j[1][1] * j[1][1],
+        );
+        let lambda = 0.5 * (p + c) + (0.25 * (p - c) * (p - c) + q * q).sqrt();
+        let (w0, w1) = if (lambda - p).abs() >= (lambda - c).abs() {
+            (q, lambda - p)
+        } else {
+            (lambda - c, q)
+        };
+        let wn = w0.hypot(w1);
+        if !(lambda > 0.0 && wn > 0.0 && lambda.is_finite()) {
+            return false;
+        }
+        let (w0, w1) = (w0 / wn, w1 / wn);
+        // J w = sigma u: the step -(u . r)/sigma w = -((J w) . r)/lambda w
+        let jw = [j[0][0] * w0 + j[0][1] * w1, j[1][0] * w0 + j[1][1] * w1];
+        let step = -(jw[0] * r[0] + jw[1] * r[1]) / lambda;
+        match Shape::at(sh.family, sh.ends, sh.beta + step * w0, sh.v + step * w1) {
+            Ok(next) => sh = next,
+            Err(_) => return false,
+        }
+    }
+    residual_norm(&sh) <= bound
 }
 
 /// [`same_signature`] to `tol` relative.

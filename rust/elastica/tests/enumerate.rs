@@ -276,6 +276,29 @@ fn copies_at_a_symmetric_bifurcation_are_one_equilibrium() {
 }
 
 #[test]
+fn the_cusp_of_the_snap_curve_is_one_equilibrium() {
+    // d = 0.5: the type 1 snap curve of (2, 0) meets theta_A = 0 at theta_S = 1.47745707745
+    // (snaprs.snap_curves(0.5)), where the asymmetric pair merges with the symmetric state:
+    // a triple root, reached by Newton along its curved valley (v - v_c ~ beta^2) with
+    // beta ~ 1e-7 .. 1e-6 and kept as 2-3 copies before
+    let ends = Ends::from_as(0.5, 0.0, 1.4774570774503253).unwrap();
+    let found = equilibria(ends, 2);
+    let copies: Vec<&Shape> = found
+        .iter()
+        .filter(|s| s.family == Family::Inflectional { m: 2, p: 0 })
+        .collect();
+    assert_eq!(copies.len(), 1, "{copies:#?}");
+    assert!(copies[0].beta.abs() < 1e-5 && (copies[0].energy() - 51.120464841).abs() < 1e-8);
+    // just below the cusp the three roots are apart (beta = 0, +-3.3e-5) and stay three
+    let ends = Ends::from_as(0.5, 0.0, 1.477457073899635).unwrap();
+    let three = equilibria(ends, 2)
+        .into_iter()
+        .filter(|s| s.family == Family::Inflectional { m: 2, p: 0 })
+        .count();
+    assert_eq!(three, 3);
+}
+
+#[test]
 fn shapes_with_a_null_end_moment_are_found() {
     // end conditions exactly on a grey line of the maps (found by the clamped-hinged tracer,
     // rust/maps/src/grey_lines/): the shape's root lies on the lower edge of its window, which
