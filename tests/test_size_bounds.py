@@ -68,6 +68,32 @@ OUTSIDE = {
         "effects={'inertia'}, elements=100_001)", ["elements", "100000"]),
     "Path.sampled n": ("snaprs.Path.sampled(lambda t: (0.5, t, 0.0), n=10**9)",
                        ["n", "1000000"]),
+    # negative sizes: an OverflowError from pyo3's extraction of an unsigned integer before
+    "equilibria resolution negative": ("snaprs.equilibria(0.5, 0, 0, resolution=(-1, 2))",
+                                       ["resolution", "(-1, 2)"]),
+    "equilibria_batch resolution negative": (
+        "snaprs.equilibria_batch([0.5], [0.0], [0.0], resolution=(24, -1))", ["resolution"]),
+    "stable_map resolution negative": (
+        "snaprs.stable_map(0.5, shape=(2, 2), resolution=(-1, 2), progress=False)",
+        ["resolution"]),
+    "stable_map shape negative": ("snaprs.stable_map(0.5, shape=(-3, 4), progress=False)",
+                                  ["shape"]),
+    "domain_map shape negative": ("snaprs.domain_map(0.5, p=0, shape=(-3, 4))",
+                                  ["shape", "(-3, 4)"]),
+    "stable_map threads negative": (
+        "snaprs.stable_map(0.5, shape=(2, 2), threads=-1, progress=False)", ["threads", "-1"]),
+    "ellipf threads negative": ("sp.ellipf(np.zeros(4), k=0.5, threads=-1)",
+                                ["threads", "-1"]),
+    "ellipk threads negative": ("sp.ellipk(k=np.zeros(4), threads=-1)", ["threads"]),
+    "ellipj threads negative": ("sp.ellipj(np.zeros(4), k=0.5, threads=-1)", ["threads"]),
+    "equilibria_batch threads negative": (
+        "snaprs.equilibria_batch([0.5], [0.0], [0.0], threads=-1)", ["threads", "-1"]),
+    "stability_batch threads negative": (
+        "snaprs.stability_batch(snaprs.equilibria(0.5, 0.0, 0.0), threads=-1)", ["threads"]),
+    "domain_map threads negative": ("snaprs.domain_map(0.5, p=0, shape=(2, 2), threads=-1)",
+                                    ["threads"]),
+    "snap_curves threads negative": ("snaprs.snap_curves(0.5, threads=-1)", ["threads"]),
+    "snap_curves points negative": ("snaprs.snap_curves(0.5, points=-1)", ["points", "-1"]),
 }
 
 SCRIPT = textwrap.dedent("""

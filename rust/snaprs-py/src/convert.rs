@@ -1,4 +1,5 @@
-//! Arguments checked and converted for the core: the size-like arguments (`m_max`, the
+//! Arguments checked and converted for the core: the size-like arguments (any Python
+//! integer, negative ones a `DomainError` naming them: [`size`]; `m_max`, the
 //! enumerator's resolution, batch lengths, `threads`: bounded by
 //! `snaprs_elastica::limits` before anything is allocated), the end conditions (one, or many from equal-length arrays), with errors naming the function,
 //! the argument and (for arrays) the index. The end conditions are the paper's `(d,
@@ -10,8 +11,30 @@ use pyo3::prelude::*;
 use pyo3::PyErr;
 use snaprs_elastica::{limits, Ends, LimitError, Resolution};
 
+/// A size-like argument (a count, a grid's side) as Python gives it, any integer that
+/// fits 64 bits: negative ones get a `DomainError` naming `arg` here, where extracting a
+/// `usize` raised pyo3's `OverflowError` without the name. Bounds above are the callers'.
+pub(crate) fn size(fname: &str, arg: &str, value: i64) -> PyResult<usize> {
+    usize::try_from(value).map_err(|_| {
+        DomainError::new_err(format!(
+            "{fname}: argument {arg}: {value} is negative (a size: 0 or more)"
+        ))
+    })
+}
+
+/// A pair of sizes ([`size`]), e.g. a grid's `shape` or a `resolution`.
+pub(crate) fn size_pair(fname: &str, arg: &str, pair: (i64, i64)) -> PyResult<(usize, usize)> {
+    if pair.0 < 0 || pair.1 < 0 {
+        return Err(DomainError::new_err(format!(
+            "{fname}: argument {arg}: {pair:?} has a negative entry (sizes: 0 or more)"
+        )));
+    }
+    Ok((size(fname, arg, pair.0)?, size(fname, arg, pair.1)?))
+}
+
 /// The sampling resolution `(n_beta, n_v)` of each family's window, checked.
-pub(crate) fn resolution(fname: &str, res: (usize, usize)) -> PyResult<Resolution> {
+pub(crate) fn resolution(fname: &str, res: (i64, i64)) -> PyResult<Resolution> {
+    let res = size_pair(fname, "resolution", res)?;
     let res = Resolution {
         beta: res.0,
         v: res.1,
@@ -27,7 +50,7 @@ pub(crate) fn limit_error(fname: &str, e: &LimitError) -> PyErr {
 
 /// One search's `m_max` and `resolution`, checked together (the frame they make) before
 /// anything is allocated ([`snaprs_elastica::limits::check_search`]).
-pub(crate) fn search(fname: &str, m_max: i64, res: (usize, usize)) -> PyResult<(u32, Resolution)> {
+pub(crate) fn search(fname: &str, m_max: i64, res: (i64, i64)) -> PyResult<(u32, Resolution)> {
     let m = in_range(fname, m_max)?;
     let res = resolution(fname, res)?;
     limits::check_search(m, res).map_err(|e| limit_error(fname, &e))?;
@@ -63,7 +86,8 @@ pub(crate) fn batch(fname: &str, points: usize, m_max: u32) -> PyResult<()> {
 pub(crate) const THREADS_MAX: usize = 1024;
 
 /// `threads` (`None` or 0: every core) checked and resolved.
-pub(crate) fn threads(fname: &str, threads: Option<usize>) -> PyResult<usize> {
+pub(crate) fn threads(fname: &str, threads: Option<i64>) -> PyResult<usize> {
+    let threads = threads.map(|t| size(fname, "threads", t)).transpose()?;
     if let Some(t) = threads.filter(|&t| t > THREADS_MAX) {
         return Err(DomainError::new_err(format!(
             "{fname}: argument threads: {t} outside the allowed range [0, {THREADS_MAX}] \

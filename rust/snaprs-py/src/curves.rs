@@ -123,9 +123,9 @@ pub fn snap_curves<'py>(
     py: Python<'py>,
     d: f64,
     spacing: f64,
-    points: usize,
+    points: i64,
     m_max: i64,
-    threads: Option<usize>,
+    threads: Option<i64>,
     type2: bool,
 ) -> PyResult<PySnapCurves> {
     if !(d.is_finite() && d > 0.0 && d < 1.0) {
@@ -138,6 +138,7 @@ pub fn snap_curves<'py>(
             "snap_curves: argument spacing: {spacing} outside the allowed range [1e-4, 0.5]"
         )));
     }
+    let points = crate::convert::size("snap_curves", "points", points)?;
     if points > 1_000_000 {
         return Err(DomainError::new_err(format!(
             "snap_curves: argument points: {points} outside the allowed range [0, 1000000]"

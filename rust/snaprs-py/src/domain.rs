@@ -99,12 +99,13 @@ pub fn domain_map<'py>(
     py: Python<'py>,
     d: f64,
     p: u8,
-    shape: (usize, usize),
+    shape: (i64, i64),
     extent: Option<[f64; 4]>,
     m_max: i64,
-    threads: Option<usize>,
+    threads: Option<i64>,
 ) -> PyResult<PyDomainMap> {
     const MAX_POINTS: usize = 4096 * 4096;
+    let shape = crate::convert::size_pair("domain_map", "shape", shape)?;
     if shape.0 == 0 || shape.1 == 0 || shape.0.saturating_mul(shape.1) > MAX_POINTS {
         return Err(DomainError::new_err(format!(
             "domain_map: argument shape: {shape:?} must have 1 to {MAX_POINTS} points"

@@ -352,7 +352,7 @@ pub fn equilibria(
     theta_0: f64,
     theta_l: f64,
     m_max: i64,
-    resolution: (usize, usize),
+    resolution: (i64, i64),
     stable: bool,
 ) -> PyResult<Vec<PyEquilibrium>> {
     let fname = name(stable, false);
@@ -377,8 +377,8 @@ pub fn equilibria_batch(
     theta_0: PyReadonlyArray1<'_, f64>,
     theta_l: PyReadonlyArray1<'_, f64>,
     m_max: i64,
-    threads: Option<usize>,
-    resolution: (usize, usize),
+    threads: Option<i64>,
+    resolution: (i64, i64),
     stable: bool,
 ) -> PyResult<Vec<Vec<PyEquilibrium>>> {
     let fname = name(stable, true);
@@ -401,7 +401,7 @@ pub fn stability_batch(
     py: Python<'_>,
     equilibria: Vec<PyRef<'_, PyEquilibrium>>,
     cross_check: bool,
-    threads: Option<usize>,
+    threads: Option<i64>,
 ) -> PyResult<Vec<PyStability>> {
     let shapes: Vec<Shape> = equilibria.iter().map(|e| e.shape).collect();
     stability_many(py, &shapes, cross_check, threads)

@@ -23,7 +23,7 @@ mod statics;
 mod surface;
 use errors::domain_error;
 
-fn n_threads(fname: &str, t: Option<usize>) -> PyResult<usize> {
+fn n_threads(fname: &str, t: Option<i64>) -> PyResult<usize> {
     convert::threads(fname, t)
 }
 
@@ -55,7 +55,7 @@ macro_rules! binary {
             x: PyReadonlyArray1<'_, f64>,
             k: PyReadonlyArray1<'_, f64>,
             mut out: PyReadwriteArray1<'_, f64>,
-            threads: Option<usize>,
+            threads: Option<i64>,
         ) -> PyResult<()> {
             let (xs, ks) = (slice("x", &x)?, slice("k", &k)?);
             let os = out
@@ -103,7 +103,7 @@ macro_rules! unary {
             py: Python<'_>,
             k: PyReadonlyArray1<'_, f64>,
             mut out: PyReadwriteArray1<'_, f64>,
-            threads: Option<usize>,
+            threads: Option<i64>,
         ) -> PyResult<()> {
             let ks = slice("k", &k)?;
             let os = out
@@ -152,7 +152,7 @@ fn ellipj_into(
     mut cn: PyReadwriteArray1<'_, f64>,
     mut dn: PyReadwriteArray1<'_, f64>,
     mut am: PyReadwriteArray1<'_, f64>,
-    threads: Option<usize>,
+    threads: Option<i64>,
 ) -> PyResult<()> {
     let (us, ks) = (slice("u", &u)?, slice("k", &k)?);
     let n = us.len();

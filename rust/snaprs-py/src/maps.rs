@@ -35,7 +35,7 @@ fn spec_of(
     a: &PyReadonlyArray1<'_, f64>,
     b: &PyReadonlyArray1<'_, f64>,
     m_max: i64,
-    res: (usize, usize),
+    res: (i64, i64),
     coarse: usize,
 ) -> PyResult<MapSpec> {
     if !(d.is_finite() && (0.0..=1.0).contains(&d)) {
@@ -284,9 +284,9 @@ pub fn map_tiles<'py>(
     b: PyReadonlyArray1<'py, f64>,
     tiles: Vec<(usize, usize, usize, usize)>,
     m_max: i64,
-    resolution: (usize, usize),
+    resolution: (i64, i64),
     coarse: usize,
-    threads: Option<usize>,
+    threads: Option<i64>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Vec<PyMapTile>> {
     let spec = spec_of("stable_map", d, plane, &a, &b, m_max, resolution, coarse)?;

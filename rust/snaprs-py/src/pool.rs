@@ -17,7 +17,7 @@ const POLL: Duration = Duration::from_millis(25);
 pub(crate) fn par_interruptible<T: Sync, R: Send>(
     py: Python<'_>,
     items: &[T],
-    threads: Option<usize>,
+    threads: Option<i64>,
     progress: Option<Py<PyAny>>,
     f: impl Fn(&T) -> R + Sync,
 ) -> PyResult<Vec<R>> {
@@ -78,7 +78,7 @@ const BLOCK: usize = 512;
 pub(crate) fn par_blocks<T: Sync, R: Send>(
     py: Python<'_>,
     items: &[T],
-    threads: Option<usize>,
+    threads: Option<i64>,
     f: impl Fn(&T) -> R + Sync,
 ) -> PyResult<Vec<R>> {
     let t = crate::convert::threads("threads", threads)?;

@@ -141,7 +141,7 @@ pub(crate) fn stability_many(
     py: Python<'_>,
     shapes: &[Shape],
     cross_check: bool,
-    threads: Option<usize>,
+    threads: Option<i64>,
 ) -> PyResult<Vec<PyStability>> {
     let cross = cross_check.then(GalerkinOptions::default);
     let out = crate::pool::par_blocks(py, shapes, threads, |sh| {

@@ -100,7 +100,7 @@ pub fn surface_sections<'py>(
     nodes_max: usize,
     landing: bool,
     spacing: f64,
-    threads: Option<usize>,
+    threads: Option<i64>,
 ) -> PyResult<Vec<Bound<'py, PyDict>>> {
     let func = "surface_sections";
     let kind = kind_of(func, kind)?;
