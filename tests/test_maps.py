@@ -180,13 +180,14 @@ def test_bad_input_raises_domain_error(kw):
 def test_grey_lines_have_a_null_end_moment():
     lines = snaprs.grey_lines(0.6)
     assert lines, "no grey line at d = 0.6"
-    checked = 0
+    checked = at_corner = 0
     for line in lines:
-        # away from theta_A = +-pi, where the lines of the two ends meet in a loop state
-        # with null moments at both ends (beta = pi, at the corner of its window): the
-        # enumerator misses it within ~1e-3 there (a map flags such points MISSED)
+        # a few points along the line, and every point within 0.02 of theta_A = +-pi, where
+        # the lines of the two ends meet in a loop state with null moments at both ends
+        # (beta = pi, at the corner of its window; found since rust/elastica/src/corner.rs)
         ok = np.flatnonzero(np.isfinite(line.a) & (np.abs(line.a) < PI - 0.02))
-        for k in ok[:: max(1, len(ok) // 4)]:
+        corner = np.flatnonzero(np.isfinite(line.a) & (np.abs(line.a) >= PI - 0.02))
+        for k in [*ok[:: max(1, len(ok) // 4)], *corner]:
             ta, ts = float(line.a[k]), float(line.b[k])
             # just off the line, on both sides: the end moment of the stable state closest
             # to a null one changes sign across
@@ -204,7 +205,8 @@ def test_grey_lines_have_a_null_end_moment():
             moments = [abs(e.M_0 if line.end == 0 else e.M_l) for e in eqs]
             assert min(moments, default=1.0) < 1e-6, (line.m, line.p, line.end, ta, ts)
             checked += 1
-    assert checked >= 8
+            at_corner += k in corner
+    assert checked >= 8 and at_corner >= 8
 
 
 def test_cli_writes_a_png_and_a_json_document(tmp_path: Path, capsys):
