@@ -304,6 +304,13 @@ fn close_signature(a: &[f64; 5], b: &[f64; 5], tol: f64) -> bool {
     (0..5).all(|k| (a[k] - b[k]).abs() <= tol * scales[k])
 }
 
+/// How far outside a bracketing leaf (in multiples of its size) the root of its corners'
+/// bilinear interpolant may lie for Newton to run from it ([`bracket::Cell::predicted`]).
+/// A leaf is a sixteenth of a grid cell, over which the residual is close to bilinear;
+/// the leaves without such a root (about two thirds of them at random end conditions)
+/// sent Newton to roots outside them, found again from their corners.
+pub const LEAF_SLACK: f64 = 0.5;
+
 fn from_cells(ends: Ends, cells: Vec<bracket::Cell>, found: &mut Found) {
     for cell in cells {
         let mut explained = false;
@@ -313,7 +320,12 @@ fn from_cells(ends: Ends, cells: Vec<bracket::Cell>, found: &mut Found) {
                 explained = true;
                 continue;
             }
-            let (b, v) = leaf.centre(ends);
+            // Newton from the root of the corners' bilinear interpolant; a leaf whose
+            // interpolant has none within half its size brackets by its signs alone (the
+            // zero lines of the two components cross its edges but not each other there)
+            let Some((b, v)) = leaf.predicted(ends, LEAF_SLACK) else {
+                continue;
+            };
             let hit = newton(leaf.family, ends, b, v).ok();
             let inside = hit.is_some_and(|sh| leaf.holds(ends, sh.beta, sh.v, 0.5));
             explained |= inside;
@@ -321,8 +333,8 @@ fn from_cells(ends: Ends, cells: Vec<bracket::Cell>, found: &mut Found) {
                 found.add(sh);
             }
             if hit.is_some() && !inside {
-                // the centre led to another root: the one the leaf brackets is sought
-                // from its corners (no root at all from the centre of a small bracketing
+                // the prediction led to another root: the one the leaf brackets is sought
+                // from its corners (no root at all from inside a small bracketing
                 // leaf is a jump of the residual, not a root)
                 for (b, v) in leaf.corner_seeds(ends) {
                     if let Ok(sh) = newton(leaf.family, ends, b, v) {

@@ -8,6 +8,22 @@ use super::window::v_min;
 use crate::ends::Ends;
 use crate::shape::{Family, Shape};
 
+/// The real roots of `a x^2 + b x + c` (of `b x + c` if `a = 0`), without cancellation.
+fn quadratic_roots(a: f64, b: f64, c: f64) -> Vec<f64> {
+    if a == 0.0 {
+        return if b == 0.0 { Vec::new() } else { vec![-c / b] };
+    }
+    let disc = b * b - 4.0 * a * c;
+    if disc < 0.0 {
+        return Vec::new();
+    }
+    let q = -0.5 * (b + b.signum() * disc.sqrt());
+    if q == 0.0 {
+        return vec![0.0];
+    }
+    vec![q / a, c / q]
+}
+
 /// The range `(lo, hi)` of each residual component over the four corners, `None` if a
 /// corner is outside the window.
 fn ranges(corners: [Sample; 4]) -> Option<([f64; 2], [f64; 2])> {
@@ -44,6 +60,17 @@ pub fn may_hold(corners: [Sample; 4]) -> bool {
     let sign = |i: usize| lo[i] <= 0.0 && hi[i] >= 0.0;
     let near = |i: usize| sign(i) || lo[i].abs().min(hi[i].abs()) < NEAR * (hi[i] - lo[i]);
     (sign(0) && near(1)) || (sign(1) && near(0))
+}
+
+/// [`may_hold`] of four samples inside the window, after a quick rejection of the cells
+/// over which neither component changes sign (most cells of a frame).
+pub fn may_hold_values(values: [[f64; 2]; 4]) -> bool {
+    let changes = |i: usize| {
+        let pos = values.iter().all(|r| r[i] > 0.0);
+        let neg = values.iter().all(|r| r[i] < 0.0);
+        !(pos || neg)
+    };
+    (changes(0) || changes(1)) && may_hold(values.map(Some))
 }
 
 /// A cell of the sampling grid that may hold a root ([`may_hold`]): its corners in the grid's own
@@ -85,6 +112,55 @@ impl Cell {
     pub fn centre(&self, ends: Ends) -> (f64, f64) {
         let (b, dl) = self.lerp(0.5, 0.5);
         (b, self.v_of(ends, b, dl))
+    }
+
+    /// The root of the bilinear interpolant of the corner values nearest the cell's centre,
+    /// in the cell's own coordinates `(a, b)` (`(0, 0)` at corner 0, `(1, 1)` at corner 2),
+    /// if one lies within `slack` of the cell (`-slack <= a, b <= 1 + slack`). With
+    /// `R(a, b) = P + a Q + b (S + a T)`, a root has `P + a Q` parallel to `S + a T`: the
+    /// cross product, quadratic in `a`, vanishes, and `b` follows. Where the interpolant
+    /// is degenerate (the quadratic vanishes identically) the centre is returned.
+    pub fn bilinear_root(&self, slack: f64) -> Option<(f64, f64)> {
+        let [r00, r10, r11, r01] = self.values;
+        let sub = |x: [f64; 2], y: [f64; 2]| [x[0] - y[0], x[1] - y[1]];
+        let cross = |x: [f64; 2], y: [f64; 2]| x[0] * y[1] - x[1] * y[0];
+        let (p, q, s) = (r00, sub(r10, r00), sub(r01, r00));
+        let t = sub(sub(r11, r10), s);
+        let (c2, c1, c0) = (cross(q, t), cross(p, t) + cross(q, s), cross(p, s));
+        if !(c0.is_finite() && c1.is_finite() && c2.is_finite()) {
+            return None;
+        }
+        if c2 == 0.0 && c1 == 0.0 {
+            return Some((0.5, 0.5));
+        }
+        let inside = |x: f64| x >= -slack && x <= 1.0 + slack;
+        let mut best: Option<(f64, f64)> = None;
+        for a in quadratic_roots(c2, c1, c0) {
+            // P + a Q + b W = 0 with W = S + a T: b from the projection on W
+            let u = [p[0] + a * q[0], p[1] + a * q[1]];
+            let w = [s[0] + a * t[0], s[1] + a * t[1]];
+            let ww = w[0] * w[0] + w[1] * w[1];
+            if ww.is_nan() || ww <= 0.0 {
+                continue;
+            }
+            let b = -(u[0] * w[0] + u[1] * w[1]) / ww;
+            let off = |x: f64| (x - 0.5).abs();
+            if inside(a)
+                && inside(b)
+                && best.is_none_or(|(ba, bb)| off(a).max(off(b)) < off(ba).max(off(bb)))
+            {
+                best = Some((a, b));
+            }
+        }
+        best
+    }
+
+    /// The bilinear root ([`Cell::bilinear_root`]) as a Newton seed `(beta, v)`.
+    pub fn predicted(&self, ends: Ends, slack: f64) -> Option<(f64, f64)> {
+        let (a, b) = self.bilinear_root(slack)?;
+        let (beta, dl) = self.lerp(a, b);
+        let v = self.v_of(ends, beta, dl);
+        (v > 0.0).then_some((beta, v))
     }
 
     /// Its corners as Newton seeds `(beta, v)`.

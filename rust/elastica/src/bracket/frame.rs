@@ -4,7 +4,7 @@
 //! (the frame rotated to `theta_A`, the non-inflectional window closed around one period
 //! of `beta`).
 
-use super::cell::{may_hold, Cell};
+use super::cell::{may_hold_values, Cell};
 use super::sample::{complete_batch, fed_batch, Complete, Inflectional, Sample};
 use super::window::{v_min, v_offsets, v_top, Resolution};
 use crate::ends::Ends;
@@ -25,11 +25,12 @@ pub fn cells(ends: Ends, m_max: u32, res: Resolution) -> Vec<Cell> {
 /// residual is `[A - d cos beta, B - d sin beta]`.
 type Pre = Option<[f64; 2]>;
 
-/// One column of samples at `beta' = beta - theta_A`: per row, one [`Pre`] per family.
+/// One column of samples at `beta' = beta - theta_A`: per row, one [`Pre`] per family,
+/// row after row in one vector (row `j`, family `f` at `j * families + f`).
 #[derive(Debug, Clone, PartialEq)]
 struct Column {
     beta_p: f64,
-    rows: Vec<Vec<Pre>>,
+    rows: Vec<Pre>,
 }
 
 /// The part of the sampling that does not depend on `theta_A`: at fixed `d` and
@@ -48,6 +49,8 @@ pub struct Frame {
     /// `v - v_min` of the inflectional rows, and `v` of the non-inflectional ones
     infl_offsets: Vec<f64>,
     non_rows: Vec<f64>,
+    /// the complete integrals of the non-inflectional rows
+    non_complete: Vec<Option<Complete>>,
     infl: Vec<Column>,
     non: Vec<Column>,
     /// `[lo', hi']`: the inflectional window in `beta'`
@@ -95,6 +98,7 @@ impl Frame {
             m_max,
             res,
             infl_offsets: edge,
+            non_complete: complete_batch(&non_rows),
             non_rows,
             infl: Vec::new(),
             non: Vec::new(),
@@ -111,13 +115,14 @@ impl Frame {
         let fams = infl_families(self.m_max);
         let v0 = v_min(frame_ends, beta_p);
         let vs: Vec<f64> = self.infl_offsets.iter().map(|&dv| v0 + dv).collect();
-        let rows = Inflectional::column(frame_ends, beta_p, &vs)
-            .into_iter()
-            .map(|pt| match pt {
-                Some(pt) => fams.iter().map(|&(m, p)| pt.ab(m, p)).collect(),
-                None => vec![None; fams.len()],
-            })
-            .collect();
+        let pts = Inflectional::column(frame_ends, beta_p, &vs);
+        let mut rows = Vec::with_capacity(pts.len() * fams.len());
+        for pt in &pts {
+            match pt {
+                Some(pt) => rows.extend(fams.iter().map(|&(m, p)| pt.ab(m, p))),
+                None => rows.extend(std::iter::repeat_n(None, fams.len())),
+            }
+        }
         Column { beta_p, rows }
     }
 
@@ -194,18 +199,14 @@ impl Frame {
         let rows = rows
             .iter()
             .map(|cp| {
-                let Some(cp) = cp.as_ref() else {
-                    return vec![None];
-                };
-                let Some(pair) = next.next() else {
-                    return vec![None];
-                };
+                let cp = cp.as_ref()?;
+                let pair = next.next()?;
                 let ((f0, _, d0), (fl, _, dl)) = (pair[0], pair[1]);
                 let len = fl - f0;
                 let dn = |s: f64, c: f64| (cp.md.kc2 * s).mul_add(s, c * c).max(0.0).sqrt();
                 let a = 1.0 - 2.0 * (dl - d0) / len;
                 let b = 2.0 * dsin2 / ((dn(sl, cl) + dn(s0, c0)) * len);
-                vec![(a.is_finite() && b.is_finite()).then_some([a, b])]
+                (a.is_finite() && b.is_finite()).then_some([a, b])
             })
             .collect();
         Column { beta_p, rows }
@@ -213,7 +214,6 @@ impl Frame {
 
     fn non_inflectional_columns(&mut self, frame_ends: Ends) -> Vec<Column> {
         let nb = self.res.beta;
-        let rows = complete_batch(&self.non_rows);
         // uniform over one period of beta' (closed around),
         let mut betas: Vec<f64> = (0..nb)
             .map(|i| -PI + 2.0 * PI * i as f64 / nb as f64)
@@ -236,7 +236,7 @@ impl Frame {
         betas.sort_by(f64::total_cmp);
         betas
             .into_iter()
-            .map(|b| self.non_column(frame_ends, &rows, b))
+            .map(|b| self.non_column(frame_ends, &self.non_complete, b))
             .collect()
     }
 
@@ -265,7 +265,6 @@ impl Frame {
         let rows = col
             .rows
             .iter()
-            .flatten()
             .map(|pre| {
                 pre.and_then(|[a, b]| {
                     let r = [a - self.d * cb, b - self.d * sb];
@@ -302,7 +301,7 @@ impl Frame {
                     let (lo, hi) = (j * nf + f, (j + 1) * nf + f);
                     let corners = [c0[lo], c1[lo], c1[hi], c0[hi]];
                     if let [Some(a), Some(b), Some(c), Some(dd)] = corners {
-                        if may_hold(corners) {
+                        if may_hold_values([a, b, c, dd]) {
                             let (v0, v1) = (self.infl_offsets[j], self.infl_offsets[j + 1]);
                             out.push(Cell {
                                 family: Family::Inflectional { m, p },
@@ -322,20 +321,12 @@ impl Frame {
         // non-inflectional: one period of beta around theta_A, closed around
         let mut non: Vec<std::borrow::Cow<'_, Column>> =
             self.non.iter().map(std::borrow::Cow::Borrowed).collect();
-        let complete_rows = if (-2..=2).any(|j| {
-            let bp = j as f64 * PI - ta;
-            bp > -PI && bp < PI
-        }) {
-            complete_batch(&self.non_rows)
-        } else {
-            Vec::new()
-        };
         for j in [-2.0, -1.0, 0.0, 1.0, 2.0] {
             let bp = j * PI - ta;
             if bp > -PI && bp < PI && !self.non.iter().any(|c| c.beta_p == bp) {
                 non.push(std::borrow::Cow::Owned(self.non_column(
                     frame_ends,
-                    &complete_rows,
+                    &self.non_complete,
                     bp,
                 )));
             }
@@ -352,7 +343,7 @@ impl Frame {
                 let corners = [c0[j], c1[j], c1[j + 1], c0[j + 1]];
                 let (v0, v1) = (self.non_rows[j], self.non_rows[j + 1]);
                 if let [Some(a), Some(b), Some(c), Some(dd)] = corners {
-                    if may_hold(corners) {
+                    if may_hold_values([a, b, c, dd]) {
                         out.push(Cell {
                             family: Family::NonInflectional,
                             corners: [(*b0, v0), (b1, v0), (b1, v1), (*b0, v1)],

@@ -10,7 +10,7 @@ use snaprs_elliptic::{reduce_pi, rf_rd_x4, Modulus};
 
 /// `K`, `E` and `D = (K - E)/k^2` of one modulus from one Carlson pair (DLMF 19.25.1);
 /// next to the separatrix `K = v + ln 2`, `E = 1`.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct Complete {
     pub(super) md: Modulus,
     k: f64,

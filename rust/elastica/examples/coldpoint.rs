@@ -1,0 +1,63 @@
+//! The cold point alone (issue 15): all equilibria with `m <= 2` at the random end
+//! conditions of `snaprs-stability`'s `pointcost` (the same generator and seed), CPU time
+//! of this thread, best of `repeat`:
+//! `cargo run --release -p snaprs-elastica --example coldpoint -- [points] [repeat] [dump]`.
+//! With a third argument `1` every equilibrium is printed (point, family, `beta`, `v`), to
+//! compare two builds' enumerations point by point.
+use snaprs_elastica::{equilibria, Ends, Family};
+
+/// CPU time of the calling thread, seconds (Linux: `/proc/thread-self/schedstat`).
+fn cpu() -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
+        .map_or(f64::NAN, |ns| ns * 1e-9)
+}
+
+fn main() {
+    let a: Vec<usize> = std::env::args()
+        .skip(1)
+        .filter_map(|s| s.parse().ok())
+        .collect();
+    let n = a.first().copied().unwrap_or(200);
+    let repeat = a.get(1).copied().unwrap_or(3);
+    let dump = a.get(2).copied().unwrap_or(0) == 1;
+    let mut state = 4242u64;
+    let mut rnd = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let pts: Vec<Ends> = (0..n)
+        .map(|_| {
+            let d = rnd();
+            let ta = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
+            let ts = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
+            Ends::new(d, ta - ts, ta + ts).unwrap()
+        })
+        .collect();
+    let mut best = f64::INFINITY;
+    let mut count = 0;
+    for _ in 0..repeat.max(1) {
+        let t = cpu();
+        count = pts.iter().map(|&e| equilibria(e, 2).len()).sum::<usize>();
+        best = best.min(cpu() - t);
+    }
+    println!(
+        "cold point (m <= 2): {:.1} us CPU mean over {n} points (best of {repeat}), {:.3} equilibria a point",
+        1e6 * best / n as f64,
+        count as f64 / n as f64
+    );
+    if dump {
+        for (i, &e) in pts.iter().enumerate() {
+            for sh in equilibria(e, 2) {
+                let (m, p) = match sh.family {
+                    Family::NonInflectional => (-1, 0),
+                    Family::Inflectional { m, p } => (m as i64, p),
+                };
+                println!("{i} {m} {p} {:e} {:e}", sh.beta, sh.v);
+            }
+        }
+    }
+}
