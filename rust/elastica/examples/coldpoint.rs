@@ -3,8 +3,9 @@
 //! of this thread, best of `repeat`:
 //! `cargo run --release -p snaprs-elastica --example coldpoint -- [points] [repeat] [dump]`.
 //! With a third argument `1` every equilibrium is printed (point, family, `beta`, `v`), to
-//! compare two builds' enumerations point by point.
-use snaprs_elastica::{equilibria, Ends, Family};
+//! compare two builds' enumerations point by point; a fourth, `f`, samples the windows `f`
+//! times finer than the default resolution.
+use snaprs_elastica::{bracket, equilibria_with, Ends, Family, Resolution};
 
 /// CPU time of the calling thread, seconds (Linux: `/proc/thread-self/schedstat`).
 fn cpu() -> f64 {
@@ -22,6 +23,12 @@ fn main() {
     let n = a.first().copied().unwrap_or(200);
     let repeat = a.get(1).copied().unwrap_or(3);
     let dump = a.get(2).copied().unwrap_or(0) == 1;
+    let f = a.get(3).copied().unwrap_or(1);
+    let res = Resolution {
+        beta: bracket::RESOLUTION.beta * f,
+        v: bracket::RESOLUTION.v * f,
+    };
+    let equilibria = |e: Ends, m_max: u32| equilibria_with(e, m_max, res);
     let mut state = 4242u64;
     let mut rnd = move || {
         state ^= state << 13;

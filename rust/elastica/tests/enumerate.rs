@@ -299,3 +299,39 @@ fn shapes_with_a_null_end_moment_are_found() {
         );
     }
 }
+
+/// The equilibria at the default resolution and on windows sampled twice as finely agree
+/// (family, `beta` and `v` to 1e-12): the leaves' bilinear filter and the predicted Newton
+/// starts ([`snaprs_elastica::enumerate::LEAF_SLACK`]) against other cells and leaves. The
+/// same on 2000 points in `tests/test_equilibria_resolution.py`, and on 1e4 in
+/// `docs/benchmarks.md` (`examples/coldpoint`).
+#[test]
+fn a_twice_finer_grid_finds_the_same_equilibria() {
+    use snaprs_elastica::{bracket::RESOLUTION, equilibria_with, Resolution};
+    let fine = Resolution {
+        beta: 2 * RESOLUTION.beta,
+        v: 2 * RESOLUTION.v,
+    };
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(1.0);
+    let same =
+        |a: &Shape, b: &Shape| a.family == b.family && close(a.beta, b.beta) && close(a.v, b.v);
+    let mut rng = Rng(0x5eed_0015);
+    let mut total = 0;
+    for _ in 0..40 {
+        let (d, ta, ts) = (rng.range(0.0, 1.0), rng.range(-PI, PI), rng.range(-PI, PI));
+        let ends = Ends::new(d, ta - ts, ta + ts).unwrap();
+        let a = equilibria(ends, 2);
+        let b = equilibria_with(ends, 2, fine);
+        let agree = a.len() == b.len()
+            && a.iter().all(|x| b.iter().any(|y| same(x, y)))
+            && b.iter().all(|y| a.iter().any(|x| same(x, y)));
+        assert!(
+            agree,
+            "{ends:?}: {} at the default, {} finer",
+            a.len(),
+            b.len()
+        );
+        total += a.len();
+    }
+    assert!(total > 40, "{total} equilibria");
+}

@@ -262,3 +262,50 @@ impl Cell {
         brackets(self.values.map(Some))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cell(values: [[f64; 2]; 4]) -> Cell {
+        Cell {
+            family: Family::NonInflectional,
+            corners: [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)],
+            values,
+        }
+    }
+
+    /// The corner values of `r(a, b)` on the unit cell.
+    fn sampled(r: impl Fn(f64, f64) -> [f64; 2]) -> Cell {
+        cell([r(0.0, 0.0), r(1.0, 0.0), r(1.0, 1.0), r(0.0, 1.0)])
+    }
+
+    #[test]
+    fn the_bilinear_root_is_exact_for_bilinear_residuals() {
+        // affine (T = 0) and bilinear residuals with a known root
+        for (a0, b0) in [(0.3, 0.7), (0.05, 0.95), (1.2, 0.4)] {
+            let affine =
+                sampled(|a, b| [2.0 * (a - a0) + 0.5 * (b - b0), -(a - a0) + 3.0 * (b - b0)]);
+            let bilinear =
+                sampled(|a, b| [(a - a0) * (1.0 + b), (b - b0) + 0.3 * (a - a0) * (b - b0)]);
+            for c in [affine, bilinear] {
+                let (a, b) = c.bilinear_root(0.5).unwrap();
+                assert!((a - a0).abs() < 1e-14 && (b - b0).abs() < 1e-14, "{a} {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn no_bilinear_root_near_the_cell_gives_none() {
+        // both components change sign over the corners (the sign pattern brackets), but
+        // their zero lines, nearly parallel, cross at (a, b) = (-4.5, 0)
+        let c = sampled(|a, b| [b - 0.5 - 0.1 * (a - 0.5), b - 0.6 - 0.12 * (a - 0.5)]);
+        assert!(c.brackets());
+        assert_eq!(c.bilinear_root(0.5), None);
+        let (a, b) = c.bilinear_root(5.0).unwrap();
+        assert!((a + 4.5).abs() < 1e-12 && b.abs() < 1e-12, "{a} {b}");
+        // a degenerate interpolant (both components proportional): its centre
+        let c = sampled(|a, _| [a - 0.5, 2.0 * (a - 0.5)]);
+        assert_eq!(c.bilinear_root(0.5), Some((0.5, 0.5)));
+    }
+}
