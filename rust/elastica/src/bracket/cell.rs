@@ -1,9 +1,10 @@
 //! The candidate cells that bracket the roots of eqn `sistPOSnoflex`: a cell of the
 //! sampling grid where both residual components change sign (or one does and the other
 //! nearly does) over its corners, its recursive 2 x 2 subdivision into leaves, and the Newton
-//! seeds it gives.
+//! seeds it gives (the root of a leaf's bilinear interpolant, eqn `sistPOSnoflex` being
+//! close to bilinear over a leaf).
 
-use super::sample::Sample;
+use super::sample::{residuals, Sample, BATCH_V};
 use super::window::v_min;
 use crate::ends::Ends;
 use crate::shape::{Family, Shape};
@@ -191,26 +192,33 @@ impl Cell {
         beta >= b0 - db && beta <= b1 + db && delta >= v0 - dv && delta <= v1 + dv
     }
 
-    /// The bracketing quarters of the cell (residual sampled at the five new points).
+    /// The bracketing quarters of the cell (residual sampled at the five new points, on the
+    /// Carlson lanes with the frame's formulas below `v = BATCH_V`, by [`Shape::at`] above).
     pub fn split(&self, ends: Ends) -> Vec<Cell> {
-        let at = |a: f64, b: f64| -> Option<((f64, f64), [f64; 2])> {
-            let (beta, dl) = self.lerp(a, b);
-            let r = Shape::at(self.family, ends, beta, self.v_of(ends, beta, dl))
-                .ok()?
-                .residual();
-            (r[0].is_finite() && r[1].is_finite()).then_some(((beta, dl), r))
+        // the five new points: the edges' midpoints and the centre
+        const NEW: [(usize, usize); 5] = [(1, 0), (0, 1), (1, 1), (2, 1), (1, 2)];
+        let grid = NEW.map(|(i, j)| self.lerp(0.5 * i as f64, 0.5 * j as f64));
+        let params = grid.map(|(beta, dl)| (beta, self.v_of(ends, beta, dl)));
+        // on the Carlson lanes as the frame samples them, or (next to the separatrix)
+        // by the shape itself
+        let values: Vec<Sample> = if params.iter().all(|p| p.1 < BATCH_V) {
+            residuals(self.family, ends, &params)
+        } else {
+            params
+                .iter()
+                .map(|&(beta, v)| {
+                    let r = Shape::at(self.family, ends, beta, v).ok()?.residual();
+                    (r[0].is_finite() && r[1].is_finite()).then_some(r)
+                })
+                .collect()
         };
         let mut pts = [[None; 3]; 3];
-        for (i, row) in pts.iter_mut().enumerate() {
-            for (j, p) in row.iter_mut().enumerate() {
-                *p = match (i, j) {
-                    (0, 0) => Some((self.corners[0], self.values[0])),
-                    (2, 0) => Some((self.corners[1], self.values[1])),
-                    (2, 2) => Some((self.corners[2], self.values[2])),
-                    (0, 2) => Some((self.corners[3], self.values[3])),
-                    _ => at(0.5 * i as f64, 0.5 * j as f64),
-                };
-            }
+        pts[0][0] = Some((self.corners[0], self.values[0]));
+        pts[2][0] = Some((self.corners[1], self.values[1]));
+        pts[2][2] = Some((self.corners[2], self.values[2]));
+        pts[0][2] = Some((self.corners[3], self.values[3]));
+        for (k, &(i, j)) in NEW.iter().enumerate() {
+            pts[i][j] = values[k].map(|r| (grid[k], r));
         }
         let mut out = Vec::new();
         for i in 0..2 {

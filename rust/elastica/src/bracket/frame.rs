@@ -5,7 +5,7 @@
 //! of `beta`).
 
 use super::cell::{may_hold_values, Cell};
-use super::sample::{complete_batch, fed_batch, Complete, Inflectional, Sample};
+use super::sample::{complete_batch, fed_batch, non_ab, Complete, Inflectional, NonTrig, Sample};
 use super::window::{v_min, v_offsets, v_top, Resolution};
 use crate::ends::Ends;
 use crate::shape::Family;
@@ -192,21 +192,14 @@ impl Frame {
             .flat_map(|cp| [(cp, chi0), (cp, chil)])
             .collect();
         let fed = fed_batch(&items);
-        let (s0, c0) = chi0.sin_cos();
-        let (sl, cl) = chil.sin_cos();
-        let dsin2 = (chi0 - chil).sin() * (chi0 + chil).sin();
+        let trig = NonTrig::new(chi0, chil);
         let mut next = fed.chunks(2);
         let rows = rows
             .iter()
             .map(|cp| {
                 let cp = cp.as_ref()?;
                 let pair = next.next()?;
-                let ((f0, _, d0), (fl, _, dl)) = (pair[0], pair[1]);
-                let len = fl - f0;
-                let dn = |s: f64, c: f64| (cp.md.kc2 * s).mul_add(s, c * c).max(0.0).sqrt();
-                let a = 1.0 - 2.0 * (dl - d0) / len;
-                let b = 2.0 * dsin2 / ((dn(sl, cl) + dn(s0, c0)) * len);
-                (a.is_finite() && b.is_finite()).then_some([a, b])
+                non_ab(cp, &trig, pair[0], pair[1])
             })
             .collect();
         Column { beta_p, rows }

@@ -2,10 +2,12 @@
 //! `E`, `D` of many moduli and the incomplete `(F, E, D)` of many amplitudes, four Carlson
 //! pairs at a time, and the inflectional end integrals at one `(beta, v)` shared by every
 //! family `(m, p)` (`F(omega_l) = +-F(.) + 2 m K`, the same for `E`), from which
-//! `(A_m(l), B_m(l))` follow.
+//! `(A_m(l), B_m(l))` follow; the same formulas at scattered points of one family
+//! ([`residuals`], the cells' splits).
 
 use crate::ends::Ends;
 use crate::separatrix::{self, V_SEPARATRIX};
+use crate::shape::Family;
 use snaprs_elliptic::{reduce_pi, rf_rd_x4, Modulus};
 
 /// `K`, `E` and `D = (K - E)/k^2` of one modulus from one Carlson pair (DLMF 19.25.1);
@@ -130,10 +132,16 @@ impl Inflectional {
     pub(super) fn column(ends: Ends, beta: f64, vs: &[f64]) -> Vec<Option<Inflectional>> {
         let sc0 = (0.5 * (ends.theta_0 - beta)).sin();
         let scl = (0.5 * (ends.theta_l - beta)).sin();
+        Inflectional::with_sines(|_| (sc0, scl), vs)
+    }
+
+    /// The samples at `vs`, the `j`-th with `sin chi_0, sin chi_l = sines(j)`.
+    fn with_sines(sines: impl Fn(usize) -> (f64, f64), vs: &[f64]) -> Vec<Option<Inflectional>> {
         let cps = complete_batch(vs);
         let mut items = Vec::with_capacity(2 * vs.len());
         let mut amps = Vec::with_capacity(vs.len());
-        for cp in cps.iter() {
+        for (j, cp) in cps.iter().enumerate() {
+            let (sc0, scl) = sines(j);
             let amp = cp.as_ref().and_then(|cp| {
                 let (s0, sl) = (sc0 / cp.md.k, scl / cp.md.k);
                 (s0.abs() <= 1.0 && sl.abs() <= 1.0).then(|| (s0.asin(), sl.asin()))
@@ -184,4 +192,99 @@ impl Inflectional {
         let b = 2.0 * self.k * (sign_m * self.cos_wl - self.cos_w0) / len;
         (a.is_finite() && b.is_finite()).then_some([a, b])
     }
+}
+
+/// Below this `v` the samples' sums `2 n K + F` keep `u_l - u_0` to `~1e-14` relative;
+/// above it [`residuals`] declines (the separatrix forms of [`Shape`] carry the phases).
+pub(super) const BATCH_V: f64 = 40.0;
+
+/// The residual of `family` at the points `(beta, v)` (all `v < BATCH_V`), from the
+/// formulas and batched integrals of the frame's samples: the cells' splits (five points
+/// a split, on the Carlson lanes). `None` outside the family's window.
+pub(super) fn residuals(family: Family, ends: Ends, pts: &[(f64, f64)]) -> Vec<Sample> {
+    let rotate = |(beta, _): (f64, f64), ab: Option<[f64; 2]>| {
+        let [a, b] = ab?;
+        let (sb, cb) = beta.sin_cos();
+        let r = [a - ends.d * cb, b - ends.d * sb];
+        (r[0].is_finite() && r[1].is_finite()).then_some(r)
+    };
+    let vs: Vec<f64> = pts.iter().map(|p| p.1).collect();
+    let chi = |beta: f64| (0.5 * (ends.theta_0 - beta), 0.5 * (ends.theta_l - beta));
+    match family {
+        Family::Inflectional { m, p } => {
+            let sines = |j: usize| {
+                let (c0, cl) = chi(pts[j].0);
+                (c0.sin(), cl.sin())
+            };
+            Inflectional::with_sines(sines, &vs)
+                .iter()
+                .zip(pts)
+                .map(|(s, &pt)| rotate(pt, s.as_ref().and_then(|s| s.ab(m, p))))
+                .collect()
+        }
+        Family::NonInflectional => {
+            let cps = complete_batch(&vs);
+            let mut items = Vec::with_capacity(2 * pts.len());
+            for (cp, pt) in cps.iter().zip(pts) {
+                if let Some(cp) = cp {
+                    let (c0, cl) = chi(pt.0);
+                    items.push((cp, c0));
+                    items.push((cp, cl));
+                }
+            }
+            let fed = fed_batch(&items);
+            let mut next = fed.chunks(2);
+            cps.iter()
+                .zip(pts)
+                .map(|(cp, &pt)| {
+                    let cp = cp.as_ref()?;
+                    let pair = next.next()?;
+                    let (chi0, chil) = chi(pt.0);
+                    rotate(pt, non_ab(cp, &NonTrig::new(chi0, chil), pair[0], pair[1]))
+                })
+                .collect()
+        }
+    }
+}
+
+/// The end angles' sines and cosines of the non-inflectional residual ([`non_ab`]), shared
+/// by a column of samples.
+pub(super) struct NonTrig {
+    s0: f64,
+    c0: f64,
+    sl: f64,
+    cl: f64,
+    /// `sin^2 chi_0 - sin^2 chi_l`
+    dsin2: f64,
+}
+
+impl NonTrig {
+    pub(super) fn new(chi0: f64, chil: f64) -> NonTrig {
+        let (s0, c0) = chi0.sin_cos();
+        let (sl, cl) = chil.sin_cos();
+        let dsin2 = (chi0 - chil).sin() * (chi0 + chil).sin();
+        NonTrig {
+            s0,
+            c0,
+            sl,
+            cl,
+            dsin2,
+        }
+    }
+}
+
+/// `(A, B)` of the non-inflectional family from the end integrals `(F, E, D)` at `chi_0`,
+/// `chi_l` (`A = 1 - 2 (D_l - D_0) / len`, `B = 2 (sin^2 chi_0 - sin^2 chi_l) / ((dn_l +
+/// dn_0) len)`, as in [`Shape::with_modulus`](crate::shape::Shape::with_modulus)).
+pub(super) fn non_ab(
+    cp: &Complete,
+    t: &NonTrig,
+    (f0, _, d0): (f64, f64, f64),
+    (fl, _, dl): (f64, f64, f64),
+) -> Option<[f64; 2]> {
+    let len = fl - f0;
+    let dn = |s: f64, c: f64| (cp.md.kc2 * s).mul_add(s, c * c).max(0.0).sqrt();
+    let a = 1.0 - 2.0 * (dl - d0) / len;
+    let b = 2.0 * t.dsin2 / ((dn(t.sl, t.cl) + dn(t.s0, t.c0)) * len);
+    (a.is_finite() && b.is_finite()).then_some([a, b])
 }
