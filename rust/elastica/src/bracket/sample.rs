@@ -110,6 +110,32 @@ pub(super) fn fed_batch(items: &[(&Complete, f64)]) -> Vec<(f64, f64, f64)> {
     out
 }
 
+/// `(F, E, cos phi)` at `phi = asin s` (`|s| <= 1`, so `|phi| <= pi/2` and no complete
+/// integral enters) for many `(modulus, s)` pairs, four Carlson pairs at a time: `F = s R_F`,
+/// `E = F - k^2 s^3 R_D / 3` with `x = cos^2 phi = (1 - s)(1 + s)`, `y = x + k'^2 s^2`,
+/// `z = 1` (DLMF 19.25.5).
+pub(super) fn fed_from_sines(items: &[(&Complete, f64)]) -> Vec<(f64, f64, f64)> {
+    let mut out = Vec::with_capacity(items.len());
+    for chunk in items.chunks(LANES) {
+        let mut x = [1.0; LANES];
+        let mut y = [1.0; LANES];
+        for (l, &(cp, s)) in chunk.iter().enumerate() {
+            x[l] = ((1.0 - s) * (1.0 + s)).max(0.0);
+            y[l] = (cp.md.kc2 * s).mul_add(s, x[l]);
+        }
+        let (rf, rd) = rf_rd_x4(x, y, [1.0; LANES]);
+        for (l, &(cp, s)) in chunk.iter().enumerate() {
+            let (f, d) = if s == 0.0 {
+                (0.0, 0.0)
+            } else {
+                (s * rf[l], s * s * s / 3.0 * rd[l])
+            };
+            out.push((f, (-cp.md.m).mul_add(d, f), x[l].sqrt()));
+        }
+    }
+    out
+}
+
 /// The residual at one sample: `[r_0, r_1]` of eqn `sistPOSnoflex`, or `None` where the
 /// family has no shape (outside its window).
 pub(super) type Sample = Option<[f64; 2]>;
@@ -135,7 +161,10 @@ impl Inflectional {
         Inflectional::with_sines(|_| (sc0, scl), vs)
     }
 
-    /// The samples at `vs`, the `j`-th with `sin chi_0, sin chi_l = sines(j)`.
+    /// The samples at `vs`, the `j`-th with `sin chi_0, sin chi_l = sines(j)`: the end
+    /// amplitudes enter only through `sin omega = sin chi / eta` (`|omega| <= pi/2`), so
+    /// the integrals are taken from it directly ([`fed_from_sines`]) and
+    /// `cos omega = sqrt((1 - sin omega)(1 + sin omega))`.
     fn with_sines(sines: impl Fn(usize) -> (f64, f64), vs: &[f64]) -> Vec<Option<Inflectional>> {
         let cps = complete_batch(vs);
         let mut items = Vec::with_capacity(2 * vs.len());
@@ -144,26 +173,26 @@ impl Inflectional {
             let (sc0, scl) = sines(j);
             let amp = cp.as_ref().and_then(|cp| {
                 let (s0, sl) = (sc0 / cp.md.k, scl / cp.md.k);
-                (s0.abs() <= 1.0 && sl.abs() <= 1.0).then(|| (s0.asin(), sl.asin()))
+                (s0.abs() <= 1.0 && sl.abs() <= 1.0).then_some((s0, sl))
             });
-            if let (Some(cp), Some((w0, wl))) = (cp, amp) {
-                items.push((cp, w0));
-                items.push((cp, wl));
+            if let (Some(cp), Some((s0, sl))) = (cp, amp) {
+                items.push((cp, s0));
+                items.push((cp, sl));
             }
             amps.push(amp);
         }
-        // |omega| <= pi/2: no complete integral enters
-        let fed = fed_batch(&items);
+        let fed = fed_from_sines(&items);
         let mut next = fed.chunks(2);
         cps.iter()
             .zip(amps)
             .map(|(cp, amp)| {
-                let (cp, (w0, wl)) = (cp.as_ref()?, amp?);
+                let cp = cp.as_ref()?;
+                amp?;
                 let pair = next.next()?;
                 Some(Inflectional {
                     k: cp.md.k,
-                    cos_w0: w0.cos(),
-                    cos_wl: wl.cos(),
+                    cos_w0: pair[0].2,
+                    cos_wl: pair[1].2,
                     f0: pair[0].0,
                     fl: pair[1].0,
                     e0: pair[0].1,
