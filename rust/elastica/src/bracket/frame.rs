@@ -287,15 +287,18 @@ impl Frame {
         let rows = self.infl_offsets.len();
         let nf = fams.len();
         let infl: Vec<(f64, Vec<Sample>)> = infl.iter().map(|c| self.rotated(ta, c)).collect();
+        let offsets = &self.infl_offsets[..rows];
         for w in infl.windows(2) {
             let ((b0, c0), (b1, c1)) = (&w[0], &w[1]);
-            for j in 0..rows.saturating_sub(1) {
-                for (f, &(m, p)) in fams.iter().enumerate() {
-                    let (lo, hi) = (j * nf + f, (j + 1) * nf + f);
-                    let corners = [c0[lo], c1[lo], c1[hi], c0[hi]];
-                    if let [Some(a), Some(b), Some(c), Some(dd)] = corners {
+            // rows j and j + 1 of both columns, family after family (no indexing)
+            let lower = c0.chunks_exact(nf).zip(c1.chunks_exact(nf));
+            let upper = c0.chunks_exact(nf).zip(c1.chunks_exact(nf)).skip(1);
+            for (((lo0, lo1), (hi0, hi1)), v) in lower.zip(upper).zip(offsets.windows(2)) {
+                let (v0, v1) = (v[0], v[1]);
+                let corners = lo0.iter().zip(lo1).zip(hi1).zip(hi0);
+                for ((((a, b), c), dd), &(m, p)) in corners.zip(&fams) {
+                    if let (Some(a), Some(b), Some(c), Some(dd)) = (*a, *b, *c, *dd) {
                         if may_hold_values([a, b, c, dd]) {
-                            let (v0, v1) = (self.infl_offsets[j], self.infl_offsets[j + 1]);
                             out.push(Cell {
                                 family: Family::Inflectional { m, p },
                                 corners: [(*b0, v0), (*b1, v0), (*b1, v1), (*b0, v1)],
