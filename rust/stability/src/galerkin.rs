@@ -70,7 +70,7 @@ pub const MAX_MODES: usize = 320;
 const GAUSS_POINTS: usize = 8;
 
 /// Gauss-Legendre nodes and weights on `[-1, 1]` (Newton on `P_n`).
-fn gauss(n: usize) -> Vec<(f64, f64)> {
+pub(crate) fn gauss(n: usize) -> Vec<(f64, f64)> {
     (0..n)
         .map(|i| {
             let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();

@@ -25,6 +25,7 @@ use crate::grid::halved;
 use crate::kkt::Kkt;
 use crate::profile::{Profile, StabilityError};
 use crate::reduced::is_full_period;
+use crate::slide::loop_slide;
 use crate::verdict::{decide, Judgement, Stability, Verdict, NEAR_ONE, ZETA_ONE_TOL};
 use snaprs_elastica::Shape;
 
@@ -237,6 +238,7 @@ pub fn stability_graded(
         Verdict::Stable
     };
     let at_one_count = zeta_roots.len() - n_unstable;
+    let mut slide = None;
     let (variations, critical_stable) = match at_one {
         // several modes at 1 (loops sliding independently): the variations along one of
         // them do not decide; not judged stable (a stopgap, see the module's notes)
@@ -249,13 +251,14 @@ pub fn stability_graded(
             }
             // on the two finer grids: the variations' nullity is judged to 1e-8
             let v = variations_pair((&fine, a), (&finer, b)).ok_or(unresolved)?;
-            // reported, not deciding: along a loop sliding between straight parts the
-            // paper's delta^4 V (positive here) leaves out the second-order correction of
-            // the constraints, and the reduced energy is flat to all orders these
-            // expansions see (as `crate::reduced` notes); the paper counts these states
-            // unstable (Sect. 4), and so does this verdict until that energy is resolved
+            // a loop between straight tails: the energy reduced along its slide decides
+            // (`crate::slide`). Otherwise reported, not deciding: along a loop sliding
+            // between straight parts the paper's delta^4 V leaves out the second-order
+            // correction of the constraints, so without the slide's energy the state is
+            // left undecided (not stable, as the paper counts it, Sect. 4)
             let _ = decide(&v, &finer);
-            (Some(v), None)
+            slide = loop_slide(shape);
+            (Some(v), slide.map(|ls| ls.is_stable()))
         }
         _ => (None, None),
     };
@@ -275,6 +278,7 @@ pub fn stability_graded(
         n_unstable,
         variations,
         reduced_quartic: None,
+        loop_slide: slide,
         critical_stable,
         ambiguous: false,
         one_tol,

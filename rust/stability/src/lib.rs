@@ -33,6 +33,7 @@ pub mod grid;
 pub mod kkt;
 pub mod profile;
 pub mod reduced;
+pub mod slide;
 pub mod stable;
 pub mod verdict;
 
@@ -42,6 +43,7 @@ pub use galerkin::{galerkin, Galerkin, GalerkinOptions};
 pub use kkt::{Kkt, KktSolve};
 pub use profile::{Profile, StabilityError};
 pub use reduced::{is_full_period, sliding_quartic, SlidingQuartic};
+pub use slide::{loop_slide, LoopSlide};
 pub use stable::{
     judged, stable_among, stable_equilibria, stable_equilibria_framed, StableState, StableStates,
     VerdictBy,

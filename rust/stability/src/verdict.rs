@@ -27,6 +27,7 @@ use crate::graded::{judge_graded, stability_graded};
 use crate::grid::is_graded_load;
 use crate::profile::{Profile, StabilityError, MAX_STEPS};
 use crate::reduced::sliding_quartic;
+use crate::slide::{loop_slide, LoopSlide};
 use snaprs_elastica::Shape;
 
 /// A root of `det A` within this of `zeta = 1` is "at 1" (critical).
@@ -79,6 +80,9 @@ pub struct Stability {
     /// manifold along the sliding mode (`max |phi| = 1`, `B/l`), which then decides
     /// instead of the variations ([`crate::reduced`])
     pub reduced_quartic: Option<f64>,
+    /// for a critical loop between straight tails (one root at 1, not a full period): the
+    /// energy reduced along the loop's slide ([`crate::slide`]), which then decides
+    pub loop_slide: Option<LoopSlide>,
     pub critical_stable: Option<bool>,
     /// the count of roots below 1 and the sign of `det A` disagree: a root next to 1 whose
     /// side is not resolved (the verdict is then critical, undecided)
@@ -93,6 +97,23 @@ pub struct Stability {
 }
 
 impl Stability {
+    /// How the verdict was reached: `"eigenvalues"` (no root of `det A` at 1), or for a
+    /// critical equilibrium `"reduced quartic"` (a full period, [`crate::reduced`]), `"loop
+    /// slide"` ([`crate::slide`]), `"higher variations"` (the paper's rule), `"undecided"`.
+    pub fn decided_by(&self) -> &'static str {
+        if self.verdict != Verdict::Critical {
+            "eigenvalues"
+        } else if self.critical_stable.is_none() {
+            "undecided"
+        } else if self.reduced_quartic.is_some() {
+            "reduced quartic"
+        } else if self.loop_slide.is_some() {
+            "loop slide"
+        } else {
+            "higher variations"
+        }
+    }
+
     /// Stable: no root in `[0, 1]`, or critical with the higher variations saying stable.
     pub fn is_stable(&self) -> bool {
         match self.verdict {
@@ -183,6 +204,7 @@ pub fn stability(
     } else {
         Verdict::Stable
     };
+    let mut slide = None;
     let (variations, reduced_quartic, critical_stable) = if verdict == Verdict::Critical
         && !ambiguous
     {
@@ -194,7 +216,14 @@ pub fn stability(
                 let decided = (c4.abs() > VARIATION_TOL * p.gamma2.max(1.0)).then_some(c4 > 0.0);
                 (Some(v), Some(c4), decided)
             }
-            None => (Some(v), None, decide(&v, &p)),
+            // one root at 1 and a loop between straight tails: its slide decides
+            None => match loop_slide(shape).filter(|_| n_at_one(&scan, one_tol) == 1) {
+                Some(ls) => {
+                    slide = Some(ls);
+                    (Some(v), None, Some(ls.is_stable()))
+                }
+                None => (Some(v), None, decide(&v, &p)),
+            },
         }
     } else {
         (None, None, None)
@@ -207,12 +236,21 @@ pub fn stability(
         n_unstable,
         variations,
         reduced_quartic,
+        loop_slide: slide,
         critical_stable,
         ambiguous,
         one_tol,
         scan,
         galerkin,
     })
+}
+
+/// The roots of the scan within `one_tol` of 1 (or just above it, outside the scan).
+fn n_at_one(scan: &DetScan, one_tol: f64) -> usize {
+    let (f1, d1) = scan.at_one;
+    let inside = scan.roots.iter().filter(|r| r.zeta >= 1.0 - one_tol).count();
+    let above = usize::from(inside == 0 && d1 != 0.0 && (f1 / d1).abs() <= one_tol);
+    inside + above
 }
 
 /// [`judge`] decides the side of an eigenvalue next to 1 by itself only when `det A` shows
