@@ -14,7 +14,12 @@ has no root for ``zeta`` in ``[0, 1]``. ``Equilibrium.stability()`` returns a
   constraints, which can mislead at a subcritical pitchfork; for a critical full period,
   null curvature at both ends, ``reduced_quartic`` holds the energy reduced onto the
   constraint manifold along the sliding mode, ``c_4`` of ``E(eps) - E(0) = c_4 eps^4``,
-  and its sign decides instead: docs/yellow_spots.md), and ``stable``. A root so
+  and its sign decides instead: docs/yellow_spots.md; for a critical loop between
+  straight tails, its one root at 1 the loop's slide along the strip, ``loop_slide`` holds
+  ``K = d^2 V / d delta^2`` of the energy reduced along that slide (``B/l^3``, the loop's
+  centre moved by ``delta l``; ``loop_slide_ln`` its ``ln |K|``), whose sign decides:
+  rust/stability/src/slide.rs), ``decided_by`` (``"eigenvalues"``, ``"reduced quartic"``,
+  ``"loop slide"``, ``"higher variations"`` or ``"undecided"``), and ``stable``. A root so
   close to 1 that neither discretisation resolves its side (the count of roots below 1
   disagrees with the sign change of ``det A``) is also ``"critical"``, with
   ``ambiguous = True``;

@@ -66,6 +66,24 @@ impl PyStability {
     fn reduced_quartic(&self) -> Option<f64> {
         self.st.reduced_quartic
     }
+    /// for a critical loop between straight tails: K = d^2 V / d delta^2 of the energy
+    /// reduced along the loop's slide by delta (B/l^3; positive: stable), which decides
+    /// there (snaprs_stability::slide)
+    #[getter]
+    fn loop_slide(&self) -> Option<f64> {
+        self.st.loop_slide.map(|ls| ls.stiffness)
+    }
+    /// ln |K| of `loop_slide` (finite where K underflows next to the separatrix)
+    #[getter]
+    fn loop_slide_ln(&self) -> Option<f64> {
+        self.st.loop_slide.map(|ls| ls.ln_stiffness)
+    }
+    /// how the verdict was reached: "eigenvalues", or for a critical equilibrium "reduced
+    /// quartic", "loop slide", "higher variations" or "undecided"
+    #[getter]
+    fn decided_by(&self) -> &'static str {
+        self.st.decided_by()
+    }
     /// what the higher variations (or the reduced quartic) decide for a critical
     /// equilibrium (None: undecided)
     #[getter]
