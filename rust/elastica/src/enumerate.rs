@@ -108,6 +108,11 @@ fn special(ends: Ends, m_max: u32, solve: impl Fn(Ends) -> Found) -> Vec<Shape> 
         };
     }
     let mut found = solve(ends);
+    // a loop between straight tails with the clamps at them (crate::tails), in place of
+    // the copies Newton left at its residual floor
+    if let Some(sh) = crate::tails::loop_between_tails(ends) {
+        found.replace(sh);
+    }
     if let Some(arc) = Shape::force_free(ends, DEGENERATE_TOL) {
         // next to xi = 0 the family degenerates (beta is free, the residual is O(xi^2)
         // for every beta): the near-roots Newton settles on there, with a vanishing load

@@ -16,6 +16,7 @@ pub mod newton;
 pub mod roots;
 pub mod separatrix;
 pub mod shape;
+pub mod tails;
 
 pub use bracket::{Frame, Resolution};
 pub use continuation::{continued, energy_and_moments, neighbours};

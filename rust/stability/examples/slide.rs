@@ -22,11 +22,14 @@ fn main() {
             sh.beta,
             sh.v,
             sh.modulus.kc2,
-            st.as_ref().map(|s| (s.verdict, s.zeta_roots.clone(), s.critical_stable))
+            st.as_ref()
+                .map(|s| (s.verdict, s.zeta_roots.clone(), s.critical_stable))
         );
         if let Some(sl) = slide {
             let g = sh.gamma_l();
-            let lead = 64.0 * g.powi(3) * ((-2.0 * g * sl.centre).exp() + (-2.0 * g * (1.0 - sl.centre)).exp());
+            let lead = 64.0
+                * g.powi(3)
+                * ((-2.0 * g * sl.centre).exp() + (-2.0 * g * (1.0 - sl.centre)).exp());
             println!("  64 gamma^3 (e^-2gL1 + e^-2gL2) = {lead:e}");
         }
     }

@@ -38,6 +38,7 @@
 //! term carries the factor `k'^2` that `D_3` loses, so no step forms `1/k'^2`.
 
 use crate::galerkin::gauss;
+use snaprs_elastica::tails::at_tail;
 use snaprs_elastica::{Family, Shape};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
@@ -211,6 +212,11 @@ pub fn loop_slide(shape: &Shape) -> Option<LoopSlide> {
     let k = shape.k;
     // each tail's -1/L'(c), scaled by 1/(4 gamma^3 k'^2)
     let tail = |a: f64, ua: f64| -> Option<f64> {
+        // a clamp at its tail to rounding is at it (snaprs_elastica::tails)
+        let a = match (shape.family, at_tail(a)) {
+            (Family::NonInflectional, Some(j)) => j * FRAC_PI_2,
+            _ => a,
+        };
         let d3 = scaled_d3(a, b, kc2);
         match shape.family {
             Family::NonInflectional => Some(1.0 / (k * k * k * d3.abs())),
@@ -255,7 +261,13 @@ mod tests {
                 let delta = kc2.mul_add(s * s, c * c).sqrt();
                 e_with(phi, &md, || md.complete_ke().1).unwrap() - md.k * md.k * s * c / delta
             };
-            for &(a, b) in &[(0.0, 1.0), (-0.3, 2.9), (1.0, 4.5), (-7.0, -0.2), (0.2, 1.5)] {
+            for &(a, b) in &[
+                (0.0, 1.0),
+                (-0.3, 2.9),
+                (1.0, 4.5),
+                (-7.0, -0.2),
+                (0.2, 1.5),
+            ] {
                 let want = closed(b) - closed(a);
                 let got = scaled_d3(a, b, kc2);
                 assert!(

@@ -248,7 +248,11 @@ pub fn stability(
 /// The roots of the scan within `one_tol` of 1 (or just above it, outside the scan).
 fn n_at_one(scan: &DetScan, one_tol: f64) -> usize {
     let (f1, d1) = scan.at_one;
-    let inside = scan.roots.iter().filter(|r| r.zeta >= 1.0 - one_tol).count();
+    let inside = scan
+        .roots
+        .iter()
+        .filter(|r| r.zeta >= 1.0 - one_tol)
+        .count();
     let above = usize::from(inside == 0 && d1 != 0.0 && (f1 / d1).abs() <= one_tol);
     inside + above
 }

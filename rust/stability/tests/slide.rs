@@ -31,7 +31,11 @@ fn the_loop_at_d09_is_stable_by_its_slide() {
     // so K = 64 gamma^3 (e^(-2 gamma x_1) + e^(-2 gamma x_2)) up to O(e^(-2 gamma x))
     let (x1, x2) = (ls.centre, 1.0 - ls.centre);
     let asym = 64.0 * g.powi(3) * ((-2.0 * g * x1).exp() + (-2.0 * g * x2).exp());
-    assert!((ls.stiffness / asym - 1.0).abs() < 1e-6, "{} vs {asym}", ls.stiffness);
+    assert!(
+        (ls.stiffness / asym - 1.0).abs() < 1e-6,
+        "{} vs {asym}",
+        ls.stiffness
+    );
     assert!(ls.stiffness > 0.0 && ls.tails.iter().all(|&t| t > 0.0));
 }
 

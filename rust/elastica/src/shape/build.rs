@@ -7,6 +7,7 @@
 use super::{Family, Sep, Shape, ShapeError};
 use crate::ends::Ends;
 use crate::separatrix::{self, V_SEPARATRIX};
+use crate::tails;
 use snaprs_elliptic::{
     e_with, f_with, reduce_pi, rf_rd, rf_rd_lanes, rf_rd_x4, rf_x4, EPlan, FPlan, Modulus, Series,
 };
@@ -216,6 +217,32 @@ fn end_integrals(
     })
 }
 
+/// An end within rounding of its straight tail (`am = (2 n + 1) pi/2`, [`crate::tails`])
+/// at it: `F`, `E`, `D` there the complete integrals times `2 n + 1`.
+fn at_tails(md: &Modulus, ints: &mut EndIntegrals, amps: [f64; 2]) {
+    let odd = amps.map(tails::at_tail);
+    if odd == [None, None] || !(md.is_ordinary() && md.kc2 > 0.0) {
+        return;
+    }
+    let kk = md.complete_k_dd().0;
+    let (big_k, big_e) = (kk, md.complete_ke().1);
+    let full_d = d_integral(std::f64::consts::FRAC_PI_2, md);
+    let mut d = ints.d.unwrap_or((f64::NAN, f64::NAN));
+    if let Some(j) = odd[0] {
+        ints.u0 = j * big_k;
+        ints.e0 = j * big_e;
+        d.0 = j * full_d;
+    }
+    if let Some(j) = odd[1] {
+        ints.ul = j * big_k;
+        ints.el = j * big_e;
+        d.1 = j * full_d;
+    }
+    if ints.d.is_some() {
+        ints.d = Some(d);
+    }
+}
+
 /// [`end_integrals`] away from the separatrix by the one-point functions (`k = 1`, or a
 /// modulus outside `[0, 1)`, where they decide the domain).
 fn end_integrals_one_by_one(
@@ -347,7 +374,10 @@ impl Shape {
         let chil = 0.5 * (ends.theta_l - beta);
         // end amplitudes: chi (non-inflectional) or omega (inflectional)
         let (amp0, ampl) = end_amplitudes(family, ends, beta, &md, sep_k, (chi0, chil))?;
-        let ints = end_integrals(&md, sep_k, amp0, ampl)?;
+        let mut ints = end_integrals(&md, sep_k, amp0, ampl)?;
+        if family == Family::NonInflectional && sep_k.is_none() {
+            at_tails(&md, &mut ints, [amp0, ampl]);
+        }
         let (u0, ul, e0, el, sep) = (ints.u0, ints.ul, ints.e0, ints.el, ints.sep);
         let len = match sep {
             None => ul - u0,
