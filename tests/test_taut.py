@@ -30,16 +30,10 @@ def test_maps_next_to_taut_are_resolved_and_symmetric(d):
     # theta_A -> -theta_A (Conf. b) and theta_S -> -theta_S (Conf. d)
     m = stable_map(d, extent=(-PI, PI, -PI, PI), shape=(9, 9), progress=False)
     assert not (m.status & UNRESOLVED).any()
-    # a stable state everywhere: at d = 0.9 also at the corners theta_A = theta_S = +-pi
-    # (the loop centred between straight tails, judged by its slide,
-    # tests/test_loop_slide.py). Still missed at d = 0.95, 0.99 there and only there: the
-    # ends theta_0 = 0, theta_l = 2 fl(pi) are turned towards the loop by ~1e-16, far more
-    # than the tails' exp(-gamma l / 2), so its states are inflectional ones the
-    # enumerator does not find (issue 15, slide15's report)
-    missing = {tuple(ij) for ij in np.argwhere(m.count == 0).tolist()}
-    corners = {(0, 0), (0, 8), (8, 0), (8, 8)}
-    assert missing == (set() if d == 0.9 else corners)
-    assert not (m.status & MISSED)[m.count > 0].any()
+    # a stable state at every point, also at the corners theta_A = theta_S = +-pi (the loop
+    # centred between straight tails, tests/test_loop_slide.py), and nothing missed
+    assert (m.count >= 1).all()
+    assert not (m.status & MISSED).any()
     assert np.array_equal(m.count, m.count[::-1, :])
     assert np.array_equal(m.count, m.count[:, ::-1])
 

@@ -26,10 +26,9 @@ pub mod flags {
     /// the minimiser): the enumerator missed a root, or the verdict on the minimiser is
     /// wrong. The misses within ~1e-4 of where the grey lines of the two ends meet at
     /// `theta_A = +-pi` (the loop hinged at both ends, at the kink of its window's edge)
-    /// are fixed (`snaprs_elastica::corner`). Still flagged: `theta_A = theta_S = pi` at
-    /// `d = 0.9, 0.95`, where the one equilibrium of `m <= 1` (a loop on the separatrix
-    /// with straight tails, `gamma l = 40`, found) has an eigenvalue `zeta = 1 - 3.5e-9`
-    /// (its sliding mode) and the verdict leaves it critical, undecided.
+    /// are fixed (`snaprs_elastica::corner`), and so are `theta_A = theta_S = +-pi` at
+    /// `d >= 0.9` (the loop centred between straight tails: found by
+    /// `snaprs_elastica::tails`, judged by its slide, `snaprs_stability::slide`).
     pub const MISSED: u8 = 8;
 }
 

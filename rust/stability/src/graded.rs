@@ -13,9 +13,10 @@
 //! [`ZETA_ONE_TOL`]) is at 1, as the uniform grid's verdict judges a root next to 1
 //! ([`crate::verdict`]). A critical equilibrium (a loop
 //! between straight parts: sliding it costs `~exp(-gamma dist)`, its `zeta` is 1 to all
-//! digits) is decided by the higher variations on the eigenfunction, the null vector of
-//! the discrete form at its eigenvalue (inverse iteration on the bordered system), each
-//! variation extrapolated from the two finer grids like the eigenvalue.
+//! digits) is decided by the energy reduced along the loop's slide ([`crate::slide`]);
+//! the higher variations on the eigenfunction (the null vector of the discrete form at
+//! its eigenvalue, inverse iteration on the bordered system, each variation extrapolated
+//! from the two finer grids like the eigenvalue) are reported, and decide nothing.
 
 use crate::count_below;
 use crate::counting::graded_form;

@@ -20,6 +20,8 @@
 //!   constraints projected out, whose negative eigenvalues count the unstable modes;
 //! - [`reduced`]: the energy reduced onto the constraint manifold along the sliding mode
 //!   of a full period (null curvature at both ends);
+//! - [`slide`]: the energy reduced along the slide of a loop between straight tails (a
+//!   critical root at 1 under tension);
 //! - [`verdict`]: stable / unstable / critical, with higher-order variations at
 //!   `zeta = 1`;
 //! - [`stable`]: the stable equilibria at one end condition (every equilibrium, each

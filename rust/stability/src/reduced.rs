@@ -52,7 +52,7 @@ pub struct SlidingQuartic {
 /// Least `|sin(theta_0 - beta)|` of a full period: closer to the resultant's line the ends
 /// lie on the straight tails of a loop next to the separatrix (null curvature to within
 /// `exp(-gamma l / 2)` without being a period's ends), whose sliding costs nothing to all
-/// orders these expansions see; those keep the paper's rule.
+/// orders these expansions see; those are decided by the loop's slide ([`crate::slide`]).
 pub const MIN_END_TURN: f64 = 1e-2;
 
 /// Whether `shape` has null curvature at both ends and equal end rotations, its ends off

@@ -19,7 +19,9 @@
 //! (Numerov's error is `~h^4`), and counts as at 1 within three estimated errors of that
 //! (at least [`ZETA_ONE_TOL`]). Shapes under tension with
 //! a loop between straight parts have a mode whose `zeta` is exponentially close to 1
-//! (sliding the loop along the strip costs almost nothing): these come out critical.
+//! (sliding the loop along the strip costs almost nothing): these come out critical, and
+//! where that root is the only one at 1 the energy reduced along the loop's slide decides
+//! ([`crate::slide`], [`Stability::loop_slide`]).
 
 use crate::detscan::{count_at, count_error, det_a, integrate, scan_profile, DetScan, ScanOptions};
 use crate::galerkin::{galerkin, Galerkin, GalerkinOptions};
