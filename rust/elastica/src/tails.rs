@@ -53,10 +53,7 @@ pub fn loop_between_tails(ends: Ends) -> Option<Shape> {
         return None;
     }
     let beta = ends.theta_0 + j * PI;
-    let (chi0, chil) = (
-        0.5 * (ends.theta_0 - beta),
-        0.5 * (ends.theta_l - beta),
-    );
+    let (chi0, chil) = (0.5 * (ends.theta_0 - beta), 0.5 * (ends.theta_l - beta));
     if at_tail(chi0).is_none() || at_tail(chil).is_none() {
         return None;
     }
