@@ -34,7 +34,7 @@ pub fn at_tail(amp: f64) -> Option<f64> {
     }
     let red = reduce_pi(amp);
     let tol = TAIL_ULPS * f64::EPSILON * amp.abs().max(1.0);
-    (red.c <= tol).then(|| 2.0 * red.n + red.sign)
+    (red.c <= tol).then_some(2.0 * red.n + red.sign)
 }
 
 /// The non-inflectional loop centred between straight tails with both clamps at the
