@@ -20,6 +20,8 @@
 //!   constraints projected out, whose negative eigenvalues count the unstable modes;
 //! - [`reduced`]: the energy reduced onto the constraint manifold along the sliding mode
 //!   of a full period (null curvature at both ends);
+//! - [`slide`]: the energy reduced along the slide of a loop between straight tails (a
+//!   critical root at 1 under tension);
 //! - [`verdict`]: stable / unstable / critical, with higher-order variations at
 //!   `zeta = 1`;
 //! - [`stable`]: the stable equilibria at one end condition (every equilibrium, each
@@ -33,6 +35,7 @@ pub mod grid;
 pub mod kkt;
 pub mod profile;
 pub mod reduced;
+pub mod slide;
 pub mod stable;
 pub mod verdict;
 
@@ -42,6 +45,7 @@ pub use galerkin::{galerkin, Galerkin, GalerkinOptions};
 pub use kkt::{Kkt, KktSolve};
 pub use profile::{Profile, StabilityError};
 pub use reduced::{is_full_period, sliding_quartic, SlidingQuartic};
+pub use slide::{loop_slide, LoopSlide};
 pub use stable::{
     judged, stable_among, stable_equilibria, stable_equilibria_framed, StableState, StableStates,
     VerdictBy,
