@@ -7,13 +7,19 @@
 //! [`FollowOptions::tol`], on "continued and still stable" (the paper's bisection). Where a
 //! step from a stable state fails, the critical condition (eqn `sistPOSnoflex` singular,
 //! [`critical_point`]) is solved from it; a root inside the step is a fold, bracketed by the
-//! same bisection. Otherwise the step is halved (down to [`FollowOptions::min_step`]), which
+//! same bisection. Where the branch runs into the separatrix `xi = 1` (the
+//! non-inflectional family and the inflectional one with `m = 0` meet there, Sect. 2), it
+//! is continued across by Newton in the other family ([`across_separatrix`]). Otherwise
+//! the step is halved (down to [`FollowOptions::min_step`]), which
 //! also rides over steps rejected as jumps to another branch. Past a critical point where
 //! stable branches go on (Sect. 4.3) the branch is followed on along one of them.
 
 use super::events::{contact_events, family_events, shift_events, Event};
 use super::pitchfork::{branch_point, pitchfork, stable_beyond};
-use super::step::{bisect, near_root, smooth, step_at, to_edge, FollowError, FollowOptions, Step};
+use super::step::{
+    across_separatrix, bisect, near_root, separatrix_sides, smooth, step_at, to_edge, FollowError,
+    FollowOptions, Step,
+};
 use crate::critical::{critical_point, regular_fold};
 use crate::path::Path;
 use snaprs_elastica::{continued, Shape};
@@ -75,6 +81,7 @@ pub fn follow_branch_from(
         h: opts.max_step,
         piece: 0,
         recoveries: 0,
+        solved: None,
     };
     loop {
         let cur = *f.steps.last().expect("at least the start");
@@ -109,6 +116,9 @@ struct Follower<'a> {
     piece: usize,
     /// times the branch was taken up again ([`MAX_RECOVERIES`])
     recoveries: usize,
+    /// the critical point last solved from a step ([`Follower::fold_in_step`]): the step
+    /// and what [`critical_point`] gave from it
+    solved: Option<(Step, Option<(f64, Shape)>)>,
 }
 
 /// What one step from the last state gave (returned once a step: not boxed).
@@ -171,7 +181,9 @@ impl Follower<'_> {
         let steps = &self.steps;
         let prev = (steps.len() >= self.piece + 2).then(|| &steps[steps.len() - 2]);
         let next = continued(&cur.shape, path.at(tn), opts.m_max)
-            .filter(|sh| smooth(prev, cur, sh, tn, opts.m_max));
+            .filter(|sh| smooth(prev, cur, sh, tn, opts.m_max))
+            .map(|sh| (tn, sh))
+            .or_else(|| self.across(cur, prev, tn));
         // where the stable branch stops: the last stable step and the first tau beyond it,
         // and the critical point solved directly
         if next.is_none() && cur.stable {
@@ -180,18 +192,61 @@ impl Follower<'_> {
             }
         }
         match next {
-            Some(sh) => self.take(cur, sh, tn),
+            Some((t, sh)) => {
+                // a crossing of the separatrix may take a shorter step
+                if t < tn {
+                    self.h = t - cur.tau;
+                }
+                self.take(cur, sh, t)
+            }
             None => Ok(self.shorten(cur)),
         }
+    }
+
+    /// Where [`continued`] found no state at `tn`: the branch across the separatrix
+    /// ([`across_separatrix`]), at `tn` or, where a grey line lies just beyond the
+    /// separatrix in the step, at half or a quarter of the step; kept on the branch by
+    /// [`smooth`] like any step. Only where the branch runs towards the separatrix (`v`, the
+    /// distance from it on either side, grew over the last step) and the jump filter has a
+    /// step to extrapolate from: elsewhere the other family's state may be another branch
+    /// (at the start of the symmetric loop of `tests/events.rs`, `theta_A = -pi`, it is).
+    fn across(&self, cur: &Step, prev: Option<&Step>, tn: f64) -> Option<(f64, Shape)> {
+        let towards = prev.is_some_and(|p| cur.shape.v > p.shape.v);
+        if !towards {
+            return None;
+        }
+        let mut t = tn;
+        for _ in 0..ACROSS_TRIES {
+            let sh = across_separatrix(&cur.shape, self.path.at(t))
+                .filter(|sh| smooth(prev, cur, sh, t, self.opts.m_max));
+            if let Some(sh) = sh {
+                return Some((t, sh));
+            }
+            t = cur.tau + 0.5 * (t - cur.tau);
+        }
+        None
     }
 
     /// No state at `tn` on this branch (Newton failed, or landed on another branch): if the
     /// critical condition has a root between `cur.tau` and `tn`, the branch ends there at a
     /// fold; the bisection then brackets it from the stable side to `tol` (instead of
     /// halving the step down to it).
-    fn fold_in_step(&self, cur: &Step, tn: f64) -> Result<Option<Loss>, FollowError> {
+    fn fold_in_step(&mut self, cur: &Step, tn: f64) -> Result<Option<Loss>, FollowError> {
         let (path, opts) = (self.path, self.opts);
-        if let Some((tc, crit)) = critical_point(path, &cur.shape, cur.tau) {
+        // solved once from each step: a step halved from the same state meets the same
+        // critical point (the solve is the costliest part of a failed step)
+        let known = self
+            .solved
+            .filter(|(at, _)| at.tau == cur.tau && at.shape == cur.shape);
+        let c = match known {
+            Some((_, c)) => c,
+            None => {
+                let c = critical_point(path, &cur.shape, cur.tau);
+                self.solved = Some((*cur, c));
+                c
+            }
+        };
+        if let Some((tc, crit)) = c {
             if tc > cur.tau && tc <= tn {
                 let hi = (tc + 10.0 * opts.tol).min(tn);
                 let (lo, upper) = bisect(path, near_root(path, cur, tc, opts)?, hi, opts)?;
@@ -223,10 +278,14 @@ impl Follower<'_> {
             let c = c.or_else(|| critical_point(path, &lo.shape, lo.tau));
             return Ok(Advance::Lost((lo, upper, c)));
         }
-        if cur.stable && step.stable && step.shape.family != cur.shape.family {
+        if cur.stable
+            && step.stable
+            && step.shape.family != cur.shape.family
+            && !separatrix_sides(cur.shape.family, step.shape.family)
+        {
             // a grey line crossed: where both end moments vanish at once (a red spot
             // crossed from outside the snap curve) the state splits into two stable
-            // branches
+            // branches (not at the separatrix: no inflection point crosses an end there)
             if let Some((ev, after)) = branch_point(path, cur, &step, opts)? {
                 self.events.push(ev);
                 self.steps.extend(after);
@@ -321,6 +380,9 @@ impl Follower<'_> {
 /// goes on (see [`follow_branch_from`]); beyond, it is reported [`End::Lost`].
 const MAX_RECOVERIES: usize = 64;
 
+/// Steps tried by [`Follower::across`]: the step, its half and its quarter.
+const ACROSS_TRIES: usize = 3;
+
 /// The first step after a bifurcation.
 const AFTER_KINK: f64 = 1e-4;
 
@@ -366,6 +428,7 @@ mod tests {
             h: opts.max_step,
             piece: 0,
             recoveries: 0,
+            solved: None,
         };
         let e = FollowError::Stability(StabilityError::Unresolved { gamma_l: 3e9 });
         let b = follower(3).unresolved(e).unwrap();

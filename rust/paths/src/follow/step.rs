@@ -4,11 +4,13 @@
 //! still stable" that locates a loss of stability to [`FollowOptions::tol`] (the paper's
 //! bisection, [`bisect`]), started next to a root of the critical condition
 //! ([`near_root`]); where the critical point is a loop leaving a clamp, the branch is
-//! continued up to it instead ([`to_edge`]).
+//! continued up to it instead ([`to_edge`]); the step across the separatrix `xi = 1`
+//! between the two families without inflection points ([`across_separatrix`]; paper
+//! Sect. 2, the footnote to eqn `rotasol`).
 
 use crate::critical_edge::loop_at_clamp;
 use crate::path::Path;
-use snaprs_elastica::{continued, energy_and_moments, Shape};
+use snaprs_elastica::{continued, energy_and_moments, newton, Ends, Family, Shape};
 use snaprs_stability::{judge, ScanOptions, StabilityError};
 use std::fmt;
 
@@ -164,6 +166,41 @@ pub(super) fn smooth(prev: Option<&Step>, cur: &Step, next: &Shape, tn: f64, m_m
             back.family == cur.shape.family && (0..3).all(|i| (kb[i] - kc[i]).abs() <= BACK * scale)
         })
 }
+
+/// Whether two families are the two sides of the separatrix `xi = 1`: the
+/// non-inflectional family (`xi < 1`) and the inflectional one without inflection points
+/// (`m = 0`, the paper's `xi = 1/eta > 1`: Sect. 2, the footnote to eqn `rotasol`).
+pub(super) fn separatrix_sides(a: Family, b: Family) -> bool {
+    matches!(
+        (a, b),
+        (Family::NonInflectional, Family::Inflectional { m: 0, .. })
+            | (Family::Inflectional { m: 0, .. }, Family::NonInflectional)
+    )
+}
+
+/// The state `from` continued to `ends` across the separatrix (the strip's shape varies
+/// smoothly through `xi = 1`, from one side of [`separatrix_sides`] to the other): Newton
+/// in the other family, seeded at the same `(beta, v)` (the same `k'`, the mirror image
+/// through `k = 1`). [`continued`] never gets there: its Newton runs in `v = atanh k`,
+/// which goes to infinity at the separatrix from either side, so a family's own Newton
+/// fails next to it (the branch then crept towards it in halving steps, re-solving the
+/// critical condition at each, until the recovery enumerated the states beyond: what made
+/// a path through it cost ~50 ms). None for the other families, and for states with
+/// `k < NEAR_SEPARATRIX` (the other side is not within a step).
+pub(super) fn across_separatrix(from: &Shape, ends: Ends) -> Option<Shape> {
+    let other = match from.family {
+        Family::NonInflectional => Family::Inflectional { m: 0, p: 0 },
+        Family::Inflectional { m: 0, .. } => Family::NonInflectional,
+        Family::Inflectional { .. } => return None,
+    };
+    if from.k < NEAR_SEPARATRIX {
+        return None;
+    }
+    newton(other, ends, from.beta, from.v).ok()
+}
+
+/// Smallest modulus (`xi` or `eta`) from which [`across_separatrix`] tries the other side.
+const NEAR_SEPARATRIX: f64 = 0.9;
 
 /// The stable state judged at `tau`.
 pub(super) fn step_at(tau: f64, shape: Shape, opts: FollowOptions) -> Result<Step, FollowError> {
