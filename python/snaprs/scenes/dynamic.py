@@ -7,7 +7,8 @@ axial stiffness; ``gravity``: the weight per length; ``self_contact``: the thick
 
 The dynamic snaps are the rod's own (``RodHistory.snaps``, found at the integrator's steps:
 the kinetic energy first exceeds ``snap_kinetic_energy``; a later snap where it exceeds it
-again after staying below a tenth of it for one ``T``, the rod's default ``snap_rearm``), so
+again after staying below a tenth of it for one ``T``, the rod's default ``snap_rearm``,
+which the scene's ``snap_rearm`` replaces), so
 the two snaps of a Sim. I cycle are both reported and the swings of a snap's transient are
 not. Each is paired, in order along the path, with the quasi-static snap of the same
 path."""
@@ -21,11 +22,23 @@ from typing import Any
 import numpy as np
 
 from snaprs.scenes import kinematics
+from snaprs.scenes.keys import SNAP_REARM
 from snaprs.scenes.quasistatic import QuasiStatic
 from snaprs.scenes.result import SceneEvent, SceneShape, event_in_units
 from snaprs.scenes.scene import Scene
 
 __all__ = ["dynamic"]
+
+
+def _rod_rules(scene: Scene) -> dict[str, Any]:
+    """The scene's ``snap_rearm`` and ``newton_tolerance``, only where they differ from the
+    rod's defaults (the rod's own rule otherwise)."""
+    out: dict[str, Any] = {}
+    if scene.snap_rearm != SNAP_REARM:
+        out["snap_rearm"] = scene.snap_rearm
+    if scene.newton_tolerance is not None:
+        out["newton_tolerance"] = scene.newton_tolerance
+    return out
 
 
 def dynamic(scene: Scene, qs: QuasiStatic, progress: Callable[[float], None] | None
@@ -51,6 +64,7 @@ def dynamic(scene: Scene, qs: QuasiStatic, progress: Callable[[float], None] | N
         sample_every=scene.sample_every,
         shapes_at=[x - t0 for x in scene.outputs.shapes_at],
         progress=progress,
+        **_rod_rules(scene),
     )
     m0, ml = np.asarray(h.M_0), np.asarray(h.M_l)
     core = {

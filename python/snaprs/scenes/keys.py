@@ -5,13 +5,15 @@ effect needs, and the quantities an output may ask for (paper Sect. 5.2; issue 1
 name = "sim1_d04_omega0.1"
 effects = ["inertia", "damping", "extensibility"]   # [] = quasi-static
 snap_kinetic_energy = 0.5                           # B/l (default), dynamic snaps
+snap_rearm = [0.1, 1.0]                             # (fraction, window in time), or false
 units = "dimensionless"                             # or [units] length = "mm", force = "N", ...
 [strip]          # length, bending_stiffness; mass_per_length, axial_stiffness,
                  # weight_per_length, thickness where an effect needs them
 [ends]           # frame = "AS" | "0l", start = "buckled", p = 0 | 1,
                  # segments = [{t = 0.0, d = 0.4, theta_A = "0.16pi", theta_S = 0.0}, ...]
 [damping]        # mass = 8.25e-3 (1/T), stiffness = 6.06e-3 (T)
-[discretisation] # elements, dt, sample_every (dynamic); max_step, tol (quasi-static)
+[discretisation] # elements, dt, sample_every, newton_tolerance (dynamic);
+                 # max_step, tol (quasi-static)
 [outputs]        # dir, curves, curves_file, events, shapes_at, shapes, energies, npz, figures
 ```
 Standard library only.
@@ -19,7 +21,13 @@ Standard library only.
 
 from __future__ import annotations
 
-__all__ = ["CURVE_KINDS", "DYNAMIC_ONLY", "EFFECTS", "FRAMES", "QUASI_STATIC_ONLY", "TABLES"]
+__all__ = ["CURVE_KINDS", "DYNAMIC_ONLY", "EFFECTS", "FRAMES", "QUASI_STATIC_ONLY", "SNAP_REARM",
+           "TABLES"]
+
+#: ``snap_rearm`` where a scene does not give it: the rod's own default
+#: (``snaprs.dynamics.DEFAULT_SNAP_REARM``, not imported here: a quasi-static scene never
+#: imports the rod; a test holds the two equal)
+SNAP_REARM = (0.1, 1.0)
 
 #: the effects a scene may name; ``[]`` is the quasi-static elastica
 EFFECTS = ("inertia", "damping", "extensibility", "gravity", "self_contact")
@@ -37,6 +45,9 @@ TABLES: dict[str, dict[str, str]] = {
         "effects": "the effects simulated, a list from " + ", ".join(EFFECTS),
         "snap_kinetic_energy": "kinetic energy above which a dynamic snap is reported "
                                "(energy; default 0.5 B/l)",
+        "snap_rearm": "[fraction, window]: a later dynamic snap is reported once the kinetic "
+                      "energy stayed below fraction x snap_kinetic_energy for window (time) "
+                      "since the last (default [0.1, 1 T]); false: at every upward crossing",
         "strip": "the strip's properties",
         "ends": "the end kinematics and the start",
         "damping": "Rayleigh damping coefficients",
@@ -67,6 +78,9 @@ TABLES: dict[str, dict[str, str]] = {
     "discretisation": {
         "elements": "rod elements (default 100)", "dt": "time step (default: the rod's)",
         "sample_every": "output interval in time (default: every step)",
+        "newton_tolerance": "the rod's Newton iteration stops when its largest correction "
+                            "is below this, in l and radians whatever the units (default "
+                            "1e-10)",
         "max_step": "largest quasi-static continuation step, in time",
         "tol": "width in time to which a quasi-static snap is located (default 1e-10 of "
                "the path's duration)",

@@ -59,7 +59,9 @@ class Scene:
     (``T``), ``gravity`` (weight per length ``(g_x, g_y)``, ``B/l^3``) and ``thickness``
     (``l``) as the effects use them; ``elements``, ``dt``, ``sample_every`` (``T``) of the
     rod; ``max_step`` and ``tol`` (time) of the quasi-static continuation;
-    ``snap_kinetic_energy`` (``B/l``). ``units`` converts back; ``ignored`` lists the keys
+    ``snap_kinetic_energy`` (``B/l``), ``snap_rearm`` (``(fraction, window in T)`` or None)
+    and ``newton_tolerance`` (``l``, rad; None: the rod's default) of the rod's snaps and
+    steps. ``units`` converts back; ``ignored`` lists the keys
     given that no named effect uses."""
 
     name: str
@@ -84,6 +86,8 @@ class Scene:
     max_step: float | None = None
     tol: float | None = None
     snap_kinetic_energy: float = 0.5
+    snap_rearm: tuple[float, float] | None = (0.1, 1.0)
+    newton_tolerance: float | None = None
     outputs: Outputs = Outputs()
     ignored: tuple[str, ...] = ()
 

@@ -24,6 +24,7 @@ from snaprs.scenes.keys import (
     EFFECTS,
     FRAMES,
     QUASI_STATIC_ONLY,
+    SNAP_REARM,
     TABLES,
 )
 from snaprs.scenes.lines import line_of
@@ -78,6 +79,8 @@ _UNUSED = {
     "discretisation.dt": "only for the dynamic rod, 'inertia'",
     "discretisation.sample_every": "only for the dynamic rod, 'inertia'",
     "snap_kinetic_energy": "only for the dynamic rod, 'inertia'",
+    "snap_rearm": "only for the dynamic rod, 'inertia'",
+    "discretisation.newton_tolerance": "only for the dynamic rod, 'inertia'",
 }
 _UNUSED_DEFAULT = "not used by the effects named"
 
@@ -225,6 +228,9 @@ class _Check:
         ske = self.number(("snap_kinetic_energy",), positive=True)
         if ske is not None and not dynamic:
             ignored.append("snap_kinetic_energy")
+        rearm = self.rearm(units)
+        if "snap_rearm" in self.data and not dynamic:
+            ignored.append("snap_rearm")
         outputs = self.outputs(dynamic, units, t)
         name = self.string(("name",)) or (Path(self.source).stem if self.source else "scene")
         self.string(("description",))
@@ -236,7 +242,27 @@ class _Check:
             thickness=thickness, elements=int(disc["elements"]), dt=disc["dt"],
             sample_every=disc["sample_every"], max_step=disc["max_step"], tol=disc["tol"],
             snap_kinetic_energy=0.5 if ske is None else units.to_core(ske, "energy"),
+            snap_rearm=rearm, newton_tolerance=disc["newton_tolerance"],
             outputs=outputs, ignored=tuple(ignored))
+
+    def rearm(self, units: Units) -> tuple[float, float] | None:
+        """``snap_rearm``: ``[fraction, window]`` (``0 < fraction < 1``, ``window >= 0`` in
+        time), ``false`` for none; the rod's default where it is not given."""
+        key: Key = ("snap_rearm",)
+        v = self.get(key)
+        if v is None:
+            return SNAP_REARM
+        if v is False:
+            return None
+        if (not isinstance(v, list) or len(v) != 2 or not all(_is_number(x) for x in v)
+                or not all(math.isfinite(x) for x in v)):
+            self.fail(key, f"must be [fraction, window] (two numbers) or false, not {v!r}")
+        fraction, window = float(v[0]), float(v[1])
+        if not 0.0 < fraction < 1.0:
+            self.fail(key, f"fraction must be in (0, 1), not {fraction!r}")
+        if window < 0.0:
+            self.fail(key, f"window must be >= 0, not {window!r}")
+        return fraction, units.to_core(window, "time")
 
     def effects(self) -> tuple[str, ...]:
         v = self.get(("effects",))
@@ -449,6 +475,13 @@ class _Check:
                 ignored.append(f"discretisation.{k}")
         if not dynamic and "elements" in self.data.get("discretisation", {}):
             ignored.append("discretisation.elements")
+        # a correction of the rod's unknowns: positions in l, rotations in radians
+        tol = self.number((*key, "newton_tolerance"), positive=True)
+        if tol is not None and not tol < 1e-2:
+            self.fail((*key, "newton_tolerance"), f"must be < 1e-2, not {tol!r}")
+        if tol is not None and not dynamic:
+            ignored.append("discretisation.newton_tolerance")
+        out["newton_tolerance"] = tol
         span = t[-1] - t[0]
         for k in ("dt", "sample_every", "max_step"):
             if out[k] is not None and out[k] > span:
