@@ -25,7 +25,7 @@ mod orthonormal;
 mod refine;
 mod scan;
 
-pub use numerov::{det_a, integrate, Integration, ORTHO_EVERY};
+pub use numerov::{det_a, det_value, integrate, ortho_every, Integration, ORTHO_EVERY};
 pub use refine::Root;
 pub(crate) use scan::{count_at, count_error};
 pub use scan::{scan, scan_profile, zeta_grid, DetScan, ScanOptions};

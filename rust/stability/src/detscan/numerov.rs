@@ -2,9 +2,10 @@
 //! `phi^(3)`, `phi^(4)` (`phi'' + zeta w phi = f`, `f = 0, sin theta, cos theta`) started
 //! by a fifth-order Taylor step, stepped by Numerov's recursion with its `zeta`-derivative,
 //! the integrals of `A` by Simpson's rule on the same nodes, and `det A` with its
-//! derivative by Jacobi's formula.
+//! derivative by Jacobi's formula; or `det A` alone ([`det_value`]: the same value, bit for
+//! bit, at about half the cost).
 
-use super::orthonormal::orthonormalise;
+use super::orthonormal::{orthonormalise, M3};
 use crate::profile::Profile;
 
 /// The columns of `A(zeta)`, their `zeta`-derivatives, and (on request) the three
@@ -38,8 +39,23 @@ impl Integration {
     }
 }
 
-/// Steps between two orthonormalisations of the three solutions.
+/// Fewest steps between two orthonormalisations of the three solutions (see
+/// [`ortho_every`]).
 pub const ORTHO_EVERY: usize = 8;
+
+/// Steps between two orthonormalisations on `p`: as many as keep the growth of the
+/// solutions between two of them below `e` (`exp(gamma h steps) <= e`, the fastest growth
+/// under tension being `exp(gamma s)`), at least [`ORTHO_EVERY`]: 24 on the default grid
+/// (24 steps per unit of `gamma l`). A function of the grid and the load only, not of
+/// `zeta`.
+pub fn ortho_every(p: &Profile) -> usize {
+    let gh = p.gamma2.sqrt() * p.h;
+    if gh > 0.0 && gh.is_finite() {
+        ((1.0 / gh).floor() as usize).clamp(ORTHO_EVERY, 4096)
+    } else {
+        4096
+    }
+}
 
 /// One solution of the augmented linear problem: `phi_{i-1}`, `phi_i`, the forcing
 /// coefficients `(c_3, c_4)` of `c_3 sin theta + c_4 cos theta`, and the running Simpson
@@ -49,7 +65,7 @@ pub(super) type Column = [f64; 6];
 /// The solutions with their `zeta`-derivatives.
 type Columns = ([Column; 3], [Column; 3]);
 
-/// The three solutions kept at the nodes, if asked for.
+/// The three solutions at the nodes, if asked for.
 type Paths = Option<[Vec<f64>; 3]>;
 
 /// Simpson's weight of node `i` of `0..=n` (1, 4, 2, ..., 4, 1; without `h/3`).
@@ -67,20 +83,70 @@ fn simpson_weight(i: usize, n: usize) -> f64 {
 ///
 /// Under tension (`w < 0`) the solutions grow like `exp(gamma s)` and align with the
 /// dominant one, so that `det A` of the raw columns would cancel to noise beyond
-/// `gamma l ~ 20`. Every [`ORTHO_EVERY`] steps the three columns (each the whole state of
+/// `gamma l ~ 20`. Every [`ortho_every`] steps the three columns (each the whole state of
 /// a linear problem: the recursion is linear in them) are replaced by an orthonormal basis
 /// of their span, `V -> V R^-1` (Gram-Schmidt, `R` with positive diagonal), and their
 /// `zeta`-derivatives by the derivative of that map, `dV -> (dV - V R^-1 dR) R^-1` with
 /// `dR R^-1` the upper part of `R^-T dG R^-1`, `G = V^T V`. The returned `A` is then
 /// `A(zeta) R_total^-1` with `det R_total > 0`: the same roots and signs as `det A`, and
-/// its exact derivative. The steps where it happens do not depend on `zeta`.
+/// its exact derivative. The steps where it happens do not depend on `zeta`. Kept
+/// solutions are put in the final basis at the end (each block of nodes by the product of
+/// the later `R^-1`).
 pub fn integrate(p: &Profile, zeta: f64, keep: bool) -> Integration {
     debug_assert!(!p.is_graded(), "Numerov integrates on the uniform grid");
     let n = p.n;
     let mut paths: Paths = keep.then(|| std::array::from_fn(|_| Vec::with_capacity(n + 1)));
     let (mut v, mut dv) = taylor_start(p, zeta, &mut paths);
-    numerov_steps(p, zeta, &mut v, &mut dv, &mut paths);
+    let mut blocks: Vec<(usize, M3)> = Vec::new();
+    numerov_steps::<true>(p, zeta, &mut v, &mut dv, &mut paths, &mut blocks);
+    if let Some(ps) = paths.as_mut() {
+        to_final_basis(ps, &blocks);
+    }
     assemble(&v, &dv, p.h, paths)
+}
+
+/// `det A(zeta)` alone: [`integrate`] without the `zeta`-derivatives, the same value bit
+/// for bit.
+pub fn det_value(p: &Profile, zeta: f64) -> f64 {
+    debug_assert!(!p.is_graded(), "Numerov integrates on the uniform grid");
+    let mut none: Paths = None;
+    let (mut v, mut dv) = taylor_start(p, zeta, &mut none);
+    numerov_steps::<false>(p, zeta, &mut v, &mut dv, &mut none, &mut Vec::new());
+    det3(&assemble(&v, &dv, p.h, None).a)
+}
+
+/// The kept solutions in the final basis: the nodes pushed after the `k`-th
+/// orthonormalisation (`blocks[k] = (nodes before it, R^-1)`) times the product of every
+/// later `R^-1`.
+fn to_final_basis(ps: &mut [Vec<f64>; 3], blocks: &[(usize, M3)]) {
+    // suffix[k] = R_k^-1 R_{k+1}^-1 ... (R^-1 upper): the map of the nodes kept before
+    // the k-th orthonormalisation and after the one before it
+    let id: M3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let mut suffix: Vec<M3> = vec![id; blocks.len() + 1];
+    for k in (0..blocks.len()).rev() {
+        let ri = blocks[k].1;
+        let next = suffix[k + 1];
+        let mut np = [[0.0; 3]; 3];
+        for (r, row) in np.iter_mut().enumerate() {
+            for (c, x) in row.iter_mut().enumerate() {
+                *x = (r..3).map(|q| ri[r][q] * next[q][c]).sum();
+            }
+        }
+        suffix[k] = np;
+    }
+    let len = ps[0].len();
+    let mut k = 0;
+    for i in 0..len {
+        while k < blocks.len() && blocks[k].0 <= i {
+            k += 1;
+        }
+        // nodes before blocks[k].0 were pushed before the k-th orthonormalisation
+        let m = &suffix[k];
+        let old = [ps[0][i], ps[1][i], ps[2][i]];
+        for j in 0..3 {
+            ps[j][i] = old[0] * m[0][j] + old[1] * m[1][j] + old[2] * m[2][j];
+        }
+    }
 }
 
 /// The three solutions at nodes 0 and 1 and their Simpson sums so far.
@@ -145,50 +211,68 @@ fn taylor_start(p: &Profile, zeta: f64, paths: &mut Paths) -> Columns {
     (v, dv)
 }
 
-/// Numerov's recursion from node 1 to node `n`, with its `zeta`-derivative, the Simpson
-/// sums, and the orthonormalisation every [`ORTHO_EVERY`] steps.
-fn numerov_steps(
+/// Numerov's recursion from node 1 to node `n`, with its `zeta`-derivative if `DERIV`,
+/// the Simpson sums, and the orthonormalisation every [`ortho_every`] steps (each
+/// recorded in `blocks` with the number of nodes kept before it, when `paths` are kept).
+fn numerov_steps<const DERIV: bool>(
     p: &Profile,
     zeta: f64,
     v: &mut [Column; 3],
     dv: &mut [Column; 3],
     paths: &mut Paths,
+    blocks: &mut Vec<(usize, M3)>,
 ) {
     let n = p.n;
     let h = p.h;
     let q = h * h / 12.0;
-    let weight = |i: usize| simpson_weight(i, n);
+    let zq = zeta * q;
+    let every = ortho_every(p);
+    let (w, st, ct) = (&p.w[..=n], &p.sin_t[..=n], &p.cos_t[..=n]);
     for i in 1..n {
-        let (wm, wi, wp) = (p.w[i - 1], p.w[i], p.w[i + 1]);
-        let am = 1.0 + zeta * q * wm;
-        let bi = 1.0 - 5.0 * zeta * q * wi;
-        let ap = 1.0 + zeta * q * wp;
-        let wt = weight(i + 1);
-        let (cp, sp) = (p.cos_t[i + 1], p.sin_t[i + 1]);
-        let fs = p.sin_t[i + 1] + 10.0 * p.sin_t[i] + p.sin_t[i - 1];
-        let fc = p.cos_t[i + 1] + 10.0 * p.cos_t[i] + p.cos_t[i - 1];
+        let (wm, wi, wp) = (w[i - 1], w[i], w[i + 1]);
+        let am = zq.mul_add(wm, 1.0);
+        let bi2 = 2.0 * (-5.0 * zq).mul_add(wi, 1.0);
+        let inv_ap = 1.0 / zq.mul_add(wp, 1.0);
+        // Simpson's weight of node i + 1
+        let wt = if i + 1 == n {
+            1.0
+        } else if (i + 1) % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
+        let (cp, sp) = (wt * ct[i + 1], wt * st[i + 1]);
+        let fs = q * (st[i + 1] + 10.0 * st[i] + st[i - 1]);
+        let fc = q * (ct[i + 1] + 10.0 * ct[i] + ct[i - 1]);
         for j in 0..3 {
-            let (c, dc) = (&mut v[j], &mut dv[j]);
-            let rhs = q * (c[2] * fs + c[3] * fc);
-            let yn = (2.0 * bi * c[1] - am * c[0] + rhs) / ap;
-            let drhs = q * (dc[2] * fs + dc[3] * fc);
-            let zn = (2.0 * bi * dc[1] - am * dc[0] + drhs
-                - q * (10.0 * wi * c[1] + wm * c[0] + wp * yn))
-                / ap;
+            let c = &mut v[j];
+            let rhs = c[2] * fs + c[3] * fc;
+            let yn = (bi2 * c[1] - am * c[0] + rhs) * inv_ap;
+            if DERIV {
+                let dc = &mut dv[j];
+                let drhs = dc[2] * fs + dc[3] * fc;
+                let zn = (bi2 * dc[1] - am * dc[0] + drhs
+                    - q * (10.0 * wi * c[1] + wm * c[0] + wp * yn))
+                    * inv_ap;
+                dc[0] = dc[1];
+                dc[1] = zn;
+                dc[4] += zn * cp;
+                dc[5] += zn * sp;
+            }
             c[0] = c[1];
             c[1] = yn;
-            dc[0] = dc[1];
-            dc[1] = zn;
-            c[4] += wt * yn * cp;
-            c[5] += wt * yn * sp;
-            dc[4] += wt * zn * cp;
-            dc[5] += wt * zn * sp;
+            c[4] += yn * cp;
+            c[5] += yn * sp;
             if let Some(ps) = paths.as_mut() {
                 ps[j].push(yn);
             }
         }
-        if (i + 1) % ORTHO_EVERY == 0 && i + 1 < n {
-            orthonormalise(v, dv, h, paths.as_mut());
+        if (i + 1) % every == 0 && i + 1 < n {
+            if let Some(ri) = orthonormalise::<DERIV>(v, dv, h) {
+                if paths.is_some() {
+                    blocks.push((i + 2, ri));
+                }
+            }
         }
     }
 }
@@ -212,4 +296,44 @@ fn assemble(v: &[Column; 3], dv: &[Column; 3], h: f64, paths: Paths) -> Integrat
 /// `det A(zeta)` and its derivative.
 pub fn det_a(p: &Profile, zeta: f64) -> (f64, f64) {
     integrate(p, zeta, false).det()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use snaprs_elastica::{Ends, Family, Shape};
+
+    /// `det_value` is `det_a`'s value bit for bit; the kept solutions are those of the
+    /// integration in its final basis (the determinant of their end values and Simpson
+    /// sums is `det A`), whatever the number of orthonormalisations.
+    #[test]
+    fn value_alone_and_kept_solutions_agree_with_the_integration() {
+        let ends = Ends::new(0.6, -0.4, 0.9).unwrap();
+        for (family, beta, v) in [
+            (Family::Inflectional { m: 2, p: 1 }, 0.3, 0.4),
+            (Family::Inflectional { m: 1, p: 0 }, -0.2, 2.0),
+            (Family::NonInflectional, 1.1, 3.0),
+        ] {
+            let Ok(sh) = Shape::at(family, ends, beta, v) else {
+                continue;
+            };
+            let p = Profile::new(&sh, None).unwrap();
+            for zeta in [0.0, 0.37, 1.0] {
+                let it = integrate(&p, zeta, true);
+                assert_eq!(det_value(&p, zeta).to_bits(), it.det().0.to_bits());
+                let ps = it.paths.as_ref().unwrap();
+                let mut a = [[0.0; 3]; 3];
+                for j in 0..3 {
+                    a[0][j] = ps[j][p.n];
+                    a[1][j] = p.simpson(|i| ps[j][i] * p.cos_t[i]);
+                    a[2][j] = p.simpson(|i| ps[j][i] * p.sin_t[i]);
+                }
+                let (d, want) = (det3(&a), it.det().0);
+                assert!(
+                    (d - want).abs() <= 1e-9 * want.abs().max(1e-12),
+                    "{family:?} zeta={zeta}: {d} against {want}"
+                );
+            }
+        }
+    }
 }
