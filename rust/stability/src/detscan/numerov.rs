@@ -134,18 +134,22 @@ fn to_final_basis(ps: &mut [Vec<f64>; 3], blocks: &[(usize, M3)]) {
         }
         suffix[k] = np;
     }
-    let len = ps[0].len();
+    let [p0, p1, p2] = ps;
     let mut k = 0;
-    for i in 0..len {
+    for (i, ((a, b), c)) in p0
+        .iter_mut()
+        .zip(p1.iter_mut())
+        .zip(p2.iter_mut())
+        .enumerate()
+    {
         while k < blocks.len() && blocks[k].0 <= i {
             k += 1;
         }
         // nodes before blocks[k].0 were pushed before the k-th orthonormalisation
         let m = &suffix[k];
-        let old = [ps[0][i], ps[1][i], ps[2][i]];
-        for j in 0..3 {
-            ps[j][i] = old[0] * m[0][j] + old[1] * m[1][j] + old[2] * m[2][j];
-        }
+        let old = [*a, *b, *c];
+        let col = |j: usize| old[0] * m[0][j] + old[1] * m[1][j] + old[2] * m[2][j];
+        (*a, *b, *c) = (col(0), col(1), col(2));
     }
 }
 
