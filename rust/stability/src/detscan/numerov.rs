@@ -7,6 +7,7 @@
 
 use super::orthonormal::{orthonormalise, M3};
 use crate::profile::Profile;
+use wide::f64x4;
 
 /// The columns of `A(zeta)`, their `zeta`-derivatives, and (on request) the three
 /// solutions at the nodes.
@@ -98,7 +99,11 @@ pub fn integrate(p: &Profile, zeta: f64, keep: bool) -> Integration {
     let mut paths: Paths = keep.then(|| std::array::from_fn(|_| Vec::with_capacity(n + 1)));
     let (mut v, mut dv) = taylor_start(p, zeta, &mut paths);
     let mut blocks: Vec<(usize, M3)> = Vec::new();
-    numerov_steps::<true>(p, zeta, &mut v, &mut dv, &mut paths, &mut blocks);
+    if keep {
+        numerov_steps::<true, true>(p, zeta, &mut v, &mut dv, &mut paths, &mut blocks);
+    } else {
+        numerov_steps::<true, false>(p, zeta, &mut v, &mut dv, &mut paths, &mut blocks);
+    }
     if let Some(ps) = paths.as_mut() {
         to_final_basis(ps, &blocks);
     }
@@ -111,7 +116,7 @@ pub fn det_value(p: &Profile, zeta: f64) -> f64 {
     debug_assert!(!p.is_graded(), "Numerov integrates on the uniform grid");
     let mut none: Paths = None;
     let (mut v, mut dv) = taylor_start(p, zeta, &mut none);
-    numerov_steps::<false>(p, zeta, &mut v, &mut dv, &mut none, &mut Vec::new());
+    numerov_steps::<false, false>(p, zeta, &mut v, &mut dv, &mut none, &mut Vec::new());
     det3(&assemble(&v, &dv, p.h, None).a)
 }
 
@@ -215,10 +220,23 @@ fn taylor_start(p: &Profile, zeta: f64, paths: &mut Paths) -> Columns {
     (v, dv)
 }
 
+/// The three columns as lanes: `lanes[c]` holds component `c` of columns 0, 1, 2 (lane 3
+/// unused), so that a step is the same few operations on one SIMD register.
+type Lanes = [f64x4; 6];
+
+fn to_lanes(v: &[Column; 3]) -> Lanes {
+    std::array::from_fn(|c| f64x4::new([v[0][c], v[1][c], v[2][c], 0.0]))
+}
+
+fn from_lanes(l: &Lanes) -> [Column; 3] {
+    let a: [[f64; 4]; 6] = l.map(|x| x.to_array());
+    std::array::from_fn(|j| std::array::from_fn(|c| a[c][j]))
+}
+
 /// Numerov's recursion from node 1 to node `n`, with its `zeta`-derivative if `DERIV`,
 /// the Simpson sums, and the orthonormalisation every [`ortho_every`] steps (each
-/// recorded in `blocks` with the number of nodes kept before it, when `paths` are kept).
-fn numerov_steps<const DERIV: bool>(
+/// recorded in `blocks` with the number of nodes kept before it, if `KEEP`).
+fn numerov_steps<const DERIV: bool, const KEEP: bool>(
     p: &Profile,
     zeta: f64,
     v: &mut [Column; 3],
@@ -232,53 +250,71 @@ fn numerov_steps<const DERIV: bool>(
     let zq = zeta * q;
     let every = ortho_every(p);
     let (w, st, ct) = (&p.w[..=n], &p.sin_t[..=n], &p.cos_t[..=n]);
-    for i in 1..n {
-        let (wm, wi, wp) = (w[i - 1], w[i], w[i + 1]);
-        let am = zq.mul_add(wm, 1.0);
-        let bi2 = 2.0 * (-5.0 * zq).mul_add(wi, 1.0);
-        let inv_ap = 1.0 / zq.mul_add(wp, 1.0);
-        // Simpson's weight of node i + 1
-        let wt = if i + 1 == n {
-            1.0
-        } else if (i + 1) % 2 == 1 {
-            4.0
-        } else {
-            2.0
-        };
-        let (cp, sp) = (wt * ct[i + 1], wt * st[i + 1]);
-        let fs = q * (st[i + 1] + 10.0 * st[i] + st[i - 1]);
-        let fc = q * (ct[i + 1] + 10.0 * ct[i] + ct[i - 1]);
-        for j in 0..3 {
-            let c = &mut v[j];
-            let rhs = c[2] * fs + c[3] * fc;
-            let yn = (bi2 * c[1] - am * c[0] + rhs) * inv_ap;
+    let [mut x0, mut x1, mut x2, mut x3, mut x4, mut x5] = to_lanes(v);
+    let [mut d0, mut d1, mut d2, mut d3, mut d4, mut d5] = to_lanes(dv);
+    let sp = f64x4::splat;
+    let mut i = 1;
+    while i < n {
+        // steps i..stop (the last one computes node `stop`, a multiple of `every`), then
+        // an orthonormalisation (not after the last node)
+        let stop = ((i / every + 1) * every).min(n);
+        for i in i..stop {
+            let (wm, wi, wp) = (w[i - 1], w[i], w[i + 1]);
+            let am = sp(-zq.mul_add(wm, 1.0));
+            let bi2 = sp(2.0 * (-5.0 * zq).mul_add(wi, 1.0));
+            let inv_ap = sp(1.0 / zq.mul_add(wp, 1.0));
+            // Simpson's weight of node i + 1
+            let wt = if i + 1 == n {
+                1.0
+            } else if (i + 1) % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            let (cp, snp) = (sp(wt * ct[i + 1]), sp(wt * st[i + 1]));
+            let fs = sp(q * (st[i + 1] + 10.0 * st[i] + st[i - 1]));
+            let fc = sp(q * (ct[i + 1] + 10.0 * ct[i] + ct[i - 1]));
+            let rhs = x2.mul_add(fs, x3 * fc);
+            let yn = bi2.mul_add(x1, am.mul_add(x0, rhs)) * inv_ap;
             if DERIV {
-                let dc = &mut dv[j];
-                let drhs = dc[2] * fs + dc[3] * fc;
-                let zn = (bi2 * dc[1] - am * dc[0] + drhs
-                    - q * (10.0 * wi * c[1] + wm * c[0] + wp * yn))
-                    * inv_ap;
-                dc[0] = dc[1];
-                dc[1] = zn;
-                dc[4] += zn * cp;
-                dc[5] += zn * sp;
+                let (qm, qi, qp) = (sp(q * wm), sp(10.0 * q * wi), sp(q * wp));
+                let drhs = d2.mul_add(fs, d3 * fc);
+                let src = qi.mul_add(x1, qm.mul_add(x0, qp * yn));
+                let zn = (bi2.mul_add(d1, am.mul_add(d0, drhs)) - src) * inv_ap;
+                d0 = d1;
+                d1 = zn;
+                d4 = zn.mul_add(cp, d4);
+                d5 = zn.mul_add(snp, d5);
             }
-            c[0] = c[1];
-            c[1] = yn;
-            c[4] += yn * cp;
-            c[5] += yn * sp;
-            if let Some(ps) = paths.as_mut() {
-                ps[j].push(yn);
-            }
-        }
-        if (i + 1) % every == 0 && i + 1 < n {
-            if let Some(ri) = orthonormalise::<DERIV>(v, dv, h) {
-                if paths.is_some() {
-                    blocks.push((i + 2, ri));
+            x0 = x1;
+            x1 = yn;
+            x4 = yn.mul_add(cp, x4);
+            x5 = yn.mul_add(snp, x5);
+            if KEEP {
+                if let Some(ps) = paths.as_mut() {
+                    let y = yn.to_array();
+                    for (pj, yj) in ps.iter_mut().zip(y) {
+                        pj.push(yj);
+                    }
                 }
             }
         }
+        i = stop;
+        if i < n {
+            // node i was the last pushed: (i + 1) nodes kept before this
+            let mut cv = from_lanes(&[x0, x1, x2, x3, x4, x5]);
+            let mut cdv = from_lanes(&[d0, d1, d2, d3, d4, d5]);
+            if let Some(ri) = orthonormalise::<DERIV>(&mut cv, &mut cdv, h) {
+                if KEEP {
+                    blocks.push((i + 1, ri));
+                }
+                [x0, x1, x2, x3, x4, x5] = to_lanes(&cv);
+                [d0, d1, d2, d3, d4, d5] = to_lanes(&cdv);
+            }
+        }
     }
+    *v = from_lanes(&[x0, x1, x2, x3, x4, x5]);
+    *dv = from_lanes(&[d0, d1, d2, d3, d4, d5]);
 }
 
 /// `A` (and `dA / d zeta`) from the end values and the Simpson sums.
