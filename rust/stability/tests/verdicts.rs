@@ -2,16 +2,24 @@
 //! conditions, `examples/verdict_reference.rs`) against those the code gave before the
 //! speed-ups of issue 15 (`tests/data/verdicts.tsv`): the same verdict, unstable modes,
 //! `ambiguous` and `critical_stable` of [`stability`], the same judgement of [`judge`],
-//! and the same roots of `det A` within [`ROOT_TOL`]. Debug builds check every
+//! and the same roots of `det A` within [`ROOT_TOL`] ([`AT_ONE_TOL`] at 1). Debug builds check every
 //! [`DEBUG_STRIDE`]-th equilibrium (`cargo test --release` all of them).
 
 use snaprs_elastica::{Ends, Family, Shape};
+use snaprs_stability::verdict::ZETA_ONE_TOL;
 use snaprs_stability::{judge, stability, ScanOptions, Verdict};
 
-/// How far a root of `det A` may move: the roots are refined to `1e-13` on the same
-/// discrete problem, whose rounding (the orthonormalisation, the order of the sums) moves
-/// a simple root by far less.
-const ROOT_TOL: f64 = 1e-11;
+/// How far a root of `det A` may move: the roots are refined to `1e-13` (the width of the
+/// last bracket) on the same discrete problem, whose rounding (the orthonormalisation, the
+/// order of the sums) moves a simple root by far less; the roots next to 1 of a loop
+/// sliding between straight parts, where `det A` jumps between two values across a width
+/// of ~`1e-13`, by up to a bisection step.
+const ROOT_TOL: f64 = 1e-12;
+
+/// How far a root within [`ZETA_ONE_TOL`] of 1 may move (a root "at 1": the verdict is the
+/// critical case, its value matters against `ZETA_ONE_TOL` only; the sliding mode's `det A`
+/// is conditioned like `exp(gamma dist)` there): a tenth of it.
+const AT_ONE_TOL: f64 = 1e-10;
 
 /// Debug builds (`cargo test`) judge every this-th equilibrium of the sample.
 const DEBUG_STRIDE: usize = 10;
@@ -28,7 +36,7 @@ fn verdicts_are_those_of_the_reference() {
     } else {
         1
     };
-    let (mut checked, mut worst) = (0, 0.0f64);
+    let (mut checked, mut worst, mut worst_at_one) = (0, 0.0f64, 0.0f64);
     for (line_no, line) in data.lines().enumerate().step_by(stride) {
         let f: Vec<&str> = line.split('\t').collect();
         assert_eq!(f.len(), 13, "line {line_no}: {line}");
@@ -97,14 +105,20 @@ fn verdicts_are_those_of_the_reference() {
         for ((z, dbl), (got_z, got_d)) in roots.iter().zip(st.zeta_roots.iter().zip(&st.double)) {
             assert_eq!(dbl, got_d, "line {line_no}: {line}");
             let dz = (z - got_z).abs();
-            worst = worst.max(dz);
+            let tol = if 1.0 - z > ZETA_ONE_TOL {
+                worst = worst.max(dz);
+                ROOT_TOL
+            } else {
+                worst_at_one = worst_at_one.max(dz);
+                AT_ONE_TOL
+            };
             assert!(
-                dz <= ROOT_TOL,
+                dz <= tol,
                 "line {line_no}: {line}: root {got_z} against {z}"
             );
         }
         checked += 1;
     }
-    println!("{checked} equilibria checked, largest root change {worst:e}");
+    println!("{checked} equilibria checked, largest root change {worst:e} ({worst_at_one:e} at 1)");
     assert!(checked * stride >= 2200, "{checked}");
 }
