@@ -134,16 +134,15 @@ impl Profile {
             kappa0: shape.curvature(0.0)?,
         };
         let (sb0, cb0) = beta.sin_cos();
-        let graded = nodes.is_some();
-        let nodes: Vec<f64> = match nodes {
-            None => (0..=n)
-                .map(|i| if i == n { 1.0 } else { i as f64 * h })
-                .collect(),
-            Some(s) => s,
+        // psi = theta - beta from sn, cn, dn (no atan2, no sin/cos of theta): on the
+        // uniform grid by the addition theorem from every eighth node
+        // (`Shape::psi_sin_cos_uniform`), at graded nodes all in one call (K(k) once, the
+        // Jacobi functions four nodes at a time)
+        let psi = match &nodes {
+            None => shape.psi_sin_cos_uniform(n),
+            Some(s) => shape.psi_sin_cos_many(s),
         };
-        // psi = theta - beta from sn, cn, dn (no atan2, no sin/cos of theta), all nodes in
-        // one call: K(k) once, the Jacobi functions four nodes at a time
-        for (sb, cb) in shape.psi_sin_cos_many(&nodes) {
+        for (sb, cb) in psi {
             let st = sb0.mul_add(cb, cb0 * sb);
             let ct = cb0.mul_add(cb, -sb0 * sb);
             p.w.push(p.gamma2 * cb);
@@ -152,9 +151,7 @@ impl Profile {
             p.sin_tb.push(sb);
             p.cos_tb.push(cb);
         }
-        if graded {
-            p.s = Some(nodes);
-        }
+        p.s = nodes;
         Ok(p)
     }
 
