@@ -21,7 +21,9 @@
 //! a loop between straight parts have a mode whose `zeta` is exponentially close to 1
 //! (sliding the loop along the strip costs almost nothing): these come out critical.
 
-use crate::detscan::{count_at, count_error, det_a, integrate, scan_profile, DetScan, ScanOptions};
+use crate::detscan::{
+    count_at, count_error, det_value, integrate, scan_profile, DetScan, ScanOptions,
+};
 use crate::galerkin::{galerkin, Galerkin, GalerkinOptions};
 use crate::graded::{judge_graded, stability_graded};
 use crate::grid::is_graded_load;
@@ -285,8 +287,8 @@ pub fn judge(shape: &Shape, opts: ScanOptions) -> Result<Judgement, StabilityErr
         // one eigenvalue next to 1 and none below it: its side is the parity of the roots
         // of det A (fourth order) between 0 and 1, taken where det A also shows it clear
         // of 1 (else the full scan judges it, critical cases included)
-        let f0 = det_a(&p, 0.0).0;
-        let f1 = det_a(&p, 1.0).0;
+        let f0 = det_value(&p, 0.0);
+        let f1 = det_value(&p, 1.0);
         if f0 != 0.0 && f1 != 0.0 {
             let below_one = f0.signum() != f1.signum();
             // the root below 1 - c (an odd count of sign changes up to there), or none
@@ -296,7 +298,7 @@ pub fn judge(shape: &Shape, opts: ScanOptions) -> Result<Judgement, StabilityErr
             } else {
                 CLEAR_OF_ONE
             };
-            let fc = det_a(&p, 1.0 + c).0;
+            let fc = det_value(&p, 1.0 + c);
             let clear_of_one = if below_one {
                 fc != 0.0 && fc.signum() != f0.signum()
             } else {

@@ -4,7 +4,7 @@
 //! examined for a close pair of roots or a tangency (a double root, located by a
 //! golden-section search of `|det A|`).
 
-use super::numerov::det_a;
+use super::numerov::{det_a, det_value};
 use super::scan::{count_at, count_error};
 use crate::profile::Profile;
 
@@ -33,6 +33,13 @@ impl Evaluator<'_> {
     pub(super) fn at(&mut self, zeta: f64) -> (f64, f64) {
         self.count += 1;
         det_a(self.p, zeta)
+    }
+
+    /// `det A(zeta)` alone ([`det_value`]: the value of [`Evaluator::at`] bit for bit, at
+    /// about half the cost).
+    pub(super) fn value(&mut self, zeta: f64) -> f64 {
+        self.count += 1;
+        det_value(self.p, zeta)
     }
 
     /// The root in `[a, b]` (`fa`, `fb` of opposite signs): Newton steps kept inside the
@@ -121,7 +128,7 @@ pub(super) fn isolate(
         // error beyond 1, and a root it puts above 1 is no root of [0, 1]
         if b == 1.0 {
             let reach = count_error(p);
-            let (fc, _) = ev.at(1.0 + reach);
+            let fc = ev.value(1.0 + reach);
             if fc != 0.0 && fc.signum() != fb.signum() {
                 return;
             }
@@ -148,7 +155,7 @@ pub(super) fn isolate(
         return;
     };
     let cm = cm.clamp(ca, cb);
-    let (fm, _) = ev.at(mid);
+    let fm = ev.value(mid);
     isolate(p, ev, (a, fa, ca), (mid, fm, cm), roots);
     isolate(p, ev, (mid, fm, cm), (b, fb, cb), roots);
 }
@@ -189,7 +196,7 @@ pub(super) fn det_interval(
             continue;
         }
         let zc = a + t * dz;
-        let (fc, _) = ev.at(zc);
+        let fc = ev.value(zc);
         if fc.signum() != fa.signum() {
             for (lo, flo, hi) in [(a, fa, zc), (zc, fc, b)] {
                 let r = ev.refine(lo, flo, hi, 0.5 * (lo + hi));
@@ -261,7 +268,7 @@ fn tangency(
     const G: f64 = 0.381_966_011_250_105_2;
     let (mut lo, mut hi) = (a, b);
     let mut x = zc;
-    let mut fx = ev.at(x).0;
+    let mut fx = ev.value(x);
     for _ in 0..60 {
         if hi - lo <= 1e-12 {
             break;
@@ -271,7 +278,7 @@ fn tangency(
         } else {
             x + G * (hi - x)
         };
-        let fu = ev.at(u).0;
+        let fu = ev.value(u);
         if fu.signum() != fa.signum() {
             // f(a), f(b) share a sign, f(u) has the other: a pair
             let r1 = ev.refine(a, fa, u, 0.5 * (a + u));

@@ -81,7 +81,9 @@ pub fn scan_profile(p: &Profile, opts: ScanOptions) -> DetScan {
     let mut det = |k: usize, ev: &mut Evaluator<'_>| -> (f64, f64) {
         *vals[k].get_or_insert_with(|| ev.at(zs[k]))
     };
-    let at_zero = det(0, &mut ev).0;
+    // det A(0) alone (its value is the same bit for bit; the derivative is integrated
+    // only where an interval from 0 needs it)
+    let at_zero = ev.value(zs[0]);
     let at_one = det(m, &mut ev);
     let mut roots: Vec<Root> = Vec::new();
     // sample ranges [i, j] still to examine
@@ -90,7 +92,8 @@ pub fn scan_profile(p: &Profile, opts: ScanOptions) -> DetScan {
         match (count(i), count(j)) {
             (Some(ci), Some(cj)) if cj <= ci => {} // no root in [zs[i], zs[j])
             (Some(ci), Some(cj)) if j == i + 1 => {
-                let (fa, fb) = (det(i, &mut ev).0, det(j, &mut ev).0);
+                let fa = if i == 0 { at_zero } else { det(i, &mut ev).0 };
+                let fb = det(j, &mut ev).0;
                 isolate(p, &mut ev, (zs[i], fa, ci), (zs[j], fb, cj), &mut roots);
             }
             // a sample where the discrete form is singular: the determinant alone
@@ -106,7 +109,11 @@ pub fn scan_profile(p: &Profile, opts: ScanOptions) -> DetScan {
         }
     }
     roots.sort_by(|x, y| x.zeta.total_cmp(&y.zeta));
-    let scale = vals.iter().flatten().map(|v| v.0.abs()).fold(0.0, f64::max);
+    let scale = vals
+        .iter()
+        .flatten()
+        .map(|v| v.0.abs())
+        .fold(at_zero.abs(), f64::max);
     DetScan {
         roots,
         at_one,
