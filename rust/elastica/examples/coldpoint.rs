@@ -5,6 +5,7 @@
 //! With a third argument `1` every equilibrium is printed (point, family, `beta`, `v`), to
 //! compare two builds' enumerations point by point; a fourth, `f`, samples the windows `f`
 //! times finer than the default resolution.
+use snaprs_elastica::ends::uniform_sample;
 use snaprs_elastica::{bracket, equilibria_with, Ends, Family, Resolution};
 
 /// CPU time of the calling thread, seconds (Linux: `/proc/thread-self/schedstat`).
@@ -29,21 +30,7 @@ fn main() {
         v: bracket::RESOLUTION.v * f,
     };
     let equilibria = |e: Ends, m_max: u32| equilibria_with(e, m_max, res);
-    let mut state = 4242u64;
-    let mut rnd = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let pts: Vec<Ends> = (0..n)
-        .map(|_| {
-            let d = rnd();
-            let ta = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
-            let ts = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
-            Ends::new(d, ta - ts, ta + ts).unwrap()
-        })
-        .collect();
+    let pts: Vec<Ends> = uniform_sample(n, 4242);
     let mut best = f64::INFINITY;
     let mut count = 0;
     for _ in 0..repeat.max(1) {

@@ -114,6 +114,28 @@ pub fn shift_theta_a(theta_a: f64) -> f64 {
     theta_a - shift_of(theta_a)
 }
 
+/// `n` end conditions drawn uniformly from `d` in `[0, 1)`, `theta_A`, `theta_S` in
+/// `[-pi, pi)` (eqn `thetasymeasym`) by a xorshift stream from `seed`: the fixed sample
+/// the CPU-time harnesses (`examples/coldpoint`, the stability crate's `pointcost` and
+/// `verdictcost`) share, so that their figures are of the same points.
+pub fn uniform_sample(n: usize, seed: u64) -> Vec<Ends> {
+    let mut state = seed.max(1);
+    let mut rnd = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    (0..n)
+        .map(|_| {
+            let d = rnd();
+            let ta = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
+            let ts = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
+            Ends::new(d, ta - ts, ta + ts).expect("d in [0, 1), finite rotations")
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -3,6 +3,7 @@
 //! equilibrium (`stability`, no cross-check, and the map's `judge`), and the parts of a
 //! verdict (sampling the profile, one count), in CPU time of this thread (best of
 //! `repeat`): `cargo run --release -p snaprs-stability --example pointcost -- [points] [repeat]`.
+use snaprs_elastica::ends::uniform_sample;
 use snaprs_elastica::{equilibria, Ends, Shape};
 use snaprs_stability::{count_below, judge, stability, Profile, ScanOptions};
 use std::time::Instant;
@@ -39,21 +40,7 @@ fn main() {
         .collect();
     let n = a.first().copied().unwrap_or(200);
     let repeat = a.get(1).copied().unwrap_or(3);
-    let mut state = 4242u64;
-    let mut rnd = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let pts: Vec<Ends> = (0..n)
-        .map(|_| {
-            let d = rnd();
-            let ta = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
-            let ts = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
-            Ends::new(d, ta - ts, ta + ts).unwrap()
-        })
-        .collect();
+    let pts: Vec<Ends> = uniform_sample(n, 4242);
     let mut eqs: Vec<Shape> = Vec::new();
     let cold = best(repeat, true, || {
         eqs = pts.iter().flat_map(|&e| equilibria(e, 2)).collect();

@@ -3,6 +3,7 @@
 //! `stability` (no cross-check, best of `repeat`), its `det A` evaluations, steps, roots and
 //! verdict, summarised by class: `cargo run --release -p snaprs-stability --example
 //! verdictcost -- [points] [repeat] [list]`.
+use snaprs_elastica::ends::uniform_sample;
 use snaprs_elastica::{equilibria, Ends, Shape};
 use snaprs_stability::{stability, ScanOptions, Verdict};
 use std::time::Instant;
@@ -13,21 +14,7 @@ fn main() {
     let n = a.first().copied().unwrap_or(200);
     let repeat = a.get(1).copied().unwrap_or(3);
     let list = args.iter().any(|s| s == "list");
-    let mut state = 4242u64;
-    let mut rnd = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let pts: Vec<Ends> = (0..n)
-        .map(|_| {
-            let d = rnd();
-            let ta = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
-            let ts = (rnd() * 2.0 - 1.0) * std::f64::consts::PI;
-            Ends::new(d, ta - ts, ta + ts).unwrap()
-        })
-        .collect();
+    let pts: Vec<Ends> = uniform_sample(n, 4242);
     let eqs: Vec<Shape> = pts.iter().flat_map(|&e| equilibria(e, 2)).collect();
     // (time us, verdict, roots, evaluations, steps, gamma l)
     let mut rows = Vec::new();
