@@ -353,7 +353,7 @@ fn close_signature(a: &[f64; 5], b: &[f64; 5], tol: f64) -> bool {
 }
 
 /// How far outside a bracketing leaf (in multiples of its size) the root of its corners'
-/// bilinear interpolant may lie for Newton to run from it ([`bracket::Cell::predicted`]).
+/// bilinear interpolant may lie for Newton to run in it ([`bracket::Cell::predicted`]).
 /// A leaf is a sixteenth of a grid cell, over which the residual is close to bilinear;
 /// the leaves without such a root (about two thirds of them at random end conditions)
 /// sent Newton to roots outside them, found again from their corners.
@@ -368,12 +368,16 @@ fn from_cells(ends: Ends, cells: Vec<bracket::Cell>, found: &mut Found) {
                 explained = true;
                 continue;
             }
-            // Newton from the root of the corners' bilinear interpolant; a leaf whose
-            // interpolant has none within half its size brackets by its signs alone (the
-            // zero lines of the two components cross its edges but not each other there)
-            let Some((b, v)) = leaf.predicted(ends, LEAF_SLACK) else {
+            // a leaf whose corners' bilinear interpolant has no root within half its size
+            // brackets by its signs alone (the zero lines of the two components cross its
+            // edges but not each other there): no Newton. The others start from the
+            // leaf's centre, not from that root: next to a grey line two roots share a
+            // leaf, and the interpolant's root led to the one away from the line
+            // (rust/paths/tests/events.rs, the m = 2 -> 1 crossing)
+            if leaf.predicted(ends, LEAF_SLACK).is_none() {
                 continue;
-            };
+            }
+            let (b, v) = leaf.centre(ends);
             let hit = newton(leaf.family, ends, b, v).ok();
             let inside = hit.is_some_and(|sh| leaf.holds(ends, sh.beta, sh.v, 0.5));
             explained |= inside;
