@@ -6,7 +6,7 @@
 
 use super::{Family, Sep, Shape, ShapeError};
 use crate::ends::Ends;
-use crate::separatrix::{self, V_SEPARATRIX};
+use crate::separatrix::{self, Phase, V_SEPARATRIX};
 use snaprs_elliptic::{
     e_with, f_with, reduce_pi, rf_rd, rf_rd_lanes, rf_rd_x4, rf_x4, EPlan, FPlan, Modulus, Series,
 };
@@ -40,8 +40,16 @@ fn v_of(md: &Modulus) -> f64 {
     }
 }
 
+/// An end exactly at an inflection point of the inflectional curve (`sin chi / k = +-1`
+/// in floating point, `omega = +-pi/2`: a hinge, as the grey lines rebuild it): its
+/// amplitude is `n pi/2` for an odd whole `n`, and its integrals `F = n K`, `E = n E(k)`,
+/// `D = n D(K)` are taken from the complete integrals, not from the rounded `pi/2` (whose
+/// `F` falls short of `K` by `~6e-17 cosh v`, and from `v ~ 38` on cannot reach it).
+type Hinges = (Option<f64>, Option<f64>);
+
 /// The end amplitudes: `(chi_0, chi_l)` (non-inflectional) or `(omega_0, omega_l)`
-/// (inflectional, eqn `sistPOSnoflex`), checked against the family's window.
+/// (inflectional, eqn `sistPOSnoflex`), checked against the family's window, and which
+/// of them is an exact hinge ([`Hinges`]: the odd `n` of its amplitude `n pi/2`).
 fn end_amplitudes(
     family: Family,
     ends: Ends,
@@ -49,7 +57,7 @@ fn end_amplitudes(
     md: &Modulus,
     sep_k: Option<f64>,
     (chi0, chil): (f64, f64),
-) -> Result<(f64, f64), ShapeError> {
+) -> Result<((f64, f64), Hinges), ShapeError> {
     let k = md.k;
     Ok(match family {
         Family::NonInflectional => {
@@ -57,7 +65,7 @@ fn end_amplitudes(
             if !(0.0..=1.0).contains(&k) {
                 return Err(ShapeError::Modulus { value: k });
             }
-            (chi0, chil)
+            ((chi0, chil), (None, None))
         }
         Family::Inflectional { m, p } => {
             if !(k > 0.0 && (md.kc2 > 0.0 || sep_k.is_some())) {
@@ -72,9 +80,56 @@ fn end_amplitudes(
             let sign_m = if m % 2 == 0 { 1.0 } else { -1.0 };
             let sign_p = if m == 0 || p == 0 { 1.0 } else { -1.0 };
             let (w0, wl) = (omega_of(chi0, s0, md), omega_of(chil, sl, md));
-            (w0, sign_m * wl + sign_p * (m as f64) * PI)
+            let hinges = (
+                (s0.abs() == 1.0).then_some(s0),
+                (sl.abs() == 1.0).then(|| sign_m * sl + 2.0 * sign_p * m as f64),
+            );
+            ((w0, sign_m * wl + sign_p * (m as f64) * PI), hinges)
         }
     })
+}
+
+/// The integrals of the ends that are exact hinges ([`Hinges`]) set from the complete
+/// integrals: `F = n K`, `E = n E(k)`, `D = n D(K)` (or, next to the separatrix, the
+/// phase `u = 2 j K + w` with `w = +-K` and `E = n`).
+fn exact_hinges(md: &Modulus, ints: &mut EndIntegrals, hinges: Hinges) {
+    if hinges == (None, None) {
+        return;
+    }
+    if let Some(sep) = ints.sep.as_mut() {
+        let big_k = sep.big_k;
+        let phase = |n: f64| {
+            let j = (0.5 * n).round();
+            Phase {
+                n: j,
+                w: (n - 2.0 * j) * big_k,
+            }
+        };
+        if let Some(n) = hinges.0 {
+            sep.u0 = phase(n);
+            (ints.u0, ints.e0) = (sep.u0.u(big_k), n);
+        }
+        if let Some(n) = hinges.1 {
+            sep.ul = phase(n);
+            (ints.ul, ints.el) = (sep.ul.u(big_k), n);
+        }
+        return;
+    }
+    let (kk, big_e) = (md.complete_k_dd(), md.complete_ke().1);
+    let big_f = |n: f64| n.mul_add(kk.0, n * kk.1);
+    let full_d = rf_rd(0.0, md.kc2, 1.0).1 / 3.0;
+    if let Some(n) = hinges.0 {
+        (ints.u0, ints.e0) = (big_f(n), n * big_e);
+        if let Some(d) = ints.d.as_mut() {
+            d.0 = n * full_d;
+        }
+    }
+    if let Some(n) = hinges.1 {
+        (ints.ul, ints.el) = (big_f(n), n * big_e);
+        if let Some(d) = ints.d.as_mut() {
+            d.1 = n * full_d;
+        }
+    }
 }
 
 /// The end amplitude `omega = asin(q)`, `q = sin chi / k` (`|q| <= 1`, the window as
@@ -346,8 +401,10 @@ impl Shape {
         let chi0 = 0.5 * (ends.theta_0 - beta);
         let chil = 0.5 * (ends.theta_l - beta);
         // end amplitudes: chi (non-inflectional) or omega (inflectional)
-        let (amp0, ampl) = end_amplitudes(family, ends, beta, &md, sep_k, (chi0, chil))?;
-        let ints = end_integrals(&md, sep_k, amp0, ampl)?;
+        let ((amp0, ampl), hinges) =
+            end_amplitudes(family, ends, beta, &md, sep_k, (chi0, chil))?;
+        let mut ints = end_integrals(&md, sep_k, amp0, ampl)?;
+        exact_hinges(&md, &mut ints, hinges);
         let (u0, ul, e0, el, sep) = (ints.u0, ints.ul, ints.e0, ints.el, ints.sep);
         let len = match sep {
             None => ul - u0,

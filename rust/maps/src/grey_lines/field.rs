@@ -5,7 +5,7 @@
 //! `(v = atanh eta, omega)`: one evaluation of `F(omega)`, `E(omega)` per sample serves
 //! every `(m, sigma)`.
 
-use super::{GreyLineOptions, V_CAP, V_LOW};
+use super::{GreyLineOptions, V_CAP, V_DENSE, V_LOW};
 use snaprs_elastica::separatrix::{self, V_SEPARATRIX};
 use snaprs_elastica::{bracket, Ends, Family, Shape};
 use snaprs_parallel::rayon_prelude::*;
@@ -22,15 +22,15 @@ pub(super) fn eta_of(v: f64) -> f64 {
 }
 
 /// What one `v` contributes to every sample of its row: the modulus, the complete
-/// integrals, and the hinge end's `F`, `E` at `+-pi/2` rounded (as `Shape` evaluates the
-/// end amplitude `asin(+-1)`).
+/// integrals, and the hinge end's `F`, `E` at `+-pi/2`: `+-K`, `+-E(k)`, as `Shape`
+/// takes them for an end exactly at its inflection (`asin(+-1)`).
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Row {
     pub(super) v: f64,
     pub(super) eta: f64,
     pub(super) big_k: f64,
     pub(super) big_e: f64,
-    /// `F(pi/2)`, `E(pi/2)`, `F(-pi/2)`, `E(-pi/2)` with `pi/2` rounded
+    /// `F(pi/2)`, `E(pi/2)`, `F(-pi/2)`, `E(-pi/2)`: `K`, `E(k)`, `-K`, `-E(k)`
     pub(super) f_up: f64,
     pub(super) e_up: f64,
     pub(super) f_dn: f64,
@@ -42,20 +42,25 @@ pub(super) struct Row {
 pub(super) fn row(v: f64) -> Option<Row> {
     let ends = Ends::new(0.5, PI, -PI).ok()?;
     let sh = Shape::at(Family::NonInflectional, ends, 0.0, v).ok()?;
-    let (big_k, big_e) = if v >= V_SEPARATRIX {
-        (separatrix::complete_k(v), 1.0)
+    // the hinge's F(+-pi/2) = +-K, E(+-pi/2) = +-E(k) as Shape takes them for an end
+    // exactly at its inflection (sin chi / eta = +-1)
+    let (big_k, big_e, f_hinge) = if v >= V_SEPARATRIX {
+        let big_k = separatrix::complete_k(v);
+        (big_k, 1.0, big_k)
     } else {
-        sh.modulus.complete_ke()
+        let (big_k, big_e) = sh.modulus.complete_ke();
+        let kk = sh.modulus.complete_k_dd();
+        (big_k, big_e, 1.0f64.mul_add(kk.0, kk.1))
     };
     let out = Row {
         v,
         eta: sh.k,
         big_k,
         big_e,
-        f_up: sh.u0,
-        e_up: sh.e0,
-        f_dn: sh.ul,
-        e_dn: sh.el,
+        f_up: f_hinge,
+        e_up: big_e,
+        f_dn: -f_hinge,
+        e_dn: -big_e,
     };
     [big_k, big_e, out.f_up, out.f_dn]
         .iter()
@@ -190,12 +195,26 @@ impl SampleGrid {
     }
 }
 
-pub(super) fn sample_grid(d: f64, opts: GreyLineOptions, threads: usize) -> SampleGrid {
+/// The rows: `n_v` from [`V_LOW`] to `min(bracket::v_top(d), V_DENSE)` spaced as
+/// [`bracket::v_offsets`], and where `v_top(d)` is beyond [`V_DENSE`] `n_v / 2` more up to
+/// `min(v_top(d), V_CAP)`, evenly spaced in `ln v` (the high-tension part of the lines,
+/// where they turn slowly with `v`).
+pub(super) fn rows_v(d: f64, n_v: usize) -> Vec<f64> {
     let top = bracket::v_top(d).min(V_CAP);
-    let vs: Vec<f64> = bracket::v_offsets(top - V_LOW, opts.n_v)
+    let mut vs: Vec<f64> = bracket::v_offsets(top.min(V_DENSE) - V_LOW, n_v)
         .into_iter()
         .map(|o| V_LOW + o)
         .collect();
+    if top > V_DENSE {
+        let n = (n_v / 2).max(2);
+        let ratio = (top / V_DENSE).ln() / n as f64;
+        vs.extend((1..=n).map(|j| V_DENSE * (ratio * j as f64).exp()));
+    }
+    vs
+}
+
+pub(super) fn sample_grid(d: f64, opts: GreyLineOptions, threads: usize) -> SampleGrid {
+    let vs = rows_v(d, opts.n_v);
     let nw = opts.n_omega;
     let ws: Vec<f64> = (0..nw)
         .map(|j| {

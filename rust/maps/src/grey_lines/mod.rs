@@ -161,9 +161,12 @@ impl Default for GreyLineOptions {
 /// Smallest `v = atanh eta` sampled (`eta ~ 1e-3`: a nearly straight strip, whose chord
 /// `~1 - eta^2` exceeds any `d < 1 - 1e-6`).
 pub const V_LOW: f64 = 1e-3;
-/// Largest `v` sampled: there `K - F(pi/2 rounded) = 6e-17 cosh(v) < 1e-3` (see the
-/// module's Limits).
-pub const V_CAP: f64 = 30.0;
+/// End of the densely sampled rows (the grid of the lines up to moderate tension; the
+/// rows beyond are spaced evenly in `ln v`, see the module's Method).
+pub const V_DENSE: f64 = 30.0;
+/// Largest `v` sampled (with `bracket::v_top(d)`, the enumerator's bound, whichever is
+/// smaller): see the module's Limits.
+pub const V_CAP: f64 = 1e4;
 /// Largest `m` traced (larger `m_max` are clamped to it): every state with `m > 2` is
 /// unstable (paper, Sect. 4), and the work grows with `m_max`.
 pub const M_LIMIT: u32 = 16;
