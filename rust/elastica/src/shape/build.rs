@@ -401,8 +401,7 @@ impl Shape {
         let chi0 = 0.5 * (ends.theta_0 - beta);
         let chil = 0.5 * (ends.theta_l - beta);
         // end amplitudes: chi (non-inflectional) or omega (inflectional)
-        let ((amp0, ampl), hinges) =
-            end_amplitudes(family, ends, beta, &md, sep_k, (chi0, chil))?;
+        let ((amp0, ampl), hinges) = end_amplitudes(family, ends, beta, &md, sep_k, (chi0, chil))?;
         let mut ints = end_integrals(&md, sep_k, amp0, ampl)?;
         exact_hinges(&md, &mut ints, hinges);
         let (u0, ul, e0, el, sep) = (ints.u0, ints.ul, ints.e0, ints.el, ints.sep);
