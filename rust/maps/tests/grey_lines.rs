@@ -510,7 +510,7 @@ fn the_two_sides_of_the_hinge_mirror_each_other() {
 /// stretch), and a line ends only where it must: at a state hinged at both ends (where it
 /// goes on in the family `m +- 1`), or at `theta_A = +-pi`, where it goes on from the
 /// opposite side (eqn `shifting`) at the same state and in the same family. (The third
-/// way out, the grid's top `V_CAP`, is not reached at these `d`.)
+/// way out, high tension next to a double hinge, `grey_lines_taut.rs`, is not reached at these `d`.)
 #[test]
 fn lines_end_only_at_double_hinges_and_at_the_seam() {
     let mut seams = 0;

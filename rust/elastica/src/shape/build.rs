@@ -82,7 +82,7 @@ fn end_amplitudes(
             let (w0, wl) = (omega_of(chi0, s0, md), omega_of(chil, sl, md));
             let hinges = (
                 (s0.abs() == 1.0).then_some(s0),
-                (sl.abs() == 1.0).then(|| sign_m * sl + 2.0 * sign_p * m as f64),
+                (sl.abs() == 1.0).then_some(sign_m * sl + 2.0 * sign_p * m as f64),
             );
             ((w0, sign_m * wl + sign_p * (m as f64) * PI), hinges)
         }
@@ -542,6 +542,43 @@ mod tests {
                 [x.u0, x.ul, x.e0, x.el, d0, dl].map(f64::to_bits)
             };
             assert_eq!(bits(&fast), bits(&slow), "v={v} amps={a0} {al}");
+        }
+    }
+
+    /// An end exactly at its inflection (`sin chi / eta = +-1`) is a hinge at any
+    /// tension: `u = n K` from the complete integrals and a null curvature there, also
+    /// where `F` at `pi/2` rounded cannot reach `K` (`v > 38`), and on the separatrix.
+    #[test]
+    fn an_end_exactly_at_its_inflection_is_a_hinge() {
+        for v in [20.0, 40.0, 100.0, 400.0] {
+            for m in 0..3u32 {
+                for p in 0..2u8 {
+                    for sigma in [-1.0, 1.0] {
+                        let beta = 0.3;
+                        let ends = Ends::new(0.9, beta + sigma * PI, beta + 1.4).unwrap();
+                        let fam = Family::Inflectional { m, p };
+                        let Ok(sh) = Shape::at(fam, ends, beta, v) else {
+                            continue;
+                        };
+                        assert_eq!(sh.amp0, sigma * std::f64::consts::FRAC_PI_2);
+                        let big_k = if v < V_SEPARATRIX {
+                            sh.modulus.complete_k_dd().0
+                        } else {
+                            separatrix::complete_k(v)
+                        };
+                        assert_eq!(sh.u0, sigma * big_k, "v={v} {fam:?} {sigma}");
+                        let c0 = sh.curvature(0.0).unwrap();
+                        assert!(c0.abs() <= 1e-12 * sh.len.abs(), "v={v} {fam:?}: {c0}");
+                        // the other end hinged too, at s = l
+                        let ends = Ends::new(0.9, beta + sigma * PI, beta - sigma * PI).unwrap();
+                        if let Ok(sh) = Shape::at(fam, ends, beta, v) {
+                            let cl = sh.curvature(1.0).unwrap();
+                            assert!(cl.abs() <= 1e-12 * sh.len.abs(), "v={v} {fam:?}: {cl}");
+                            assert_eq!(sh.ul - sh.u0, sh.len);
+                        }
+                    }
+                }
+            }
         }
     }
 }

@@ -25,10 +25,13 @@
 //! `theta_l = beta + 2 asin(eta sin omega)`.
 //!
 //! - `f` is sampled on a grid in `(v, omega)` (`v` from [`V_LOW`] to
-//!   `min(bracket::v_top(d), V_CAP)` spaced as [`snaprs_elastica::bracket::v_offsets`], `omega`
-//!   in `[-pi/2, pi/2]` with both edges). One evaluation of the incomplete integrals
-//!   `F(omega)`, `E(omega)` per sample serves every `(m, sigma)`:
-//!   `F(omega_l) = (-1)^m F(omega) + (-1)^p 2 m K`, the same for `E`.
+//!   `min(bracket::v_top(d), V_DENSE)` spaced as [`snaprs_elastica::bracket::v_offsets`],
+//!   and where `v_top(d)` is beyond [`V_DENSE`] `n_v / 2` more rows up to
+//!   `min(v_top(d), V_CAP)` evenly spaced in `ln v`; `omega` in `[-pi/2, pi/2]` with both
+//!   edges). One evaluation of the incomplete integrals `F(omega)`, `E(omega)` per sample
+//!   serves every `(m, sigma)`: `F(omega_l) = (-1)^m F(omega) + (-1)^p 2 m K`, the same for
+//!   `E`; the hinge's are `F(sigma pi/2) = sigma K`, `E = sigma E(k)` from the complete
+//!   integrals, as [`Shape`] takes them for an end exactly at its inflection.
 //! - Its zero contour is traced by marching squares (saddles split by the cell's mean);
 //!   each crossing of a grid edge is refined by Brent's method to `~1e-15`, so every
 //!   point of a curve is an equilibrium to rounding, not an interpolation.
@@ -38,9 +41,12 @@
 //!   to exactly `sigma`, so that the shape's `omega_0` is `asin(+-1)` and its moment at
 //!   the hinge is zero to rounding (an end amplitude `1 ulp` inside would put `omega_0`
 //!   `1.5e-8` away from `pi/2`, `asin` being a square root there, and the residual would
-//!   be `~1e-8`); where the other end is a hinge too (`omega = +-pi/2`, the ends of a
-//!   line) both are made exact. The residual of eqn `sistPOSnoflex` of every point is
-//!   `~1e-14` (up to `~1e-11` under high tension with the other end nearly hinged).
+//!   be `~1e-8`); for such an end `Shape` takes `u_0 = sigma K`, `E(omega_0) = sigma E(k)`
+//!   from the complete integrals (not `F` at `pi/2` rounded, which falls short of `K` by
+//!   `~6e-17 cosh v`), so the hinge is exact at any tension. Where the other end is a
+//!   hinge too (`omega = +-pi/2`, the ends of a line) both are made exact. The residual of
+//!   eqn `sistPOSnoflex` of every point is `~1e-14` (up to `~2e-10` under high tension
+//!   with the other end within `~1e-5` of its inflection).
 //! - `theta_A` is brought into `[-pi, pi]` by `2 j pi` shifts (eqn `shifting`: the
 //!   solution set is invariant under `theta_A -> theta_A + 2 j pi`); a curve is split
 //!   where it crosses `theta_A = +-pi`, with the crossing point itself (an equilibrium,
@@ -77,16 +83,19 @@
 //!
 //! # Limits
 //!
-//! The hinge is `omega_0 = pi/2` rounded, at `u_0 = F(pi/2, eta)` as `Shape` evaluates
-//! it: next to the separatrix (`k' = 1 / cosh v` tiny) that falls short of `K` by
-//! `~6e-17 / k'`, and from `v ~ 38` on it cannot reach `K` at all (the end then sits on
-//! the straight tail of the curve, where `M_0 ~ e^-K` for a whole band of states: the line
-//! is ill-defined in double precision). The grid stops at [`V_CAP`]
-//! (`K - F(pi/2) < 1e-3`, `M_0 < 1e-14`); from `d ~ 0.88` on the line of `m = 0` (the
-//! first to need high tension) ends there, and the larger `d` the more of the lines
-//! do. The stability of the high-tension states is also the costly part: the tracing
-//! takes `~0.03 s` at `d = 0.3`, `~0.2 s` at `d = 0.6`, `~1 s` at `d = 0.9` (release, two
-//! cores, `m_max = 2`).
+//! Under high tension (`d -> l`) the lines run far out in `v`: the line of `m = 0`
+//! hinged at `s = 0` grows in `v` (the far end's `omega` from `-pi/2` up) to a fold, at
+//! `v = 76.26` for `d = 0.95` and `v = 395.46` for `d = 0.99` (the separatrix closed
+//! form of `tests/grey_lines_taut.rs`), then turns back with the far end closing in on
+//! its inflection (`pi/2 - omega ~ e^-(K - F(omega))`) and ends at the loop hinged at both
+//! ends, `(theta_A, theta_S) = (pi, pi)` at `K = 2 E(k) / (1 - d)` (`v = 39.3`, `199.3`).
+//! That last stretch is traced only as far as `omega` resolves it in double and the rows
+//! catch it: the lines stop on it within `~1e-5` (`d = 0.95`, `v = 67.4`) and `0.05`
+//! (`d = 0.99`, `v = 395.1`) of `(pi, pi)`; the states beyond differ from it by less
+//! than the rounding of `theta` once `pi/2 - omega < 1e-16`. The grid stops at
+//! `min(bracket::v_top(d), V_CAP)`. The stability of the high-tension states is also the
+//! costly part: the tracing takes `~0.03 s` at `d = 0.3`, `~0.2 s` at `d = 0.6`, `~1 s`
+//! at `d = 0.9`, `~2-3 s` at `d = 0.95, 0.99` (release, two cores, `m_max = 2`).
 //!
 //! # Files
 //!
@@ -164,8 +173,8 @@ pub const V_LOW: f64 = 1e-3;
 /// End of the densely sampled rows (the grid of the lines up to moderate tension; the
 /// rows beyond are spaced evenly in `ln v`, see the module's Method).
 pub const V_DENSE: f64 = 30.0;
-/// Largest `v` sampled (with `bracket::v_top(d)`, the enumerator's bound, whichever is
-/// smaller): see the module's Limits.
+/// Largest `v` sampled (with `bracket::v_top(d) = 60 + 10/(1 - d)`, the enumerator's
+/// bound, whichever is smaller; it binds from `d ~ 0.999` on): see the module's Limits.
 pub const V_CAP: f64 = 1e4;
 /// Largest `m` traced (larger `m_max` are clamped to it): every state with `m > 2` is
 /// unstable (paper, Sect. 4), and the work grows with `m_max`.
@@ -175,7 +184,8 @@ pub const MAX_SAMPLES: usize = 1 << 20;
 /// A rebuilt point whose residual of eqn `sistPOSnoflex` exceeds this (units of `l`) is
 /// dropped (the curve is split there). They are `~1e-14` at moderate loads; next to a
 /// far end that is nearly a hinge under high tension (`gamma l ~ 50`, `d ~ 0.9`) the
-/// rounding of its amplitude makes them `~1e-11`.
+/// rounding of its amplitude makes them `~1e-11`, and `~2e-10` with the far end within
+/// `1e-5` of its inflection (`d = 0.95`, `v ~ 67`).
 pub const REBUILD_TOL: f64 = 1e-9;
 
 /// Every grey line at end distance d with m <= m_max, d in (0, 1) (return an empty Vec otherwise).
@@ -186,7 +196,9 @@ pub const REBUILD_TOL: f64 = 1e-9;
 /// `s = l` (`end = 1`), in a fixed order independent of the number of threads. A line is
 /// one connected piece of at least two points: it ends where it leaves the grid (at the
 /// edge `omega = +-pi/2`, a state hinged at both ends, where the line goes on in the
-/// family `m +- 1`; or at [`V_CAP`]) and at `theta_A = +-pi`, where it goes on from the
+/// family `m +- 1`; or where its far end comes too close to its inflection for `omega`
+/// to resolve, next to a double hinge under high tension, see the module's Limits; or at
+/// the grid's top) and at `theta_A = +-pi`, where it goes on from the
 /// opposite side (the crossing point ends one piece and, shifted by `2 pi`, starts the
 /// next). A closed line repeats its first point at the end.
 ///
