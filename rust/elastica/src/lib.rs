@@ -24,4 +24,4 @@ pub use enumerate::{equilibria, equilibria_framed, equilibria_with, families, se
 pub use limits::LimitError;
 pub use newton::{newton, shape_at, NewtonError};
 pub use roots::brent;
-pub use shape::{ContactPair, Family, SelfContact, Shape, ShapeError, ShapeParts};
+pub use shape::{ContactPair, Family, SelfContact, Shape, ShapeError, ShapeParts, EXACT_HINGE_KC};

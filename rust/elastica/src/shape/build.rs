@@ -89,11 +89,17 @@ fn end_amplitudes(
     })
 }
 
+/// Largest `k' = 1/cosh v` (`v > 14.6`) below which an end exactly at its inflection takes
+/// its integrals from the complete ones ([`Hinges`]): for larger `k'` the rounded `pi/2`
+/// is a hinge to within `6e-17 / k' < 6e-11` in `u` (the end moment `~1e-16`), and the
+/// shapes there keep their integrals bitwise (the solvers' window-edge states).
+pub const EXACT_HINGE_KC: f64 = 1.0 / 1_048_576.0;
+
 /// The integrals of the ends that are exact hinges ([`Hinges`]) set from the complete
-/// integrals: `F = n K`, `E = n E(k)`, `D = n D(K)` (or, next to the separatrix, the
-/// phase `u = 2 j K + w` with `w = +-K` and `E = n`).
+/// integrals where `k' < EXACT_HINGE_KC` or on the separatrix: `F = n K`, `E = n E(k)`,
+/// `D = n D(K)` (on the separatrix the phase `u = 2 j K + w` with `w = +-K` and `E = n`).
 fn exact_hinges(md: &Modulus, ints: &mut EndIntegrals, hinges: Hinges) {
-    if hinges == (None, None) {
+    if hinges == (None, None) || (ints.sep.is_none() && md.kc() >= EXACT_HINGE_KC) {
         return;
     }
     if let Some(sep) = ints.sep.as_mut() {

@@ -33,6 +33,7 @@ mod fields;
 mod parts;
 mod residual;
 
+pub use build::EXACT_HINGE_KC;
 pub use contact::{ContactPair, SelfContact, TOUCH};
 pub use parts::ShapeParts;
 pub use residual::SMALL_K;

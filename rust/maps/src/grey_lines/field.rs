@@ -7,7 +7,7 @@
 
 use super::{GreyLineOptions, V_CAP, V_DENSE, V_LOW};
 use snaprs_elastica::separatrix::{self, V_SEPARATRIX};
-use snaprs_elastica::{bracket, Ends, Family, Shape};
+use snaprs_elastica::{bracket, Ends, Family, Shape, EXACT_HINGE_KC};
 use snaprs_parallel::rayon_prelude::*;
 use snaprs_parallel::with_pool;
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -22,15 +22,17 @@ pub(super) fn eta_of(v: f64) -> f64 {
 }
 
 /// What one `v` contributes to every sample of its row: the modulus, the complete
-/// integrals, and the hinge end's `F`, `E` at `+-pi/2`: `+-K`, `+-E(k)`, as `Shape`
-/// takes them for an end exactly at its inflection (`asin(+-1)`).
+/// integrals, and the hinge end's `F`, `E` at `+-pi/2` as `Shape` takes them for an end
+/// exactly at its inflection (`asin(+-1)`): `+-K`, `+-E(k)` for `k' < EXACT_HINGE_KC`, at
+/// `pi/2` rounded below.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Row {
     pub(super) v: f64,
     pub(super) eta: f64,
     pub(super) big_k: f64,
     pub(super) big_e: f64,
-    /// `F(pi/2)`, `E(pi/2)`, `F(-pi/2)`, `E(-pi/2)`: `K`, `E(k)`, `-K`, `-E(k)`
+    /// `F(pi/2)`, `E(pi/2)`, `F(-pi/2)`, `E(-pi/2)` (`K`, `E(k)`, `-K`, `-E(k)` under
+    /// high tension)
     pub(super) f_up: f64,
     pub(super) e_up: f64,
     pub(super) f_dn: f64,
@@ -42,25 +44,35 @@ pub(super) struct Row {
 pub(super) fn row(v: f64) -> Option<Row> {
     let ends = Ends::new(0.5, PI, -PI).ok()?;
     let sh = Shape::at(Family::NonInflectional, ends, 0.0, v).ok()?;
-    // the hinge's F(+-pi/2) = +-K, E(+-pi/2) = +-E(k) as Shape takes them for an end
-    // exactly at its inflection (sin chi / eta = +-1)
-    let (big_k, big_e, f_hinge) = if v >= V_SEPARATRIX {
-        let big_k = separatrix::complete_k(v);
-        (big_k, 1.0, big_k)
+    // the hinge's F(+-pi/2), E(+-pi/2) as Shape takes them for an end exactly at its
+    // inflection (sin chi / eta = +-1): +-K, +-E(k) from the complete integrals under
+    // high tension (k' < EXACT_HINGE_KC), F, E at pi/2 rounded below
+    let (big_k, big_e) = if v >= V_SEPARATRIX {
+        (separatrix::complete_k(v), 1.0)
     } else {
-        let (big_k, big_e) = sh.modulus.complete_ke();
+        sh.modulus.complete_ke()
+    };
+    let exact = v >= V_SEPARATRIX || sh.modulus.kc() < EXACT_HINGE_KC;
+    let hinge = if v >= V_SEPARATRIX {
+        big_k
+    } else {
         let kk = sh.modulus.complete_k_dd();
-        (big_k, big_e, 1.0f64.mul_add(kk.0, kk.1))
+        1.0f64.mul_add(kk.0, kk.1)
+    };
+    let (f_up, e_up, f_dn, e_dn) = if exact {
+        (hinge, big_e, -hinge, -big_e)
+    } else {
+        (sh.u0, sh.e0, sh.ul, sh.el)
     };
     let out = Row {
         v,
         eta: sh.k,
         big_k,
         big_e,
-        f_up: f_hinge,
-        e_up: big_e,
-        f_dn: -f_hinge,
-        e_dn: -big_e,
+        f_up,
+        e_up,
+        f_dn,
+        e_dn,
     };
     [big_k, big_e, out.f_up, out.f_dn]
         .iter()

@@ -30,8 +30,9 @@
 //!   `min(v_top(d), V_CAP)` evenly spaced in `ln v`; `omega` in `[-pi/2, pi/2]` with both
 //!   edges). One evaluation of the incomplete integrals `F(omega)`, `E(omega)` per sample
 //!   serves every `(m, sigma)`: `F(omega_l) = (-1)^m F(omega) + (-1)^p 2 m K`, the same for
-//!   `E`; the hinge's are `F(sigma pi/2) = sigma K`, `E = sigma E(k)` from the complete
-//!   integrals, as [`Shape`] takes them for an end exactly at its inflection.
+//!   `E`; the hinge's as [`Shape`] takes them for an end exactly at its inflection
+//!   (`F(sigma pi/2) = sigma K`, `E = sigma E(k)` from the complete integrals under high
+//!   tension).
 //! - Its zero contour is traced by marching squares (saddles split by the cell's mean);
 //!   each crossing of a grid edge is refined by Brent's method to `~1e-15`, so every
 //!   point of a curve is an equilibrium to rounding, not an interpolation.
@@ -42,8 +43,9 @@
 //!   the hinge is zero to rounding (an end amplitude `1 ulp` inside would put `omega_0`
 //!   `1.5e-8` away from `pi/2`, `asin` being a square root there, and the residual would
 //!   be `~1e-8`); for such an end `Shape` takes `u_0 = sigma K`, `E(omega_0) = sigma E(k)`
-//!   from the complete integrals (not `F` at `pi/2` rounded, which falls short of `K` by
-//!   `~6e-17 cosh v`), so the hinge is exact at any tension. Where the other end is a
+//!   from the complete integrals where `k' < EXACT_HINGE_KC` (`v > 14.6`; not `F` at
+//!   `pi/2` rounded, which falls short of `K` by `~6e-17 cosh v`, below `6e-11` for
+//!   larger `k'`), so the hinge is exact at any tension. Where the other end is a
 //!   hinge too (`omega = +-pi/2`, the ends of a line) both are made exact. The residual of
 //!   eqn `sistPOSnoflex` of every point is `~1e-14` (up to `~2e-10` under high tension
 //!   with the other end within `~1e-5` of its inflection).
