@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 import snaprs
-from snaprs.maps import UNRESOLVED, stable_map
+from snaprs.maps import MISSED, UNRESOLVED, stable_map
 from snaprs.paths import Path, follow
 
 PI = math.pi
@@ -30,6 +30,10 @@ def test_maps_next_to_taut_are_resolved_and_symmetric(d):
     # theta_A -> -theta_A (Conf. b) and theta_S -> -theta_S (Conf. d)
     m = stable_map(d, extent=(-PI, PI, -PI, PI), shape=(9, 9), progress=False)
     assert not (m.status & UNRESOLVED).any()
+    # a stable state at every point, also at the corners theta_A = theta_S = +-pi (the loop
+    # centred between straight tails, tests/test_loop_slide.py), and nothing missed
+    assert (m.count >= 1).all()
+    assert not (m.status & MISSED).any()
     assert np.array_equal(m.count, m.count[::-1, :])
     assert np.array_equal(m.count, m.count[:, ::-1])
 
