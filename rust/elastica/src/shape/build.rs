@@ -6,7 +6,7 @@
 
 use super::{Family, Sep, Shape, ShapeError};
 use crate::ends::Ends;
-use crate::separatrix::{self, V_SEPARATRIX};
+use crate::separatrix::{self, Phase, V_SEPARATRIX};
 use crate::tails;
 use snaprs_elliptic::{
     e_with, f_with, reduce_pi, rf_rd, rf_rd_lanes, rf_rd_x4, rf_x4, EPlan, FPlan, Modulus, Series,
@@ -41,8 +41,16 @@ fn v_of(md: &Modulus) -> f64 {
     }
 }
 
+/// An end exactly at an inflection point of the inflectional curve (`sin chi / k = +-1`
+/// in floating point, `omega = +-pi/2`: a hinge, as the grey lines rebuild it): its
+/// amplitude is `n pi/2` for an odd whole `n`, and its integrals `F = n K`, `E = n E(k)`,
+/// `D = n D(K)` are taken from the complete integrals, not from the rounded `pi/2` (whose
+/// `F` falls short of `K` by `~6e-17 cosh v`, and from `v ~ 38` on cannot reach it).
+type Hinges = (Option<f64>, Option<f64>);
+
 /// The end amplitudes: `(chi_0, chi_l)` (non-inflectional) or `(omega_0, omega_l)`
-/// (inflectional, eqn `sistPOSnoflex`), checked against the family's window.
+/// (inflectional, eqn `sistPOSnoflex`), checked against the family's window, and which
+/// of them is an exact hinge ([`Hinges`]: the odd `n` of its amplitude `n pi/2`).
 fn end_amplitudes(
     family: Family,
     ends: Ends,
@@ -50,7 +58,7 @@ fn end_amplitudes(
     md: &Modulus,
     sep_k: Option<f64>,
     (chi0, chil): (f64, f64),
-) -> Result<(f64, f64), ShapeError> {
+) -> Result<((f64, f64), Hinges), ShapeError> {
     let k = md.k;
     Ok(match family {
         Family::NonInflectional => {
@@ -58,7 +66,7 @@ fn end_amplitudes(
             if !(0.0..=1.0).contains(&k) {
                 return Err(ShapeError::Modulus { value: k });
             }
-            (chi0, chil)
+            ((chi0, chil), (None, None))
         }
         Family::Inflectional { m, p } => {
             if !(k > 0.0 && (md.kc2 > 0.0 || sep_k.is_some())) {
@@ -73,9 +81,62 @@ fn end_amplitudes(
             let sign_m = if m % 2 == 0 { 1.0 } else { -1.0 };
             let sign_p = if m == 0 || p == 0 { 1.0 } else { -1.0 };
             let (w0, wl) = (omega_of(chi0, s0, md), omega_of(chil, sl, md));
-            (w0, sign_m * wl + sign_p * (m as f64) * PI)
+            let hinges = (
+                (s0.abs() == 1.0).then_some(s0),
+                (sl.abs() == 1.0).then_some(sign_m * sl + 2.0 * sign_p * m as f64),
+            );
+            ((w0, sign_m * wl + sign_p * (m as f64) * PI), hinges)
         }
     })
+}
+
+/// Largest `k' = 1/cosh v` (`v > 14.6`) below which an end exactly at its inflection takes
+/// its integrals from the complete ones ([`Hinges`]): for larger `k'` the rounded `pi/2`
+/// is a hinge to within `6e-17 / k' < 6e-11` in `u` (the end moment `~1e-16`), and the
+/// shapes there keep their integrals bitwise (the solvers' window-edge states).
+pub const EXACT_HINGE_KC: f64 = 1.0 / 1_048_576.0;
+
+/// The integrals of the ends that are exact hinges ([`Hinges`]) set from the complete
+/// integrals where `k' < EXACT_HINGE_KC` or on the separatrix: `F = n K`, `E = n E(k)`,
+/// `D = n D(K)` (on the separatrix the phase `u = 2 j K + w` with `w = +-K` and `E = n`).
+fn exact_hinges(md: &Modulus, ints: &mut EndIntegrals, hinges: Hinges) {
+    if hinges == (None, None) || (ints.sep.is_none() && md.kc() >= EXACT_HINGE_KC) {
+        return;
+    }
+    if let Some(sep) = ints.sep.as_mut() {
+        let big_k = sep.big_k;
+        let phase = |n: f64| {
+            let j = (0.5 * n).round();
+            Phase {
+                n: j,
+                w: (n - 2.0 * j) * big_k,
+            }
+        };
+        if let Some(n) = hinges.0 {
+            sep.u0 = phase(n);
+            (ints.u0, ints.e0) = (sep.u0.u(big_k), n);
+        }
+        if let Some(n) = hinges.1 {
+            sep.ul = phase(n);
+            (ints.ul, ints.el) = (sep.ul.u(big_k), n);
+        }
+        return;
+    }
+    let (kk, big_e) = (md.complete_k_dd(), md.complete_ke().1);
+    let big_f = |n: f64| n.mul_add(kk.0, n * kk.1);
+    let full_d = rf_rd(0.0, md.kc2, 1.0).1 / 3.0;
+    if let Some(n) = hinges.0 {
+        (ints.u0, ints.e0) = (big_f(n), n * big_e);
+        if let Some(d) = ints.d.as_mut() {
+            d.0 = n * full_d;
+        }
+    }
+    if let Some(n) = hinges.1 {
+        (ints.ul, ints.el) = (big_f(n), n * big_e);
+        if let Some(d) = ints.d.as_mut() {
+            d.1 = n * full_d;
+        }
+    }
 }
 
 /// The end amplitude `omega = asin(q)`, `q = sin chi / k` (`|q| <= 1`, the window as
@@ -373,11 +434,12 @@ impl Shape {
         let chi0 = 0.5 * (ends.theta_0 - beta);
         let chil = 0.5 * (ends.theta_l - beta);
         // end amplitudes: chi (non-inflectional) or omega (inflectional)
-        let (amp0, ampl) = end_amplitudes(family, ends, beta, &md, sep_k, (chi0, chil))?;
+        let ((amp0, ampl), hinges) = end_amplitudes(family, ends, beta, &md, sep_k, (chi0, chil))?;
         let mut ints = end_integrals(&md, sep_k, amp0, ampl)?;
         if family == Family::NonInflectional && sep_k.is_none() {
             at_tails(&md, &mut ints, [amp0, ampl]);
         }
+        exact_hinges(&md, &mut ints, hinges);
         let (u0, ul, e0, el, sep) = (ints.u0, ints.ul, ints.e0, ints.el, ints.sep);
         let len = match sep {
             None => ul - u0,
@@ -516,6 +578,43 @@ mod tests {
                 [x.u0, x.ul, x.e0, x.el, d0, dl].map(f64::to_bits)
             };
             assert_eq!(bits(&fast), bits(&slow), "v={v} amps={a0} {al}");
+        }
+    }
+
+    /// An end exactly at its inflection (`sin chi / eta = +-1`) is a hinge at any
+    /// tension: `u = n K` from the complete integrals and a null curvature there, also
+    /// where `F` at `pi/2` rounded cannot reach `K` (`v > 38`), and on the separatrix.
+    #[test]
+    fn an_end_exactly_at_its_inflection_is_a_hinge() {
+        for v in [20.0, 40.0, 100.0, 400.0] {
+            for m in 0..3u32 {
+                for p in 0..2u8 {
+                    for sigma in [-1.0, 1.0] {
+                        let beta = 0.3;
+                        let ends = Ends::new(0.9, beta + sigma * PI, beta + 1.4).unwrap();
+                        let fam = Family::Inflectional { m, p };
+                        let Ok(sh) = Shape::at(fam, ends, beta, v) else {
+                            continue;
+                        };
+                        assert_eq!(sh.amp0, sigma * std::f64::consts::FRAC_PI_2);
+                        let big_k = if v < V_SEPARATRIX {
+                            sh.modulus.complete_k_dd().0
+                        } else {
+                            separatrix::complete_k(v)
+                        };
+                        assert_eq!(sh.u0, sigma * big_k, "v={v} {fam:?} {sigma}");
+                        let c0 = sh.curvature(0.0).unwrap();
+                        assert!(c0.abs() <= 1e-12 * sh.len.abs(), "v={v} {fam:?}: {c0}");
+                        // the other end hinged too, at s = l
+                        let ends = Ends::new(0.9, beta + sigma * PI, beta - sigma * PI).unwrap();
+                        if let Ok(sh) = Shape::at(fam, ends, beta, v) {
+                            let cl = sh.curvature(1.0).unwrap();
+                            assert!(cl.abs() <= 1e-12 * sh.len.abs(), "v={v} {fam:?}: {cl}");
+                            assert_eq!(sh.ul - sh.u0, sh.len);
+                        }
+                    }
+                }
+            }
         }
     }
 }
