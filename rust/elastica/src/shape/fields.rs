@@ -76,6 +76,18 @@ impl Shape {
         self.psi_of(&j)
     }
 
+    /// `K(k)` as a double-double for a batch of Jacobi functions of this shape's modulus
+    /// ([`snaprs_elliptic::batch::ellipj_with_x4`]); unused, so not computed, where `k = 0`
+    /// or `k = 1`.
+    fn batch_k_dd(&self) -> (f64, f64) {
+        let md = &self.modulus;
+        if md.m != 0.0 && md.kc2 != 0.0 {
+            md.complete_k_dd()
+        } else {
+            (f64::INFINITY, 0.0)
+        }
+    }
+
     /// [`Shape::psi_sin_cos`] at every `s` of `ss`, bitwise the same values: away from the
     /// separatrix `K(k)` is computed once for all points and the Jacobi functions four
     /// points at a time ([`snaprs_elliptic::batch::ellipj_with_x4`]), as a sampled profile
@@ -85,11 +97,7 @@ impl Shape {
             return ss.iter().map(|&s| self.psi_sin_cos(s)).collect();
         }
         let md = &self.modulus;
-        let kdd = if md.m != 0.0 && md.kc2 != 0.0 {
-            md.complete_k_dd()
-        } else {
-            (f64::INFINITY, 0.0)
-        };
+        let kdd = self.batch_k_dd();
         let span = self.span();
         let mut out = Vec::with_capacity(ss.len());
         for chunk in ss.chunks(4) {
@@ -121,11 +129,7 @@ impl Shape {
             return self.psi_sin_cos_many(&ss);
         }
         let md = &self.modulus;
-        let kdd = if md.m != 0.0 && md.kc2 != 0.0 {
-            md.complete_k_dd()
-        } else {
-            (f64::INFINITY, 0.0)
-        };
+        let kdd = self.batch_k_dd();
         let span = self.span();
         // anchors every `every` nodes, so that the offsets stay below OFFSET_MAX (beyond,
         // next to k = 1, the denominator 1 - k^2 sn^2 u sn^2 v cancels)
